@@ -1,0 +1,206 @@
+/* 01_reflection: planar mirrors by reflecting the geometry through the mirror's plane.
+ *
+ * The room has a reflective floor (the plane y = 0) and a mirror in the back wall (z = -4). Each
+ * reflection is the room drawn again through the mirror matrix M = reflect(plane): M turns every
+ * triangle over, so the front face is clockwise while it is drawn. Because every reflected point
+ * lies behind its mirror, and the real room encloses each mirror with nearer geometry, the depth
+ * buffer alone masks the reflections to the mirrors' apertures: whatever the real room draws over
+ * them afterwards wins the depth test. No stencil is needed (method "depth").
+ *
+ *   pass 1 reflect_floor  the room through the floor's mirror matrix, winding reversed
+ *   pass 2 reflect_wall   the room through the wall mirror's matrix, winding reversed
+ *   pass 3 mirrors        floor and mirror glass, textured, alpha-blended over the reflections
+ *   pass 4 scene          the real room, which covers every reflected pixel outside the mirrors
+ *
+ * The stencil methods add pass 0 (mask), which writes each mirror's aperture into the stencil. */
+#include <cglm/cglm.h>
+#include <stdlib.h>
+
+#include "app.h"
+#include "mirror.h"
+#include "room.h"
+#include "texture.h"
+
+enum { PASS_MASK, PASS_REFLECT_FLOOR, PASS_REFLECT_WALL, PASS_MIRRORS, PASS_SCENE };
+enum { METHOD_DEPTH, METHOD_PREMIRRORED, METHOD_STENCIL, METHOD_REFERENCE };
+enum { FLOOR_MIRROR, WALL_MIRROR, MIRROR_COUNT };
+enum { CASE_NONE, CASE_CROSSING, CASE_OPEN };
+
+static const bl_pass_info passes[] = {
+    [PASS_MASK] = {"mask", "each mirror's aperture into the stencil buffer (stencil methods only)"},
+    [PASS_REFLECT_FLOOR] = {"reflect_floor", "the room reflected through the floor, front faces clockwise"},
+    [PASS_REFLECT_WALL] = {"reflect_wall", "the room reflected through the wall mirror"},
+    [PASS_MIRRORS] = {"mirrors", "floor and glass textured, partial alpha over the reflections"},
+    [PASS_SCENE] = {"scene", "the real room: covers the reflections outside the mirrors"},
+};
+
+#define REFLECTION_PASSES ((1u << PASS_REFLECT_FLOOR) | (1u << PASS_REFLECT_WALL) | (1u << PASS_MIRRORS) | (1u << PASS_SCENE))
+static const bl_method_info methods[] = {
+    [METHOD_DEPTH] = {"depth", "mirror matrix at draw time, culling reversed, masked by depth alone", .passes = REFLECTION_PASSES},
+    [METHOD_PREMIRRORED] = {"premirrored", "reflected geometry built once as data: no matrix, no cull change", .passes = REFLECTION_PASSES},
+    [METHOD_STENCIL] = {"stencil", "the textbook way: apertures masked in the stencil buffer"},
+    [METHOD_REFERENCE] = {"reference", "stencil mask plus a clip plane at each mirror: nothing leaks", .reference = true},
+};
+
+static const char *const hard_cases[] = {"none", "crossing", "open", NULL};
+
+static struct {
+    int hard_case;            /* --hard-case: where depth masking breaks */
+    bl_room room;
+    bl_lit lit;
+    mirror_plane mirror[MIRROR_COUNT];
+    unsigned reflected_parts[MIRROR_COUNT]; /* room parts each mirror reflects (not its own plane) */
+    bl_mesh premirrored[MIRROR_COUNT][BL_ROOM_PART_COUNT];
+    GLuint glass;             /* the wall mirror's surface */
+    mat4 logo_model;
+} state;
+
+static const bl_option options[] = {
+    {"--hard-case", "none|crossing|open",
+     "crossing: the logo dips through the floor; open: no wall around the mirror", BL_OPTION_CHOICE,
+     &state.hard_case, 0, 0, hard_cases},
+};
+
+static bool init(const bl_frame *f)
+{
+    (void)f;
+    bl_room_config config = bl_room_default_config();
+    config.logo_height = state.hard_case == CASE_CROSSING ? 0.3f : 1.3f;
+    config.no_back_wall = state.hard_case == CASE_OPEN;
+    if (!bl_room_init(&state.room, &config) || !bl_lit_init(&state.lit))
+        return false;
+
+    mirror_plane_through((float[]){0, 1, 0}, (float[]){0, 0, 0}, &state.mirror[FLOOR_MIRROR]);
+    mirror_plane_through((float[]){0, 0, 1}, (float[]){0, 0, -4}, &state.mirror[WALL_MIRROR]);
+    unsigned all = (1u << BL_ROOM_PART_COUNT) - 1;
+    state.reflected_parts[FLOOR_MIRROR] = all & ~(1u << BL_ROOM_FLOOR);
+    state.reflected_parts[WALL_MIRROR] = all & ~((1u << BL_ROOM_BACK_WALL) | (1u << BL_ROOM_OPENING));
+    if (state.hard_case == CASE_CROSSING) /* the logo stands on the floor itself */
+        for (int m = 0; m < MIRROR_COUNT; m++)
+            state.reflected_parts[m] &= ~(1u << BL_ROOM_PEDESTAL);
+
+    /* premirrored: every reflected part mirrored once, here, as data. */
+    for (int m = 0; m < MIRROR_COUNT; m++)
+        for (int part = 0; part < BL_ROOM_PART_COUNT; part++) {
+            bl_mesh_data mirrored = mirror_mesh(&state.room.data[part], &state.mirror[m]);
+            state.premirrored[m][part] = bl_mesh_upload(&mirrored, false);
+            bl_mesh_data_free(&mirrored);
+        }
+    state.glass = bl_texture_solid((float[]){0.75f, 0.82f, 0.88f, 1});
+    return true;
+}
+
+static void update(const bl_frame *f)
+{
+    glm_translate_make(state.logo_model, state.room.logo_centre);
+    glm_rotate_y(state.logo_model, 0.4f * (float)f->time, state.logo_model);
+}
+
+static const float *model_of(int part) { return part == BL_ROOM_LOGO ? (float *)state.logo_model : NULL; }
+
+/* In a reflection the other mirror's glass is drawn opaque: one level of reflection only. */
+static void draw_room_part(const bl_mesh *mesh, int part, const float *model)
+{
+    const float silver[4] = {0.55f, 0.58f, 0.62f, 1};
+    bl_lit_draw(&state.lit, mesh, state.room.texture[part], model,
+                part == BL_ROOM_OPENING ? silver : NULL, 1.0f);
+}
+
+static void draw_reflection(int m, const bl_frame *f)
+{
+    const mirror_plane *plane = &state.mirror[m];
+    if (!mirror_faces(plane, f->camera->eye))
+        return; /* from behind (or in its plane) a mirror shows nothing */
+    if (f->method == METHOD_STENCIL || f->method == METHOD_REFERENCE)
+        mirror_stencil_only(1 + m);
+    bl_lit_begin(&state.lit, (float *)f->camera->view_projection, f->light);
+    if (f->method == METHOD_REFERENCE) { /* cut away whatever lies behind the mirror before reflecting */
+        float clip[4];
+        mirror_clip_plane(plane, clip);
+        bl_lit_set_clip_plane(&state.lit, clip);
+        glEnable(GL_CLIP_DISTANCE0);
+    }
+    mat4 reflect, logo;
+    mirror_matrix(plane, (float *)reflect);
+    if (f->method == METHOD_PREMIRRORED) {
+        /* The data is already mirrored; the light and the logo's motion are mirrored with it
+         * (M * model * M keeps the model a rotation, so the winding stays as built). */
+        float light[3];
+        mirror_point(plane, f->light, light);
+        bl_lit_set_light(&state.lit, light);
+        glm_mat4_mul(reflect, state.logo_model, logo);
+        glm_mat4_mul(logo, reflect, logo);
+        for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
+            if (state.reflected_parts[m] & (1u << part))
+                draw_room_part(&state.premirrored[m][part], part, part == BL_ROOM_LOGO ? (float *)logo : NULL);
+    } else {
+        bl_lit_set_mirror(&state.lit, (float *)reflect);
+        mirror_begin_reversed_winding();
+        for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
+            if (state.reflected_parts[m] & (1u << part))
+                draw_room_part(&state.room.mesh[part], part, model_of(part));
+        mirror_end_reversed_winding();
+    }
+}
+
+static void draw_pass(int pass, const bl_frame *f)
+{
+    const bl_room *room = &state.room;
+    switch (pass) {
+    case PASS_MASK: /* stencil 1 where the floor is, 2 where the wall mirror is; nothing visible */
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glDepthMask(GL_FALSE);
+        bl_lit_begin(&state.lit, (float *)f->camera->view_projection, f->light);
+        mirror_stencil_mark(1);
+        bl_lit_draw(&state.lit, &room->mesh[BL_ROOM_FLOOR], room->texture[BL_ROOM_FLOOR], NULL, NULL, 1.0f);
+        mirror_stencil_mark(2);
+        bl_lit_draw(&state.lit, &room->mesh[BL_ROOM_OPENING], state.glass, NULL, NULL, 1.0f);
+        break;
+    case PASS_REFLECT_FLOOR:
+        draw_reflection(FLOOR_MIRROR, f);
+        break;
+    case PASS_REFLECT_WALL:
+        draw_reflection(WALL_MIRROR, f);
+        break;
+    case PASS_MIRRORS: /* the mirrors' own surfaces, so the planes look lit; alpha kept opaque */
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+        bl_lit_begin(&state.lit, (float *)f->camera->view_projection, f->light);
+        bl_lit_draw(&state.lit, &room->mesh[BL_ROOM_FLOOR], room->texture[BL_ROOM_FLOOR], NULL, NULL, 0.6f);
+        bl_lit_draw(&state.lit, &room->mesh[BL_ROOM_OPENING], state.glass, NULL, NULL, 0.2f);
+        break;
+    case PASS_SCENE:
+        bl_lit_begin(&state.lit, (float *)f->camera->view_projection, f->light);
+        for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
+            if (part != BL_ROOM_FLOOR && part != BL_ROOM_OPENING &&
+                (part != BL_ROOM_PEDESTAL || state.hard_case != CASE_CROSSING))
+                draw_room_part(&room->mesh[part], part, model_of(part));
+        break;
+    }
+}
+
+static void cleanup(void)
+{
+    for (int m = 0; m < MIRROR_COUNT; m++)
+        for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
+            bl_mesh_destroy(&state.premirrored[m][part]);
+    glDeleteTextures(1, &state.glass);
+    bl_lit_cleanup(&state.lit);
+    bl_room_cleanup(&state.room);
+}
+
+int main(int argc, char **argv)
+{
+    static const bl_sample sample = {
+        .name = "01_reflection",
+        .summary = "planar mirrors: geometry reflected through a plane, masked by the depth buffer alone",
+        .passes = passes, .pass_count = 5,
+        .methods = methods, .method_count = 4,
+        .options = options, .option_count = 1,
+        .eye = {2.6f, 1.9f, 3.4f}, .look = {-0.4f, 0.9f, -2.0f},
+        .has_light = true, .light = {1.5f, 2.6f, 1.2f},
+        .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
+        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+    };
+    return bl_run(&sample, argc, argv);
+}

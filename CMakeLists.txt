@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(bumplogo VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_compile_options(-Wall -Wextra)
+add_compile_definitions(_POSIX_C_SOURCE=200809L) # C11 without GNU extensions, plus POSIX
+
+option(BL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(BL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(CGLM REQUIRED IMPORTED_TARGET cglm)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+find_path(STB_INCLUDE_DIR stb/stb_easy_font.h REQUIRED)
+find_path(GLCOREARB_INCLUDE_DIR GL/glcorearb.h REQUIRED)
+
+# bl_embed_shaders(target header.h file.glsl ...): the GLSL sources as C strings in header.h.
+function(bl_embed_shaders target header)
+  set(inputs)
+  foreach(f ${ARGN})
+    list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+  endforeach()
+  set(output ${CMAKE_CURRENT_BINARY_DIR}/${header})
+  list(JOIN inputs "|" joined) # a ';' list would be split on the command line
+  add_custom_command(OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${output} "-DINPUTS=${joined}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+    DEPENDS ${inputs} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+    COMMENT "Embedding shaders into ${header}" VERBATIM)
+  target_sources(${target} PRIVATE ${output})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+# bl_add_sample(NN_name sources...): an executable named like its folder, linked to blcommon.
+function(bl_add_sample name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE blcommon)
+endfunction()
+
+add_subdirectory(common)
+# Samples are added as they are implemented (the folders of DESIGN.md section 1 exist from the start).
+add_subdirectory(01_reflection)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

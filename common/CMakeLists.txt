@@ -1,0 +1,15 @@
+add_library(blcommon STATIC
+  app.c cli.c step.c bench.c files.c gl.c shader.c mesh.c texture.c camera.c hud.c target.c room.c
+  image.c backend_glfw.c backend_osmesa.c backend_egl.c)
+bl_embed_shaders(blcommon common_shaders.h shaders/lit.glsl shaders/hud.glsl)
+target_include_directories(blcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${STB_INCLUDE_DIR} ${GLCOREARB_INCLUDE_DIR})
+target_compile_definitions(blcommon PRIVATE BL_VERSION="${PROJECT_VERSION}")
+# Neither OSMesa nor OpenImageIO is linked: both are loaded with dlopen when first needed.
+target_link_libraries(blcommon PUBLIC PkgConfig::CGLM m PRIVATE PkgConfig::GLFW PkgConfig::EGL ${CMAKE_DL_LIBS})
+add_dependencies(blcommon bl_oiio)
+
+# The OpenImageIO shim (the project's one C++ file), a module in <build>/lib/.
+add_library(bl_oiio MODULE image_oiio.cpp)
+target_include_directories(bl_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bl_oiio PRIVATE PkgConfig::OIIO)
+set_target_properties(bl_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

@@ -1,0 +1,393 @@
+/* The run loop: command line, backend, frames, outputs. */
+#include "app_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "files.h"
+#include "hud.h"
+#include "image.h"
+
+#ifndef BL_VERSION
+#define BL_VERSION "0.1.0"
+#endif
+
+double bl_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int format_slot(GLenum format)
+{
+    return format == GL_RGBA16F ? 1 : format == GL_RGBA32F ? 2 : 0;
+}
+
+bl_target *bl_app_target(bl_app *app, int method)
+{
+    GLenum format = app->sample->methods[method].target_format;
+    bl_target *t = &app->targets[format_slot(format)];
+    if (!t->fbo) {
+        char err[256];
+        if (!bl_target_create(t, app->cli.width, app->cli.height, format ? format : GL_RGBA8, err, sizeof err)) {
+            fprintf(stderr, "%s: %s\n", app->sample->name, err);
+            return NULL;
+        }
+    }
+    return t;
+}
+
+void bl_app_reset_state(GLuint fbo, int width, int height)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, width, height);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDepthRange(0.0, 1.0);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CCW);
+    glDisable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ZERO);
+    glBlendColor(0, 0, 0, 0);
+    glDisable(GL_STENCIL_TEST);
+    glStencilMask(0xFF);
+    glStencilFunc(GL_ALWAYS, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDisable(GL_CLIP_DISTANCE0);
+    glDisable(GL_CLIP_DISTANCE1);
+    glActiveTexture(GL_TEXTURE0);
+}
+
+void bl_app_clear(const bl_app *app, GLuint fbo)
+{
+    const float *c = app->sample->clear_color;
+    bl_app_reset_state(fbo, app->cli.width, app->cli.height);
+    glClearColor(c[0], c[1], c[2], c[3]);
+    glClearDepth(1.0);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
+bool bl_app_render(bl_app *app, bl_pass_timing *timing)
+{
+    bl_target *t = bl_app_target(app, app->frame.method);
+    if (!t)
+        return false;
+    app->frame.target_fbo = t->fbo;
+    app->frame.width = t->width, app->frame.height = t->height;
+    bl_app_clear(app, t->fbo);
+    int passes[BL_MAX_PASSES];
+    int n = bl_method_passes(app->sample, app->frame.method, passes);
+    if (app->stop >= 0 && app->stop < n)
+        n = app->stop + 1;
+    for (int i = 0; i < n; i++) {
+        bl_app_reset_state(t->fbo, t->width, t->height);
+        if (timing) {
+            glBeginQuery(GL_TIME_ELAPSED, timing->time_query[i]);
+            glBeginQuery(GL_SAMPLES_PASSED, timing->samples_query[i]);
+        }
+        app->sample->draw_pass(passes[i], &app->frame);
+        if (timing) {
+            glEndQuery(GL_SAMPLES_PASSED);
+            glEndQuery(GL_TIME_ELAPSED);
+        }
+    }
+    return bl_gl_check(app->sample->name);
+}
+
+static void set_frame_time(bl_app *app, int index, double time, double dt)
+{
+    app->frame.index = index;
+    app->frame.time = time;
+    app->frame.dt = dt;
+}
+
+static int print_lists(const bl_sample *s, const bl_cli *cli)
+{
+    if (cli->list_methods)
+        for (int i = 0; i < s->method_count; i++)
+            printf("%-14s %s%s\n", s->methods[i].name, s->methods[i].summary,
+                   s->methods[i].reference ? " [reference]" : "");
+    if (cli->list_passes) {
+        int methods = cli->method >= 0 ? 1 : s->method_count;
+        for (int m = 0; m < methods; m++) {
+            int method = cli->method >= 0 ? cli->method : m;
+            int passes[BL_MAX_PASSES], n = bl_method_passes(s, method, passes);
+            if (cli->list_methods || methods > 1 || cli->method >= 0)
+                printf("%s:\n", s->methods[method].name);
+            for (int i = 0; i < n; i++)
+                printf("  %d %-14s %s\n", i + 1, s->passes[passes[i]].name, s->passes[passes[i]].summary);
+        }
+    }
+    return 0;
+}
+
+/* Everything the command line names is checked before a context is made: nothing is rendered
+ * for a run that would fail at its end. */
+static int check_paths(const bl_app *app)
+{
+    const bl_cli *c = &app->cli;
+    char err[512];
+    if (c->out && !bl_image_check_output(c->out, err, sizeof err))
+        goto usage;
+    if (c->bench_json && !bl_check_output_file(c->bench_json, err, sizeof err))
+        goto usage;
+    if (c->bench_csv && !bl_check_output_file(c->bench_csv, err, sizeof err))
+        goto usage;
+    if (c->step_dir && !bl_make_directory(c->step_dir, err, sizeof err))
+        goto usage;
+    return 0;
+usage:
+    fprintf(stderr, "%s: %s\n", app->sample->name, err);
+    return 2;
+}
+
+static const bl_backend *open_backend(bl_app *app)
+{
+    const bl_cli *c = &app->cli;
+    char err[512] = "";
+    const bl_backend *order[3];
+    int n = 0;
+    switch (c->backend) {
+    case BL_BACKEND_GLFW: order[n++] = &bl_backend_glfw; break;
+    case BL_BACKEND_OSMESA: order[n++] = &bl_backend_osmesa; break;
+    case BL_BACKEND_EGL: order[n++] = &bl_backend_egl; break;
+    case BL_BACKEND_AUTO:
+        if (!c->headless && bl_display_available())
+            order[n++] = &bl_backend_glfw;
+        order[n++] = &bl_backend_osmesa;
+        order[n++] = &bl_backend_egl;
+        break;
+    }
+    for (int i = 0; i < n; i++) {
+        if (order[i]->open(c->width, c->height, app->sample->name, err, sizeof err)) {
+            char loader_err[256];
+            if (!bl_gl_load(order[i]->getproc, loader_err, sizeof loader_err)) {
+                fprintf(stderr, "%s: %s: %s\n", app->sample->name, order[i]->name, loader_err);
+                order[i]->close();
+                continue;
+            }
+            if (c->verbose)
+                fprintf(stderr, "%s: backend %s\n", app->sample->name, order[i]->describe());
+            return order[i];
+        }
+        if (c->verbose || i + 1 == n)
+            fprintf(stderr, "%s: %s%s\n", app->sample->name, err, i + 1 < n ? " (trying the next backend)" : "");
+    }
+    return NULL;
+}
+
+static void draw_hud(bl_app *app, int width, int height, double frame_ms, bool paused)
+{
+    const bl_sample *s = app->sample;
+    int passes[BL_MAX_PASSES], n = bl_method_passes(s, app->frame.method, passes);
+    const char *pass = app->stop >= 0 && app->stop < n ? s->passes[passes[app->stop]].name : "all";
+    char text[512];
+    snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   pass %s (1-%d, 0 all)\n%s",
+             s->name, frame_ms, paused ? "  [paused]" : "", s->methods[app->frame.method].name,
+             pass, n, app->backend->describe());
+    bl_hud_draw(width, height, 9, 9, 2, (float[]){0, 0, 0, 0.8f}, text);
+    bl_hud_draw(width, height, 8, 8, 2, (float[]){1, 1, 0.6f, 1}, text);
+}
+
+static int write_output(bl_app *app, const char *path)
+{
+    bl_image img;
+    char err[512];
+    bl_target *t = bl_app_target(app, app->frame.method);
+    if (!t || !bl_target_read(t, &img)) {
+        fprintf(stderr, "%s: cannot read the frame back\n", app->sample->name);
+        return 1;
+    }
+    bool ok = bl_image_write(path, &img, err, sizeof err);
+    bl_image_free(&img);
+    if (!ok) {
+        fprintf(stderr, "%s: %s\n", app->sample->name, err);
+        return 1;
+    }
+    return 0;
+}
+
+static int compare_output(bl_app *app, const bl_image *reference)
+{
+    bl_image img;
+    bl_metrics m;
+    char err[512];
+    bl_target *t = bl_app_target(app, app->frame.method);
+    if (!t || !bl_target_read(t, &img))
+        return 1;
+    bool ok = bl_image_compare(&img, reference, &m, err, sizeof err);
+    bl_image_free(&img);
+    if (!ok) {
+        fprintf(stderr, "%s: --compare %s: %s\n", app->sample->name, app->cli.compare, err);
+        return 1;
+    }
+    printf("compare %s: rmse=%.6f psnr=%.2f max_abs=%.6f pct_over_1lsb=%.4f\n", app->cli.compare,
+           m.rmse, m.psnr, m.max_abs, m.pct_over_1lsb);
+    return 0;
+}
+
+/* Handles the window's keys; returns false to quit. */
+static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud)
+{
+    const bl_sample *s = app->sample;
+    for (int i = 0; i < in->key_count; i++) {
+        int k = in->keys[i];
+        int passes[BL_MAX_PASSES], n = bl_method_passes(s, app->frame.method, passes);
+        if (k == BL_KEY_ESCAPE)
+            return false;
+        if (k >= '1' && k <= '9' && k - '1' < n)
+            app->stop = k - '1';
+        else if (k == '0')
+            app->stop = -1;
+        else if (k == 'M') {
+            app->frame.method = (app->frame.method + 1) % s->method_count;
+            n = bl_method_passes(s, app->frame.method, passes);
+            if (app->stop >= n)
+                app->stop = -1;
+        } else if (k == ' ')
+            *paused = !*paused;
+        else if (k == 'H')
+            *hud = !*hud;
+        else if (k == BL_KEY_F12) {
+            static int shot;
+            char path[256];
+            snprintf(path, sizeof path, "%s-screenshot-%d.png", s->name, ++shot);
+            if (write_output(app, path) == 0)
+                printf("%s\n", path);
+        }
+    }
+    return !in->close_requested;
+}
+
+static int run_frames(bl_app *app)
+{
+    const bl_cli *c = &app->cli;
+    bool window = app->backend->has_window;
+    int frames = c->frames ? c->frames : window ? 0 : 1;
+    bool paused = false, hud = window || c->hud;
+    double start = bl_now(), paused_at = 0, paused_total = 0, last = start, frame_ms = 0;
+    for (int i = 0; frames == 0 || i < frames; i++) {
+        if (window) {
+            bl_input in;
+            app->backend->poll(&in);
+            bool was_paused = paused;
+            if (!handle_keys(app, &in, &paused, &hud))
+                break;
+            if (paused && !was_paused)
+                paused_at = bl_now();
+            if (!paused && was_paused)
+                paused_total += bl_now() - paused_at;
+            if (in.drag_dx != 0 || in.drag_dy != 0 || in.scroll != 0)
+                bl_camera_orbit(&app->camera, (float)in.drag_dx * 0.005f, (float)in.drag_dy * 0.005f,
+                                powf(0.9f, (float)in.scroll));
+            double now = paused ? paused_at : bl_now();
+            set_frame_time(app, i, c->time + (now - start - paused_total), paused ? 0.0 : now - last);
+        } else {
+            set_frame_time(app, i, c->time + i / 60.0, 1.0 / 60.0);
+        }
+        double t0 = bl_now();
+        app->sample->update(&app->frame);
+        if (!bl_app_render(app, NULL))
+            return 1;
+        if (hud && !window) /* headless --hud: into the image itself */
+            draw_hud(app, c->width, c->height, frame_ms, paused);
+        if (window) {
+            bl_input size;
+            app->backend->present(app->frame.target_fbo, c->width, c->height);
+            app->backend->poll(&size);
+            if (hud)
+                draw_hud(app, size.window_width, size.window_height, frame_ms, paused);
+            app->backend->swap();
+        }
+        frame_ms = 1000.0 * (bl_now() - t0);
+        last = bl_now();
+    }
+    return 0;
+}
+
+int bl_run(const bl_sample *s, int argc, char **argv)
+{
+    bl_app app = {.sample = s};
+    char err[512];
+    bl_cli_status st = bl_cli_parse(s, argc, argv, &app.cli, err, sizeof err);
+    if (st == BL_CLI_USAGE_ERROR) {
+        fprintf(stderr, "%s: %s\n", s->name, err);
+        return 2;
+    }
+    if (app.cli.help) {
+        bl_cli_print_help(s, s->name);
+        return 0;
+    }
+    if (app.cli.version) {
+        printf("%s %s\n", s->name, BL_VERSION);
+        return 0;
+    }
+    if (app.cli.list_methods || app.cli.list_passes)
+        return print_lists(s, &app.cli);
+    int status = check_paths(&app);
+    if (status)
+        return status;
+    bl_image reference = {0};
+    if (app.cli.compare && !bl_image_read(app.cli.compare, &reference, err, sizeof err)) {
+        fprintf(stderr, "%s: --compare: %s\n", s->name, err);
+        return 1;
+    }
+    if (reference.pixels && (reference.width != app.cli.width || reference.height != app.cli.height)) {
+        fprintf(stderr, "%s: --compare: %s is %dx%d, the frame is %dx%d\n", s->name, app.cli.compare,
+                reference.width, reference.height, app.cli.width, app.cli.height);
+        bl_image_free(&reference);
+        return 1;
+    }
+
+    app.backend = open_backend(&app);
+    if (!app.backend) {
+        bl_image_free(&reference);
+        return 1;
+    }
+    app.stop = app.cli.stop_pass;
+    app.frame.method = app.cli.method >= 0 ? app.cli.method : 0;
+    bl_camera_init(&app.camera, app.cli.has_eye ? app.cli.eye : s->eye, app.cli.has_look ? app.cli.look : s->look,
+                   (float)app.cli.width / (float)app.cli.height);
+    app.frame.camera = &app.camera;
+    memcpy(app.frame.light, app.cli.has_light ? app.cli.light : s->light, sizeof app.frame.light);
+    app.frame.width = app.cli.width, app.frame.height = app.cli.height;
+    set_frame_time(&app, 0, app.cli.time, 1.0 / 60.0);
+
+    status = 1;
+    if (!bl_app_target(&app, app.frame.method) || !bl_hud_init()) {
+        fprintf(stderr, "%s: cannot set up rendering\n", s->name);
+    } else if (!s->init(&app.frame)) {
+        fprintf(stderr, "%s: initialisation failed\n", s->name);
+    } else if (!bl_gl_check(s->name)) {
+        fprintf(stderr, "%s: GL error during initialisation\n", s->name);
+    } else {
+        if (app.cli.bench)
+            status = bl_bench_run(&app);
+        else if ((status = run_frames(&app)) == 0) {
+            if (app.cli.step_dir)
+                status = bl_step_write(&app, app.cli.step_dir);
+            if (!status && app.cli.out && (status = write_output(&app, app.cli.out)) == 0)
+                printf("%s\n", app.cli.out);
+            if (!status && reference.pixels)
+                status = compare_output(&app, &reference);
+        }
+        s->cleanup();
+    }
+    bl_image_free(&reference);
+    bl_hud_cleanup();
+    for (int i = 0; i < 3; i++)
+        bl_target_destroy(&app.targets[i]);
+    app.backend->close();
+    return status;
+}

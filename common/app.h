@@ -1,0 +1,73 @@
+/* The sample descriptor and the run loop, in the manner of sokol_app: a sample fills a bl_sample
+ * and hands it to bl_run, which owns the command line, the backend, timing, the step-through
+ * dumps, the HUD and the bench (DESIGN.md sections 2 to 6). */
+#ifndef BL_APP_H
+#define BL_APP_H
+
+#include <stdbool.h>
+#include "camera.h"
+#include "gl.h"
+
+enum { BL_MAX_PASSES = 16, BL_MAX_METHODS = 16, BL_MAX_OPTIONS = 16 };
+
+typedef struct bl_pass_info {
+    const char *name;    /* the --pass NAME and the step-through file names */
+    const char *summary; /* one line: what the pass draws and how it combines */
+} bl_pass_info;
+
+typedef struct bl_method_info {
+    const char *name, *summary;
+    bool reference;        /* the accuracy reference the bench compares against */
+    unsigned passes;       /* bit k: the method runs pass k; 0: every pass */
+    GLenum target_format;  /* 0 (GL_RGBA8), GL_RGBA16F or GL_RGBA32F */
+} bl_method_info;
+
+/* Options of one sample, parsed and range-checked like the common ones. */
+typedef enum { BL_OPTION_INT, BL_OPTION_FLOAT, BL_OPTION_CHOICE, BL_OPTION_FLAG } bl_option_type;
+typedef struct bl_option {
+    const char *name;  /* "--grid" */
+    const char *arg;   /* "N", shown in --help */
+    const char *help;
+    bl_option_type type;
+    void *value;       /* int *, float *, int * (index into choices) or bool * */
+    double min, max;   /* inclusive, for INT and FLOAT */
+    const char *const *choices; /* NULL-terminated, for CHOICE */
+} bl_option;
+
+typedef struct bl_frame {
+    int index;             /* frame number, from 0 */
+    double time, dt;       /* animation time in seconds */
+    int width, height;     /* the render target */
+    int method;            /* index into the sample's methods */
+    const bl_camera *camera;
+    float light[3];
+    GLuint target_fbo;     /* the framebuffer a pass draws into (bound when it starts) */
+} bl_frame;
+
+typedef struct bl_sample {
+    const char *name, *summary;
+    const bl_pass_info *passes;
+    int pass_count;
+    const bl_method_info *methods;
+    int method_count;
+    const bl_option *options;
+    int option_count;
+    float eye[3], look[3]; /* default camera */
+    bool has_light;
+    float light[3];        /* default light position, if has_light */
+    float clear_color[4];
+    /* After GL is up, for every method at once. False: run-time failure (it said why). */
+    bool (*init)(const bl_frame *f);
+    /* Once per frame before the passes: animation and per-frame CPU work. */
+    void (*update)(const bl_frame *f);
+    /* Draws pass k. The run loop has bound the target and reset the state first: viewport full,
+     * depth test LESS with writes, back faces culled (CCW front), no blending, no stencil. */
+    void (*draw_pass)(int pass, const bl_frame *f);
+    void (*cleanup)(void);
+} bl_sample;
+
+/* Runs the sample with the command line of DESIGN.md section 3; returns the exit status
+ * (0 ok, 1 run-time failure, 2 bad usage). */
+int bl_run(const bl_sample *sample, int argc, char **argv);
+
+#endif

@@ -1,0 +1,42 @@
+/* A backend gives the run loop a current GL 3.3 core context, and a window where it has one.
+ * Rendering always goes to the run loop's offscreen target, so every backend gives the same pixels. */
+#ifndef BL_BACKEND_H
+#define BL_BACKEND_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "gl.h"
+
+enum { BL_KEY_ESCAPE = 256, BL_KEY_F12, BL_KEY_MAX_QUEUED = 32 };
+
+typedef struct bl_input {
+    int keys[BL_KEY_MAX_QUEUED]; /* keys pressed since the last poll: '1'..'9', 'M', ' ', ... */
+    int key_count;
+    double mouse_x, mouse_y;     /* window pixels, origin top left */
+    double drag_dx, drag_dy;     /* motion with the left button held, since the last poll */
+    double scroll;
+    bool close_requested;
+    int window_width, window_height; /* framebuffer pixels; 0 when minimised */
+} bl_input;
+
+typedef struct bl_backend {
+    const char *name;
+    bool has_window;
+    /* Creates the context and makes it current; on failure a one-line reason in err. */
+    bool (*open)(int width, int height, const char *title, char *err, size_t errlen);
+    void *(*getproc)(const char *name);
+    void (*poll)(bl_input *in);
+    /* Copies the offscreen colour buffer (fbo) to the window, scaled, leaving the window's
+     * framebuffer bound for overlays (the HUD); swap shows it. Headless backends do nothing. */
+    void (*present)(GLuint fbo, int width, int height);
+    void (*swap)(void);
+    void (*close)(void);
+    const char *(*describe)(void); /* what it opened, for -v */
+} bl_backend;
+
+extern const bl_backend bl_backend_glfw, bl_backend_osmesa, bl_backend_egl;
+
+/* True when a display server is reachable (DISPLAY or WAYLAND_DISPLAY set). */
+bool bl_display_available(void);
+
+#endif

@@ -1,0 +1,150 @@
+/* Window backend: GLFW, a 3.3 core context, mouse and keys (gamepads are read through GLFW too). */
+#include "backend.h"
+
+#include <GLFW/glfw3.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static struct {
+    GLFWwindow *window;
+    bl_input pending;
+    bool dragging;
+    double last_x, last_y;
+    char description[200];
+    char error[200];
+} g;
+
+static void on_error(int code, const char *message)
+{
+    snprintf(g.error, sizeof g.error, "%s (GLFW error 0x%x)", message, code);
+}
+
+static void queue_key(int key)
+{
+    if (g.pending.key_count < BL_KEY_MAX_QUEUED)
+        g.pending.keys[g.pending.key_count++] = key;
+}
+
+static void on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
+{
+    (void)w, (void)scancode, (void)mods;
+    if (action != GLFW_PRESS && action != GLFW_REPEAT)
+        return;
+    if (key == GLFW_KEY_ESCAPE)
+        queue_key(BL_KEY_ESCAPE);
+    else if (key == GLFW_KEY_F12)
+        queue_key(BL_KEY_F12);
+    else if (key == GLFW_KEY_KP_ADD || key == GLFW_KEY_EQUAL)
+        queue_key('+');
+    else if (key == GLFW_KEY_KP_SUBTRACT || key == GLFW_KEY_MINUS)
+        queue_key('-');
+    else if (key >= 32 && key < 128)
+        queue_key(key); /* GLFW's printable key codes are upper-case ASCII */
+}
+
+static void on_cursor(GLFWwindow *w, double x, double y)
+{
+    (void)w;
+    if (g.dragging) {
+        g.pending.drag_dx += x - g.last_x;
+        g.pending.drag_dy += y - g.last_y;
+    }
+    g.last_x = x, g.last_y = y;
+}
+
+static void on_button(GLFWwindow *w, int button, int action, int mods)
+{
+    (void)w, (void)mods;
+    if (button == GLFW_MOUSE_BUTTON_LEFT)
+        g.dragging = action == GLFW_PRESS;
+}
+
+static void on_scroll(GLFWwindow *w, double dx, double dy)
+{
+    (void)w, (void)dx;
+    g.pending.scroll += dy;
+}
+
+static bool glfw_open(int width, int height, const char *title, char *err, size_t errlen)
+{
+    glfwSetErrorCallback(on_error);
+    if (!glfwInit()) {
+        snprintf(err, errlen, "glfw: cannot open a window: %s", g.error[0] ? g.error : "glfwInit failed");
+        return false;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_DEPTH_BITS, 0); /* all depth lives in the offscreen target */
+    glfwWindowHint(GLFW_STENCIL_BITS, 0);
+    g.window = glfwCreateWindow(width, height, title, NULL, NULL);
+    if (!g.window) {
+        snprintf(err, errlen, "glfw: cannot create a GL 3.3 core window: %s", g.error);
+        glfwTerminate();
+        return false;
+    }
+    glfwMakeContextCurrent(g.window);
+    glfwSwapInterval(1);
+    glfwSetKeyCallback(g.window, on_key);
+    glfwSetCursorPosCallback(g.window, on_cursor);
+    glfwSetMouseButtonCallback(g.window, on_button);
+    glfwSetScrollCallback(g.window, on_scroll);
+    glfwGetCursorPos(g.window, &g.last_x, &g.last_y);
+    return true;
+}
+
+static void *glfw_getproc(const char *name) { return (void *)glfwGetProcAddress(name); }
+
+static void glfw_poll(bl_input *in)
+{
+    glfwPollEvents();
+    *in = g.pending;
+    in->close_requested = glfwWindowShouldClose(g.window);
+    glfwGetCursorPos(g.window, &in->mouse_x, &in->mouse_y);
+    glfwGetFramebufferSize(g.window, &in->window_width, &in->window_height);
+    g.pending = (bl_input){0};
+}
+
+static void glfw_present(GLuint fbo, int width, int height)
+{
+    int ww, wh;
+    glfwGetFramebufferSize(g.window, &ww, &wh);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    if (ww > 0 && wh > 0) { /* minimised: nothing to copy into */
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+        glBlitFramebuffer(0, 0, width, height, 0, 0, ww, wh, GL_COLOR_BUFFER_BIT,
+                          ww == width && wh == height ? GL_NEAREST : GL_LINEAR);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, ww, wh);
+}
+
+static void glfw_swap(void) { glfwSwapBuffers(g.window); }
+
+static void glfw_close(void)
+{
+    if (g.window)
+        glfwDestroyWindow(g.window);
+    g.window = NULL;
+    glfwTerminate();
+}
+
+static const char *glfw_describe(void)
+{
+    const char *renderer = (const char *)glGetString(GL_RENDERER);
+    snprintf(g.description, sizeof g.description, "glfw %s (%s)", glfwGetVersionString(),
+             renderer ? renderer : "?");
+    return g.description;
+}
+
+bool bl_display_available(void)
+{
+    const char *x = getenv("DISPLAY"), *wl = getenv("WAYLAND_DISPLAY");
+    return (x && *x) || (wl && *wl);
+}
+
+const bl_backend bl_backend_glfw = {"glfw", true, glfw_open, glfw_getproc, glfw_poll,
+                                    glfw_present, glfw_swap, glfw_close, glfw_describe};

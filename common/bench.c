@@ -1,0 +1,240 @@
+/* --bench (DESIGN.md section 5): warm-up, timed frames each ended with glFinish, per-pass GPU time
+ * (timer queries) and covered samples (occlusion queries), error against the reference method. */
+#include "app_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "files.h"
+#include "image.h"
+
+typedef struct method_result {
+    int method, frames;
+    double min_ms, median_ms, p95_ms;
+    double gpu_ms[BL_MAX_PASSES];
+    unsigned long long samples[BL_MAX_PASSES];
+    int pass_count;
+    bool has_error;
+    bl_metrics error;
+} method_result;
+
+static int compare_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static int reference_method(const bl_sample *s)
+{
+    for (int i = 0; i < s->method_count; i++)
+        if (s->methods[i].reference)
+            return i;
+    return -1;
+}
+
+static bool render_still(bl_app *app, int method, bl_image *out)
+{
+    app->frame.method = method;
+    app->sample->update(&app->frame);
+    if (!bl_app_render(app, NULL))
+        return false;
+    glFinish();
+    return bl_target_read(bl_app_target(app, method), out);
+}
+
+static bool time_method(bl_app *app, int method, const bl_image *reference, method_result *r)
+{
+    const bl_cli *c = &app->cli;
+    bl_pass_timing timing;
+    glGenQueries(BL_MAX_PASSES, timing.time_query);
+    glGenQueries(BL_MAX_PASSES, timing.samples_query);
+    int passes[BL_MAX_PASSES];
+    r->method = method;
+    r->pass_count = bl_method_passes(app->sample, method, passes);
+    if (app->stop >= 0 && app->stop < r->pass_count)
+        r->pass_count = app->stop + 1;
+    app->frame.method = method;
+
+    for (double start = bl_now(); bl_now() - start < c->bench_warmup;) {
+        app->sample->update(&app->frame);
+        if (!bl_app_render(app, NULL))
+            return false;
+        glFinish();
+    }
+    size_t capacity = 1024;
+    double *ms = malloc(capacity * sizeof *ms);
+    if (!ms)
+        return false;
+    int n = 0;
+    double start = bl_now();
+    while (n < 1 || (c->bench_frames ? n < c->bench_frames : bl_now() - start < c->bench_seconds)) {
+        double t0 = bl_now();
+        app->sample->update(&app->frame);
+        if (!bl_app_render(app, &timing)) {
+            free(ms);
+            return false;
+        }
+        glFinish();
+        double frame_ms = 1000.0 * (bl_now() - t0);
+        if ((size_t)n == capacity) {
+            double *grown = realloc(ms, 2 * capacity * sizeof *ms);
+            if (!grown) {
+                free(ms);
+                return false;
+            }
+            ms = grown, capacity *= 2;
+        }
+        ms[n++] = frame_ms;
+        for (int k = 0; k < r->pass_count; k++) {
+            GLuint64 ns = 0, samples = 0;
+            glGetQueryObjectui64v(timing.time_query[k], GL_QUERY_RESULT, &ns);
+            glGetQueryObjectui64v(timing.samples_query[k], GL_QUERY_RESULT, &samples);
+            r->gpu_ms[k] += 1e-6 * (double)ns;
+            r->samples[k] = samples;
+        }
+    }
+    for (int k = 0; k < r->pass_count; k++)
+        r->gpu_ms[k] /= n;
+    qsort(ms, (size_t)n, sizeof *ms, compare_double);
+    r->frames = n;
+    r->min_ms = ms[0];
+    r->median_ms = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+    r->p95_ms = ms[(int)ceil(0.95 * n) - 1];
+    free(ms);
+    glDeleteQueries(BL_MAX_PASSES, timing.time_query);
+    glDeleteQueries(BL_MAX_PASSES, timing.samples_query);
+
+    if (reference) {
+        bl_image img;
+        char err[256];
+        if (!bl_target_read(bl_app_target(app, method), &img))
+            return false;
+        r->has_error = bl_image_compare(&img, reference, &r->error, err, sizeof err);
+        bl_image_free(&img);
+    }
+    return bl_gl_check(app->sample->name);
+}
+
+static void json_number(bl_text *t, double v)
+{
+    if (isfinite(v))
+        bl_text_printf(t, "%.6g", v);
+    else
+        bl_text_printf(t, "null"); /* PSNR of identical images: JSON has no infinity */
+}
+
+static void write_reports(bl_app *app, const method_result *res, int count, int reference, bool *ok)
+{
+    const bl_sample *s = app->sample;
+    const char *device = app->backend->describe();
+    char err[512];
+    int passes[BL_MAX_PASSES];
+    if (app->cli.bench_json) {
+        bl_text j = {0};
+        bl_text_printf(&j, "{\"sample\": \"%s\", \"device\": \"%s\", \"size\": [%d, %d], \"frames\": %d,\n \"methods\": [\n",
+                       s->name, device, app->cli.width, app->cli.height, res[0].frames);
+        for (int i = 0; i < count; i++) {
+            const method_result *r = &res[i];
+            bl_method_passes(s, r->method, passes);
+            bl_text_printf(&j, "  {\"method\": \"%s\", \"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"median\": %.4f, \"p95\": %.4f},\n   \"passes\": [",
+                           s->methods[r->method].name, r->frames, r->min_ms, r->median_ms, r->p95_ms);
+            for (int k = 0; k < r->pass_count; k++)
+                bl_text_printf(&j, "%s{\"name\": \"%s\", \"gpu_ms\": %.4f, \"samples\": %llu}", k ? ", " : "",
+                               s->passes[passes[k]].name, r->gpu_ms[k], r->samples[k]);
+            bl_text_printf(&j, "],\n   \"error\": ");
+            if (r->has_error) {
+                bl_text_printf(&j, "{\"against\": \"%s\", \"rmse\": ", s->methods[reference].name);
+                json_number(&j, r->error.rmse);
+                bl_text_printf(&j, ", \"psnr\": ");
+                json_number(&j, r->error.psnr);
+                bl_text_printf(&j, ", \"max_abs\": ");
+                json_number(&j, r->error.max_abs);
+                bl_text_printf(&j, ", \"pct_over_1lsb\": ");
+                json_number(&j, r->error.pct_over_1lsb);
+                bl_text_printf(&j, "}");
+            } else {
+                bl_text_printf(&j, "null");
+            }
+            bl_text_printf(&j, "}%s\n", i + 1 < count ? "," : "");
+        }
+        bl_text_printf(&j, " ]}\n");
+        if (!j.data || !bl_write_file(app->cli.bench_json, j.data, j.length, err, sizeof err)) {
+            fprintf(stderr, "%s: %s\n", s->name, err);
+            *ok = false;
+        }
+        bl_text_free(&j);
+    }
+    if (app->cli.bench_csv) {
+        bl_text t = {0};
+        bl_text_printf(&t, "sample,method,pass,frames,frame_ms_min,frame_ms_median,frame_ms_p95,gpu_ms,samples,against,rmse,psnr,max_abs,pct_over_1lsb\n");
+        for (int i = 0; i < count; i++) {
+            const method_result *r = &res[i];
+            bl_method_passes(s, r->method, passes);
+            for (int k = -1; k < r->pass_count; k++) {
+                bl_text_printf(&t, "%s,%s,%s,%d,%.4f,%.4f,%.4f,", s->name, s->methods[r->method].name,
+                               k < 0 ? "" : s->passes[passes[k]].name, r->frames, r->min_ms, r->median_ms, r->p95_ms);
+                if (k < 0)
+                    bl_text_printf(&t, ",,");
+                else
+                    bl_text_printf(&t, "%.4f,%llu,", r->gpu_ms[k], r->samples[k]);
+                if (r->has_error)
+                    bl_text_printf(&t, "%s,%.6g,%.6g,%.6g,%.6g\n", s->methods[reference].name, r->error.rmse,
+                                   r->error.psnr, r->error.max_abs, r->error.pct_over_1lsb);
+                else
+                    bl_text_printf(&t, ",,,,\n");
+            }
+        }
+        if (!t.data || !bl_write_file(app->cli.bench_csv, t.data, t.length, err, sizeof err)) {
+            fprintf(stderr, "%s: %s\n", s->name, err);
+            *ok = false;
+        }
+        bl_text_free(&t);
+    }
+}
+
+int bl_bench_run(bl_app *app)
+{
+    const bl_sample *s = app->sample;
+    int reference = reference_method(s);
+    int first = app->cli.method >= 0 ? app->cli.method : 0;
+    int count = app->cli.method >= 0 ? 1 : s->method_count;
+    method_result res[BL_MAX_METHODS] = {0};
+    bl_image ref = {0};
+    /* Every method renders the same frame (the first frame's time), so errors compare like with like. */
+    app->frame.index = 0;
+    app->frame.time = app->cli.time;
+    app->frame.dt = 0;
+    if (reference >= 0 && !render_still(app, reference, &ref))
+        return 1;
+    for (int i = 0; i < count; i++)
+        if (!time_method(app, first + i, ref.pixels ? &ref : NULL, &res[i])) {
+            bl_image_free(&ref);
+            return 1;
+        }
+    bl_image_free(&ref);
+
+    printf("%s  %dx%d  %s\n", s->name, app->cli.width, app->cli.height, app->backend->describe());
+    printf("%-14s %7s %9s %9s %9s %8s %9s   %-26s\n", "method", "frames", "min ms", "median", "p95", "fps",
+           "Mpix/s", "error vs reference");
+    for (int i = 0; i < count; i++) {
+        const method_result *r = &res[i];
+        char error[96] = "-";
+        if (r->has_error && r->method == reference)
+            snprintf(error, sizeof error, "(reference)");
+        else if (r->has_error)
+            snprintf(error, sizeof error, "psnr %.2f rmse %.5f max %.4f >1lsb %.3f%%", r->error.psnr,
+                     r->error.rmse, r->error.max_abs, r->error.pct_over_1lsb);
+        printf("%-14s %7d %9.3f %9.3f %9.3f %8.1f %9.1f   %s\n", s->methods[r->method].name, r->frames,
+               r->min_ms, r->median_ms, r->p95_ms, 1000.0 / r->median_ms,
+               (double)app->cli.width * app->cli.height / (1000.0 * r->median_ms), error);
+        int passes[BL_MAX_PASSES];
+        bl_method_passes(s, r->method, passes);
+        for (int k = 0; k < r->pass_count; k++)
+            printf("    %-18s gpu %8.3f ms  %10llu samples\n", s->passes[passes[k]].name, r->gpu_ms[k], r->samples[k]);
+    }
+    bool ok = true;
+    write_reports(app, res, count, reference, &ok);
+    return ok ? 0 : 1;
+}

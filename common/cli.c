@@ -1,0 +1,375 @@
+#include "cli.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static bl_cli_status fail(char *err, size_t errlen, const char *format, ...)
+    __attribute__((format(printf, 3, 4)));
+static bl_cli_status fail(char *err, size_t errlen, const char *format, ...)
+{
+    va_list args;
+    va_start(args, format);
+    vsnprintf(err, errlen, format, args);
+    va_end(args);
+    return BL_CLI_USAGE_ERROR;
+}
+
+static bool parse_long(const char *s, long *out)
+{
+    if (!*s || isspace((unsigned char)*s))
+        return false;
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (errno || *end)
+        return false;
+    *out = v;
+    return true;
+}
+
+static bool parse_double(const char *s, double *out)
+{
+    if (!*s || isspace((unsigned char)*s))
+        return false;
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (errno == ERANGE || *end || !isfinite(v))
+        return false;
+    *out = v;
+    return true;
+}
+
+static bool parse_size(const char *s, int *w, int *h)
+{
+    const char *x = strchr(s, 'x');
+    if (!x || x == s)
+        return false;
+    char first[32];
+    if ((size_t)(x - s) >= sizeof first)
+        return false;
+    memcpy(first, s, (size_t)(x - s));
+    first[x - s] = '\0';
+    long a, b;
+    if (!parse_long(first, &a) || !parse_long(x + 1, &b) || a < 1 || b < 1 || a > BL_SIZE_MAX || b > BL_SIZE_MAX)
+        return false;
+    *w = (int)a, *h = (int)b;
+    return true;
+}
+
+static bool parse_vec3(const char *s, float out[3])
+{
+    char buf[128];
+    if (strlen(s) >= sizeof buf)
+        return false;
+    snprintf(buf, sizeof buf, "%s", s);
+    char *parts[3], *p = buf;
+    for (int i = 0; i < 3; i++) {
+        parts[i] = p;
+        char *comma = strchr(p, ',');
+        if (i < 2) {
+            if (!comma)
+                return false;
+            *comma = '\0';
+            p = comma + 1;
+        } else if (comma) {
+            return false;
+        }
+    }
+    for (int i = 0; i < 3; i++) {
+        double v;
+        if (!parse_double(parts[i], &v) || fabs(v) > BL_COORD_LIMIT)
+            return false;
+        out[i] = (float)v;
+    }
+    return true;
+}
+
+static int find_method(const bl_sample *s, const char *name)
+{
+    for (int i = 0; i < s->method_count; i++)
+        if (strcmp(s->methods[i].name, name) == 0)
+            return i;
+    return -2;
+}
+
+int bl_method_passes(const bl_sample *s, int method, int *passes)
+{
+    unsigned mask = method >= 0 ? s->methods[method].passes : 0;
+    int n = 0;
+    for (int k = 0; k < s->pass_count; k++)
+        if (!mask || (mask & (1u << k)))
+            passes[n++] = k;
+    return n;
+}
+
+static void list_names(char *buf, size_t size, const char *const *names, int count, const char *extra)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int i = 0; i < count && used < size; i++)
+        used += (size_t)snprintf(buf + used, size - used, "%s%s", i ? ", " : "", names[i]);
+    if (extra && used < size)
+        snprintf(buf + used, size - used, ", %s", extra);
+}
+
+/* The common options: name, takes a value. */
+static const struct { const char *name; bool value; } common_options[] = {
+    {"--headless", false}, {"--backend", true}, {"--size", true}, {"--frames", true},
+    {"--time", true}, {"--eye", true}, {"--look", true}, {"--light", true},
+    {"--method", true}, {"--pass", true}, {"--out", true}, {"--step", true},
+    {"--bench", false}, {"--bench-frames", true}, {"--bench-seconds", true},
+    {"--bench-warmup", true}, {"--bench-json", true}, {"--bench-csv", true},
+    {"--compare", true}, {"--hud", false}, {"--verbose", false}, {"-v", false},
+    {"--list-methods", false}, {"--list-passes", false}, {"--help", false}, {"-h", false},
+    {"--version", false},
+};
+enum { COMMON_COUNT = sizeof common_options / sizeof common_options[0] };
+
+static bl_cli_status parse_sample_option(const bl_option *o, const char *v, char *err, size_t errlen)
+{
+    long iv;
+    double dv;
+    switch (o->type) {
+    case BL_OPTION_FLAG:
+        *(bool *)o->value = true;
+        return BL_CLI_RUN;
+    case BL_OPTION_INT:
+        if (!parse_long(v, &iv) || iv < o->min || iv > o->max)
+            return fail(err, errlen, "%s: expected an integer in %.0f..%.0f, got '%s'", o->name, o->min, o->max, v);
+        *(int *)o->value = (int)iv;
+        return BL_CLI_RUN;
+    case BL_OPTION_FLOAT:
+        if (!parse_double(v, &dv) || dv < o->min || dv > o->max)
+            return fail(err, errlen, "%s: expected a number in [%g, %g], got '%s'", o->name, o->min, o->max, v);
+        *(float *)o->value = (float)dv;
+        return BL_CLI_RUN;
+    case BL_OPTION_CHOICE:
+        for (int i = 0; o->choices[i]; i++)
+            if (strcmp(o->choices[i], v) == 0) {
+                *(int *)o->value = i;
+                return BL_CLI_RUN;
+            }
+        {
+            char names[512];
+            int n = 0;
+            while (o->choices[n])
+                n++;
+            list_names(names, sizeof names, o->choices, n, NULL);
+            return fail(err, errlen, "%s: expected one of %s, got '%s'", o->name, names, v);
+        }
+    }
+    return BL_CLI_RUN;
+}
+
+bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cli, char *err, size_t errlen)
+{
+    *cli = (bl_cli){.width = 1280, .height = 720, .method = 0, .stop_pass = -1,
+                    .bench_seconds = 5.0, .bench_warmup = 1.0};
+    bool seen_common[COMMON_COUNT] = {0}, seen_sample[BL_MAX_OPTIONS] = {0};
+    const char *method_name = NULL, *pass_arg = NULL;
+    bool bench_detail = false; /* an option that only --bench reads */
+
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i];
+        if (arg[0] != '-' || arg[1] == '\0')
+            return fail(err, errlen, "unexpected argument '%s' (see --help)", arg);
+        char name[64];
+        const char *eq = strchr(arg, '=');
+        size_t name_len = eq ? (size_t)(eq - arg) : strlen(arg);
+        if (name_len >= sizeof name)
+            return fail(err, errlen, "unknown option '%.40s...' (see --help)", arg);
+        memcpy(name, arg, name_len);
+        name[name_len] = '\0';
+
+        int common = -1, sample = -1;
+        for (int k = 0; k < COMMON_COUNT; k++)
+            if (strcmp(common_options[k].name, name) == 0)
+                common = k;
+        for (int k = 0; k < s->option_count && common < 0; k++)
+            if (strcmp(s->options[k].name, name) == 0)
+                sample = k;
+        if (common < 0 && sample < 0)
+            return fail(err, errlen, "unknown option '%s' (see --help)", name);
+        bool takes_value = common >= 0 ? common_options[common].value : s->options[sample].type != BL_OPTION_FLAG;
+        bool *seen = common >= 0 ? &seen_common[common] : &seen_sample[sample];
+        if (*seen)
+            return fail(err, errlen, "%s given more than once", name);
+        *seen = true;
+        const char *value = NULL;
+        if (takes_value) {
+            if (eq)
+                value = eq + 1;
+            else if (i + 1 < argc)
+                value = argv[++i];
+            else
+                return fail(err, errlen, "%s needs a value (see --help)", name);
+        } else if (eq) {
+            return fail(err, errlen, "%s takes no value", name);
+        }
+
+        if (common >= 0 && !strncmp(name, "--bench-", 8))
+            bench_detail = true;
+        if (sample >= 0) {
+            bl_cli_status st = parse_sample_option(&s->options[sample], value, err, errlen);
+            if (st != BL_CLI_RUN)
+                return st;
+            continue;
+        }
+        long iv;
+        double dv;
+        if (!strcmp(name, "--headless")) {
+            cli->headless = true;
+        } else if (!strcmp(name, "--backend")) {
+            static const char *const names[] = {"auto", "glfw", "osmesa", "egl"};
+            int found = -1;
+            for (int k = 0; k < 4; k++)
+                if (!strcmp(value, names[k]))
+                    found = k;
+            if (found < 0)
+                return fail(err, errlen, "--backend: expected one of auto, glfw, osmesa, egl, got '%s'", value);
+            cli->backend = (bl_backend_choice)found;
+        } else if (!strcmp(name, "--size")) {
+            if (!parse_size(value, &cli->width, &cli->height))
+                return fail(err, errlen, "--size: expected WxH with W and H in 1..%d, got '%s'", BL_SIZE_MAX, value);
+        } else if (!strcmp(name, "--frames")) {
+            if (!parse_long(value, &iv) || iv < 1 || iv > BL_FRAMES_MAX)
+                return fail(err, errlen, "--frames: expected an integer in 1..%d, got '%s'", BL_FRAMES_MAX, value);
+            cli->frames = (int)iv;
+        } else if (!strcmp(name, "--time")) {
+            if (!parse_double(value, &dv) || fabs(dv) > BL_TIME_LIMIT)
+                return fail(err, errlen, "--time: expected seconds in [-%g, %g], got '%s'", BL_TIME_LIMIT, BL_TIME_LIMIT, value);
+            cli->time = dv;
+        } else if (!strcmp(name, "--eye") || !strcmp(name, "--look") || !strcmp(name, "--light")) {
+            bool light = !strcmp(name, "--light");
+            if (light && !s->has_light)
+                return fail(err, errlen, "--light: %s has no movable light", s->name);
+            float *dst = light ? cli->light : !strcmp(name, "--eye") ? cli->eye : cli->look;
+            if (!parse_vec3(value, dst))
+                return fail(err, errlen, "%s: expected X,Y,Z with each in [-%g, %g], got '%s'", name, BL_COORD_LIMIT, BL_COORD_LIMIT, value);
+            *(light ? &cli->has_light : !strcmp(name, "--eye") ? &cli->has_eye : &cli->has_look) = true;
+        } else if (!strcmp(name, "--method")) {
+            method_name = value;
+        } else if (!strcmp(name, "--pass")) {
+            pass_arg = value;
+        } else if (!strcmp(name, "--out") || !strcmp(name, "--step") || !strcmp(name, "--compare") ||
+                   !strcmp(name, "--bench-json") || !strcmp(name, "--bench-csv")) {
+            if (!*value)
+                return fail(err, errlen, "%s: empty path", name);
+            const char **dst = !strcmp(name, "--out") ? &cli->out : !strcmp(name, "--step") ? &cli->step_dir
+                             : !strcmp(name, "--compare") ? &cli->compare : !strcmp(name, "--bench-json") ? &cli->bench_json
+                             : &cli->bench_csv;
+            *dst = value;
+        } else if (!strcmp(name, "--bench")) {
+            cli->bench = true;
+        } else if (!strcmp(name, "--bench-frames")) {
+            if (!parse_long(value, &iv) || iv < 1 || iv > BL_FRAMES_MAX)
+                return fail(err, errlen, "--bench-frames: expected an integer in 1..%d, got '%s'", BL_FRAMES_MAX, value);
+            cli->bench_frames = (int)iv;
+        } else if (!strcmp(name, "--bench-seconds") || !strcmp(name, "--bench-warmup")) {
+            bool warmup = !strcmp(name, "--bench-warmup");
+            if (!parse_double(value, &dv) || dv > 3600 || dv < 0 || (!warmup && dv == 0))
+                return fail(err, errlen, "%s: expected seconds in %s0, 3600], got '%s'", name, warmup ? "[" : "(", value);
+            *(warmup ? &cli->bench_warmup : &cli->bench_seconds) = dv;
+        } else if (!strcmp(name, "--hud")) {
+            cli->hud = true;
+        } else if (!strcmp(name, "--verbose") || !strcmp(name, "-v")) {
+            cli->verbose = true;
+        } else if (!strcmp(name, "--list-methods")) {
+            cli->list_methods = true;
+        } else if (!strcmp(name, "--list-passes")) {
+            cli->list_passes = true;
+        } else if (!strcmp(name, "--help") || !strcmp(name, "-h")) {
+            cli->help = true;
+        } else if (!strcmp(name, "--version")) {
+            cli->version = true;
+        }
+    }
+    if (cli->help || cli->version)
+        return BL_CLI_EXIT_OK;
+
+    if (method_name) {
+        if (!strcmp(method_name, "all")) {
+            if (!cli->bench)
+                return fail(err, errlen, "--method all needs --bench (it times and compares every method)");
+            cli->method = -1;
+        } else if ((cli->method = find_method(s, method_name)) < 0) {
+            const char *names[BL_MAX_METHODS];
+            for (int k = 0; k < s->method_count; k++)
+                names[k] = s->methods[k].name;
+            char list[512];
+            list_names(list, sizeof list, names, s->method_count, cli->bench ? "all" : NULL);
+            return fail(err, errlen, "--method: unknown method '%s' (one of: %s)", method_name, list);
+        }
+    }
+    if (pass_arg) {
+        long iv;
+        int passes[BL_MAX_PASSES];
+        int n = bl_method_passes(s, cli->method, passes);
+        if (parse_long(pass_arg, &iv)) {
+            if (iv < 1 || iv > n)
+                return fail(err, errlen, "--pass: expected a pass number in 1..%d or a name, got '%s'", n, pass_arg);
+            cli->stop_pass = (int)iv - 1;
+        } else {
+            const char *names[BL_MAX_PASSES];
+            for (int k = 0; k < n; k++) {
+                names[k] = s->passes[passes[k]].name;
+                if (!strcmp(names[k], pass_arg))
+                    cli->stop_pass = k;
+            }
+            if (cli->stop_pass < 0) {
+                char list[512];
+                list_names(list, sizeof list, names, n, NULL);
+                return fail(err, errlen, "--pass: unknown pass '%s' (one of: %s, or 1..%d)", pass_arg, list, n);
+            }
+        }
+        if (cli->method < 0)
+            return fail(err, errlen, "--pass cannot be combined with --method all");
+    }
+    if (cli->has_eye && cli->has_look && cli->eye[0] == cli->look[0] && cli->eye[1] == cli->look[1] &&
+        cli->eye[2] == cli->look[2])
+        return fail(err, errlen, "--eye and --look must differ (the view direction would be undefined)");
+    if (bench_detail && !cli->bench)
+        return fail(err, errlen, "--bench-frames, --bench-seconds, --bench-warmup, --bench-json and --bench-csv need --bench");
+    if (cli->bench && (cli->out || cli->step_dir || cli->compare))
+        return fail(err, errlen, "--bench cannot be combined with --out, --step or --compare");
+    return BL_CLI_RUN;
+}
+
+void bl_cli_print_help(const bl_sample *s, const char *program)
+{
+    printf("%s: %s\n\nusage: %s [options]\n\n", s->name, s->summary, program);
+    printf("  --headless               render offscreen (automatic when there is no display)\n"
+           "  --backend auto|glfw|osmesa|egl\n"
+           "  --size WxH               output size, W and H in 1..%d (default 1280x720)\n"
+           "  --frames N               frames to render, then exit (headless default 1)\n"
+           "  --time T                 animation time of the first frame, seconds (step 1/60 after)\n"
+           "  --eye X,Y,Z --look X,Y,Z camera position and target\n", BL_SIZE_MAX);
+    if (s->has_light)
+        printf("  --light X,Y,Z            light position\n");
+    printf("  --method NAME            technique variant (--list-methods); 'all' with --bench\n"
+           "  --pass N|NAME            stop after that pass (--list-passes; keys 1-9 in a window)\n"
+           "  --out FILE               write the last frame (png 8-bit, exr float, ...)\n"
+           "  --step DIR               write every pass of the last frame: term, total, mask, steps.json\n"
+           "  --bench                  benchmark; --bench-frames N, --bench-seconds S, --bench-warmup S,\n"
+           "                           --bench-json FILE, --bench-csv FILE\n"
+           "  --compare REF            print error metrics of the frame against image REF\n"
+           "  --hud                    draw the HUD headless too (always on in a window; H toggles)\n"
+           "  -v, --verbose            say which backend and renderer run\n"
+           "  --list-methods, --list-passes, --help, --version\n");
+    if (s->option_count)
+        printf("\n%s options:\n", s->name);
+    for (int i = 0; i < s->option_count; i++) {
+        const bl_option *o = &s->options[i];
+        char left[64];
+        snprintf(left, sizeof left, "%s%s%s", o->name, o->arg ? " " : "", o->arg ? o->arg : "");
+        printf("  %-24s %s\n", left, o->help);
+    }
+    printf("\nwindow keys: 1-9 pass, 0 all passes, M method, Space pause, H HUD, F12 screenshot, Esc quit;\n"
+           "drag to orbit, scroll to zoom.\nexit status: 0 ok, 1 run-time failure, 2 bad usage.\n");
+}

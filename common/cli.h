@@ -1,0 +1,44 @@
+/* The command line of every sample (DESIGN.md section 3), parsed without side effects so the
+ * parser can be tested and fuzzed on its own. */
+#ifndef BL_CLI_H
+#define BL_CLI_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include "app.h"
+
+enum { BL_SIZE_MAX = 8192, BL_FRAMES_MAX = 1000000 };
+#define BL_TIME_LIMIT 1e6
+#define BL_COORD_LIMIT 1e4
+
+typedef enum { BL_BACKEND_AUTO, BL_BACKEND_GLFW, BL_BACKEND_OSMESA, BL_BACKEND_EGL } bl_backend_choice;
+typedef enum { BL_CLI_RUN, BL_CLI_EXIT_OK, BL_CLI_USAGE_ERROR } bl_cli_status;
+
+typedef struct bl_cli {
+    bool headless, verbose, hud, bench;
+    bl_backend_choice backend;
+    int width, height;
+    int frames;            /* 0: the default (1 headless, until closed in a window) */
+    double time;
+    bool has_eye, has_look, has_light;
+    float eye[3], look[3], light[3];
+    int method;            /* index, or -1 for "all" */
+    int stop_pass;         /* index into the method's pass list (0-based), or -1 for all */
+    const char *stop_pass_name; /* --pass NAME, resolved against the method after parsing */
+    int stop_pass_number;  /* --pass N (1-based), 0 if a name or none */
+    const char *out, *step_dir, *compare, *bench_json, *bench_csv;
+    int bench_frames;      /* 0: by time */
+    double bench_seconds, bench_warmup;
+    bool list_methods, list_passes, help, version;
+} bl_cli;
+
+/* Parses argv into cli and the sample's own option values. On a usage error, a one-line message
+ * (without the program name) is in err. Checks only syntax and ranges, not files. */
+bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cli, char *err, size_t errlen);
+
+/* The method's passes in order: fills sample pass indices, returns their count. */
+int bl_method_passes(const bl_sample *s, int method, int *passes);
+
+void bl_cli_print_help(const bl_sample *s, const char *program);
+
+#endif

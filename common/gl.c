@@ -1,0 +1,203 @@
+#include "gl.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#define X(type, name, required) type bl_##name;
+BL_GL_FUNCTIONS(X)
+#undef X
+
+bool bl_gl_load(bl_gl_getproc getproc, char *err, size_t errlen)
+{
+#define X(type, name, required)                                                  \
+    bl_##name = (type)getproc(#name);                                            \
+    if (!bl_##name && (required)) {                                              \
+        snprintf(err, errlen, "the GL driver does not provide %s", #name);       \
+        return false;                                                            \
+    }
+    BL_GL_FUNCTIONS(X)
+#undef X
+    return true;
+}
+
+/* ---- step-through capture: wrappers installed over the loader's pointers ---- */
+
+static struct {
+    bool active, suppress;
+    bool blend_enabled; /* as the pass asked for it, whatever was suppressed */
+    int states;
+    bl_blend_state first;
+    PFNGLENABLEPROC enable;
+    PFNGLDISABLEPROC disable;
+    PFNGLISENABLEDPROC is_enabled;
+    PFNGLDRAWARRAYSPROC draw_arrays;
+    PFNGLDRAWELEMENTSPROC draw_elements;
+} capture;
+
+static bl_blend_state current_blend(void)
+{
+    bl_blend_state s = {.enabled = capture.blend_enabled};
+    GLint v;
+    bl_glGetIntegerv(GL_BLEND_EQUATION_RGB, &v);
+    s.equation = (GLenum)v;
+    bl_glGetIntegerv(GL_BLEND_SRC_RGB, &v);
+    s.src = (GLenum)v;
+    bl_glGetIntegerv(GL_BLEND_DST_RGB, &v);
+    s.dst = (GLenum)v;
+    bl_glGetIntegerv(GL_BLEND_EQUATION_ALPHA, &v);
+    s.equation_alpha = (GLenum)v;
+    bl_glGetIntegerv(GL_BLEND_SRC_ALPHA, &v);
+    s.src_alpha = (GLenum)v;
+    bl_glGetIntegerv(GL_BLEND_DST_ALPHA, &v);
+    s.dst_alpha = (GLenum)v;
+    bl_glGetFloatv(GL_BLEND_COLOR, s.constant);
+    return s;
+}
+
+static bool same_blend(const bl_blend_state *a, const bl_blend_state *b)
+{
+    if (a->enabled != b->enabled)
+        return false;
+    if (!a->enabled)
+        return true;
+    return a->equation == b->equation && a->src == b->src && a->dst == b->dst &&
+           a->equation_alpha == b->equation_alpha && a->src_alpha == b->src_alpha &&
+           a->dst_alpha == b->dst_alpha && memcmp(a->constant, b->constant, sizeof a->constant) == 0;
+}
+
+static void record_draw(void)
+{
+    bl_blend_state s = current_blend();
+    if (capture.states == 0)
+        capture.first = s;
+    else if (capture.states == 1 && !same_blend(&s, &capture.first))
+        capture.states = 2;
+    if (capture.states == 0)
+        capture.states = 1;
+}
+
+static void APIENTRY capture_enable(GLenum cap)
+{
+    if (cap == GL_BLEND) {
+        capture.blend_enabled = true;
+        if (capture.suppress)
+            return;
+    }
+    capture.enable(cap);
+}
+
+static void APIENTRY capture_disable(GLenum cap)
+{
+    if (cap == GL_BLEND)
+        capture.blend_enabled = false;
+    capture.disable(cap);
+}
+
+static GLboolean APIENTRY capture_is_enabled(GLenum cap)
+{
+    if (cap == GL_BLEND)
+        return capture.blend_enabled ? GL_TRUE : GL_FALSE;
+    return capture.is_enabled(cap);
+}
+
+static void APIENTRY capture_draw_arrays(GLenum mode, GLint first, GLsizei count)
+{
+    record_draw();
+    capture.draw_arrays(mode, first, count);
+}
+
+static void APIENTRY capture_draw_elements(GLenum mode, GLsizei count, GLenum type, const void *idx)
+{
+    record_draw();
+    capture.draw_elements(mode, count, type, idx);
+}
+
+void bl_gl_capture_begin(bool suppress_blend)
+{
+    capture.active = true;
+    capture.suppress = suppress_blend;
+    capture.states = 0;
+    capture.blend_enabled = bl_glIsEnabled(GL_BLEND);
+    if (suppress_blend)
+        bl_glDisable(GL_BLEND);
+    capture.enable = bl_glEnable;
+    capture.disable = bl_glDisable;
+    capture.is_enabled = bl_glIsEnabled;
+    capture.draw_arrays = bl_glDrawArrays;
+    capture.draw_elements = bl_glDrawElements;
+    bl_glEnable = capture_enable;
+    bl_glDisable = capture_disable;
+    bl_glIsEnabled = capture_is_enabled;
+    bl_glDrawArrays = capture_draw_arrays;
+    bl_glDrawElements = capture_draw_elements;
+}
+
+int bl_gl_capture_end(bl_blend_state *state)
+{
+    if (!capture.active)
+        return 0;
+    bl_glEnable = capture.enable;
+    bl_glDisable = capture.disable;
+    bl_glIsEnabled = capture.is_enabled;
+    bl_glDrawArrays = capture.draw_arrays;
+    bl_glDrawElements = capture.draw_elements;
+    capture.active = false;
+    if (capture.suppress && capture.blend_enabled)
+        bl_glEnable(GL_BLEND); /* leave GL as the pass meant it */
+    if (state)
+        *state = capture.first;
+    return capture.states;
+}
+
+const char *bl_gl_enum_name(GLenum e)
+{
+    switch (e) {
+    case GL_ZERO: return "zero";
+    case GL_ONE: return "one";
+    case GL_SRC_COLOR: return "src_color";
+    case GL_ONE_MINUS_SRC_COLOR: return "one_minus_src_color";
+    case GL_DST_COLOR: return "dst_color";
+    case GL_ONE_MINUS_DST_COLOR: return "one_minus_dst_color";
+    case GL_SRC_ALPHA: return "src_alpha";
+    case GL_ONE_MINUS_SRC_ALPHA: return "one_minus_src_alpha";
+    case GL_DST_ALPHA: return "dst_alpha";
+    case GL_ONE_MINUS_DST_ALPHA: return "one_minus_dst_alpha";
+    case GL_CONSTANT_COLOR: return "constant_color";
+    case GL_ONE_MINUS_CONSTANT_COLOR: return "one_minus_constant_color";
+    case GL_CONSTANT_ALPHA: return "constant_alpha";
+    case GL_ONE_MINUS_CONSTANT_ALPHA: return "one_minus_constant_alpha";
+    case GL_SRC_ALPHA_SATURATE: return "src_alpha_saturate";
+    case GL_FUNC_ADD: return "add";
+    case GL_FUNC_SUBTRACT: return "subtract";
+    case GL_FUNC_REVERSE_SUBTRACT: return "reverse_subtract";
+    case GL_MIN: return "min";
+    case GL_MAX: return "max";
+    default: return "unknown";
+    }
+}
+
+const char *bl_gl_error_name(GLenum e)
+{
+    switch (e) {
+    case GL_NO_ERROR: return "GL_NO_ERROR";
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    default: return "unknown GL error";
+    }
+}
+
+bool bl_gl_check(const char *where)
+{
+    bool ok = true;
+    for (int i = 0; i < 16; i++) {
+        GLenum e = bl_glGetError();
+        if (e == GL_NO_ERROR)
+            break;
+        fprintf(stderr, "%s: %s\n", where, bl_gl_error_name(e));
+        ok = false;
+    }
+    return ok;
+}

@@ -1,0 +1,196 @@
+// The OpenImageIO shim: the project's only C++ translation unit. It is built as a module that
+// image.c loads with dlopen on first use: Debian's OpenImageIO pulls in some 260 shared libraries,
+// whose loading alone (about 0.35 s here) would otherwise be paid by every process at start.
+#include "image.h"
+#include "image_oiio.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
+
+using namespace OIIO;
+
+static void set_error(char *err, size_t errlen, const std::string &msg)
+{
+    if (err && errlen) {
+        std::string line = msg;
+        for (char &c : line)
+            if (c == '\n' || c == '\r')
+                c = ' '; // one line, always
+        while (!line.empty() && line.back() == ' ')
+            line.pop_back();
+        std::snprintf(err, errlen, "%s", line.c_str());
+    }
+}
+
+static bool alloc_image(bl_image *img, int width, int height, int channels)
+{
+    img->width = width, img->height = height, img->channels = channels;
+    img->pixels = (float *)std::calloc((size_t)width * (size_t)height * (size_t)channels, sizeof(float));
+    return img->pixels != nullptr;
+}
+
+static void free_image(bl_image *img)
+{
+    std::free(img->pixels);
+    *img = bl_image{};
+}
+
+extern "C" bool bl_oiio_read(const char *path, bl_image *img, char *err, size_t errlen)
+{
+    *img = bl_image{};
+    struct stat st;
+    if (stat(path, &st) != 0) {
+        set_error(err, errlen, std::string(path) + ": " + std::strerror(errno));
+        return false;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        set_error(err, errlen, std::string(path) + ": not a regular file");
+        return false;
+    }
+    ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = ImageInput::open(path, &config);
+    if (!in) {
+        set_error(err, errlen, std::string(path) + ": cannot read image: " + geterror());
+        return false;
+    }
+    const ImageSpec &spec = in->spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth != 1 ||
+        (long long)spec.width * spec.height > (1LL << 28)) {
+        set_error(err, errlen, std::string(path) + ": unsupported image size");
+        return false;
+    }
+    int channels = spec.nchannels > 4 ? 4 : spec.nchannels;
+    if (!alloc_image(img, spec.width, spec.height, channels)) {
+        set_error(err, errlen, std::string(path) + ": out of memory");
+        return false;
+    }
+    if (!in->read_image(0, 0, 0, channels, TypeDesc::FLOAT, img->pixels)) {
+        set_error(err, errlen, std::string(path) + ": corrupt image: " + in->geterror());
+        free_image(img);
+        return false;
+    }
+    for (size_t i = 0, n = (size_t)img->width * img->height * channels; i < n; i++)
+        if (!std::isfinite(img->pixels[i])) {
+            set_error(err, errlen, std::string(path) + ": image holds NaN or infinite values");
+            free_image(img);
+            return false;
+        }
+    return true;
+}
+
+static std::string directory_of(const std::string &path)
+{
+    size_t slash = path.find_last_of('/');
+    if (slash == std::string::npos)
+        return ".";
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+static bool is_float_format(const std::string &path)
+{
+    size_t dot = path.find_last_of('.');
+    std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
+    for (char &c : ext)
+        c = (char)std::tolower((unsigned char)c);
+    return ext == "exr" || ext == "hdr" || ext == "pfm";
+}
+
+extern "C" bool bl_oiio_check_output(const char *path, char *err, size_t errlen)
+{
+    std::string p(path);
+    if (p.empty()) {
+        set_error(err, errlen, "empty output path");
+        return false;
+    }
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+        set_error(err, errlen, p + ": exists and is not a regular file");
+        return false;
+    }
+    std::string dir = directory_of(p);
+    if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+        set_error(err, errlen, p + ": directory " + dir + " does not exist");
+        return false;
+    }
+    if (access(dir.c_str(), W_OK) != 0) {
+        set_error(err, errlen, p + ": directory " + dir + " is not writable");
+        return false;
+    }
+    auto out = ImageOutput::create(p);
+    if (!out) {
+        set_error(err, errlen, p + ": no image format for this file name (use .png, .exr, ...)");
+        (void)geterror();
+        return false;
+    }
+    return true;
+}
+
+extern "C" bool bl_oiio_write(const char *path, const bl_image *img, char *err, size_t errlen)
+{
+    std::string p(path);
+    auto out = ImageOutput::create(p);
+    if (!out) {
+        set_error(err, errlen, p + ": no image format for this file name");
+        (void)geterror();
+        return false;
+    }
+    // Same directory (rename is atomic there), same extension (the format follows it).
+    std::string dir = directory_of(p), base = p.substr(p.find_last_of('/') + 1);
+    std::string tmp = (dir == "." && p.find('/') == std::string::npos ? "" : dir + "/") + ".tmp-" +
+                      std::to_string(getpid()) + "-" + base;
+    ImageSpec spec(img->width, img->height, img->channels,
+                   is_float_format(p) ? TypeDesc::FLOAT : TypeDesc::UINT8);
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    if (img->channels == 4)
+        spec.alpha_channel = 3;
+    if (!out->open(tmp, spec) || !out->write_image(TypeDesc::FLOAT, img->pixels) || !out->close()) {
+        set_error(err, errlen, p + ": cannot write: " + out->geterror());
+        std::remove(tmp.c_str());
+        return false;
+    }
+    if (std::rename(tmp.c_str(), path) != 0) {
+        set_error(err, errlen, p + ": cannot write: " + std::strerror(errno));
+        std::remove(tmp.c_str());
+        return false;
+    }
+    return true;
+}
+
+extern "C" bool bl_oiio_compare(const bl_image *a, const bl_image *b, bl_metrics *m, char *err,
+                                 size_t errlen)
+{
+    if (a->width != b->width || a->height != b->height) {
+        set_error(err, errlen, "images differ in size (" + std::to_string(a->width) + "x" +
+                                   std::to_string(a->height) + " against " + std::to_string(b->width) +
+                                   "x" + std::to_string(b->height) + ")");
+        return false;
+    }
+    ImageBuf A(ImageSpec(a->width, a->height, a->channels, TypeDesc::FLOAT), a->pixels);
+    ImageBuf B(ImageSpec(b->width, b->height, b->channels, TypeDesc::FLOAT), b->pixels);
+    int colour = std::min(std::min(a->channels, b->channels), 3);
+    ROI roi = get_roi(A.spec());
+    roi.chbegin = 0;
+    roi.chend = colour;
+    // "Off by more than 1/255": 2 or more 8-bit steps, so 1.5 steps is the robust threshold.
+    auto r = ImageBufAlgo::compare(A, B, 1.5f / 255.0f, 1.5f / 255.0f, roi);
+    if (r.error) {
+        set_error(err, errlen, "image comparison failed: " + geterror());
+        return false;
+    }
+    m->rmse = r.rms_error;
+    m->psnr = r.rms_error > 0 ? 20.0 * std::log10(1.0 / r.rms_error) : INFINITY;
+    m->max_abs = r.maxerror;
+    m->pct_over_1lsb = 100.0 * (double)r.nfail / ((double)a->width * a->height);
+    return true;
+}

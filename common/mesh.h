@@ -1,0 +1,57 @@
+/* Procedural meshes: positions, normals, tangent frames from texture coordinates, texcoords,
+ * colours. CPU data (bl_mesh_data) is built and edited freely, then uploaded (bl_mesh). */
+#ifndef BL_MESH_H
+#define BL_MESH_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "gl.h"
+
+typedef struct bl_vertex {
+    float position[3];
+    float normal[3];
+    float tangent[4]; /* direction of increasing s; w = +-1, the handedness of (t, b, n) */
+    float texcoord[2];
+    float color[4];
+} bl_vertex;
+
+typedef struct bl_mesh_data {
+    bl_vertex *vertices;
+    uint32_t *indices; /* triangles, counter-clockwise seen from the front */
+    int vertex_count, index_count;
+} bl_mesh_data;
+
+typedef struct bl_mesh {
+    GLuint vao, vbo, ibo;
+    int vertex_count, index_count;
+} bl_mesh;
+
+/* Builders return an empty mesh (vertex_count 0) only when out of memory. */
+/* A grid of nu x nv quads over origin + s*u + t*v (s, t in [0, 1]), facing cross(u, v),
+ * texture coordinates (s * uv_scale[0], t * uv_scale[1]). */
+bl_mesh_data bl_mesh_grid(const float origin[3], const float u[3], const float v[3], int nu, int nv,
+                          const float uv_scale[2]);
+/* An axis-aligned box, faces outwards. */
+bl_mesh_data bl_mesh_box(const float lo[3], const float hi[3]);
+bl_mesh_data bl_mesh_sphere(const float centre[3], float radius, int slices, int stacks);
+/* A (p, q) torus knot of radius R swept by a tube of radius r. */
+bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, int sides);
+
+bool bl_mesh_append(bl_mesh_data *dst, const bl_mesh_data *src);
+bl_mesh_data bl_mesh_copy(const bl_mesh_data *src);
+void bl_mesh_data_free(bl_mesh_data *m);
+/* Affine transform of positions, normals (inverse transpose) and tangents; winding untouched. */
+void bl_mesh_transform(bl_mesh_data *m, const float matrix[16]);
+/* Swaps two indices of every triangle: what is front becomes back. */
+void bl_mesh_reverse_winding(bl_mesh_data *m);
+void bl_mesh_set_color(bl_mesh_data *m, const float rgba[4]);
+/* Tangents from texture coordinates; a degenerate frame (zero-area or collinear texcoords) falls
+ * back to an orthonormal basis around the normal, never NaN. */
+void bl_mesh_compute_tangents(bl_mesh_data *m);
+
+bl_mesh bl_mesh_upload(const bl_mesh_data *data, bool dynamic);
+void bl_mesh_update_vertices(bl_mesh *mesh, const bl_mesh_data *data);
+void bl_mesh_draw(const bl_mesh *mesh);
+void bl_mesh_destroy(bl_mesh *mesh);
+
+#endif

@@ -1,0 +1,178 @@
+#include "room.h"
+
+#include <cglm/cglm.h>
+#include <string.h>
+
+#include "shader.h"
+#include "texture.h"
+#include "common_shaders.h"
+
+bl_room_config bl_room_default_config(void)
+{
+    return (bl_room_config){.logo_height = 1.3f, .opening = {-1.6f, 1.6f, 0.6f, 2.4f}};
+}
+
+static void grid(bl_mesh_data *dst, float ox, float oy, float oz, const float u[3], const float v[3],
+                 int n, float uv_s, float uv_t)
+{
+    const float origin[3] = {ox, oy, oz}, uv[2] = {uv_s, uv_t};
+    bl_mesh_data part = bl_mesh_grid(origin, u, v, n, n, uv);
+    bl_mesh_append(dst, &part);
+    bl_mesh_data_free(&part);
+}
+
+static void box(bl_mesh_data *dst, float x0, float y0, float z0, float x1, float y1, float z1)
+{
+    bl_mesh_data part = bl_mesh_box((float[]){x0, y0, z0}, (float[]){x1, y1, z1});
+    bl_mesh_append(dst, &part);
+    bl_mesh_data_free(&part);
+}
+
+static GLuint texture_of(void (*fill)(bl_pixels *, const void *), const void *arg)
+{
+    bl_pixels p = bl_pixels_new(128, 128);
+    fill(&p, arg);
+    GLuint t = bl_texture_from_pixels(&p, GL_REPEAT);
+    bl_pixels_free(&p);
+    return t;
+}
+
+static void fill_floor(bl_pixels *p, const void *arg)
+{
+    (void)arg;
+    bl_fill_tiles(p, 2, (float[]){0.86f, 0.84f, 0.80f, 1}, (float[]){0.45f, 0.42f, 0.40f, 1},
+                  (float[]){0.25f, 0.24f, 0.23f, 1}, 3);
+}
+static void fill_wall(bl_pixels *p, const void *arg)
+{
+    (void)arg;
+    bl_fill_noise(p, (float[]){0.72f, 0.62f, 0.50f, 1}, 0.08f, 8, 5);
+}
+static void fill_ceiling(bl_pixels *p, const void *arg)
+{
+    (void)arg;
+    bl_fill_noise(p, (float[]){0.82f, 0.82f, 0.80f, 1}, 0.05f, 4, 9);
+}
+static void fill_frame(bl_pixels *p, const void *arg)
+{
+    (void)arg;
+    bl_fill_marble(p, (float[]){0.30f, 0.18f, 0.10f, 1}, (float[]){0.55f, 0.36f, 0.20f, 1}, 2, 11);
+}
+static void fill_pedestal(bl_pixels *p, const void *arg)
+{
+    (void)arg;
+    bl_fill_marble(p, (float[]){0.15f, 0.22f, 0.28f, 1}, (float[]){0.65f, 0.70f, 0.72f, 1}, 2, 17);
+}
+static void fill_logo(bl_pixels *p, const void *arg)
+{
+    (void)arg;
+    bl_fill_stripes(p, 4, (float[]){0.85f, 0.15f, 0.10f, 1}, (float[]){0.95f, 0.80f, 0.25f, 1});
+}
+static void fill_opening(bl_pixels *p, const void *arg)
+{
+    (void)arg;
+    bl_fill_noise(p, (float[]){0.70f, 0.75f, 0.80f, 1}, 0.04f, 2, 23);
+}
+
+bool bl_room_init(bl_room *room, const bl_room_config *config)
+{
+    memset(room, 0, sizeof *room);
+    room->config = *config;
+    const float L = 4.0f, H = 3.0f;
+    const float *o = config->opening;
+    /* Surfaces face into the room. Tessellated so per-vertex effects have vertices to work with. */
+    grid(&room->data[BL_ROOM_FLOOR], -L, 0, L, (float[]){2 * L, 0, 0}, (float[]){0, 0, -2 * L}, 8, 4, 4);
+    grid(&room->data[BL_ROOM_CEILING], -L, H, -L, (float[]){2 * L, 0, 0}, (float[]){0, 0, 2 * L}, 4, 2, 2);
+    grid(&room->data[BL_ROOM_SIDE_WALLS], -L, 0, L, (float[]){0, 0, -2 * L}, (float[]){0, H, 0}, 4, 3, 1);
+    grid(&room->data[BL_ROOM_SIDE_WALLS], L, 0, -L, (float[]){0, 0, 2 * L}, (float[]){0, H, 0}, 4, 3, 1);
+    grid(&room->data[BL_ROOM_SIDE_WALLS], L, 0, L, (float[]){-2 * L, 0, 0}, (float[]){0, H, 0}, 4, 3, 1);
+    if (!config->no_back_wall) {
+        /* Four quads around the opening: below, above, left, right. */
+        grid(&room->data[BL_ROOM_BACK_WALL], -L, 0, -L, (float[]){2 * L, 0, 0}, (float[]){0, o[2], 0}, 1, 3, o[2] / H);
+        grid(&room->data[BL_ROOM_BACK_WALL], -L, o[3], -L, (float[]){2 * L, 0, 0}, (float[]){0, H - o[3], 0}, 1, 3, (H - o[3]) / H);
+        grid(&room->data[BL_ROOM_BACK_WALL], -L, o[2], -L, (float[]){o[0] + L, 0, 0}, (float[]){0, o[3] - o[2], 0}, 1, (o[0] + L) / (2 * L) * 3, (o[3] - o[2]) / H);
+        grid(&room->data[BL_ROOM_BACK_WALL], o[1], o[2], -L, (float[]){L - o[1], 0, 0}, (float[]){0, o[3] - o[2], 0}, 1, (L - o[1]) / (2 * L) * 3, (o[3] - o[2]) / H);
+        const float t = 0.08f, depth = 0.06f;
+        box(&room->data[BL_ROOM_FRAME], o[0] - t, o[2] - t, -L, o[1] + t, o[2], -L + depth);
+        box(&room->data[BL_ROOM_FRAME], o[0] - t, o[3], -L, o[1] + t, o[3] + t, -L + depth);
+        box(&room->data[BL_ROOM_FRAME], o[0] - t, o[2], -L, o[0], o[3], -L + depth);
+        box(&room->data[BL_ROOM_FRAME], o[1], o[2], -L, o[1] + t, o[3], -L + depth);
+    }
+    grid(&room->data[BL_ROOM_OPENING], o[0], o[2], -L, (float[]){o[1] - o[0], 0, 0}, (float[]){0, o[3] - o[2], 0}, 4, 1, 1);
+    box(&room->data[BL_ROOM_PEDESTAL], -0.45f, 0, -0.45f, 0.45f, 0.5f, 0.45f);
+    room->data[BL_ROOM_LOGO] = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, 240, 16);
+    room->logo_centre[0] = 0, room->logo_centre[1] = config->logo_height, room->logo_centre[2] = 0;
+
+    void (*fills[BL_ROOM_PART_COUNT])(bl_pixels *, const void *) = {
+        fill_floor, fill_ceiling, fill_wall, fill_wall, fill_opening, fill_frame, fill_pedestal, fill_logo};
+    for (int i = 0; i < BL_ROOM_PART_COUNT; i++) {
+        if (room->data[i].vertex_count == 0 && !(i == BL_ROOM_BACK_WALL || i == BL_ROOM_FRAME))
+            return false; /* out of memory */
+        room->mesh[i] = bl_mesh_upload(&room->data[i], false);
+        room->texture[i] = texture_of(fills[i], NULL);
+    }
+    return true;
+}
+
+void bl_room_cleanup(bl_room *room)
+{
+    for (int i = 0; i < BL_ROOM_PART_COUNT; i++) {
+        bl_mesh_destroy(&room->mesh[i]);
+        bl_mesh_data_free(&room->data[i]);
+        if (room->texture[i])
+            glDeleteTextures(1, &room->texture[i]);
+    }
+    memset(room, 0, sizeof *room);
+}
+
+bool bl_lit_init(bl_lit *lit)
+{
+    lit->program = bl_program("common/shaders/lit.glsl", shader_lit, NULL);
+    return lit->program != 0;
+}
+
+void bl_lit_cleanup(bl_lit *lit)
+{
+    if (lit->program)
+        glDeleteProgram(lit->program);
+    lit->program = 0;
+}
+
+void bl_lit_begin(const bl_lit *lit, const float view_projection[16], const float light[3])
+{
+    glUseProgram(lit->program);
+    bl_uniform_mat4(lit->program, "u_view_projection", view_projection);
+    bl_uniform_vec3(lit->program, "u_light", light);
+    bl_uniform_float(lit->program, "u_ambient", 0.35f);
+    bl_uniform_int(lit->program, "u_texture", 0);
+    mat4 identity = GLM_MAT4_IDENTITY_INIT;
+    bl_uniform_mat4(lit->program, "u_mirror", (float *)identity);
+    bl_uniform_vec4(lit->program, "u_clip_plane", (float[]){0, 0, 0, 0});
+}
+
+void bl_lit_set_mirror(const bl_lit *lit, const float matrix[16])
+{
+    bl_uniform_mat4(lit->program, "u_mirror", matrix);
+}
+
+void bl_lit_set_clip_plane(const bl_lit *lit, const float plane[4])
+{
+    bl_uniform_vec4(lit->program, "u_clip_plane", plane);
+}
+
+void bl_lit_set_light(const bl_lit *lit, const float light[3])
+{
+    bl_uniform_vec3(lit->program, "u_light", light);
+}
+
+void bl_lit_draw(const bl_lit *lit, const bl_mesh *mesh, GLuint texture, const float model[16],
+                 const float tint[4], float alpha)
+{
+    mat4 identity = GLM_MAT4_IDENTITY_INIT;
+    bl_uniform_mat4(lit->program, "u_model", model ? model : (float *)identity);
+    bl_uniform_vec4(lit->program, "u_tint", tint ? tint : (float[]){1, 1, 1, 1});
+    bl_uniform_float(lit->program, "u_alpha", alpha);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    bl_mesh_draw(mesh);
+}

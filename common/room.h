@@ -1,0 +1,57 @@
+/* The shared room of every sample, in room coordinates: floor y = 0, ceiling y = 3, walls at
+ * x = +-4 and z = +-4; an opening in the back wall (z = -4) for a picture or a mirror; the logo (a
+ * tube knot, not SGI's mark) on a pedestal. Scene assets only: no technique lives here. */
+#ifndef BL_ROOM_H
+#define BL_ROOM_H
+
+#include <stdbool.h>
+#include "gl.h"
+#include "mesh.h"
+
+typedef enum {
+    BL_ROOM_FLOOR,
+    BL_ROOM_CEILING,
+    BL_ROOM_SIDE_WALLS,   /* x = -4, x = +4, z = +4 */
+    BL_ROOM_BACK_WALL,    /* z = -4, around the opening */
+    BL_ROOM_OPENING,      /* the quad that fills the opening, in the plane of the wall */
+    BL_ROOM_FRAME,        /* a frame around the opening, standing out of the wall */
+    BL_ROOM_PEDESTAL,
+    BL_ROOM_LOGO,
+    BL_ROOM_PART_COUNT
+} bl_room_part;
+
+typedef struct bl_room_config {
+    float logo_height;      /* centre of the logo above the floor (default 1.3) */
+    bool no_back_wall;      /* leave out the back wall and frame (the opening hangs in the open) */
+    float opening[4];       /* x0, x1, y0, y1 of the opening in the back wall */
+} bl_room_config;
+
+typedef struct bl_room {
+    bl_room_config config;
+    bl_mesh_data data[BL_ROOM_PART_COUNT];
+    bl_mesh mesh[BL_ROOM_PART_COUNT];
+    GLuint texture[BL_ROOM_PART_COUNT];
+    float logo_centre[3];
+} bl_room;
+
+bl_room_config bl_room_default_config(void);
+bool bl_room_init(bl_room *room, const bl_room_config *config);
+void bl_room_cleanup(bl_room *room);
+
+/* The lit program of lit.glsl: texture times (ambient + diffuse of one point light). */
+typedef struct bl_lit {
+    GLuint program;
+} bl_lit;
+
+bool bl_lit_init(bl_lit *lit);
+void bl_lit_cleanup(bl_lit *lit);
+/* Binds the program for a view; the mirror matrix is identity and the clip plane off until set. */
+void bl_lit_begin(const bl_lit *lit, const float view_projection[16], const float light[3]);
+void bl_lit_set_mirror(const bl_lit *lit, const float matrix[16]);
+void bl_lit_set_clip_plane(const bl_lit *lit, const float plane[4]);
+void bl_lit_set_light(const bl_lit *lit, const float light[3]);
+/* Draws one mesh; model NULL means identity; tint multiplies the texture (NULL: white). */
+void bl_lit_draw(const bl_lit *lit, const bl_mesh *mesh, GLuint texture, const float model[16],
+                 const float tint[4], float alpha);
+
+#endif

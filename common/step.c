@@ -1,0 +1,237 @@
+/* --step DIR: every pass of the last frame as total, term and mask images (DESIGN.md section 4).
+ *
+ * For pass k the depth and stencil buffers as they were before the pass are kept, the pass is drawn
+ * into the frame (total_k), then drawn again alone into a spare target holding that same depth and
+ * stencil, blending suppressed, twice: over transparent black and over opaque white. A pixel where
+ * the two agree in any channel received a fragment (mask); the black one is the term. No sample
+ * code takes part: blend calls and draws are observed through the GL loader. */
+#include "app_internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "files.h"
+#include "hud.h"
+#include "image.h"
+
+typedef struct step_record {
+    char total[96], term[96], mask[96];
+    bl_blend_state blend;
+    int blend_states;
+    bl_image term_img, total_img;
+} step_record;
+
+/* dir/name into out; false if it does not fit. */
+static bool join_path(char *out, size_t size, const char *dir, const char *name)
+{
+    int n = snprintf(out, size, "%s/%s", dir, name);
+    return n > 0 && (size_t)n < size;
+}
+
+static void copy_depth_stencil(const bl_target *from, const bl_target *to)
+{
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from->fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to->fbo);
+    glBlitFramebuffer(0, 0, from->width, from->height, 0, 0, to->width, to->height,
+                      GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+/* Draws the pass alone into term over a cleared colour; returns the frame read back. */
+static bool draw_term(bl_app *app, int pass, const bl_target *saved, bl_target *term, float clear, bl_image *out)
+{
+    copy_depth_stencil(saved, term);
+    bl_app_reset_state(term->fbo, term->width, term->height);
+    glClearColor(clear, clear, clear, clear);
+    glClear(GL_COLOR_BUFFER_BIT);
+    bl_frame f = app->frame;
+    f.target_fbo = term->fbo;
+    bl_gl_capture_begin(true);
+    app->sample->draw_pass(pass, &f);
+    bl_gl_capture_end(NULL);
+    return bl_target_read(term, out);
+}
+
+static const char *operation_text(const bl_blend_state *b, char *buf, size_t size)
+{
+    const char *eq = bl_gl_enum_name(b->equation), *src = bl_gl_enum_name(b->src), *dst = bl_gl_enum_name(b->dst);
+    if (!b->enabled)
+        snprintf(buf, size, "replace\n(no blending)");
+    else if (b->equation == GL_FUNC_ADD)
+        snprintf(buf, size, "add\nterm * %s\n+ total * %s", src, dst);
+    else if (b->equation == GL_FUNC_SUBTRACT)
+        snprintf(buf, size, "subtract\nterm * %s\n- total * %s", src, dst);
+    else if (b->equation == GL_FUNC_REVERSE_SUBTRACT)
+        snprintf(buf, size, "reverse_subtract\ntotal * %s\n- term * %s", dst, src);
+    else
+        snprintf(buf, size, "%s(term, total)", eq);
+    return buf;
+}
+
+/* Nearest-neighbour copy of an image into the sheet, the term over a checkerboard. */
+static void paste(bl_image *sheet, const bl_image *img, int x0, int y0, int w, int h, bool checker)
+{
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++) {
+            const float *p = bl_image_at(img, x * img->width / w, y * img->height / h);
+            float *d = bl_image_at(sheet, x0 + x, y0 + y);
+            float bg = checker ? (((x / 8) + (y / 8)) % 2 ? 0.35f : 0.25f) : 0.0f;
+            float a = checker ? fminf(fmaxf(p[3], 0), 1) : 1.0f;
+            for (int k = 0; k < 3; k++)
+                d[k] = fminf(fmaxf(p[k], 0), 1) * a + bg * (1 - a);
+            d[3] = 1;
+        }
+}
+
+static bool write_contact_sheet(const bl_app *app, const char *dir, step_record *rec, int n, char *err, size_t errlen)
+{
+    const bl_sample *s = app->sample;
+    int passes[BL_MAX_PASSES];
+    bl_method_passes(s, app->frame.method, passes);
+    int tw = app->cli.width > 256 ? 256 : app->cli.width;
+    int th = (int)((long)app->cli.height * tw / app->cli.width);
+    th = th < 1 ? 1 : th;
+    int label_w = 180, op_w = 190, pad = 8, header = 28;
+    int row_h = (th > 54 ? th : 54) + pad;
+    int width = label_w + tw + op_w + tw + 3 * pad, height = header + n * row_h + pad;
+    bl_image sheet;
+    if (!bl_image_alloc(&sheet, width, height, 4))
+        return false;
+    for (size_t i = 0; i < (size_t)width * height; i++)
+        memcpy(sheet.pixels + 4 * i, (float[]){0.12f, 0.12f, 0.13f, 1}, 4 * sizeof(float));
+    const float white[4] = {1, 1, 1, 1}, grey[4] = {0.7f, 0.7f, 0.7f, 1}, yellow[4] = {1, 0.9f, 0.5f, 1};
+    char title[256];
+    snprintf(title, sizeof title, "%s  method %s  %dx%d", s->name, s->methods[app->frame.method].name,
+             app->cli.width, app->cli.height);
+    bl_hud_rasterize(sheet.pixels, width, height, pad, 6, 2, white, title);
+    bl_hud_rasterize(sheet.pixels, width, height, label_w, header - 10, 1, grey, "term");
+    bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + 2 * pad + op_w, header - 10, 1, grey, "total");
+    for (int i = 0; i < n; i++) {
+        int y = header + i * row_h;
+        char label[160], op[160];
+        snprintf(label, sizeof label, "%02d %s", i + 1, s->passes[passes[i]].name);
+        bl_hud_rasterize(sheet.pixels, width, height, pad, y + 4, 2, white, label);
+        paste(&sheet, &rec[i].term_img, label_w, y, tw, th, true);
+        bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + pad + 6, y + 4, 2, yellow,
+                         operation_text(&rec[i].blend, op, sizeof op));
+        paste(&sheet, &rec[i].total_img, label_w + tw + 2 * pad + op_w, y, tw, th, false);
+    }
+    char path[4200];
+    bool ok = join_path(path, sizeof path, dir, "contact.png") && bl_image_write(path, &sheet, err, errlen);
+    bl_image_free(&sheet);
+    return ok;
+}
+
+static void json_blend(bl_text *j, const bl_blend_state *b, int states)
+{
+    bl_text_printf(j, "{\"enabled\": %s, \"equation\": \"%s\", \"src\": \"%s\", \"dst\": \"%s\", "
+                      "\"equation_alpha\": \"%s\", \"src_alpha\": \"%s\", \"dst_alpha\": \"%s\", "
+                      "\"constant\": [%.9g, %.9g, %.9g, %.9g]%s}",
+                   b->enabled ? "true" : "false", bl_gl_enum_name(b->equation), bl_gl_enum_name(b->src),
+                   bl_gl_enum_name(b->dst), bl_gl_enum_name(b->equation_alpha), bl_gl_enum_name(b->src_alpha),
+                   bl_gl_enum_name(b->dst_alpha), b->constant[0], b->constant[1], b->constant[2], b->constant[3],
+                   states > 1 ? ", \"mixed\": true" : "");
+}
+
+int bl_step_write(bl_app *app, const char *dir)
+{
+    const bl_sample *s = app->sample;
+    char err[512];
+    bl_target *frame = bl_app_target(app, app->frame.method);
+    bl_target saved = {0}, term = {0};
+    if (!frame || !bl_target_create(&saved, frame->width, frame->height, frame->format, err, sizeof err) ||
+        !bl_target_create(&term, frame->width, frame->height, frame->format, err, sizeof err)) {
+        fprintf(stderr, "%s: --step: %s\n", s->name, frame ? err : "no target");
+        bl_target_destroy(&saved);
+        return 1;
+    }
+    int passes[BL_MAX_PASSES];
+    int n = bl_method_passes(s, app->frame.method, passes);
+    if (app->stop >= 0 && app->stop < n)
+        n = app->stop + 1;
+    const char *ext = bl_target_is_float(frame) ? "exr" : "png";
+    step_record rec[BL_MAX_PASSES] = {0};
+    int status = 0;
+
+    app->frame.target_fbo = frame->fbo;
+    bl_app_clear(app, frame->fbo);
+    for (int i = 0; i < n && !status; i++) {
+        const char *name = s->passes[passes[i]].name;
+        snprintf(rec[i].total, sizeof rec[i].total, "%02d_%s_total.%s", i + 1, name, ext);
+        snprintf(rec[i].term, sizeof rec[i].term, "%02d_%s_term.%s", i + 1, name, ext);
+        snprintf(rec[i].mask, sizeof rec[i].mask, "%02d_%s_mask.png", i + 1, name);
+
+        copy_depth_stencil(frame, &saved);
+        bl_app_reset_state(frame->fbo, frame->width, frame->height);
+        bl_gl_capture_begin(false);
+        s->draw_pass(passes[i], &app->frame);
+        rec[i].blend_states = bl_gl_capture_end(&rec[i].blend);
+        if (rec[i].blend_states > 1)
+            fprintf(stderr, "%s: --step: pass %s draws with more than one blend state; steps.json lists the first\n",
+                    s->name, name);
+        bl_image on_white = {0}, mask = {0};
+        err[0] = '\0';
+        bool ok = bl_target_read(frame, &rec[i].total_img) &&
+                  draw_term(app, passes[i], &saved, &term, 0.0f, &rec[i].term_img) &&
+                  draw_term(app, passes[i], &saved, &term, 1.0f, &on_white) &&
+                  bl_image_alloc(&mask, frame->width, frame->height, 1);
+        if (ok) {
+            for (size_t p = 0; p < (size_t)frame->width * frame->height; p++) {
+                const float *a = rec[i].term_img.pixels + 4 * p, *b = on_white.pixels + 4 * p;
+                bool written = a[0] == b[0] || a[1] == b[1] || a[2] == b[2] || a[3] == b[3];
+                mask.pixels[p] = written ? 1.0f : 0.0f;
+            }
+            char path[4200];
+            ok = join_path(path, sizeof path, dir, rec[i].total) && bl_image_write(path, &rec[i].total_img, err, sizeof err) &&
+                 join_path(path, sizeof path, dir, rec[i].term) && bl_image_write(path, &rec[i].term_img, err, sizeof err) &&
+                 join_path(path, sizeof path, dir, rec[i].mask) && bl_image_write(path, &mask, err, sizeof err);
+            if (!ok && !err[0])
+                snprintf(err, sizeof err, "directory name too long");
+        } else {
+            snprintf(err, sizeof err, "cannot read pass %s back", name);
+        }
+        bl_image_free(&on_white);
+        bl_image_free(&mask);
+        if (!ok || !bl_gl_check(s->name)) {
+            fprintf(stderr, "%s: --step: %s\n", s->name, ok ? "GL error" : err);
+            status = 1;
+        }
+    }
+    /* Leave the frame's target as the frame's own result, for --out after --step. */
+    app->frame.target_fbo = frame->fbo;
+
+    if (!status) {
+        bl_text j = {0};
+        const float *c = s->clear_color;
+        bl_text_printf(&j, "{\"sample\": \"%s\", \"method\": \"%s\", \"size\": [%d, %d], \"format\": \"%s\",\n"
+                           " \"clear\": [%.9g, %.9g, %.9g, %.9g],\n \"passes\": [\n",
+                       s->name, s->methods[app->frame.method].name, frame->width, frame->height,
+                       frame->format == GL_RGBA8 ? "rgba8" : frame->format == GL_RGBA16F ? "rgba16f" : "rgba32f",
+                       c[0], c[1], c[2], c[3]);
+        for (int i = 0; i < n; i++) {
+            bl_text_printf(&j, "  {\"index\": %d, \"name\": \"%s\", \"term\": \"%s\", \"total\": \"%s\", \"mask\": \"%s\", \"blend\": ",
+                           i + 1, s->passes[passes[i]].name, rec[i].term, rec[i].total, rec[i].mask);
+            json_blend(&j, &rec[i].blend, rec[i].blend_states);
+            bl_text_printf(&j, "}%s\n", i + 1 < n ? "," : "");
+        }
+        bl_text_printf(&j, " ]}\n");
+        char path[4200];
+        if (!j.data || !join_path(path, sizeof path, dir, "steps.json") || !bl_write_file(path, j.data, j.length, err, sizeof err) ||
+            !write_contact_sheet(app, dir, rec, n, err, sizeof err)) {
+            fprintf(stderr, "%s: --step: %s\n", s->name, err);
+            status = 1;
+        }
+        bl_text_free(&j);
+    }
+    for (int i = 0; i < n; i++) {
+        bl_image_free(&rec[i].term_img);
+        bl_image_free(&rec[i].total_img);
+    }
+    bl_target_destroy(&saved);
+    bl_target_destroy(&term);
+    if (!status)
+        printf("%s/steps.json\n", dir);
+    return status;
+}

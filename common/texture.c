@@ -1,0 +1,143 @@
+#include "texture.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#define STB_PERLIN_IMPLEMENTATION
+#include <stb/stb_perlin.h>
+
+bl_pixels bl_pixels_new(int width, int height)
+{
+    bl_pixels p = {width, height, calloc((size_t)width * (size_t)height, 4)};
+    if (!p.rgba)
+        p.width = p.height = 0;
+    return p;
+}
+
+void bl_pixels_free(bl_pixels *p)
+{
+    free(p->rgba);
+    *p = (bl_pixels){0};
+}
+
+static uint8_t to_byte(float v)
+{
+    v = v < 0 ? 0 : v > 1 ? 1 : v;
+    return (uint8_t)lrintf(v * 255.0f);
+}
+
+static void put(bl_pixels *p, int x, int y, const float c[4])
+{
+    uint8_t *d = p->rgba + ((size_t)y * p->width + x) * 4;
+    for (int k = 0; k < 4; k++)
+        d[k] = to_byte(c[k]);
+}
+
+static void mix(const float a[4], const float b[4], float t, float out[4])
+{
+    for (int k = 0; k < 4; k++)
+        out[k] = a[k] + (b[k] - a[k]) * t;
+}
+
+GLuint bl_texture_from_pixels(const bl_pixels *p, GLenum wrap)
+{
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, p->width, p->height, 0, GL_RGBA, GL_UNSIGNED_BYTE, p->rgba);
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, (GLint)wrap);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, (GLint)wrap);
+    return tex;
+}
+
+GLuint bl_texture_solid(const float rgba[4])
+{
+    bl_pixels p = bl_pixels_new(1, 1);
+    put(&p, 0, 0, rgba);
+    GLuint tex = bl_texture_from_pixels(&p, GL_REPEAT);
+    bl_pixels_free(&p);
+    return tex;
+}
+
+/* Tileable turbulence: stb_perlin wraps at the given period. */
+static float turbulence(float x, float y, float z, int period, int seed)
+{
+    (void)seed;
+    float sum = 0, amp = 1, freq = 1;
+    for (int o = 0; o < 5; o++) {
+        int w = period * (int)freq;
+        sum += amp * fabsf(stb_perlin_noise3_wrap_nonpow2(x * freq, y * freq, z, w, w, 0, (unsigned char)seed));
+        amp *= 0.5f, freq *= 2;
+    }
+    return sum;
+}
+
+void bl_fill_marble(bl_pixels *p, const float a[4], const float b[4], float scale, int seed)
+{
+    int period = (int)scale < 1 ? 1 : (int)scale;
+    for (int y = 0; y < p->height; y++)
+        for (int x = 0; x < p->width; x++) {
+            float u = (float)x / (float)p->width * (float)period, v = (float)y / (float)p->height * (float)period;
+            float t = 0.5f + 0.5f * sinf((u + 2.5f * turbulence(u, v, 0.5f, period, seed)) * 3.14159265f);
+            float c[4];
+            mix(a, b, powf(t, 3.0f), c);
+            put(p, x, y, c);
+        }
+}
+
+void bl_fill_tiles(bl_pixels *p, int tiles, const float a[4], const float b[4], const float grout[4], int seed)
+{
+    bl_fill_marble(p, a, b, 2.0f * (float)tiles, seed);
+    int tile_w = p->width / tiles, tile_h = p->height / tiles;
+    for (int y = 0; y < p->height; y++)
+        for (int x = 0; x < p->width; x++) {
+            int tx = x % tile_w, ty = y % tile_h;
+            if (tx < 2 || ty < 2 || tx >= tile_w - 1 || ty >= tile_h - 1) {
+                put(p, x, y, grout);
+                continue;
+            }
+            /* checker tint: alternate tiles a little darker */
+            if (((x / tile_w) + (y / tile_h)) % 2) {
+                uint8_t *d = p->rgba + ((size_t)y * p->width + x) * 4;
+                for (int k = 0; k < 3; k++)
+                    d[k] = (uint8_t)(d[k] * 7 / 8);
+            }
+        }
+}
+
+void bl_fill_noise(bl_pixels *p, const float rgba[4], float amplitude, float scale, int seed)
+{
+    int period = (int)scale < 1 ? 1 : (int)scale;
+    for (int y = 0; y < p->height; y++)
+        for (int x = 0; x < p->width; x++) {
+            float u = (float)x / (float)p->width * (float)period, v = (float)y / (float)p->height * (float)period;
+            float n = stb_perlin_fbm_noise3(u, v, 0.25f * (float)seed, 2.0f, 0.5f, 4);
+            float c[4] = {rgba[0] + amplitude * n, rgba[1] + amplitude * n, rgba[2] + amplitude * n, rgba[3]};
+            put(p, x, y, c);
+        }
+}
+
+void bl_fill_stripes(bl_pixels *p, int stripes, const float a[4], const float b[4])
+{
+    for (int y = 0; y < p->height; y++)
+        for (int x = 0; x < p->width; x++) {
+            float s = (float)x / (float)p->width * (float)stripes;
+            float f = s - floorf(s);
+            float t = 0.5f + 0.5f * tanhf(8.0f * sinf(2.0f * 3.14159265f * f));
+            float c[4];
+            mix(a, b, t, c);
+            put(p, x, y, c);
+        }
+}
+
+void bl_fill_border(bl_pixels *p, int width, const float rgba[4])
+{
+    for (int y = 0; y < p->height; y++)
+        for (int x = 0; x < p->width; x++)
+            if (x < width || y < width || x >= p->width - width || y >= p->height - width)
+                put(p, x, y, rgba);
+}

@@ -1,0 +1,32 @@
+/* Textures: upload helpers and procedural images (stb_perlin), RGBA8 rows bottom to top. */
+#ifndef BL_TEXTURE_H
+#define BL_TEXTURE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+#include "gl.h"
+
+typedef struct bl_pixels {
+    int width, height;
+    uint8_t *rgba; /* width * height * 4 */
+} bl_pixels;
+
+bl_pixels bl_pixels_new(int width, int height);
+void bl_pixels_free(bl_pixels *p);
+
+/* Mipmapped, trilinear, wrap = GL_REPEAT or GL_CLAMP_TO_EDGE. */
+GLuint bl_texture_from_pixels(const bl_pixels *p, GLenum wrap);
+GLuint bl_texture_solid(const float rgba[4]);
+
+/* Perlin turbulence veins between two colours ("marble"); scale = features across the image. */
+void bl_fill_marble(bl_pixels *p, const float a[4], const float b[4], float scale, int seed);
+/* Square tiles with grout lines and a per-tile tint, marble inside. */
+void bl_fill_tiles(bl_pixels *p, int tiles, const float a[4], const float b[4], const float grout[4], int seed);
+/* Brushed noise around one colour: for plaster, metal, glass. */
+void bl_fill_noise(bl_pixels *p, const float rgba[4], float amplitude, float scale, int seed);
+/* Stripes along s with a soft edge (the logo's bands). */
+void bl_fill_stripes(bl_pixels *p, int stripes, const float a[4], const float b[4]);
+/* A frame border of the given width in pixels over whatever the image holds. */
+void bl_fill_border(bl_pixels *p, int width, const float rgba[4]);
+
+#endif
