@@ -65,7 +65,7 @@ static bool init(const bl_frame *f)
 {
     (void)f;
     bl_room_config config = bl_room_default_config();
-    config.logo_height = state.hard_case == CASE_CROSSING ? 0.3f : 1.3f;
+    config.logo_height = state.hard_case == CASE_CROSSING ? 0.45f : 1.3f;
     config.no_back_wall = state.hard_case == CASE_OPEN;
     if (!bl_room_init(&state.room, &config) || !bl_lit_init(&state.lit))
         return false;
@@ -94,6 +94,8 @@ static void update(const bl_frame *f)
 {
     glm_translate_make(state.logo_model, state.room.logo_centre);
     glm_rotate_y(state.logo_model, 0.4f * (float)f->time, state.logo_model);
+    if (state.hard_case == CASE_CROSSING) /* tipped over, one lobe deep through the floor */
+        glm_rotate_x(state.logo_model, 1.1f, state.logo_model);
 }
 
 static const float *model_of(int part) { return part == BL_ROOM_LOGO ? (float *)state.logo_model : NULL; }

@@ -5,7 +5,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "files.h"
 #include "hud.h"
@@ -138,14 +140,19 @@ static int check_paths(const bl_app *app)
 {
     const bl_cli *c = &app->cli;
     char err[512];
-    if (c->out && !bl_image_check_output(c->out, err, sizeof err))
-        goto usage;
-    if (c->bench_json && !bl_check_output_file(c->bench_json, err, sizeof err))
-        goto usage;
-    if (c->bench_csv && !bl_check_output_file(c->bench_csv, err, sizeof err))
-        goto usage;
+    /* The step directory first, so --out may name a file inside it; removed again (if this run
+     * made it) when another path is refused. */
+    struct stat st;
+    bool made_step_dir = c->step_dir && stat(c->step_dir, &st) != 0;
     if (c->step_dir && !bl_make_directory(c->step_dir, err, sizeof err))
         goto usage;
+    if ((c->out && !bl_image_check_output(c->out, err, sizeof err)) ||
+        (c->bench_json && !bl_check_output_file(c->bench_json, err, sizeof err)) ||
+        (c->bench_csv && !bl_check_output_file(c->bench_csv, err, sizeof err))) {
+        if (made_step_dir)
+            rmdir(c->step_dir);
+        goto usage;
+    }
     return 0;
 usage:
     fprintf(stderr, "%s: %s\n", app->sample->name, err);
@@ -291,6 +298,8 @@ static int run_frames(bl_app *app)
             if (in.drag_dx != 0 || in.drag_dy != 0 || in.scroll != 0)
                 bl_camera_orbit(&app->camera, (float)in.drag_dx * 0.005f, (float)in.drag_dy * 0.005f,
                                 powf(0.9f, (float)in.scroll));
+            if (i == 0) /* the first frame is exactly at --time, as headless */
+                start = last = bl_now();
             double now = paused ? paused_at : bl_now();
             set_frame_time(app, i, c->time + (now - start - paused_total), paused ? 0.0 : now - last);
         } else {

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -31,6 +32,31 @@ static void set_error(char *err, size_t errlen, const std::string &msg)
         std::snprintf(err, errlen, "%s", line.c_str());
     }
 }
+
+// Points stderr at /dev/null for its lifetime (or until restore): the one-line error rule.
+struct quiet_stderr {
+    int saved = -1;
+    quiet_stderr()
+    {
+        std::fflush(stderr);
+        saved = dup(2);
+        int null = open("/dev/null", O_WRONLY);
+        if (saved >= 0 && null >= 0)
+            dup2(null, 2);
+        if (null >= 0)
+            close(null);
+    }
+    void restore()
+    {
+        if (saved >= 0) {
+            std::fflush(stderr);
+            dup2(saved, 2);
+            close(saved);
+            saved = -1;
+        }
+    }
+    ~quiet_stderr() { restore(); }
+};
 
 static bool alloc_image(bl_image *img, int width, int height, int channels)
 {
@@ -59,8 +85,10 @@ extern "C" bool bl_oiio_read(const char *path, bl_image *img, char *err, size_t 
     }
     ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
+    quiet_stderr quiet; // libpng and others print on stderr themselves; OIIO hands their words back
     auto in = ImageInput::open(path, &config);
     if (!in) {
+        quiet.restore();
         set_error(err, errlen, std::string(path) + ": cannot read image: " + geterror());
         return false;
     }
@@ -75,7 +103,9 @@ extern "C" bool bl_oiio_read(const char *path, bl_image *img, char *err, size_t 
         set_error(err, errlen, std::string(path) + ": out of memory");
         return false;
     }
-    if (!in->read_image(0, 0, 0, channels, TypeDesc::FLOAT, img->pixels)) {
+    bool read_ok = in->read_image(0, 0, 0, channels, TypeDesc::FLOAT, img->pixels);
+    quiet.restore();
+    if (!read_ok) {
         set_error(err, errlen, std::string(path) + ": corrupt image: " + in->geterror());
         free_image(img);
         return false;
@@ -184,8 +214,9 @@ extern "C" bool bl_oiio_compare(const bl_image *a, const bl_image *b, bl_metrics
     roi.chend = colour;
     // "Off by more than 1/255": 2 or more 8-bit steps, so 1.5 steps is the robust threshold.
     auto r = ImageBufAlgo::compare(A, B, 1.5f / 255.0f, 1.5f / 255.0f, roi);
-    if (r.error) {
-        set_error(err, errlen, "image comparison failed: " + geterror());
+    // r.error only says that some pixel is over failthresh: not an error here, the count is used.
+    if (A.has_error() || B.has_error()) {
+        set_error(err, errlen, "image comparison failed: " + A.geterror() + B.geterror());
         return false;
     }
     m->rmse = r.rms_error;

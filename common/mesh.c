@@ -61,7 +61,7 @@ bl_mesh_data bl_mesh_grid(const float origin[3], const float u[3], const float v
     return m;
 }
 
-bl_mesh_data bl_mesh_box(const float lo[3], const float hi[3])
+bl_mesh_data bl_mesh_box(const float lo[3], const float hi[3], unsigned skip)
 {
     bl_mesh_data box = {0};
     const float size[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
@@ -76,6 +76,8 @@ bl_mesh_data bl_mesh_box(const float lo[3], const float hi[3])
     };
     const float one[2] = {1, 1};
     for (int f = 0; f < 6; f++) {
+        if (skip & (1u << f))
+            continue;
         bl_mesh_data face = bl_mesh_grid(faces[f], faces[f] + 3, faces[f] + 6, 1, 1, one);
         bl_mesh_append(&box, &face);
         bl_mesh_data_free(&face);

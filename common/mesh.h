@@ -31,8 +31,10 @@ typedef struct bl_mesh {
  * texture coordinates (s * uv_scale[0], t * uv_scale[1]). */
 bl_mesh_data bl_mesh_grid(const float origin[3], const float u[3], const float v[3], int nu, int nv,
                           const float uv_scale[2]);
-/* An axis-aligned box, faces outwards. */
-bl_mesh_data bl_mesh_box(const float lo[3], const float hi[3]);
+/* An axis-aligned box, faces outwards, less the faces named in skip (a face resting on a mirror
+ * would otherwise reflect into the mirror's own plane and fight it for depth). */
+enum { BL_BOX_POS_X = 1, BL_BOX_NEG_X = 2, BL_BOX_POS_Y = 4, BL_BOX_NEG_Y = 8, BL_BOX_POS_Z = 16, BL_BOX_NEG_Z = 32 };
+bl_mesh_data bl_mesh_box(const float lo[3], const float hi[3], unsigned skip);
 bl_mesh_data bl_mesh_sphere(const float centre[3], float radius, int slices, int stacks);
 /* A (p, q) torus knot of radius R swept by a tube of radius r. */
 bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, int sides);

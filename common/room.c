@@ -21,9 +21,9 @@ static void grid(bl_mesh_data *dst, float ox, float oy, float oz, const float u[
     bl_mesh_data_free(&part);
 }
 
-static void box(bl_mesh_data *dst, float x0, float y0, float z0, float x1, float y1, float z1)
+static void box(bl_mesh_data *dst, float x0, float y0, float z0, float x1, float y1, float z1, unsigned skip)
 {
-    bl_mesh_data part = bl_mesh_box((float[]){x0, y0, z0}, (float[]){x1, y1, z1});
+    bl_mesh_data part = bl_mesh_box((float[]){x0, y0, z0}, (float[]){x1, y1, z1}, skip);
     bl_mesh_append(dst, &part);
     bl_mesh_data_free(&part);
 }
@@ -93,13 +93,14 @@ bool bl_room_init(bl_room *room, const bl_room_config *config)
         grid(&room->data[BL_ROOM_BACK_WALL], -L, o[2], -L, (float[]){o[0] + L, 0, 0}, (float[]){0, o[3] - o[2], 0}, 1, (o[0] + L) / (2 * L) * 3, (o[3] - o[2]) / H);
         grid(&room->data[BL_ROOM_BACK_WALL], o[1], o[2], -L, (float[]){L - o[1], 0, 0}, (float[]){0, o[3] - o[2], 0}, 1, (L - o[1]) / (2 * L) * 3, (o[3] - o[2]) / H);
         const float t = 0.08f, depth = 0.06f;
-        box(&room->data[BL_ROOM_FRAME], o[0] - t, o[2] - t, -L, o[1] + t, o[2], -L + depth);
-        box(&room->data[BL_ROOM_FRAME], o[0] - t, o[3], -L, o[1] + t, o[3] + t, -L + depth);
-        box(&room->data[BL_ROOM_FRAME], o[0] - t, o[2], -L, o[0], o[3], -L + depth);
-        box(&room->data[BL_ROOM_FRAME], o[1], o[2], -L, o[1] + t, o[3], -L + depth);
+        box(&room->data[BL_ROOM_FRAME], o[0] - t, o[2] - t, -L, o[1] + t, o[2], -L + depth, BL_BOX_NEG_Z);
+        box(&room->data[BL_ROOM_FRAME], o[0] - t, o[3], -L, o[1] + t, o[3] + t, -L + depth, BL_BOX_NEG_Z);
+        box(&room->data[BL_ROOM_FRAME], o[0] - t, o[2], -L, o[0], o[3], -L + depth, BL_BOX_NEG_Z);
+        box(&room->data[BL_ROOM_FRAME], o[1], o[2], -L, o[1] + t, o[3], -L + depth, BL_BOX_NEG_Z);
     }
     grid(&room->data[BL_ROOM_OPENING], o[0], o[2], -L, (float[]){o[1] - o[0], 0, 0}, (float[]){0, o[3] - o[2], 0}, 4, 1, 1);
-    box(&room->data[BL_ROOM_PEDESTAL], -0.45f, 0, -0.45f, 0.45f, 0.5f, 0.45f);
+    /* Faces that rest on the floor or the wall are left out: never seen, they would lie in a mirror. */
+    box(&room->data[BL_ROOM_PEDESTAL], -0.45f, 0, -0.45f, 0.45f, 0.5f, 0.45f, BL_BOX_NEG_Y);
     room->data[BL_ROOM_LOGO] = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, 240, 16);
     room->logo_centre[0] = 0, room->logo_centre[1] = config->logo_height, room->logo_centre[2] = 0;
 

@@ -93,7 +93,7 @@ static bool write_contact_sheet(const bl_app *app, const char *dir, step_record 
     int tw = app->cli.width > 256 ? 256 : app->cli.width;
     int th = (int)((long)app->cli.height * tw / app->cli.width);
     th = th < 1 ? 1 : th;
-    int label_w = 180, op_w = 190, pad = 8, header = 28;
+    int label_w = 200, op_w = 200, pad = 8, header = 34;
     int row_h = (th > 54 ? th : 54) + pad;
     int width = label_w + tw + op_w + tw + 3 * pad, height = header + n * row_h + pad;
     bl_image sheet;
@@ -106,15 +106,16 @@ static bool write_contact_sheet(const bl_app *app, const char *dir, step_record 
     snprintf(title, sizeof title, "%s  method %s  %dx%d", s->name, s->methods[app->frame.method].name,
              app->cli.width, app->cli.height);
     bl_hud_rasterize(sheet.pixels, width, height, pad, 6, 2, white, title);
-    bl_hud_rasterize(sheet.pixels, width, height, label_w, header - 10, 1, grey, "term");
-    bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + 2 * pad + op_w, header - 10, 1, grey, "total");
+    bl_hud_rasterize(sheet.pixels, width, height, label_w, header - 12, 1, grey, "term (the pass alone)");
+    bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + pad + 6, header - 12, 1, grey, "operation");
+    bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + 2 * pad + op_w, header - 12, 1, grey, "total (after the pass)");
     for (int i = 0; i < n; i++) {
         int y = header + i * row_h;
         char label[160], op[160];
         snprintf(label, sizeof label, "%02d %s", i + 1, s->passes[passes[i]].name);
         bl_hud_rasterize(sheet.pixels, width, height, pad, y + 4, 2, white, label);
         paste(&sheet, &rec[i].term_img, label_w, y, tw, th, true);
-        bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + pad + 6, y + 4, 2, yellow,
+        bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + pad + 6, y + 4, 1, yellow,
                          operation_text(&rec[i].blend, op, sizeof op));
         paste(&sheet, &rec[i].total_img, label_w + tw + 2 * pad + op_w, y, tw, th, false);
     }

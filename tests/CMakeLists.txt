@@ -1,1 +1,47 @@
-# filled in below
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(TOOLS ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+set(TEST_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${TEST_OUT})
+
+# Unit tests of the pure math (no GL).
+add_executable(test_mirror unit/test_mirror.c ${PROJECT_SOURCE_DIR}/01_reflection/mirror.c)
+target_include_directories(test_mirror PRIVATE ${PROJECT_SOURCE_DIR}/01_reflection)
+target_link_libraries(test_mirror PRIVATE blcommon)
+add_test(NAME unit.mirror COMMAND test_mirror)
+add_executable(test_mesh unit/test_mesh.c)
+target_link_libraries(test_mesh PRIVATE blcommon)
+add_test(NAME unit.mesh COMMAND test_mesh)
+
+# bl_image_test(name sample golden fail failpercent hardfail args...): an idiff test (image_test.py).
+function(bl_image_test name sample golden fail failpercent hardfail)
+  add_test(NAME image.${name}
+    COMMAND Python3::Interpreter ${TOOLS}/image_test.py $<TARGET_FILE:${sample}>
+            ${CMAKE_CURRENT_SOURCE_DIR}/image/${golden} ${TEST_OUT}/${name}.png
+            --fail ${fail} --failpercent ${failpercent} --hardfail ${hardfail} -- ${ARGN})
+  set_tests_properties(image.${name} PROPERTIES LABELS image)
+endfunction()
+
+# bl_step_test(name sample [stepcheck options] -- args...): the generic step-through check.
+function(bl_step_test name sample)
+  add_test(NAME step.${name}
+    COMMAND Python3::Interpreter ${TOOLS}/step_test.py $<TARGET_FILE:${sample}> ${TEST_OUT}/step-${name} ${ARGN})
+  set_tests_properties(step.${name} PROPERTIES LABELS step)
+endfunction()
+
+include(image/01_reflection/tests.cmake)
+
+# The command line, for every sample built (each case: exit status, one stderr line, no file).
+add_test(NAME cli.bad_usage.01_reflection COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_usage.py $<TARGET_FILE:01_reflection>)
+
+# Every backend gives the same pixels; frames are deterministic.
+add_test(NAME backends.01_reflection COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:01_reflection> --size 160x120)
+
+# Process start to the first frame written headless at 320x240, under 0.5 s (timed alone).
+add_test(NAME speed.startup.01_reflection COMMAND Python3::Interpreter ${TOOLS}/startup_time.py $<TARGET_FILE:01_reflection> 0.5)
+set_tests_properties(speed.startup.01_reflection PROPERTIES RUN_SERIAL TRUE)
+
+# The bench runs and writes its JSON (a smoke test: two frames per method, not a measurement).
+add_test(NAME bench.smoke.01_reflection
+  COMMAND sh -c "\"$0\" --headless --size 64x48 --bench --method all --bench-warmup 0 --bench-frames 2 --bench-json '${TEST_OUT}/bench.json' --bench-csv '${TEST_OUT}/bench.csv' && \
+                 '${Python3_EXECUTABLE}' -c 'import json,sys; d=json.load(open(sys.argv[1])); m=d[\"methods\"]; assert len(m)==4 and all(x[\"frame_ms\"][\"median\"]>0 and x[\"error\"][\"against\"]==\"reference\" and len(x[\"passes\"])>=4 for x in m), m; print(\"bench json ok\")' '${TEST_OUT}/bench.json'"
+          $<TARGET_FILE:01_reflection>)

@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""Bad usage: every case exits with its status (2 usage, 1 run time), prints exactly one line on
+stderr, creates no output file and leaves an existing one untouched."""
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def main():
+    exe = sys.argv[1]
+    tmp = tempfile.mkdtemp(prefix="bl-usage-")
+    out = os.path.join(tmp, "out.png")
+    keep = os.path.join(tmp, "keep.png")
+    with open(keep, "wb") as f:
+        f.write(b"precious")
+    corrupt = os.path.join(tmp, "corrupt.png")
+    with open(corrupt, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\nthis is not a png")
+    cases = [
+        (2, ["--no-such-option"]),
+        (2, ["--size", "0x0"]),
+        (2, ["--size", "100000x100000"]),
+        (2, ["--size", "640"]),
+        (2, ["--size", "640x-1"]),
+        (2, ["--frames", "-1"]),
+        (2, ["--frames", "0"]),
+        (2, ["--frames", "1.5"]),
+        (2, ["--frames"]),
+        (2, ["--time", "nan"]),
+        (2, ["--time", "inf"]),
+        (2, ["--time", ""]),
+        (2, ["--eye", "1,2"]),
+        (2, ["--eye", "1,2,nan"]),
+        (2, ["--eye", "1,1,1", "--look", "1,1,1"]),
+        (2, ["--method", "nosuch"]),
+        (2, ["--method", "all"]),
+        (2, ["--pass", "nosuch"]),
+        (2, ["--pass", "0"]),
+        (2, ["--pass", "99"]),
+        (2, ["--method", "depth", "--pass", "mask"]),
+        (2, ["--backend", "vulkan"]),
+        (2, ["--hard-case", "sideways"]),
+        (2, ["--size", "64x64", "--size", "32x32"]),
+        (2, ["--bench-frames", "3"]),
+        (2, ["--headless=yes"]),
+        (2, ["stray"]),
+        (2, ["--out", os.path.join(tmp, "missing", "x.png")]),
+        (2, ["--out", tmp]),
+        (2, ["--out", os.path.join(tmp, "x.nosuchformat")]),
+        (2, ["--out", "/dev/null"]),
+        (2, ["--step", os.path.join(keep, "sub")]),
+        (1, ["--compare", os.path.join(tmp, "missing.png")]),
+        (1, ["--compare", corrupt]),
+        (1, ["--compare", tmp]),
+    ]
+    failures = 0
+    for want, args in cases:
+        before = set(os.listdir(tmp))
+        r = subprocess.run([exe, "--headless", "--size", "32x24", *args] if "--size" not in args
+                           else [exe, "--headless", *args], capture_output=True, text=True, timeout=60)
+        lines = [line for line in r.stderr.splitlines() if line.strip()]
+        after = set(os.listdir(tmp))
+        problems = []
+        if r.returncode != want:
+            problems.append(f"exit {r.returncode}, expected {want}")
+        if len(lines) != 1:
+            problems.append(f"{len(lines)} lines on stderr")
+        if after - before:
+            problems.append(f"left files {sorted(after - before)}")
+        if open(keep, "rb").read() != b"precious":
+            problems.append("damaged an existing file")
+        status = "FAIL" if problems else "ok"
+        failures += bool(problems)
+        print(f"{status}: {' '.join(args) or '(none)'} -> {r.returncode}: {lines[0] if lines else ''}"
+              + (f"  [{'; '.join(problems)}]" if problems else ""))
+    # A good run for contrast: the same checks must be able to pass.
+    r = subprocess.run([exe, "--headless", "--size", "32x24", "--out", out], capture_output=True, text=True)
+    if r.returncode != 0 or not os.path.exists(out) or r.stderr.strip():
+        print(f"FAIL: a good run did not write {out}: {r.stderr.strip()}")
+        failures += 1
+    print(f"{len(cases) + 1 - failures} passed, {failures} failed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,36 @@
+# 01_reflection image tests: 256x144 frames against the goldens beside this file.
+#
+# Thresholds (idiff, absolute, per channel): the goldens come from Mesa llvmpipe on Debian 12, which
+# renders them bit for bit; -fail 0.008 (2/255) with -failpercent 0.2 leaves room for another Mesa
+# version's rounding along edges, and -hardfail 0.25 catches any real change (a missing reflection
+# or a leak differs by far more than a quarter of the range somewhere).
+set(args --size 256x144 --time 1.0)
+bl_image_test(01_reflection.depth       01_reflection 01_reflection/depth.png       0.008 0.2 0.25 ${args} --method depth)
+bl_image_test(01_reflection.premirrored 01_reflection 01_reflection/premirrored.png 0.008 0.2 0.25 ${args} --method premirrored)
+bl_image_test(01_reflection.stencil     01_reflection 01_reflection/stencil.png     0.008 0.2 0.25 ${args} --method stencil)
+bl_image_test(01_reflection.reference   01_reflection 01_reflection/reference.png   0.008 0.2 0.25 ${args} --method reference)
+# The hard cases, where the methods part: the leak and the crossing are what these goldens show.
+bl_image_test(01_reflection.depth_open      01_reflection 01_reflection/depth_open.png      0.008 0.2 0.25 ${args} --method depth --hard-case open)
+bl_image_test(01_reflection.depth_crossing  01_reflection 01_reflection/depth_crossing.png  0.008 0.2 0.25 ${args} --method depth --hard-case crossing)
+bl_image_test(01_reflection.reference_crossing 01_reflection 01_reflection/reference_crossing.png 0.008 0.2 0.25 ${args} --method reference --hard-case crossing)
+# A view from below the floor and one from behind the wall mirror: mirrors seen from behind show nothing.
+bl_image_test(01_reflection.eye_behind_floor 01_reflection 01_reflection/eye_behind_floor.png 0.008 0.2 0.25 ${args} --eye 1,-0.5,2 --look 0,1,-2)
+
+add_test(NAME image.01_reflection.hard_cases COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../reflection_cases.py $<TARGET_FILE:01_reflection>)
+
+# The step-through check: every method, blends as steps.json says, the mirrors pass alpha-blended.
+foreach(method depth premirrored stencil reference)
+  if(method MATCHES "stencil|reference")
+    set(count 5)
+  else()
+    set(count 4)
+  endif()
+  bl_step_test(01_reflection.${method} 01_reflection --expect-passes ${count}
+               --expect-blend mirrors=add:src_alpha:one_minus_src_alpha -- --size 128x72 --method ${method})
+endforeach()
+
+# The checker itself must catch a wrong blend: the same dump with one factor changed must fail.
+set(dir ${TEST_OUT}/step-01_reflection.depth)
+add_test(NAME step.checker_catches_wrong_blend
+  COMMAND sh -c "rm -rf \"$1-bad\" && cp -r \"$1\" \"$1-bad\" && sed -i 's/\"dst\": \"one_minus_src_alpha\"/\"dst\": \"one\"/' \"$1-bad/steps.json\" && ! \"$2\" \"$3\" \"$1-bad\"" sh ${dir} ${Python3_EXECUTABLE} ${TOOLS}/stepcheck.py)
+set_tests_properties(step.checker_catches_wrong_blend PROPERTIES DEPENDS step.01_reflection.depth)

@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""The generic step-through check (DESIGN.md section 4), for any sample's --step directory.
+
+For every pass k: where its mask is set, total_k must equal blend(term_k, total_{k-1}) with the
+equation and factors steps.json lists, clamped as the framebuffer clamps, within --tolerance
+(default 2/255); where the mask is clear, total_k must equal total_{k-1}. total_0 is the clear
+colour. With --final IMAGE, the last total must also equal the frame the sample writes with --out."""
+import argparse
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from pngio import read_image  # noqa: E402
+
+
+def factor(name, src, dst, const, channel):
+    """One blend factor for channel 0..3 (3 is alpha)."""
+    alpha = channel == 3
+    table = {
+        "zero": 0.0, "one": 1.0,
+        "src_color": src[channel], "one_minus_src_color": 1 - src[channel],
+        "dst_color": dst[channel], "one_minus_dst_color": 1 - dst[channel],
+        "src_alpha": src[3], "one_minus_src_alpha": 1 - src[3],
+        "dst_alpha": dst[3], "one_minus_dst_alpha": 1 - dst[3],
+        "constant_color": const[channel], "one_minus_constant_color": 1 - const[channel],
+        "constant_alpha": const[3], "one_minus_constant_alpha": 1 - const[3],
+        "src_alpha_saturate": 1.0 if alpha else min(src[3], 1 - dst[3]),
+    }
+    if name not in table:
+        raise ValueError(f"unknown blend factor '{name}'")
+    return table[name]
+
+
+def blend(b, src, dst, clamp):
+    if not b["enabled"]:
+        out = list(src)
+    else:
+        out = []
+        const = b.get("constant", [0, 0, 0, 0])
+        for c in range(4):
+            eq = b["equation_alpha" if c == 3 and "equation_alpha" in b else "equation"]
+            fs = factor(b["src_alpha" if c == 3 and "src_alpha" in b else "src"], src, dst, const, c)
+            fd = factor(b["dst_alpha" if c == 3 and "dst_alpha" in b else "dst"], src, dst, const, c)
+            s, d = src[c] * fs, dst[c] * fd
+            out.append({"add": s + d, "subtract": s - d, "reverse_subtract": d - s,
+                        "min": min(src[c], dst[c]), "max": max(src[c], dst[c])}[eq])
+    return [min(1.0, max(0.0, v)) for v in out] if clamp else out
+
+
+def pixels(img):
+    w, h, ch, v = img
+    return [v[i * ch:(i + 1) * ch] if ch == 4 else v[i * ch:i * ch + 3] + [1.0] for i in range(w * h)]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("dir")
+    ap.add_argument("--tolerance", type=float, default=2 / 255)
+    ap.add_argument("--final", help="the frame written with --out: must equal the last total")
+    ap.add_argument("--expect-passes", type=int, help="the number of passes steps.json must list")
+    ap.add_argument("--expect-blend", action="append", default=[],
+                    help="NAME=EQUATION:SRC:DST, a pass that must use that blend (repeatable)")
+    a = ap.parse_args()
+
+    with open(os.path.join(a.dir, "steps.json")) as f:
+        steps = json.load(f)
+    w, h = steps["size"]
+    clamp = steps.get("format", "rgba8") == "rgba8"
+    passes = steps["passes"]
+    failures = []
+    if a.expect_passes is not None and len(passes) != a.expect_passes:
+        failures.append(f"steps.json lists {len(passes)} passes, expected {a.expect_passes}")
+    for spec in a.expect_blend:
+        name, want = spec.split("=", 1)
+        eq, src, dst = want.split(":")
+        p = next((p for p in passes if p["name"] == name), None)
+        b = p and p["blend"]
+        if not b or not b["enabled"] or (b["equation"], b["src"], b["dst"]) != (eq, src, dst):
+            failures.append(f"pass {name}: expected blend {want}, steps.json says {b}")
+    if not os.path.exists(os.path.join(a.dir, "contact.png")):
+        failures.append("contact.png is missing")
+
+    prev = [list(steps.get("clear", [0, 0, 0, 0]))] * (w * h)
+    prev_tolerance = 1.01 / 255  # the clear colour, quantised by the framebuffer
+    for p in passes:
+        imgs = {k: read_image(os.path.join(a.dir, p[k])) for k in ("term", "total", "mask")}
+        for k, img in imgs.items():
+            if img[0] != w or img[1] != h:
+                failures.append(f"pass {p['name']}: {p[k]} is {img[0]}x{img[1]}, expected {w}x{h}")
+        if failures:
+            break
+        term, total, mask = pixels(imgs["term"]), pixels(imgs["total"]), imgs["mask"][3][::imgs["mask"][2]]
+        written = bad_blend = bad_keep = 0
+        worst = 0.0
+        for i in range(w * h):
+            if mask[i] > 0.5:
+                written += 1
+                want = blend(p["blend"], term[i], prev[i], clamp)
+                err = max(abs(x - y) for x, y in zip(want, total[i]))
+                worst = max(worst, err)
+                if err > a.tolerance:
+                    bad_blend += 1
+            elif max(abs(x - y) for x, y in zip(prev[i], total[i])) > prev_tolerance:
+                bad_keep += 1
+        label = f"pass {p['index']:02d} {p['name']}"
+        if bad_blend:
+            failures.append(f"{label}: {bad_blend} of {written} written pixels differ from the blend "
+                            f"(worst {worst * 255:.1f}/255)")
+        if bad_keep:
+            failures.append(f"{label}: {bad_keep} pixels outside the mask changed")
+        print(f"{label}: {written} pixels written, blend worst {worst * 255:.2f}/255, "
+              f"{bad_keep} changed outside the mask")
+        prev, prev_tolerance = total, 1e-6
+    if a.final and not failures:
+        final = pixels(read_image(a.final))
+        diff = sum(1 for x, y in zip(final, prev) if max(abs(u - v) for u, v in zip(x, y)) > 1e-6)
+        if diff:
+            failures.append(f"the last total differs from {a.final} in {diff} pixels")
+    for f in failures:
+        print("FAIL:", f)
+    print("stepcheck:", "ok" if not failures else f"{len(failures)} failure(s)")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
