@@ -18,14 +18,12 @@ function(bl_image_test name sample golden fail failpercent hardfail)
     COMMAND Python3::Interpreter ${TOOLS}/image_test.py $<TARGET_FILE:${sample}>
             ${CMAKE_CURRENT_SOURCE_DIR}/image/${golden} ${TEST_OUT}/${name}.png
             --fail ${fail} --failpercent ${failpercent} --hardfail ${hardfail} -- ${ARGN})
-  set_tests_properties(image.${name} PROPERTIES LABELS image)
 endfunction()
 
 # bl_step_test(name sample [stepcheck options] -- args...): the generic step-through check.
 function(bl_step_test name sample)
   add_test(NAME step.${name}
     COMMAND Python3::Interpreter ${TOOLS}/step_test.py $<TARGET_FILE:${sample}> ${TEST_OUT}/step-${name} ${ARGN})
-  set_tests_properties(step.${name} PROPERTIES LABELS step)
 endfunction()
 
 include(image/01_reflection/tests.cmake)
