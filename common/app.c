@@ -285,8 +285,8 @@ static int run_frames(bl_app *app)
     bool paused = false, hud = window || c->hud;
     double start = bl_now(), paused_at = 0, paused_total = 0, last = start, frame_ms = 0;
     for (int i = 0; frames == 0 || i < frames; i++) {
+        bl_input in = {0};
         if (window) {
-            bl_input in;
             app->backend->poll(&in);
             bool was_paused = paused;
             if (!handle_keys(app, &in, &paused, &hud))
@@ -312,11 +312,9 @@ static int run_frames(bl_app *app)
         if (hud && !window) /* headless --hud: into the image itself */
             draw_hud(app, c->width, c->height, frame_ms, paused);
         if (window) {
-            bl_input size;
             app->backend->present(app->frame.target_fbo, c->width, c->height);
-            app->backend->poll(&size);
             if (hud)
-                draw_hud(app, size.window_width, size.window_height, frame_ms, paused);
+                draw_hud(app, in.window_width, in.window_height, frame_ms, paused);
             app->backend->swap();
         }
         frame_ms = 1000.0 * (bl_now() - t0);

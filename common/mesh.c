@@ -167,6 +167,8 @@ bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, in
 
 bool bl_mesh_append(bl_mesh_data *dst, const bl_mesh_data *src)
 {
+    if (src->vertex_count == 0)
+        return true; /* nothing to add (and memcpy from NULL is undefined, even for 0 bytes) */
     bl_vertex *v = realloc(dst->vertices, (size_t)(dst->vertex_count + src->vertex_count) * sizeof *v);
     if (!v)
         return false;

@@ -34,9 +34,12 @@ add_test(NAME cli.bad_usage.01_reflection COMMAND Python3::Interpreter ${CMAKE_C
 # Every backend gives the same pixels; frames are deterministic.
 add_test(NAME backends.01_reflection COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:01_reflection> --size 160x120)
 
-# Process start to the first frame written headless at 320x240, under 0.5 s (timed alone).
-add_test(NAME speed.startup.01_reflection COMMAND Python3::Interpreter ${TOOLS}/startup_time.py $<TARGET_FILE:01_reflection> 0.5)
-set_tests_properties(speed.startup.01_reflection PROPERTIES RUN_SERIAL TRUE)
+# Process start to the first frame written headless at 320x240, under 0.5 s (timed alone; not in
+# sanitizer builds, whose instrumentation makes any timing meaningless).
+if(NOT BL_SANITIZE)
+  add_test(NAME speed.startup.01_reflection COMMAND Python3::Interpreter ${TOOLS}/startup_time.py $<TARGET_FILE:01_reflection> 0.5)
+  set_tests_properties(speed.startup.01_reflection PROPERTIES RUN_SERIAL TRUE)
+endif()
 
 # The bench runs and writes its JSON (a smoke test: two frames per method, not a measurement).
 add_test(NAME bench.smoke.01_reflection
