@@ -49,6 +49,7 @@ static struct {
     bl_room room;
     bl_lit lit;
     mirror_plane mirror[MIRROR_COUNT];
+    unsigned scene_parts;     /* room parts of the real scene (the mirrors' own surfaces apart) */
     unsigned reflected_parts[MIRROR_COUNT]; /* room parts each mirror reflects (not its own plane) */
     bl_mesh premirrored[MIRROR_COUNT][BL_ROOM_PART_COUNT];
     GLuint glass;             /* the wall mirror's surface */
@@ -73,15 +74,17 @@ static bool init(const bl_frame *f)
     mirror_plane_through((float[]){0, 1, 0}, (float[]){0, 0, 0}, &state.mirror[FLOOR_MIRROR]);
     mirror_plane_through((float[]){0, 0, 1}, (float[]){0, 0, -4}, &state.mirror[WALL_MIRROR]);
     unsigned all = (1u << BL_ROOM_PART_COUNT) - 1;
+    if (state.hard_case == CASE_CROSSING) /* the logo stands on the floor itself */
+        all &= ~(1u << BL_ROOM_PEDESTAL);
+    state.scene_parts = all & ~((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_OPENING));
     state.reflected_parts[FLOOR_MIRROR] = all & ~(1u << BL_ROOM_FLOOR);
     state.reflected_parts[WALL_MIRROR] = all & ~((1u << BL_ROOM_BACK_WALL) | (1u << BL_ROOM_OPENING));
-    if (state.hard_case == CASE_CROSSING) /* the logo stands on the floor itself */
-        for (int m = 0; m < MIRROR_COUNT; m++)
-            state.reflected_parts[m] &= ~(1u << BL_ROOM_PEDESTAL);
 
-    /* premirrored: every reflected part mirrored once, here, as data. */
+    /* premirrored: every part a mirror reflects, mirrored once, here, as data. */
     for (int m = 0; m < MIRROR_COUNT; m++)
         for (int part = 0; part < BL_ROOM_PART_COUNT; part++) {
+            if (!(state.reflected_parts[m] & (1u << part)))
+                continue;
             bl_mesh_data mirrored = mirror_mesh(&state.room.data[part], &state.mirror[m]);
             state.premirrored[m][part] = bl_mesh_upload(&mirrored, false);
             bl_mesh_data_free(&mirrored);
@@ -174,8 +177,7 @@ static void draw_pass(int pass, const bl_frame *f)
     case PASS_SCENE:
         bl_lit_begin(&state.lit, (float *)f->camera->view_projection, f->light);
         for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
-            if (part != BL_ROOM_FLOOR && part != BL_ROOM_OPENING &&
-                (part != BL_ROOM_PEDESTAL || state.hard_case != CASE_CROSSING))
+            if (state.scene_parts & (1u << part))
                 draw_room_part(&room->mesh[part], part, model_of(part));
         break;
     }

@@ -45,7 +45,7 @@ bool bl_hud_init(void)
 /* Quads of one text, scaled and placed; returns the number of quads. */
 static int layout_text(float x, float y, float scale, const char *text)
 {
-    int quads = stb_easy_font_print(0, 0, (char *)text, NULL, hud.quads, sizeof hud.quads) ;
+    int quads = stb_easy_font_print(0, 0, (char *)text, NULL, hud.quads, sizeof hud.quads);
     if (quads > QUAD_CAPACITY)
         quads = QUAD_CAPACITY;
     for (int q = 0; q < quads; q++)

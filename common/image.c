@@ -100,15 +100,24 @@ static bool is_png(const char *path)
     return n > 4 && strcasecmp(path + n - 4, ".png") == 0;
 }
 
+typedef struct png_sink {
+    bl_text bytes;
+    bool failed; /* out of memory: the write fails rather than leaving a truncated file */
+} png_sink;
+
 static void append_bytes(void *context, void *data, int size)
 {
-    bl_text *t = context;
-    bl_text_printf(t, "%s", ""); /* makes sure a buffer exists */
-    if (t->length + (size_t)size + 1 > t->capacity) {
-        size_t cap = 2 * t->capacity + (size_t)size + 1;
+    png_sink *sink = context;
+    bl_text *t = &sink->bytes;
+    if (sink->failed)
+        return;
+    if (t->length + (size_t)size > t->capacity) {
+        size_t cap = 2 * t->capacity + (size_t)size;
         char *d = realloc(t->data, cap);
-        if (!d)
+        if (!d) {
+            sink->failed = true;
             return;
+        }
         t->data = d, t->capacity = cap;
     }
     memcpy(t->data + t->length, data, (size_t)size);
@@ -128,18 +137,16 @@ static bool write_png(const char *path, const bl_image *img, char *err, size_t e
         v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; /* NaN becomes 0 too */
         bytes[i] = (unsigned char)lrintf(v * 255.0f);
     }
-    bl_text encoded = {0};
+    png_sink sink = {0};
     stbi_write_png_compression_level = 6;
-    bool ok = stbi_write_png_to_func(append_bytes, &encoded, img->width, img->height, img->channels, bytes,
-                                     img->width * img->channels) != 0 && encoded.data;
+    bool ok = stbi_write_png_to_func(append_bytes, &sink, img->width, img->height, img->channels, bytes,
+                                     img->width * img->channels) != 0 && !sink.failed && sink.bytes.data;
     free(bytes);
-    if (!ok) {
-        snprintf(err, errlen, "%s: cannot encode PNG", path);
-        bl_text_free(&encoded);
-        return false;
-    }
-    ok = bl_write_file(path, encoded.data, encoded.length, err, errlen);
-    bl_text_free(&encoded);
+    if (!ok)
+        snprintf(err, errlen, "%s: cannot encode PNG (out of memory)", path);
+    else
+        ok = bl_write_file(path, sink.bytes.data, sink.bytes.length, err, errlen);
+    bl_text_free(&sink.bytes);
     return ok;
 }
 

@@ -136,27 +136,10 @@ static bool is_float_format(const std::string &path)
     return ext == "exr" || ext == "hdr" || ext == "pfm";
 }
 
+// The path itself was checked by bl_check_output_file (files.c); here only the format.
 extern "C" bool bl_oiio_check_output(const char *path, char *err, size_t errlen)
 {
     std::string p(path);
-    if (p.empty()) {
-        set_error(err, errlen, "empty output path");
-        return false;
-    }
-    struct stat st;
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
-        set_error(err, errlen, p + ": exists and is not a regular file");
-        return false;
-    }
-    std::string dir = directory_of(p);
-    if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
-        set_error(err, errlen, p + ": directory " + dir + " does not exist");
-        return false;
-    }
-    if (access(dir.c_str(), W_OK) != 0) {
-        set_error(err, errlen, p + ": directory " + dir + " is not writable");
-        return false;
-    }
     auto out = ImageOutput::create(p);
     if (!out) {
         set_error(err, errlen, p + ": no image format for this file name (use .png, .exr, ...)");

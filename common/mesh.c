@@ -122,7 +122,7 @@ bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, in
     if (!m.vertex_count)
         return m;
     /* A frame carried along the curve by parallel transport: no twist, no Frenet flips. */
-    vec3 normal = {0, 1, 0}, first_normal;
+    vec3 normal = {0, 1, 0};
     for (int i = 0; i <= segments; i++) {
         float a = 2.0f * GLM_PIf * (float)i / (float)segments, da = 1e-3f;
         vec3 c, c1, tangent, binormal;
@@ -134,8 +134,6 @@ bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, in
         glm_vec3_scale(tangent, glm_vec3_dot(normal, tangent), proj);
         glm_vec3_sub(normal, proj, normal);
         glm_vec3_normalize(normal);
-        if (i == 0)
-            glm_vec3_copy(normal, first_normal);
         glm_vec3_cross(tangent, normal, binormal);
         for (int j = 0; j <= sides; j++) {
             float b = 2.0f * GLM_PIf * (float)j / (float)sides;
@@ -150,7 +148,7 @@ bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, in
             vx->texcoord[1] = (float)j / (float)sides;
         }
     }
-    (void)first_normal; /* the seam's small frame mismatch is hidden by the texture's period */
+    /* The frame does not quite close at the seam; the texture's period along s hides it. */
     /* Rows are segments (along the tangent T), columns sides (n turning from N to T x N):
      * (a, d, c) and (a, b, d) face outwards, since (dn/db) x T = n. */
     for (int i = 0; i < segments; i++)

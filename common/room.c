@@ -28,49 +28,42 @@ static void box(bl_mesh_data *dst, float x0, float y0, float z0, float x1, float
     bl_mesh_data_free(&part);
 }
 
-static GLuint texture_of(void (*fill)(bl_pixels *, const void *), const void *arg)
+static GLuint texture_of(void (*fill)(bl_pixels *))
 {
     bl_pixels p = bl_pixels_new(128, 128);
-    fill(&p, arg);
+    fill(&p);
     GLuint t = bl_texture_from_pixels(&p, GL_REPEAT);
     bl_pixels_free(&p);
     return t;
 }
 
-static void fill_floor(bl_pixels *p, const void *arg)
+static void fill_floor(bl_pixels *p)
 {
-    (void)arg;
     bl_fill_tiles(p, 2, (float[]){0.86f, 0.84f, 0.80f, 1}, (float[]){0.45f, 0.42f, 0.40f, 1},
                   (float[]){0.25f, 0.24f, 0.23f, 1}, 3);
 }
-static void fill_wall(bl_pixels *p, const void *arg)
+static void fill_wall(bl_pixels *p)
 {
-    (void)arg;
     bl_fill_noise(p, (float[]){0.72f, 0.62f, 0.50f, 1}, 0.08f, 8, 5);
 }
-static void fill_ceiling(bl_pixels *p, const void *arg)
+static void fill_ceiling(bl_pixels *p)
 {
-    (void)arg;
     bl_fill_noise(p, (float[]){0.82f, 0.82f, 0.80f, 1}, 0.05f, 4, 9);
 }
-static void fill_frame(bl_pixels *p, const void *arg)
+static void fill_frame(bl_pixels *p)
 {
-    (void)arg;
     bl_fill_marble(p, (float[]){0.30f, 0.18f, 0.10f, 1}, (float[]){0.55f, 0.36f, 0.20f, 1}, 2, 11);
 }
-static void fill_pedestal(bl_pixels *p, const void *arg)
+static void fill_pedestal(bl_pixels *p)
 {
-    (void)arg;
     bl_fill_marble(p, (float[]){0.15f, 0.22f, 0.28f, 1}, (float[]){0.65f, 0.70f, 0.72f, 1}, 2, 17);
 }
-static void fill_logo(bl_pixels *p, const void *arg)
+static void fill_logo(bl_pixels *p)
 {
-    (void)arg;
     bl_fill_stripes(p, 4, (float[]){0.85f, 0.15f, 0.10f, 1}, (float[]){0.95f, 0.80f, 0.25f, 1});
 }
-static void fill_opening(bl_pixels *p, const void *arg)
+static void fill_opening(bl_pixels *p)
 {
-    (void)arg;
     bl_fill_noise(p, (float[]){0.70f, 0.75f, 0.80f, 1}, 0.04f, 2, 23);
 }
 
@@ -104,13 +97,13 @@ bool bl_room_init(bl_room *room, const bl_room_config *config)
     room->data[BL_ROOM_LOGO] = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, 240, 16);
     room->logo_centre[0] = 0, room->logo_centre[1] = config->logo_height, room->logo_centre[2] = 0;
 
-    void (*fills[BL_ROOM_PART_COUNT])(bl_pixels *, const void *) = {
+    void (*fills[BL_ROOM_PART_COUNT])(bl_pixels *) = {
         fill_floor, fill_ceiling, fill_wall, fill_wall, fill_opening, fill_frame, fill_pedestal, fill_logo};
     for (int i = 0; i < BL_ROOM_PART_COUNT; i++) {
         if (room->data[i].vertex_count == 0 && !(i == BL_ROOM_BACK_WALL || i == BL_ROOM_FRAME))
             return false; /* out of memory */
         room->mesh[i] = bl_mesh_upload(&room->data[i], false);
-        room->texture[i] = texture_of(fills[i], NULL);
+        room->texture[i] = texture_of(fills[i]);
     }
     return true;
 }

@@ -66,7 +66,6 @@ GLuint bl_texture_solid(const float rgba[4])
 /* Tileable turbulence: stb_perlin wraps at the given period. */
 static float turbulence(float x, float y, float z, int period, int seed)
 {
-    (void)seed;
     float sum = 0, amp = 1, freq = 1;
     for (int o = 0; o < 5; o++) {
         int w = period * (int)freq;
