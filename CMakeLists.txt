@@ -52,6 +52,7 @@ endfunction()
 add_subdirectory(common)
 # Samples are added as they are implemented (the folders of DESIGN.md section 1 exist from the start).
 add_subdirectory(01_reflection)
+add_subdirectory(02_fresnel_water)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -2,6 +2,9 @@
 #include "app_internal.h"
 
 #include <math.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -323,8 +326,23 @@ static int run_frames(bl_app *app)
     return 0;
 }
 
+/* glibc serves blocks over its mmap threshold (128 KiB until a big block is freed) with fresh
+ * mappings, and gives them back on free: a software rasteriser that allocates its frame's bins
+ * anew each frame then pays page faults and zeroing on every frame, about a third of the frame
+ * time of llvmpipe at 1280x720 here, and any big free (an image compared) raises the threshold and
+ * speeds up whatever runs after it. Fixed thresholds make every frame, and every method in a
+ * bench, pay the same. */
+static void keep_frame_memory(void)
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 128 << 20);
+#endif
+}
+
 int bl_run(const bl_sample *s, int argc, char **argv)
 {
+    keep_frame_memory();
     bl_app app = {.sample = s};
     char err[512];
     bl_cli_status st = bl_cli_parse(s, argc, argv, &app.cli, err, sizeof err);

@@ -34,6 +34,16 @@ typedef struct bl_option {
     const char *const *choices; /* NULL-terminated, for CHOICE */
 } bl_option;
 
+/* A bench sweep: with --method all, the bench also times one method at each value of one of the
+ * sample's INT options (its update() sees the changed value and rebuilds what depends on it). */
+enum { BL_MAX_SWEEP = 8 };
+typedef struct bl_sweep {
+    const char *option; /* the option's name, "--grid" */
+    int method;
+    int values[BL_MAX_SWEEP];
+    int count;
+} bl_sweep;
+
 typedef struct bl_frame {
     int index;             /* frame number, from 0 */
     double time, dt;       /* animation time in seconds */
@@ -52,6 +62,7 @@ typedef struct bl_sample {
     int method_count;
     const bl_option *options;
     int option_count;
+    const bl_sweep *bench_sweep; /* or NULL */
     float eye[3], look[3]; /* default camera */
     bool has_light;
     float light[3];        /* default light position, if has_light */

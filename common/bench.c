@@ -12,6 +12,8 @@
 
 typedef struct method_result {
     int method, frames;
+    int sweep_value;   /* the swept option's value, for a sweep row */
+    bool swept;
     double min_ms, median_ms, p95_ms;
     double gpu_ms[BL_MAX_PASSES];
     unsigned long long samples[BL_MAX_PASSES];
@@ -117,6 +119,26 @@ static bool time_method(bl_app *app, int method, const bl_image *reference, meth
     return bl_gl_check(app->sample->name);
 }
 
+/* The value of the option the sample's sweep names, or NULL without a sweep. */
+static int *sweep_option(const bl_sample *s)
+{
+    if (!s->bench_sweep)
+        return NULL;
+    for (int i = 0; i < s->option_count; i++)
+        if (s->options[i].type == BL_OPTION_INT && strcmp(s->options[i].name, s->bench_sweep->option) == 0)
+            return s->options[i].value;
+    return NULL;
+}
+
+/* "vertex_fresnel" or, for a sweep row, "vertex_fresnel --grid 16". */
+static const char *label(const bl_sample *s, const method_result *r, char *buf, size_t len)
+{
+    if (!r->swept)
+        return s->methods[r->method].name;
+    snprintf(buf, len, "%s %s %d", s->methods[r->method].name, s->bench_sweep->option, r->sweep_value);
+    return buf;
+}
+
 static void json_number(bl_text *t, double v)
 {
     if (isfinite(v))
@@ -138,8 +160,11 @@ static void write_reports(bl_app *app, const method_result *res, int count, int 
         for (int i = 0; i < count; i++) {
             const method_result *r = &res[i];
             bl_method_passes(s, r->method, passes);
-            bl_text_printf(&j, "  {\"method\": \"%s\", \"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"median\": %.4f, \"p95\": %.4f},\n   \"passes\": [",
-                           s->methods[r->method].name, r->frames, r->min_ms, r->median_ms, r->p95_ms);
+            bl_text_printf(&j, "  {\"method\": \"%s\", ", s->methods[r->method].name);
+            if (r->swept)
+                bl_text_printf(&j, "\"sweep\": {\"option\": \"%s\", \"value\": %d}, ", s->bench_sweep->option, r->sweep_value);
+            bl_text_printf(&j, "\"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"median\": %.4f, \"p95\": %.4f},\n   \"passes\": [",
+                           r->frames, r->min_ms, r->median_ms, r->p95_ms);
             for (int k = 0; k < r->pass_count; k++)
                 bl_text_printf(&j, "%s{\"name\": \"%s\", \"gpu_ms\": %.4f, \"samples\": %llu}", k ? ", " : "",
                                s->passes[passes[k]].name, r->gpu_ms[k], r->samples[k]);
@@ -168,12 +193,15 @@ static void write_reports(bl_app *app, const method_result *res, int count, int 
     }
     if (app->cli.bench_csv) {
         bl_text t = {0};
-        bl_text_printf(&t, "sample,method,pass,frames,frame_ms_min,frame_ms_median,frame_ms_p95,gpu_ms,samples,against,rmse,psnr,max_abs,pct_over_1lsb\n");
+        bl_text_printf(&t, "sample,method,sweep,pass,frames,frame_ms_min,frame_ms_median,frame_ms_p95,gpu_ms,samples,against,rmse,psnr,max_abs,pct_over_1lsb\n");
         for (int i = 0; i < count; i++) {
             const method_result *r = &res[i];
             bl_method_passes(s, r->method, passes);
             for (int k = -1; k < r->pass_count; k++) {
-                bl_text_printf(&t, "%s,%s,%s,%d,%.4f,%.4f,%.4f,", s->name, s->methods[r->method].name,
+                char sweep[64] = "";
+                if (r->swept)
+                    snprintf(sweep, sizeof sweep, "%s=%d", s->bench_sweep->option, r->sweep_value);
+                bl_text_printf(&t, "%s,%s,%s,%s,%d,%.4f,%.4f,%.4f,", s->name, s->methods[r->method].name, sweep,
                                k < 0 ? "" : s->passes[passes[k]].name, r->frames, r->min_ms, r->median_ms, r->p95_ms);
                 if (k < 0)
                     bl_text_printf(&t, ",,");
@@ -200,7 +228,7 @@ int bl_bench_run(bl_app *app)
     int reference = reference_method(s);
     int first = app->cli.method >= 0 ? app->cli.method : 0;
     int count = app->cli.method >= 0 ? 1 : s->method_count;
-    method_result res[BL_MAX_METHODS] = {0};
+    method_result res[BL_MAX_METHODS + BL_MAX_SWEEP] = {0};
     bl_image ref = {0};
     /* Every method renders the same frame (the first frame's time), so errors compare like with like. */
     app->frame.index = 0;
@@ -213,10 +241,24 @@ int bl_bench_run(bl_app *app)
             bl_image_free(&ref);
             return 1;
         }
+    int *swept = app->cli.method < 0 ? sweep_option(s) : NULL;
+    if (swept) {
+        const bl_sweep *sw = s->bench_sweep;
+        int saved = *swept;
+        for (int v = 0; v < sw->count; v++, count++) {
+            *swept = sw->values[v];
+            res[count].swept = true, res[count].sweep_value = sw->values[v];
+            if (!time_method(app, sw->method, ref.pixels ? &ref : NULL, &res[count])) {
+                bl_image_free(&ref);
+                return 1;
+            }
+        }
+        *swept = saved;
+    }
     bl_image_free(&ref);
 
     printf("%s  %dx%d  %s\n", s->name, app->cli.width, app->cli.height, app->backend->describe());
-    printf("%-14s %7s %9s %9s %9s %8s %9s   %-26s\n", "method", "frames", "min ms", "median", "p95", "fps",
+    printf("%-24s %7s %9s %9s %9s %8s %9s   %-26s\n", "method", "frames", "min ms", "median", "p95", "fps",
            "Mpix/s", "error vs reference");
     for (int i = 0; i < count; i++) {
         const method_result *r = &res[i];
@@ -226,7 +268,8 @@ int bl_bench_run(bl_app *app)
         else if (r->has_error)
             snprintf(error, sizeof error, "psnr %.2f rmse %.5f max %.4f >1lsb %.3f%%", r->error.psnr,
                      r->error.rmse, r->error.max_abs, r->error.pct_over_1lsb);
-        printf("%-14s %7d %9.3f %9.3f %9.3f %8.1f %9.1f   %s\n", s->methods[r->method].name, r->frames,
+        char name[96];
+        printf("%-24s %7d %9.3f %9.3f %9.3f %8.1f %9.1f   %s\n", label(s, r, name, sizeof name), r->frames,
                r->min_ms, r->median_ms, r->p95_ms, 1000.0 / r->median_ms,
                (double)app->cli.width * app->cli.height / (1000.0 * r->median_ms), error);
         int passes[BL_MAX_PASSES];

@@ -87,7 +87,13 @@ bl_mesh_data bl_mesh_box(const float lo[3], const float hi[3], unsigned skip)
 
 bl_mesh_data bl_mesh_sphere(const float centre[3], float radius, int slices, int stacks)
 {
-    slices = slices < 3 ? 3 : slices, stacks = stacks < 2 ? 2 : stacks;
+    return bl_mesh_sphere_band(centre, radius, slices, stacks, -90.0f, 90.0f);
+}
+
+bl_mesh_data bl_mesh_sphere_band(const float centre[3], float radius, int slices, int stacks,
+                                 float latitude0, float latitude1)
+{
+    slices = slices < 3 ? 3 : slices, stacks = stacks < 1 ? 1 : stacks;
     bl_mesh_data m = mesh_new((slices + 1) * (stacks + 1), slices * stacks * 6);
     if (!m.vertex_count)
         return m;
@@ -95,7 +101,7 @@ bl_mesh_data bl_mesh_sphere(const float centre[3], float radius, int slices, int
         for (int i = 0; i <= slices; i++) {
             bl_vertex *vx = &m.vertices[j * (slices + 1) + i];
             float s = (float)i / (float)slices, t = (float)j / (float)stacks;
-            float phi = 2.0f * GLM_PIf * s, theta = GLM_PIf * (t - 0.5f);
+            float phi = 2.0f * GLM_PIf * s, theta = glm_rad(latitude0 + (latitude1 - latitude0) * t);
             vec3 n = {cosf(theta) * cosf(phi), sinf(theta), -cosf(theta) * sinf(phi)};
             glm_vec3_copy(n, vx->normal);
             for (int k = 0; k < 3; k++)
@@ -227,6 +233,15 @@ void bl_mesh_reverse_winding(bl_mesh_data *m)
         m->indices[i + 1] = m->indices[i + 2];
         m->indices[i + 2] = t;
     }
+}
+
+void bl_mesh_turn_inside_out(bl_mesh_data *m)
+{
+    bl_mesh_reverse_winding(m);
+    for (int i = 0; i < m->vertex_count; i++)
+        for (int k = 0; k < 3; k++)
+            m->vertices[i].normal[k] = -m->vertices[i].normal[k];
+    bl_mesh_compute_tangents(m);
 }
 
 void bl_mesh_set_color(bl_mesh_data *m, const float rgba[4])

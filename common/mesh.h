@@ -36,6 +36,9 @@ bl_mesh_data bl_mesh_grid(const float origin[3], const float u[3], const float v
 enum { BL_BOX_POS_X = 1, BL_BOX_NEG_X = 2, BL_BOX_POS_Y = 4, BL_BOX_NEG_Y = 8, BL_BOX_POS_Z = 16, BL_BOX_NEG_Z = 32 };
 bl_mesh_data bl_mesh_box(const float lo[3], const float hi[3], unsigned skip);
 bl_mesh_data bl_mesh_sphere(const float centre[3], float radius, int slices, int stacks);
+/* The part of that sphere between two latitudes in degrees (-90 the south pole): a bowl, a dome. */
+bl_mesh_data bl_mesh_sphere_band(const float centre[3], float radius, int slices, int stacks,
+                                 float latitude0, float latitude1);
 /* A (p, q) torus knot of radius R swept by a tube of radius r. */
 bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, int sides);
 
@@ -46,6 +49,8 @@ void bl_mesh_data_free(bl_mesh_data *m);
 void bl_mesh_transform(bl_mesh_data *m, const float matrix[16]);
 /* Swaps two indices of every triangle: what is front becomes back. */
 void bl_mesh_reverse_winding(bl_mesh_data *m);
+/* Faces inwards what faced outwards: winding reversed, normals negated, tangents rebuilt. */
+void bl_mesh_turn_inside_out(bl_mesh_data *m);
 void bl_mesh_set_color(bl_mesh_data *m, const float rgba[4]);
 /* Tangents from texture coordinates; a degenerate frame (zero-area or collinear texcoords) falls
  * back to an orthonormal basis around the normal, never NaN. */

@@ -8,6 +8,10 @@ add_executable(test_mirror unit/test_mirror.c ${PROJECT_SOURCE_DIR}/01_reflectio
 target_include_directories(test_mirror PRIVATE ${PROJECT_SOURCE_DIR}/01_reflection)
 target_link_libraries(test_mirror PRIVATE blcommon)
 add_test(NAME unit.mirror COMMAND test_mirror)
+add_executable(test_fresnel unit/test_fresnel.c ${PROJECT_SOURCE_DIR}/02_fresnel_water/fresnel.c)
+target_include_directories(test_fresnel PRIVATE ${PROJECT_SOURCE_DIR}/02_fresnel_water)
+target_link_libraries(test_fresnel PRIVATE m)
+add_test(NAME unit.fresnel COMMAND test_fresnel)
 add_executable(test_mesh unit/test_mesh.c)
 target_link_libraries(test_mesh PRIVATE blcommon)
 add_test(NAME unit.mesh COMMAND test_mesh)
@@ -27,9 +31,19 @@ function(bl_step_test name sample)
 endfunction()
 
 include(image/01_reflection/tests.cmake)
+include(image/02_fresnel_water/tests.cmake)
 
 # The command line, for every sample built (each case: exit status, one stderr line, no file).
-add_test(NAME cli.bad_usage.01_reflection COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_usage.py $<TARGET_FILE:01_reflection>)
+# bl_bad_usage_test(sample ["STATUS ARGS..."]...): the common cases plus the sample's own.
+function(bl_bad_usage_test sample)
+  set(cases)
+  foreach(c ${ARGN})
+    list(APPEND cases --case ${c})
+  endforeach()
+  add_test(NAME cli.bad_usage.${sample} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_usage.py $<TARGET_FILE:${sample}> ${cases})
+endfunction()
+bl_bad_usage_test(01_reflection "2 --hard-case sideways" "2 --method depth --pass mask")
+bl_bad_usage_test(02_fresnel_water "2 --grid 0" "2 --grid 1025" "2 --grid 1.5" "2 --grid x" "2 --grid")
 
 # Every backend gives the same pixels; frames are deterministic.
 add_test(NAME backends.01_reflection COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:01_reflection> --size 160x120)

@@ -1,14 +1,24 @@
 #!/usr/bin/env python3
 """Bad usage: every case exits with its status (2 usage, 1 run time), prints exactly one line on
-stderr, creates no output file and leaves an existing one untouched."""
+stderr, creates no output file and leaves an existing one untouched.
+
+  bad_usage.py EXE [--case "STATUS ARG ..."]...   (the sample's own cases, beside the common ones)"""
 import os
+import shlex
 import subprocess
 import sys
 import tempfile
 
 
 def main():
-    exe = sys.argv[1]
+    exe, extra = sys.argv[1], []
+    rest = sys.argv[2:]
+    while rest:
+        if rest[0] != "--case" or len(rest) < 2:
+            sys.exit("usage: bad_usage.py EXE [--case 'STATUS ARG ...']...")
+        status, *args = shlex.split(rest[1])
+        extra.append((int(status), args))
+        rest = rest[2:]
     tmp = tempfile.mkdtemp(prefix="bl-usage-")
     out = os.path.join(tmp, "out.png")
     keep = os.path.join(tmp, "keep.png")
@@ -38,9 +48,7 @@ def main():
         (2, ["--pass", "nosuch"]),
         (2, ["--pass", "0"]),
         (2, ["--pass", "99"]),
-        (2, ["--method", "depth", "--pass", "mask"]),
         (2, ["--backend", "vulkan"]),
-        (2, ["--hard-case", "sideways"]),
         (2, ["--size", "64x64", "--size", "32x32"]),
         (2, ["--bench-frames", "3"]),
         (2, ["--headless=yes"]),
@@ -53,6 +61,7 @@ def main():
         (1, ["--compare", os.path.join(tmp, "missing.png")]),
         (1, ["--compare", corrupt]),
         (1, ["--compare", tmp]),
+        *extra,
     ]
     failures = 0
     for want, args in cases:

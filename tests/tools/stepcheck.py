@@ -114,7 +114,13 @@ def main():
         prev, prev_tolerance = total, 1e-6
     if a.final and not failures:
         final = pixels(read_image(a.final))
-        diff = sum(1 for x, y in zip(final, prev) if max(abs(u - v) for u, v in zip(x, y)) > 1e-6)
+        if not clamp and a.final.lower().endswith(".png"):
+            # A float target written as an 8-bit PNG: clamped, then rounded to the nearest 1/255.
+            prev = [tuple(min(1.0, max(0.0, v)) for v in px) for px in prev]
+            limit = 0.5 / 255 + 1e-6
+        else:
+            limit = 1e-6
+        diff = sum(1 for x, y in zip(final, prev) if max(abs(u - v) for u, v in zip(x, y)) > limit)
         if diff:
             failures.append(f"the last total differs from {a.final} in {diff} pixels")
     for f in failures:

@@ -1,0 +1,142 @@
+/* 02_fresnel_water: the room reflected in a bowl of water, the reflection as bright as Fresnel's
+ * law says, and the bowl's inside seen through the water, raised to its apparent depth.
+ *
+ *   pass 1 reflection  the room from the reflected view (a second channel on the same viewport):
+ *                      mirrored through the water plane, winding reversed, clipped at the water
+ *   pass 2 water       the water plane in black, per-vertex alpha 1 - F from the eye's angle of
+ *                      incidence, recomputed on the CPU every frame: leaves F times the reflection
+ *   pass 3 refraction  the bowl's inside scaled to 1/n of its depth, added on top (not dimmed by
+ *                      the reflection term, as in the original)
+ *   pass 4 scene       the room and the bowl's outside, which cover the reflection elsewhere
+ *
+ * The reference computes exact Fresnel per pixel and weights the refraction by 1 - F, which pass 2
+ * leaves in the framebuffer's alpha for pass 3's GL_DST_ALPHA, in a float target. */
+#include <cglm/cglm.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "app.h"
+#include "room.h"
+#include "water.h"
+
+enum { PASS_REFLECTION, PASS_WATER, PASS_REFRACTION, PASS_SCENE };
+enum { METHOD_VERTEX_FRESNEL, METHOD_VERTEX_SCHLICK, METHOD_PIXEL_SCHLICK, METHOD_REFERENCE };
+
+static const bl_pass_info passes[] = {
+    [PASS_REFLECTION] = {"reflection", "the room from the reflected view, clipped at the water, winding reversed"},
+    [PASS_WATER] = {"water", "black water plane, alpha 1 - F per vertex: F times the reflection"},
+    [PASS_REFRACTION] = {"refraction", "the bowl's inside at its apparent depth (scaled by 1/n), added"},
+    [PASS_SCENE] = {"scene", "the room and the bowl's outside: cover the reflection elsewhere"},
+};
+
+static const bl_method_info methods[] = {
+    [METHOD_VERTEX_FRESNEL] = {"vertex_fresnel", "exact Fresnel per vertex on the CPU, every frame"},
+    [METHOD_VERTEX_SCHLICK] = {"vertex_schlick", "Schlick's approximation per vertex on the CPU"},
+    [METHOD_PIXEL_SCHLICK] = {"pixel_schlick", "the modern way: Schlick per pixel in the shader"},
+    [METHOD_REFERENCE] = {"reference", "exact Fresnel per pixel, F * reflection + (1 - F) * refraction, float",
+                          .reference = true, .target_format = GL_RGBA32F},
+};
+static const water_fresnel fresnel_of[] = {WATER_VERTEX_EXACT, WATER_VERTEX_SCHLICK, WATER_PIXEL_SCHLICK, WATER_PIXEL_EXACT};
+
+static struct {
+    int grid;          /* --grid: the water surface is grid x grid quads */
+    bl_room room;
+    bl_lit lit;
+    water water;
+    water_channel main, reflected;
+    mat4 logo_model;
+} state = {.grid = 8};
+
+static const bl_option options[] = {
+    {"--grid", "N", "the water surface is N x N quads (default 8)", BL_OPTION_INT, &state.grid, 1, 1024, NULL},
+};
+
+static bool init(const bl_frame *f)
+{
+    (void)f;
+    bl_room_config room = bl_room_default_config();
+    water_config water = water_default_config();
+    water.grid = state.grid;
+    return bl_room_init(&state.room, &room) && bl_lit_init(&state.lit) && water_init(&state.water, &water);
+}
+
+static void update(const bl_frame *f)
+{
+    /* The bench's grid sweep changes --grid between runs: rebuild the surface when it does. */
+    if (state.grid != state.water.config.grid && !water_set_grid(&state.water, state.grid)) {
+        fprintf(stderr, "02_fresnel_water: out of memory for a %d x %d grid, keeping %d\n", state.grid,
+                state.grid, state.water.config.grid);
+        state.grid = state.water.config.grid;
+    }
+    glm_translate_make(state.logo_model, state.room.logo_centre);
+    glm_rotate_y(state.logo_model, 0.4f * (float)f->time, state.logo_model);
+
+    glm_mat4_copy((vec4 *)f->camera->view_projection, state.main.view_projection);
+    memcpy(state.main.eye, f->camera->eye, sizeof state.main.eye);
+    memcpy(state.main.viewport, (int[]){0, 0, f->width, f->height}, sizeof state.main.viewport);
+    water_reflection_channel(&state.water, &state.main, &state.reflected);
+    if (fresnel_of[f->method] == WATER_VERTEX_EXACT || fresnel_of[f->method] == WATER_VERTEX_SCHLICK)
+        water_update_alpha(&state.water, state.main.eye, fresnel_of[f->method]); /* the CPU's per-frame work */
+}
+
+static void draw_room(unsigned skip)
+{
+    for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
+        if (!(skip & (1u << part)))
+            bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part],
+                        part == BL_ROOM_LOGO ? (float *)state.logo_model : NULL, NULL, 1.0f);
+}
+
+static void draw_pass(int pass, const bl_frame *f)
+{
+    water *w = &state.water;
+    bool above = water_seen_from_above(w, state.main.eye); /* from below: no reflection, no refraction */
+    switch (pass) {
+    case PASS_REFLECTION:
+        if (!above)
+            return;
+        water_begin_reflection(w, &state.reflected, &state.lit, f->light);
+        draw_room((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL)); /* wholly under the water */
+        water_draw_reflected_bowl(w, &state.lit);
+        water_end_reflection();
+        break;
+    case PASS_WATER:
+        if (above)
+            water_draw_surface(w, &state.main, fresnel_of[f->method], f->method == METHOD_REFERENCE);
+        break;
+    case PASS_REFRACTION:
+        if (above)
+            water_draw_refraction(w, &state.main, &state.lit, f->light, f->method == METHOD_REFERENCE);
+        break;
+    case PASS_SCENE:
+        bl_lit_begin(&state.lit, (float *)state.main.view_projection, f->light);
+        draw_room(0);
+        water_draw_bowl(w, &state.lit, state.main.eye);
+        break;
+    }
+}
+
+static void cleanup(void)
+{
+    water_cleanup(&state.water);
+    bl_lit_cleanup(&state.lit);
+    bl_room_cleanup(&state.room);
+}
+
+int main(int argc, char **argv)
+{
+    static const bl_sweep grid_sweep = {"--grid", METHOD_VERTEX_FRESNEL, {2, 4, 8, 16, 32, 64}, 6};
+    static const bl_sample sample = {
+        .name = "02_fresnel_water",
+        .summary = "water that reflects by Fresnel's law, per vertex, with the bowl seen refracted",
+        .passes = passes, .pass_count = 4,
+        .methods = methods, .method_count = 4,
+        .options = options, .option_count = 1,
+        .bench_sweep = &grid_sweep,
+        .eye = {2.45f, 1.4f, 2.45f}, .look = {0.2f, 0.75f, 0.2f},
+        .has_light = true, .light = {1.5f, 2.6f, 1.2f},
+        .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
+        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+    };
+    return bl_run(&sample, argc, argv);
+}

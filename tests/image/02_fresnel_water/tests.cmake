@@ -1,0 +1,31 @@
+# 02_fresnel_water image tests: 256x144 frames against the goldens beside this file (from Mesa
+# llvmpipe on Debian 12, bit for bit; thresholds as for 01: -fail 2/255 on at most 0.2 % of the
+# pixels for another rasteriser's rounding, -hardfail 0.25 for any real change).
+set(args --size 256x144 --time 1.0)
+foreach(method vertex_fresnel vertex_schlick pixel_schlick reference)
+  bl_image_test(02_fresnel_water.${method} 02_fresnel_water 02_fresnel_water/${method}.png 0.008 0.2 0.25 ${args} --method ${method})
+endforeach()
+# Grazing, where F climbs fastest and the coarse grid's interpolation shows; and from below the water.
+set(grazing --eye 2.6,0.95,2.6 --look 0.6,0.8,0.6)
+bl_image_test(02_fresnel_water.grazing_grid2 02_fresnel_water 02_fresnel_water/grazing_grid2.png 0.008 0.2 0.25 ${args} ${grazing} --grid 2)
+bl_image_test(02_fresnel_water.grazing_reference 02_fresnel_water 02_fresnel_water/grazing_reference.png 0.008 0.2 0.25 ${args} ${grazing} --method reference)
+bl_image_test(02_fresnel_water.eye_below 02_fresnel_water 02_fresnel_water/eye_below.png 0.008 0.2 0.25 ${args} --eye 2.4,0.5,2.4 --look 1.25,0.6,1.25)
+
+add_test(NAME image.02_fresnel_water.hard_cases COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../water_cases.py $<TARGET_FILE:02_fresnel_water>)
+
+# The step-through check on every method: the water pass alpha-blended, the refraction added
+# (weighted by the destination's alpha in the reference).
+foreach(method vertex_fresnel vertex_schlick pixel_schlick)
+  bl_step_test(02_fresnel_water.${method} 02_fresnel_water --expect-passes 4
+               --expect-blend water=add:src_alpha:one_minus_src_alpha --expect-blend refraction=add:one:one
+               -- --size 128x72 --method ${method})
+endforeach()
+bl_step_test(02_fresnel_water.reference 02_fresnel_water --expect-passes 4
+             --expect-blend water=add:src_alpha:one_minus_src_alpha --expect-blend refraction=add:dst_alpha:one
+             -- --size 128x72 --method reference)
+
+# The bench writes every method and the grid sweep, each compared with the reference.
+add_test(NAME bench.smoke.02_fresnel_water
+  COMMAND sh -c "\"$0\" --headless --size 64x36 --bench --method all --bench-warmup 0 --bench-frames 2 --bench-json '${TEST_OUT}/bench-02.json' && \
+                 '${Python3_EXECUTABLE}' -c 'import json,sys; m=json.load(open(sys.argv[1]))[\"methods\"]; s=[x[\"sweep\"][\"value\"] for x in m if \"sweep\" in x]; assert len(m)==10 and s==[2,4,8,16,32,64] and all(x[\"error\"][\"against\"]==\"reference\" for x in m), m; print(\"bench json ok\")' '${TEST_OUT}/bench-02.json'"
+          $<TARGET_FILE:02_fresnel_water>)
