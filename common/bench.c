@@ -36,8 +36,20 @@ static int reference_method(const bl_sample *s)
     return -1;
 }
 
+/* --pass NAME with --method all: each method stops after its pass of that name. */
+static void stop_for(bl_app *app, int method)
+{
+    if (!app->cli.stop_pass_name)
+        return;
+    int passes[BL_MAX_PASSES], n = bl_method_passes(app->sample, method, passes);
+    for (int k = 0; k < n; k++)
+        if (!strcmp(app->sample->passes[passes[k]].name, app->cli.stop_pass_name))
+            app->stop = k;
+}
+
 static bool render_still(bl_app *app, int method, bl_image *out)
 {
+    stop_for(app, method);
     app->frame.method = method;
     app->sample->update(&app->frame);
     if (!bl_app_render(app, NULL))
@@ -54,6 +66,7 @@ static bool time_method(bl_app *app, int method, const bl_image *reference, meth
     glGenQueries(BL_MAX_PASSES, timing.samples_query);
     int passes[BL_MAX_PASSES];
     r->method = method;
+    stop_for(app, method);
     r->pass_count = bl_method_passes(app->sample, method, passes);
     if (app->stop >= 0 && app->stop < r->pass_count)
         r->pass_count = app->stop + 1;
@@ -248,7 +261,10 @@ int bl_bench_run(bl_app *app)
         for (int v = 0; v < sw->count; v++, count++) {
             *swept = sw->values[v];
             res[count].swept = true, res[count].sweep_value = sw->values[v];
-            if (!time_method(app, sw->method, ref.pixels ? &ref : NULL, &res[count])) {
+            /* The reference with the same value: the option may change geometry, not only error. */
+            bl_image_free(&ref);
+            if ((reference >= 0 && !render_still(app, reference, &ref)) ||
+                !time_method(app, sw->method, ref.pixels ? &ref : NULL, &res[count])) {
                 bl_image_free(&ref);
                 return 1;
             }

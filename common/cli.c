@@ -307,7 +307,18 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
             return fail(err, errlen, "--method: unknown method '%s' (one of: %s)", method_name, list);
         }
     }
-    if (pass_arg) {
+    if (pass_arg && cli->method < 0) {
+        /* --method all: the bench stops every method after the pass of that name (bench.c). */
+        for (int m = 0; m < s->method_count; m++) {
+            int passes[BL_MAX_PASSES], n = bl_method_passes(s, m, passes), found = 0;
+            for (int k = 0; k < n; k++)
+                found |= !strcmp(s->passes[passes[k]].name, pass_arg);
+            if (!found)
+                return fail(err, errlen, "--pass with --method all needs the name of a pass every method has; "
+                                         "'%s' is not a pass of %s", pass_arg, s->methods[m].name);
+        }
+        cli->stop_pass_name = pass_arg;
+    } else if (pass_arg) {
         long iv;
         int passes[BL_MAX_PASSES];
         int n = bl_method_passes(s, cli->method, passes);
@@ -328,8 +339,6 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
                 return fail(err, errlen, "--pass: unknown pass '%s' (one of: %s, or 1..%d)", pass_arg, list, n);
             }
         }
-        if (cli->method < 0)
-            return fail(err, errlen, "--pass cannot be combined with --method all");
     }
     if (cli->has_eye && cli->has_look && cli->eye[0] == cli->look[0] && cli->eye[1] == cli->look[1] &&
         cli->eye[2] == cli->look[2])

@@ -24,7 +24,7 @@ typedef struct bl_cli {
     float eye[3], look[3], light[3];
     int method;            /* index, or -1 for "all" */
     int stop_pass;         /* index into the method's pass list (0-based), or -1 for all */
-    const char *stop_pass_name; /* --pass NAME, resolved against the method after parsing */
+    const char *stop_pass_name; /* --pass NAME with --method all: resolved per method by the bench */
     int stop_pass_number;  /* --pass N (1-based), 0 if a name or none */
     const char *out, *step_dir, *compare, *bench_json, *bench_csv;
     int bench_frames;      /* 0: by time */
