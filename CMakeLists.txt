@@ -53,6 +53,7 @@ add_subdirectory(common)
 # Samples are added as they are implemented (the folders of DESIGN.md section 1 exist from the start).
 add_subdirectory(01_reflection)
 add_subdirectory(02_fresnel_water)
+add_subdirectory(03_lightmap)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -45,6 +45,7 @@
     X(PFNGLTEXSUBIMAGE3DPROC, glTexSubImage3D, 1) \
     X(PFNGLTEXPARAMETERIPROC, glTexParameteri, 1) \
     X(PFNGLTEXPARAMETERFPROC, glTexParameterf, 1) \
+    X(PFNGLTEXPARAMETERIVPROC, glTexParameteriv, 1) \
     X(PFNGLACTIVETEXTUREPROC, glActiveTexture, 1) \
     X(PFNGLGENERATEMIPMAPPROC, glGenerateMipmap, 1) \
     X(PFNGLBLENDCOLORPROC, glBlendColor, 1) \
@@ -152,6 +153,7 @@
 #define glTexSubImage3D bl_glTexSubImage3D
 #define glTexParameteri bl_glTexParameteri
 #define glTexParameterf bl_glTexParameterf
+#define glTexParameteriv bl_glTexParameteriv
 #define glActiveTexture bl_glActiveTexture
 #define glGenerateMipmap bl_glGenerateMipmap
 #define glBlendColor bl_glBlendColor

@@ -61,6 +61,46 @@ bl_mesh_data bl_mesh_grid(const float origin[3], const float u[3], const float v
     return m;
 }
 
+bl_mesh_data bl_mesh_lattice(const float origin[3], const float u[3], const float v[3], const float *s_breaks,
+                             int ns, const float *t_breaks, int nt, const float uv_scale[2], const float hole[4])
+{
+    if (ns < 2 || nt < 2)
+        return (bl_mesh_data){0};
+    int cells = 0;
+    for (int j = 0; j + 1 < nt; j++)
+        for (int i = 0; i + 1 < ns; i++) {
+            float sc = 0.5f * (s_breaks[i] + s_breaks[i + 1]), tc = 0.5f * (t_breaks[j] + t_breaks[j + 1]);
+            cells += !(hole && sc > hole[0] && sc < hole[1] && tc > hole[2] && tc < hole[3]);
+        }
+    bl_mesh_data m = mesh_new(ns * nt, cells * 6);
+    if (!m.vertex_count)
+        return m;
+    vec3 n;
+    glm_vec3_cross((float *)u, (float *)v, n);
+    glm_vec3_normalize(n);
+    for (int j = 0; j < nt; j++)
+        for (int i = 0; i < ns; i++) {
+            bl_vertex *vx = &m.vertices[j * ns + i];
+            for (int k = 0; k < 3; k++)
+                vx->position[k] = origin[k] + s_breaks[i] * u[k] + t_breaks[j] * v[k];
+            glm_vec3_copy(n, vx->normal);
+            vx->texcoord[0] = s_breaks[i] * uv_scale[0];
+            vx->texcoord[1] = t_breaks[j] * uv_scale[1];
+        }
+    uint32_t *idx = m.indices;
+    for (int j = 0; j + 1 < nt; j++)
+        for (int i = 0; i + 1 < ns; i++) {
+            float sc = 0.5f * (s_breaks[i] + s_breaks[i + 1]), tc = 0.5f * (t_breaks[j] + t_breaks[j + 1]);
+            if (hole && sc > hole[0] && sc < hole[1] && tc > hole[2] && tc < hole[3])
+                continue;
+            uint32_t a = (uint32_t)(j * ns + i), b = a + 1, c = a + (uint32_t)ns, d = c + 1;
+            *idx++ = a, *idx++ = b, *idx++ = d;
+            *idx++ = a, *idx++ = d, *idx++ = c;
+        }
+    bl_mesh_compute_tangents(&m);
+    return m;
+}
+
 bl_mesh_data bl_mesh_box(const float lo[3], const float hi[3], unsigned skip)
 {
     bl_mesh_data box = {0};

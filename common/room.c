@@ -1,6 +1,7 @@
 #include "room.h"
 
 #include <cglm/cglm.h>
+#include <math.h>
 #include <string.h>
 
 #include "shader.h"
@@ -12,11 +13,64 @@ bl_room_config bl_room_default_config(void)
     return (bl_room_config){.logo_height = 1.3f, .opening = {-1.6f, 1.6f, 0.6f, 2.4f}};
 }
 
-static void grid(bl_mesh_data *dst, float ox, float oy, float oz, const float u[3], const float v[3],
-                 int n, float uv_s, float uv_t)
+/* Breakpoints of the room's lattices, in world units along one axis. */
+typedef struct breaks {
+    float at[32];
+    int count;
+} breaks;
+
+static void add_break(breaks *b, float x)
 {
-    const float origin[3] = {ox, oy, oz}, uv[2] = {uv_s, uv_t};
-    bl_mesh_data part = bl_mesh_grid(origin, u, v, n, n, uv);
+    for (int i = 0; i < b->count; i++)
+        if (fabsf(b->at[i] - x) < 1e-4f)
+            return;
+    if (b->count < 32)
+        b->at[b->count++] = x;
+    for (int i = b->count - 1; i > 0 && b->at[i - 1] > b->at[i]; i--) { /* keep sorted */
+        float t = b->at[i];
+        b->at[i] = b->at[i - 1], b->at[i - 1] = t;
+    }
+}
+
+/* lo..hi in n equal steps, less the points too close to a cut (an opening's edge) to be worth a
+ * sliver of a cell, plus the cuts themselves. */
+static breaks make_breaks(float lo, float hi, int n, const float *cuts, int cut_count, int cut_steps)
+{
+    breaks b = {0};
+    for (int i = 0; i <= n; i++) {
+        float x = lo + (hi - lo) * (float)i / (float)n;
+        bool near_or_inside = false;
+        for (int c = 0; c + 1 < cut_count; c += 2)
+            near_or_inside |= x > cuts[c] - 0.25f * (hi - lo) / (float)n && x < cuts[c + 1] + 0.25f * (hi - lo) / (float)n;
+        if (!near_or_inside || i == 0 || i == n)
+            add_break(&b, x);
+    }
+    for (int c = 0; c + 1 < cut_count; c += 2)
+        for (int i = 0; i <= cut_steps; i++)
+            add_break(&b, cuts[c] + (cuts[c + 1] - cuts[c]) * (float)i / (float)cut_steps);
+    return b;
+}
+
+/* One lattice over origin + s u + t v whose breakpoints are world coordinates w along u and v:
+ * s = (w - w0) / (w1 - w0), reversed where the axis runs against the world's. */
+static void lattice(bl_mesh_data *dst, const float origin[3], const float u[3], const float v[3], const breaks *bu,
+                    float u0, float u1, const breaks *bv, float v0, float v1, const float uv[2], const float hole[4])
+{
+    float s[32], t[32];
+    int ns = 0, nt = 0;
+    for (int i = 0; i < bu->count; i++) {
+        int k = u1 > u0 ? i : bu->count - 1 - i;
+        float x = (bu->at[k] - u0) / (u1 - u0);
+        if (x > -1e-4f && x < 1 + 1e-4f)
+            s[ns++] = x < 0 ? 0 : x > 1 ? 1 : x;
+    }
+    for (int i = 0; i < bv->count; i++) {
+        int k = v1 > v0 ? i : bv->count - 1 - i;
+        float x = (bv->at[k] - v0) / (v1 - v0);
+        if (x > -1e-4f && x < 1 + 1e-4f)
+            t[nt++] = x < 0 ? 0 : x > 1 ? 1 : x;
+    }
+    bl_mesh_data part = bl_mesh_lattice(origin, u, v, s, ns, t, nt, uv, hole);
     bl_mesh_append(dst, &part);
     bl_mesh_data_free(&part);
 }
@@ -71,27 +125,37 @@ bool bl_room_init(bl_room *room, const bl_room_config *config)
 {
     memset(room, 0, sizeof *room);
     room->config = *config;
-    const float L = 4.0f, H = 3.0f;
+    const float L = BL_ROOM_HALF_WIDTH, H = BL_ROOM_HEIGHT;
     const float *o = config->opening;
-    /* Surfaces face into the room. Tessellated so per-vertex effects have vertices to work with. */
-    grid(&room->data[BL_ROOM_FLOOR], -L, 0, L, (float[]){2 * L, 0, 0}, (float[]){0, 0, -2 * L}, 8, 4, 4);
-    grid(&room->data[BL_ROOM_CEILING], -L, H, -L, (float[]){2 * L, 0, 0}, (float[]){0, 0, 2 * L}, 4, 2, 2);
-    grid(&room->data[BL_ROOM_SIDE_WALLS], -L, 0, L, (float[]){0, 0, -2 * L}, (float[]){0, H, 0}, 4, 3, 1);
-    grid(&room->data[BL_ROOM_SIDE_WALLS], L, 0, -L, (float[]){0, 0, 2 * L}, (float[]){0, H, 0}, 4, 3, 1);
-    grid(&room->data[BL_ROOM_SIDE_WALLS], L, 0, L, (float[]){-2 * L, 0, 0}, (float[]){0, H, 0}, 4, 3, 1);
+    /* Surfaces face into the room, tessellated so per-vertex effects have vertices to work with.
+     * The room is watertight: every pair of surfaces that meet builds its common edge from the
+     * same breakpoints (x: eight steps and the opening's columns; z: eight steps; y: the opening's
+     * rows), so multipass techniques see no cracks and no doubly drawn pixels along the corners. */
+    const breaks bx = make_breaks(-L, L, 8, (float[]){o[0], o[1]}, 2, 4);
+    const breaks bz = make_breaks(-L, L, 8, NULL, 0, 0);
+    const breaks by = make_breaks(0, H, 1, (float[]){o[2], o[3]}, 2, 3);
+    lattice(&room->data[BL_ROOM_FLOOR], (float[]){-L, 0, L}, (float[]){2 * L, 0, 0}, (float[]){0, 0, -2 * L},
+            &bx, -L, L, &bz, L, -L, (float[]){4, 4}, NULL);
+    lattice(&room->data[BL_ROOM_CEILING], (float[]){-L, H, -L}, (float[]){2 * L, 0, 0}, (float[]){0, 0, 2 * L},
+            &bx, -L, L, &bz, -L, L, (float[]){2, 2}, NULL);
+    lattice(&room->data[BL_ROOM_SIDE_WALLS], (float[]){-L, 0, L}, (float[]){0, 0, -2 * L}, (float[]){0, H, 0},
+            &bz, L, -L, &by, 0, H, (float[]){3, 1}, NULL);
+    lattice(&room->data[BL_ROOM_SIDE_WALLS], (float[]){L, 0, -L}, (float[]){0, 0, 2 * L}, (float[]){0, H, 0},
+            &bz, -L, L, &by, 0, H, (float[]){3, 1}, NULL);
+    lattice(&room->data[BL_ROOM_SIDE_WALLS], (float[]){L, 0, L}, (float[]){-2 * L, 0, 0}, (float[]){0, H, 0},
+            &bx, L, -L, &by, 0, H, (float[]){3, 1}, NULL);
+    const float hole[4] = {(o[0] + L) / (2 * L), (o[1] + L) / (2 * L), o[2] / H, o[3] / H};
     if (!config->no_back_wall) {
-        /* Four quads around the opening: below, above, left, right. */
-        grid(&room->data[BL_ROOM_BACK_WALL], -L, 0, -L, (float[]){2 * L, 0, 0}, (float[]){0, o[2], 0}, 1, 3, o[2] / H);
-        grid(&room->data[BL_ROOM_BACK_WALL], -L, o[3], -L, (float[]){2 * L, 0, 0}, (float[]){0, H - o[3], 0}, 1, 3, (H - o[3]) / H);
-        grid(&room->data[BL_ROOM_BACK_WALL], -L, o[2], -L, (float[]){o[0] + L, 0, 0}, (float[]){0, o[3] - o[2], 0}, 1, (o[0] + L) / (2 * L) * 3, (o[3] - o[2]) / H);
-        grid(&room->data[BL_ROOM_BACK_WALL], o[1], o[2], -L, (float[]){L - o[1], 0, 0}, (float[]){0, o[3] - o[2], 0}, 1, (L - o[1]) / (2 * L) * 3, (o[3] - o[2]) / H);
+        lattice(&room->data[BL_ROOM_BACK_WALL], (float[]){-L, 0, -L}, (float[]){2 * L, 0, 0}, (float[]){0, H, 0},
+                &bx, -L, L, &by, 0, H, (float[]){3, 1}, hole);
         const float t = 0.08f, depth = 0.06f;
         box(&room->data[BL_ROOM_FRAME], o[0] - t, o[2] - t, -L, o[1] + t, o[2], -L + depth, BL_BOX_NEG_Z);
         box(&room->data[BL_ROOM_FRAME], o[0] - t, o[3], -L, o[1] + t, o[3] + t, -L + depth, BL_BOX_NEG_Z);
         box(&room->data[BL_ROOM_FRAME], o[0] - t, o[2], -L, o[0], o[3], -L + depth, BL_BOX_NEG_Z);
         box(&room->data[BL_ROOM_FRAME], o[1], o[2], -L, o[1] + t, o[3], -L + depth, BL_BOX_NEG_Z);
     }
-    grid(&room->data[BL_ROOM_OPENING], o[0], o[2], -L, (float[]){o[1] - o[0], 0, 0}, (float[]){0, o[3] - o[2], 0}, 4, 1, 1);
+    lattice(&room->data[BL_ROOM_OPENING], (float[]){o[0], o[2], -L}, (float[]){o[1] - o[0], 0, 0},
+            (float[]){0, o[3] - o[2], 0}, &bx, o[0], o[1], &by, o[2], o[3], (float[]){1, 1}, NULL);
     /* Faces that rest on the floor or the wall are left out: never seen, they would lie in a mirror. */
     box(&room->data[BL_ROOM_PEDESTAL], -0.45f, 0, -0.45f, 0.45f, 0.5f, 0.45f, BL_BOX_NEG_Y);
     room->data[BL_ROOM_LOGO] = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, 240, 16);

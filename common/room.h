@@ -8,6 +8,9 @@
 #include "gl.h"
 #include "mesh.h"
 
+#define BL_ROOM_HALF_WIDTH 4.0f /* the walls stand at x, z = +-4 */
+#define BL_ROOM_HEIGHT 3.0f
+
 typedef enum {
     BL_ROOM_FLOOR,
     BL_ROOM_CEILING,

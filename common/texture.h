@@ -18,6 +18,11 @@ void bl_pixels_free(bl_pixels *p);
 GLuint bl_texture_from_pixels(const bl_pixels *p, GLenum wrap);
 GLuint bl_texture_solid(const float rgba[4]);
 
+/* A single-channel 2D array texture (layers of width x height floats, rows bottom to top) stored as
+ * format (GL_R8, GL_R16F or GL_R32F; R8 clamps to [0, 1] and rounds), read as (r, r, r, 1):
+ * mipmapped, trilinear, clamped to the edge. */
+GLuint bl_texture_array_gray(int width, int height, int layers, const float *values, GLenum format);
+
 /* Perlin turbulence veins between two colours ("marble"); scale = features across the image. */
 void bl_fill_marble(bl_pixels *p, const float a[4], const float b[4], float scale, int seed);
 /* Square tiles with grout lines and a per-tile tint, marble inside. */

@@ -1,0 +1,293 @@
+#include "lightmap.h"
+
+#include <cglm/cglm.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "shader.h"
+#include "lightmap_shaders.h"
+
+void lightmap_room_surface(int surface, lightmap_surface *out)
+{
+    const float L = BL_ROOM_HALF_WIDTH, H = BL_ROOM_HEIGHT;
+    /* The frames of room.c's own grids, so s and t run the way the room's textures do. */
+    static const float frames[LIGHTMAP_SURFACES][4][3] = {
+        [LIGHTMAP_FLOOR] = {{-1, 0, 1}, {2, 0, 0}, {0, 0, -2}, {0, 1, 0}},
+        [LIGHTMAP_CEILING] = {{-1, 1, -1}, {2, 0, 0}, {0, 0, 2}, {0, -1, 0}},
+        [LIGHTMAP_WALL_WEST] = {{-1, 0, 1}, {0, 0, -2}, {0, 1, 0}, {1, 0, 0}},
+        [LIGHTMAP_WALL_EAST] = {{1, 0, -1}, {0, 0, 2}, {0, 1, 0}, {-1, 0, 0}},
+        [LIGHTMAP_WALL_BACK] = {{-1, 0, -1}, {2, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+        [LIGHTMAP_WALL_FRONT] = {{1, 0, 1}, {-2, 0, 0}, {0, 1, 0}, {0, 0, -1}},
+    };
+    const float (*f)[3] = frames[surface];
+    for (int k = 0; k < 3; k++) {
+        float scale = k == 1 ? H : L; /* y spans the height, x and z the half width */
+        out->origin[k] = f[0][k] * scale;
+        out->u[k] = f[1][k] * scale;
+        out->v[k] = f[2][k] * scale;
+        out->normal[k] = f[3][k];
+    }
+}
+
+void lightmap_surface_point(const lightmap_surface *s, float si, float ti, float out[3])
+{
+    for (int k = 0; k < 3; k++)
+        out[k] = s->origin[k] + si * s->u[k] + ti * s->v[k];
+}
+
+int lightmap_surface_of(const float n[3])
+{
+    float ax = fabsf(n[0]), ay = fabsf(n[1]), az = fabsf(n[2]);
+    if (ay >= ax && ay >= az)
+        return n[1] > 0 ? LIGHTMAP_FLOOR : LIGHTMAP_CEILING;
+    if (ax >= az)
+        return n[0] > 0 ? LIGHTMAP_WALL_WEST : LIGHTMAP_WALL_EAST;
+    return n[2] > 0 ? LIGHTMAP_WALL_BACK : LIGHTMAP_WALL_FRONT;
+}
+
+static bool finite3(const float v[3]) { return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]); }
+
+bool lightmap_spot_aim(lightmap_spot *s, const float position[3], const float target[3], float outer_degrees,
+                       float inner_degrees, float intensity)
+{
+    vec3 d;
+    glm_vec3_sub((float *)target, (float *)position, d);
+    float len = glm_vec3_norm(d);
+    if (!finite3(position) || !finite3(target) || !(len > 0) || !isfinite(len) || !isfinite(intensity) ||
+        !(inner_degrees >= 0 && inner_degrees < outer_degrees && outer_degrees < 90))
+        return false;
+    glm_vec3_copy((float *)position, s->position);
+    glm_vec3_scale(d, 1.0f / len, s->direction);
+    s->cos_outer = cosf(glm_rad(outer_degrees));
+    s->cos_inner = cosf(glm_rad(inner_degrees));
+    s->intensity = intensity;
+    return true;
+}
+
+float lightmap_spot_irradiance(const lightmap_spot *s, const float p[3], const float n[3])
+{
+    vec3 to_light;
+    glm_vec3_sub((float *)s->position, (float *)p, to_light);
+    float d2 = glm_vec3_norm2(to_light), d = sqrtf(d2);
+    if (!(d > 0))
+        return 0.0f; /* at the lamp itself: no direction to light from */
+    glm_vec3_scale(to_light, 1.0f / d, to_light);
+    float incidence = glm_vec3_dot((float *)n, to_light);
+    float axis = -glm_vec3_dot(to_light, (float *)s->direction); /* cos of the angle off the spot's axis */
+    if (incidence <= 0 || axis <= s->cos_outer)
+        return 0.0f;
+    float x = (axis - s->cos_outer) / (s->cos_inner - s->cos_outer);
+    float cone = x >= 1 ? 1.0f : x * x * (3 - 2 * x); /* smoothstep */
+    return s->intensity * incidence * cone / (d2 + 0.25f);
+}
+
+float lightmap_irradiance(float ambient, const lightmap_spot *spots, int count, const float p[3], const float n[3])
+{
+    float e = ambient;
+    for (int i = 0; i < count; i++)
+        e += lightmap_spot_irradiance(&spots[i], p, n);
+    return e;
+}
+
+float *lightmap_bake(int size, lightmap_texel_fn texel, void *user)
+{
+    float *values = malloc((size_t)size * (size_t)size * LIGHTMAP_SURFACES * sizeof *values);
+    if (!values)
+        return NULL;
+    for (int k = 0; k < LIGHTMAP_SURFACES; k++) {
+        lightmap_surface s;
+        lightmap_room_surface(k, &s);
+        for (int j = 0; j < size; j++)
+            for (int i = 0; i < size; i++) {
+                float p[3];
+                lightmap_surface_point(&s, ((float)i + 0.5f) / (float)size, ((float)j + 0.5f) / (float)size, p);
+                values[((size_t)k * (size_t)size + (size_t)j) * (size_t)size + (size_t)i] = texel(k, p, s.normal, user);
+            }
+    }
+    return values;
+}
+
+typedef struct border_point {
+    float along; /* the perimeter parameter: 0..1 bottom, 1..2 right, 2..3 top, 3..4 left */
+    float position[3];
+} border_point;
+
+static int by_along(const void *a, const void *b)
+{
+    float x = ((const border_point *)a)->along, y = ((const border_point *)b)->along;
+    return (x > y) - (x < y);
+}
+
+/* Where (s, t) lies on the border of [0, 1]^2, counter-clockwise; -1 when inside. */
+static float perimeter(float si, float ti)
+{
+    const float e = 1e-4f;
+    if (fabsf(ti) < e)
+        return si;
+    if (fabsf(si - 1) < e)
+        return 1 + ti;
+    if (fabsf(ti - 1) < e)
+        return 2 + (1 - si);
+    if (fabsf(si) < e)
+        return 3 + (1 - ti);
+    return -1;
+}
+
+static bool outline_surface(int k, const bl_mesh_data *const *base, int count, bl_mesh_data *out)
+{
+    lightmap_surface s;
+    lightmap_room_surface(k, &s);
+    int n = 0, capacity = 0;
+    for (int m = 0; m < count; m++)
+        capacity += base[m]->vertex_count;
+    border_point *pts = malloc((size_t)(capacity ? capacity : 1) * sizeof *pts);
+    if (!pts)
+        return false;
+    float uu = glm_vec3_norm2(s.u), vv = glm_vec3_norm2(s.v);
+    for (int m = 0; m < count; m++)
+        for (int i = 0; i < base[m]->vertex_count; i++) {
+            const bl_vertex *v = &base[m]->vertices[i];
+            if (lightmap_surface_of(v->normal) != k)
+                continue;
+            vec3 d;
+            glm_vec3_sub((float *)v->position, s.origin, d);
+            float along = perimeter(glm_vec3_dot(d, s.u) / uu, glm_vec3_dot(d, s.v) / vv);
+            if (along >= 0) {
+                pts[n].along = along >= 4 - 1e-4f ? 0 : along;
+                glm_vec3_copy((float *)v->position, pts[n++].position);
+            }
+        }
+    qsort(pts, (size_t)n, sizeof *pts, by_along);
+    int unique = 0;
+    for (int i = 0; i < n; i++)
+        if (unique == 0 || pts[i].along - pts[unique - 1].along > 1e-5f)
+            pts[unique++] = pts[i];
+    bool ok = true;
+    if (unique >= 3) {
+        bl_mesh_data fan = {.vertices = calloc((size_t)unique + 1, sizeof(bl_vertex)),
+                            .indices = malloc((size_t)unique * 3 * sizeof(uint32_t)),
+                            .vertex_count = unique + 1, .index_count = unique * 3};
+        ok = fan.vertices && fan.indices;
+        if (ok) {
+            lightmap_surface_point(&s, 0.5f, 0.5f, fan.vertices[0].position);
+            for (int i = 0; i < unique; i++)
+                glm_vec3_copy(pts[i].position, fan.vertices[i + 1].position);
+            for (int i = 0; i <= unique; i++) {
+                glm_vec3_copy(s.normal, fan.vertices[i].normal);
+                glm_vec4_copy((vec4){1, 1, 1, 1}, fan.vertices[i].color);
+            }
+            for (int i = 0; i < unique; i++) { /* (s, t) counter-clockwise: front faces the room */
+                fan.indices[3 * i] = 0;
+                fan.indices[3 * i + 1] = (uint32_t)(1 + i);
+                fan.indices[3 * i + 2] = (uint32_t)(1 + (i + 1) % unique);
+            }
+            ok = bl_mesh_append(out, &fan);
+        }
+        bl_mesh_data_free(&fan);
+    }
+    free(pts);
+    return ok;
+}
+
+bl_mesh_data lightmap_quads_mesh(void)
+{
+    bl_mesh_data all = {0};
+    for (int k = 0; k < LIGHTMAP_SURFACES; k++) {
+        lightmap_surface s;
+        lightmap_room_surface(k, &s);
+        bl_mesh_data quad = bl_mesh_grid(s.origin, s.u, s.v, 1, 1, (float[]){1, 1});
+        bool ok = quad.vertex_count && bl_mesh_append(&all, &quad);
+        bl_mesh_data_free(&quad);
+        if (!ok) {
+            bl_mesh_data_free(&all);
+            break;
+        }
+    }
+    return all;
+}
+
+bl_mesh_data lightmap_outline_mesh(const bl_mesh_data *const *base, int count)
+{
+    bl_mesh_data all = {0};
+    for (int k = 0; k < LIGHTMAP_SURFACES; k++)
+        if (!outline_surface(k, base, count, &all)) {
+            bl_mesh_data_free(&all);
+            break;
+        }
+    return all;
+}
+
+void lightmap_set_surfaces(GLuint program)
+{
+    glUseProgram(program);
+    for (int k = 0; k < LIGHTMAP_SURFACES; k++) {
+        lightmap_surface s;
+        lightmap_room_surface(k, &s);
+        char name[48];
+        snprintf(name, sizeof name, "u_surface_origin[%d]", k);
+        bl_uniform_vec3(program, name, s.origin);
+        snprintf(name, sizeof name, "u_surface_u[%d]", k);
+        bl_uniform_vec3(program, name, s.u);
+        snprintf(name, sizeof name, "u_surface_v[%d]", k);
+        bl_uniform_vec3(program, name, s.v);
+    }
+}
+
+GLuint lightmap_program(void)
+{
+    GLuint program = bl_program("03_lightmap/lightmap.glsl", shader_lightmap, shader_surface);
+    if (program)
+        lightmap_set_surfaces(program);
+    return program;
+}
+
+static const int room_surface_parts[] = {BL_ROOM_FLOOR, BL_ROOM_CEILING, BL_ROOM_SIDE_WALLS, BL_ROOM_BACK_WALL,
+                                         BL_ROOM_OPENING};
+enum { ROOM_SURFACE_PARTS = sizeof room_surface_parts / sizeof room_surface_parts[0] };
+
+bl_mesh_data lightmap_room_outline(const bl_room *room)
+{
+    const bl_mesh_data *base[ROOM_SURFACE_PARTS];
+    for (int i = 0; i < ROOM_SURFACE_PARTS; i++)
+        base[i] = &room->data[room_surface_parts[i]];
+    return lightmap_outline_mesh(base, ROOM_SURFACE_PARTS);
+}
+
+void lightmap_draw_room_surfaces(const bl_room *room, GLuint program)
+{
+    const int *parts = room_surface_parts;
+    glUseProgram(program);
+    glActiveTexture(GL_TEXTURE0);
+    for (int i = 0; i < ROOM_SURFACE_PARTS; i++) {
+        glBindTexture(GL_TEXTURE_2D, room->texture[parts[i]]);
+        bl_mesh_draw(&room->mesh[parts[i]]);
+    }
+}
+
+void lightmap_begin_multiply(bool doubled, lightmap_depth_fix fix)
+{
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_DST_COLOR, doubled ? GL_SRC_COLOR : GL_ZERO); /* dst * src, or 2 dst src */
+    glDepthMask(GL_FALSE); /* the base pass's depth stays the one that counts */
+    if (fix == LIGHTMAP_DEPTH_LESS)
+        return;
+    glDepthFunc(GL_LEQUAL);
+    if (fix == LIGHTMAP_DEPTH_OFFSET) {
+        /* Two tessellations of one plane round their depths differently, by a few units in the
+         * last place, more where the plane is steep in depth (a grazing view). The offset pulls
+         * the light map towards the eye by one pixel's worth of the plane's own depth slope plus
+         * one unit: enough to win every tie, far too little to reach through anything that
+         * stands off the wall by more than a pixel's footprint. */
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(-1.0f, -1.0f);
+    }
+}
+
+void lightmap_end_multiply(void)
+{
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+}

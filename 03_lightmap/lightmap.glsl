@@ -1,0 +1,41 @@
+// 03_lightmap's surfaces. u_mode 0: the base texture alone (pass base); 1: the light map alone,
+// the source the multiply blend multiplies into the frame (pass lightmap); 2: base times light map
+// in one pass (singlepass); 3: min(1, 2 base light) in one pass (singlepass_2x).
+uniform mat4 u_view_projection;
+uniform int u_mode;
+uniform sampler2D u_texture;
+uniform sampler2DArray u_lightmap;
+
+#ifdef VERTEX_SHADER
+in vec3 a_position;
+in vec3 a_normal;
+in vec2 a_texcoord;
+out vec2 v_texcoord;
+out vec2 v_lightmap;
+flat out float v_layer;
+void main()
+{
+    vec3 c = lightmap_coord(a_position, a_normal);
+    v_texcoord = a_texcoord;
+    v_lightmap = c.xy;
+    v_layer = c.z;
+    gl_Position = u_view_projection * vec4(a_position, 1.0);
+}
+#endif
+
+#ifdef FRAGMENT_SHADER
+in vec2 v_texcoord;
+in vec2 v_lightmap;
+flat in float v_layer;
+out vec4 frag_color;
+void main()
+{
+    vec3 base = texture(u_texture, v_texcoord).rgb;
+    float light = texture(u_lightmap, vec3(v_lightmap, v_layer)).r;
+    vec3 c = u_mode == 0 ? base
+           : u_mode == 1 ? vec3(light)
+           : u_mode == 2 ? base * light
+           : min(vec3(1.0), 2.0 * base * light);
+    frag_color = vec4(c, 1.0);
+}
+#endif

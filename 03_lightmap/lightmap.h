@@ -1,0 +1,77 @@
+/* Light maps: lighting richer than per-vertex lighting, by multiplying an already textured frame
+ * with a light-map texture drawn on a second, simpler set of geometry.
+ *
+ * The room's six surfaces (floor, ceiling, four walls) each have a light map, one layer of a 2D
+ * array texture, addressed by the surface's own frame: a point p = origin + s u + t v of the
+ * surface has light-map coordinates (s, t). Both the detailed base geometry and the simple
+ * light-map geometry derive (s, t) from their positions this way, so they agree wherever they
+ * overlap, however each is tessellated. 04_lightmap_add reuses all of it. */
+#ifndef LIGHTMAP_H
+#define LIGHTMAP_H
+
+#include <stdbool.h>
+#include "mesh.h"
+#include "room.h"
+
+enum { LIGHTMAP_FLOOR, LIGHTMAP_CEILING, LIGHTMAP_WALL_WEST, LIGHTMAP_WALL_EAST, LIGHTMAP_WALL_BACK,
+       LIGHTMAP_WALL_FRONT, LIGHTMAP_SURFACES };
+
+/* A surface: the points origin + s u + t v, s and t in [0, 1], facing normal (into the room). */
+typedef struct lightmap_surface {
+    float origin[3], u[3], v[3], normal[3];
+} lightmap_surface;
+
+/* --- pure C --- */
+void lightmap_room_surface(int surface, lightmap_surface *out);
+void lightmap_surface_point(const lightmap_surface *s, float si, float ti, float out[3]);
+/* The surface a normal belongs to (its dominant axis and sign), as the shader decides it. */
+int lightmap_surface_of(const float normal[3]);
+
+/* A spotlight: full intensity inside cos_inner, none outside cos_outer, smooth between. */
+typedef struct lightmap_spot {
+    float position[3], direction[3]; /* direction: unit */
+    float cos_outer, cos_inner, intensity;
+} lightmap_spot;
+
+/* Aims a spot from position at target; false when they coincide, a value is not finite, or the
+ * angles are not 0 <= inner < outer < 90 degrees. */
+bool lightmap_spot_aim(lightmap_spot *s, const float position[3], const float target[3], float outer_degrees,
+                       float inner_degrees, float intensity);
+/* Irradiance at p with unit normal n: intensity cos(incidence) cone / (d^2 + 0.25); 0 behind the
+ * surface, outside the cone, or at the lamp itself. Never NaN for finite input. */
+float lightmap_spot_irradiance(const lightmap_spot *s, const float p[3], const float n[3]);
+float lightmap_irradiance(float ambient, const lightmap_spot *spots, int count, const float p[3], const float n[3]);
+
+/* Bakes one value per texel centre of every surface: size x size x LIGHTMAP_SURFACES floats,
+ * layer by layer, rows bottom to top (s along a row); NULL when out of memory. */
+typedef float (*lightmap_texel_fn)(int surface, const float p[3], const float n[3], void *user);
+float *lightmap_bake(int size, lightmap_texel_fn texel, void *user);
+
+/* --- GL --- */
+/* The simple set, built from the outline of the detailed one: for each surface, a fan from its
+ * centre to the base vertices that lie on its border, at their exact positions, and no others.
+ * Far fewer triangles than the base; and because both sets trace the same border through the
+ * same vertices, they rasterise to exactly the same pixels, which a coarser grid of the same
+ * rectangle would not (its straight edge and the base's many-vertex edge snap differently by a
+ * subpixel, and a pixel on a corner would take the neighbouring surface's light). */
+bl_mesh_data lightmap_outline_mesh(const bl_mesh_data *const *base, int count);
+/* The naive simple set, for comparison: one quad per surface. */
+bl_mesh_data lightmap_quads_mesh(void);
+/* That outline for the room surfaces lightmap_draw_room_surfaces draws. */
+bl_mesh_data lightmap_room_outline(const bl_room *room);
+/* lightmap.glsl with its surface frames set; 0 on failure (the log is printed). */
+GLuint lightmap_program(void);
+/* Loads the surface frames into a program whose source starts with surface.glsl. */
+void lightmap_set_surfaces(GLuint program);
+/* The room's surfaces of the base pass (floor, ceiling, walls, the picture) through a program
+ * with u_texture on unit 0. */
+void lightmap_draw_room_surfaces(const bl_room *room, GLuint program);
+
+typedef enum { LIGHTMAP_DEPTH_OFFSET, LIGHTMAP_DEPTH_LEQUAL, LIGHTMAP_DEPTH_LESS } lightmap_depth_fix;
+/* The multiply pass's state: (GL_DST_COLOR, GL_ZERO), or doubled (GL_DST_COLOR, GL_SRC_COLOR);
+ * depth writes off and the depth test that lets coplanar geometry of another tessellation through
+ * (LIGHTMAP_DEPTH_OFFSET, the fix; the other two show the fighting it fixes). */
+void lightmap_begin_multiply(bool doubled, lightmap_depth_fix fix);
+void lightmap_end_multiply(void);
+
+#endif

@@ -1,0 +1,160 @@
+/* 03_lightmap: lighting richer than per-vertex lighting, by multiplying the textured frame with
+ * light maps drawn on a second, simpler set of geometry.
+ *
+ *   pass 1 base      the room's walls, floor, ceiling and the picture, textured, unlit
+ *   pass 2 lightmap  one fan per surface, built from the base's outline, each carrying its
+ *                    monochrome spotlight light map, multiplied in: glBlendFunc(GL_DST_COLOR, GL_ZERO)
+ *   pass 4 objects   what is not light-mapped (frame, pedestal, logo), lit as usual, drawn last
+ *
+ * The light-map fans lie in the planes of the detailed walls but are tessellated differently, so
+ * their depths round differently: LEQUAL plus a polygon offset of one slope unit lets them win
+ * every tie without reaching through anything (lightmap_begin_multiply); sharing the base's border
+ * vertices, they cover exactly its pixels (lightmap_outline_mesh). The singlepass methods
+ * (pass 3) multiply in one shader on the base geometry: the reference. */
+#include <cglm/cglm.h>
+#include <stdlib.h>
+
+#include "app.h"
+#include "lightmap.h"
+#include "room.h"
+#include "shader.h"
+#include "texture.h"
+
+enum { PASS_BASE, PASS_LIGHTMAP, PASS_SINGLE, PASS_OBJECTS };
+enum { METHOD_MULTIPASS, METHOD_MULTIPASS_2X, METHOD_SINGLEPASS, METHOD_SINGLEPASS_2X };
+enum { SPOTS = 3, LIGHTMAP_SIZE = 128 };
+
+static const bl_pass_info passes[] = {
+    [PASS_BASE] = {"base", "walls, floor, ceiling and the picture, textured, unlit"},
+    [PASS_LIGHTMAP] = {"lightmap", "one fan per surface with its light map, multiplied in: (dst_color, zero)"},
+    [PASS_SINGLE] = {"single", "base texture times light map in one shader, on the base geometry"},
+    [PASS_OBJECTS] = {"objects", "frame, pedestal and logo, lit as usual, after the multiply"},
+};
+
+#define MULTI ((1u << PASS_BASE) | (1u << PASS_LIGHTMAP) | (1u << PASS_OBJECTS))
+#define SINGLE ((1u << PASS_SINGLE) | (1u << PASS_OBJECTS))
+static const bl_method_info methods[] = {
+    [METHOD_MULTIPASS] = {"multipass", "the light map multiplied into the frame by a second pass", .passes = MULTI},
+    [METHOD_MULTIPASS_2X] = {"multipass_2x", "the same, doubled: (dst_color, src_color) = min(1, 2 base light)", .passes = MULTI},
+    [METHOD_SINGLEPASS] = {"singlepass", "one shader multiplies base and light map, same geometry", .reference = true, .passes = SINGLE},
+    [METHOD_SINGLEPASS_2X] = {"singlepass_2x", "one shader computes min(1, 2 base light): what multipass_2x must equal", .passes = SINGLE},
+};
+
+static const char *const depth_fixes[] = {"offset", "lequal", "less", NULL};
+static const char *const sets[] = {"outline", "quads", NULL};
+
+static struct {
+    int depth_fix;   /* --depth-fix: lightmap_depth_fix */
+    int set;         /* --lightmap-set: 0 outline, 1 quads */
+    bl_room room;
+    bl_lit lit;
+    GLuint program, lightmaps;
+    bl_mesh surfaces;
+    lightmap_spot spots[SPOTS];
+    mat4 logo_model;
+} state;
+
+static const bl_option options[] = {
+    {"--depth-fix", "offset|lequal|less", "how the light-map pass passes the depth test (offset: the fix)",
+     BL_OPTION_CHOICE, &state.depth_fix, 0, 0, depth_fixes},
+    {"--lightmap-set", "outline|quads", "the light-map geometry: the base's outline (the fix) or one quad per surface",
+     BL_OPTION_CHOICE, &state.set, 0, 0, sets},
+};
+
+/* The baked light: a little ambient and three spots from the ceiling (picture, left wall, floor). */
+static float light_at(int surface, const float p[3], const float n[3], void *user)
+{
+    (void)surface, (void)user;
+    return lightmap_irradiance(0.12f, state.spots, SPOTS, p, n);
+}
+
+static bool init(const bl_frame *f)
+{
+    (void)f;
+    bl_room_config config = bl_room_default_config();
+    if (!bl_room_init(&state.room, &config) || !bl_lit_init(&state.lit) || !(state.program = lightmap_program()))
+        return false;
+    lightmap_spot_aim(&state.spots[0], (float[]){0, 2.85f, -1.2f}, (float[]){0, 1.4f, -4}, 26, 12, 5);
+    lightmap_spot_aim(&state.spots[1], (float[]){-2.5f, 2.9f, 1.5f}, (float[]){-4, 1.0f, 0.5f}, 35, 15, 4);
+    lightmap_spot_aim(&state.spots[2], (float[]){2.0f, 2.9f, -1.0f}, (float[]){2.4f, 0, 1.2f}, 40, 25, 5);
+    float *values = lightmap_bake(LIGHTMAP_SIZE, light_at, NULL);
+    bl_mesh_data surfaces = state.set ? lightmap_quads_mesh() : lightmap_room_outline(&state.room);
+    bool ok = values && surfaces.vertex_count;
+    if (ok) {
+        state.lightmaps = bl_texture_array_gray(LIGHTMAP_SIZE, LIGHTMAP_SIZE, LIGHTMAP_SURFACES, values, GL_R8);
+        state.surfaces = bl_mesh_upload(&surfaces, false);
+    }
+    free(values);
+    bl_mesh_data_free(&surfaces);
+    return ok;
+}
+
+static void update(const bl_frame *f)
+{
+    glm_translate_make(state.logo_model, state.room.logo_centre);
+    glm_rotate_y(state.logo_model, 0.4f * (float)f->time, state.logo_model);
+}
+
+static void use_program(int mode, const bl_frame *f)
+{
+    glUseProgram(state.program);
+    bl_uniform_mat4(state.program, "u_view_projection", (float *)f->camera->view_projection);
+    bl_uniform_int(state.program, "u_mode", mode);
+    bl_uniform_int(state.program, "u_texture", 0);
+    bl_uniform_int(state.program, "u_lightmap", 1);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, state.lightmaps);
+}
+
+static void draw_pass(int pass, const bl_frame *f)
+{
+    bool doubled = f->method == METHOD_MULTIPASS_2X || f->method == METHOD_SINGLEPASS_2X;
+    switch (pass) {
+    case PASS_BASE:
+        use_program(0, f);
+        lightmap_draw_room_surfaces(&state.room, state.program);
+        break;
+    case PASS_LIGHTMAP:
+        use_program(1, f);
+        lightmap_begin_multiply(doubled, (lightmap_depth_fix)state.depth_fix);
+        bl_mesh_draw(&state.surfaces);
+        lightmap_end_multiply();
+        break;
+    case PASS_SINGLE:
+        use_program(doubled ? 3 : 2, f);
+        lightmap_draw_room_surfaces(&state.room, state.program);
+        break;
+    case PASS_OBJECTS: /* lit by the picture's spot, as if it stood in its light */
+        bl_lit_begin(&state.lit, (float *)f->camera->view_projection, state.spots[0].position);
+        bl_lit_draw(&state.lit, &state.room.mesh[BL_ROOM_FRAME], state.room.texture[BL_ROOM_FRAME], NULL, NULL, 1);
+        bl_lit_draw(&state.lit, &state.room.mesh[BL_ROOM_PEDESTAL], state.room.texture[BL_ROOM_PEDESTAL], NULL, NULL, 1);
+        bl_lit_draw(&state.lit, &state.room.mesh[BL_ROOM_LOGO], state.room.texture[BL_ROOM_LOGO],
+                    (float *)state.logo_model, NULL, 1);
+        break;
+    }
+}
+
+static void cleanup(void)
+{
+    bl_mesh_destroy(&state.surfaces);
+    glDeleteTextures(1, &state.lightmaps);
+    if (state.program)
+        glDeleteProgram(state.program);
+    bl_lit_cleanup(&state.lit);
+    bl_room_cleanup(&state.room);
+}
+
+int main(int argc, char **argv)
+{
+    static const bl_sample sample = {
+        .name = "03_lightmap",
+        .summary = "light maps on a second, simpler geometry, multiplied into the frame (dst_color, zero)",
+        .passes = passes, .pass_count = 4,
+        .methods = methods, .method_count = 4,
+        .options = options, .option_count = 2,
+        .eye = {2.8f, 1.7f, 3.2f}, .look = {-0.8f, 1.1f, -2.2f},
+        .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
+        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+    };
+    return bl_run(&sample, argc, argv);
+}
