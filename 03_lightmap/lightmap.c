@@ -234,6 +234,11 @@ void lightmap_set_surfaces(GLuint program)
     }
 }
 
+const char *lightmap_surface_source(void)
+{
+    return shader_surface;
+}
+
 GLuint lightmap_program(void)
 {
     GLuint program = bl_program("03_lightmap/lightmap.glsl", shader_lightmap, shader_surface);

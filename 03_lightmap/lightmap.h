@@ -61,6 +61,9 @@ bl_mesh_data lightmap_quads_mesh(void);
 bl_mesh_data lightmap_room_outline(const bl_room *room);
 /* lightmap.glsl with its surface frames set; 0 on failure (the log is printed). */
 GLuint lightmap_program(void);
+/* surface.glsl, to put before a shader of one's own (bl_program's defines) that calls
+ * lightmap_coord(); then lightmap_set_surfaces() on the program. */
+const char *lightmap_surface_source(void);
 /* Loads the surface frames into a program whose source starts with surface.glsl. */
 void lightmap_set_surfaces(GLuint program);
 /* The room's surfaces of the base pass (floor, ceiling, walls, the picture) through a program

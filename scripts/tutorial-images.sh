@@ -16,6 +16,15 @@ steps() {
   rm -f "$out"/steps/*_mask.png "$out"/steps/*_term.png "$out"/steps/*_term.exr
 }
 
+# keep_terms SAMPLE PASS ARGS...: the term of one pass as well (what it multiplies the frame by)
+keep_terms() {
+  s=$1 pass=$2; shift 2
+  d=$(mktemp -d)
+  "$bin/$s" --headless --size $size --time 1 --step "$d" "$@" >/dev/null
+  cp "$d"/*_"$pass"_term.png "$out/steps/"
+  rm -rf "$d"
+}
+
 images_01_reflection() {
   fresh 01_reflection
   steps 01_reflection --method depth --out "$out/depth.png"
@@ -41,7 +50,34 @@ images_02_fresnel_water() {
   "$bin/02_fresnel_water" --headless --size $size --time 1 --eye 2.4,0.5,2.4 --look 1.25,0.6,1.25 --out "$out/eye_below.png" >/dev/null
 }
 
-for s in ${@:-01_reflection 02_fresnel_water}; do
+images_03_lightmap() {
+  fresh 03_lightmap
+  steps 03_lightmap --method multipass --out "$out/multipass.png"
+  keep_terms 03_lightmap lightmap --method multipass
+  for m in multipass_2x singlepass; do
+    "$bin/03_lightmap" --headless --size $size --time 1 --method $m --out "$out/$m.png" >/dev/null
+  done
+  along="--eye 3.0,0.1,3.0 --look -3,0.05,-3"
+  for fix in offset lequal less; do
+    "$bin/03_lightmap" --headless --size $size --time 1 $along --depth-fix $fix --out "$out/along_floor_$fix.png" >/dev/null
+  done
+}
+
+images_04_lightmap_add() {
+  fresh 04_lightmap_add
+  steps 04_lightmap_add --method add_multipass --out "$out/add_multipass.png"
+  keep_terms 04_lightmap_add lobes --method add_multipass
+  for m in modulate_first float; do
+    "$bin/04_lightmap_add" --headless --size $size --time 1 --method $m --out "$out/$m.png" >/dev/null
+  done
+  "$bin/04_lightmap_add" --headless --size $size --time 1 --lobe-gain 4 --out "$out/saturated.png" >/dev/null
+  "$bin/04_lightmap_add" --headless --size $size --time 1 --lobe-gain 4 --method float --out "$out/saturated_float.png" >/dev/null
+  for t in 0 1 2 3; do # the fade over one cycle (4 s)
+    "$bin/04_lightmap_add" --headless --size 240x135 --time $t --out "$out/fade_$t.png" >/dev/null
+  done
+}
+
+for s in ${@:-01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add}; do
   "images_$s"
   echo "$s/images"
 done

@@ -12,6 +12,13 @@ add_executable(test_fresnel unit/test_fresnel.c ${PROJECT_SOURCE_DIR}/02_fresnel
 target_include_directories(test_fresnel PRIVATE ${PROJECT_SOURCE_DIR}/02_fresnel_water)
 target_link_libraries(test_fresnel PRIVATE m)
 add_test(NAME unit.fresnel COMMAND test_fresnel)
+# 03's and 04's pure math (lightmap.c and lobes.c also hold GL code, linked but not called).
+add_executable(test_lightmap unit/test_lightmap.c ${PROJECT_SOURCE_DIR}/03_lightmap/lightmap.c ${PROJECT_SOURCE_DIR}/04_lightmap_add/lobes.c)
+target_include_directories(test_lightmap PRIVATE ${PROJECT_SOURCE_DIR}/03_lightmap ${PROJECT_SOURCE_DIR}/04_lightmap_add)
+bl_embed_shaders(test_lightmap lightmap_shaders.h ../03_lightmap/lightmap.glsl ../03_lightmap/surface.glsl)
+bl_embed_shaders(test_lightmap lobes_shaders.h ../04_lightmap_add/lobes.glsl)
+target_link_libraries(test_lightmap PRIVATE blcommon)
+add_test(NAME unit.lightmap COMMAND test_lightmap)
 add_executable(test_mesh unit/test_mesh.c)
 target_link_libraries(test_mesh PRIVATE blcommon)
 add_test(NAME unit.mesh COMMAND test_mesh)
@@ -32,6 +39,8 @@ endfunction()
 
 include(image/01_reflection/tests.cmake)
 include(image/02_fresnel_water/tests.cmake)
+include(image/03_lightmap/tests.cmake)
+include(image/04_lightmap_add/tests.cmake)
 
 # The command line, for every sample built (each case: exit status, one stderr line, no file).
 # bl_bad_usage_test(sample ["STATUS ARGS..."]...): the common cases plus the sample's own.
@@ -44,6 +53,9 @@ function(bl_bad_usage_test sample)
 endfunction()
 bl_bad_usage_test(01_reflection "2 --hard-case sideways" "2 --method depth --pass mask")
 bl_bad_usage_test(02_fresnel_water "2 --grid 0" "2 --grid 1025" "2 --grid 1.5" "2 --grid x" "2 --grid")
+bl_bad_usage_test(03_lightmap "2 --depth-fix polygon" "2 --lightmap-set grid" "2 --method multipass --pass single")
+bl_bad_usage_test(04_lightmap_add "2 --lobe-gain -1" "2 --lobe-gain nan" "2 --lobe-gain 17" "2 --lobe-count 257"
+                  "2 --lobe-count -1" "2 --method singlepass --pass lobes")
 
 # Every backend gives the same pixels; frames are deterministic.
 add_test(NAME backends.01_reflection COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:01_reflection> --size 160x120)
@@ -54,6 +66,17 @@ if(NOT BL_SANITIZE)
   add_test(NAME speed.startup.01_reflection COMMAND Python3::Interpreter ${TOOLS}/startup_time.py $<TARGET_FILE:01_reflection> 0.5)
   set_tests_properties(speed.startup.01_reflection PROPERTIES RUN_SERIAL TRUE)
 endif()
+
+# bl_bench_smoke_test(sample methods): --bench --method all runs and writes JSON with every method
+# compared with the reference (a smoke test: two frames each, not a measurement).
+function(bl_bench_smoke_test sample methods)
+  add_test(NAME bench.smoke.${sample}
+    COMMAND sh -c "\"$0\" --headless --size 64x36 --bench --method all --bench-warmup 0 --bench-frames 2 --bench-json '${TEST_OUT}/bench-${sample}.json' && \
+                   '${Python3_EXECUTABLE}' -c 'import json,sys; m=json.load(open(sys.argv[1]))[\"methods\"]; assert len(m)==${methods} and all(x[\"frame_ms\"][\"median\"]>0 and x[\"error\"][\"against\"] for x in m), m; print(\"bench json ok\")' '${TEST_OUT}/bench-${sample}.json'"
+            $<TARGET_FILE:${sample}>)
+endfunction()
+bl_bench_smoke_test(03_lightmap 4)
+bl_bench_smoke_test(04_lightmap_add 4)
 
 # The bench runs and writes its JSON (a smoke test: two frames per method, not a measurement).
 add_test(NAME bench.smoke.01_reflection

@@ -1,0 +1,52 @@
+// 04_lightmap_add's lobe passes (lobes.h, lobes_mode): the GL_ADD texture environment
+// min(1, vertex light + lobe texel * lobe colour), its parts alone, and the one-pass versions.
+uniform mat4 u_view_projection;
+uniform int u_mode;
+uniform vec3 u_lobe_colour;
+uniform sampler2D u_texture;
+uniform sampler2DArray u_lobes;
+
+#ifdef VERTEX_SHADER
+in vec3 a_position;
+in vec3 a_normal;
+in vec2 a_texcoord;
+in vec4 a_color;
+out vec2 v_texcoord;
+out vec2 v_lobe;
+flat out float v_layer;
+out vec3 v_light;
+void main()
+{
+    vec3 c = lightmap_coord(a_position, a_normal);
+    v_texcoord = a_texcoord;
+    v_lobe = c.xy;
+    v_layer = c.z;
+    v_light = a_color.rgb; // the local light, computed per vertex on the CPU each frame
+    gl_Position = u_view_projection * vec4(a_position, 1.0);
+}
+#endif
+
+#ifdef FRAGMENT_SHADER
+in vec2 v_texcoord;
+in vec2 v_lobe;
+flat in float v_layer;
+in vec3 v_light;
+out vec4 frag_color;
+void main()
+{
+    vec3 base = texture(u_texture, v_texcoord).rgb;
+    vec3 lobe = texture(u_lobes, vec3(v_lobe, v_layer)).r * u_lobe_colour;
+    vec3 c;
+    if (u_mode == 0)
+        c = min(vec3(1.0), v_light + lobe);        // GL_ADD: clamped
+    else if (u_mode == 1)
+        c = min(vec3(1.0), lobe);
+    else if (u_mode == 2)
+        c = min(vec3(1.0), v_light);
+    else if (u_mode == 3)
+        c = base * min(vec3(1.0), v_light + lobe);
+    else
+        c = base * (v_light + lobe);               // float: nothing clamps
+    frag_color = vec4(c, 1.0);
+}
+#endif

@@ -1,0 +1,55 @@
+/* Light lobes added to a per-vertex local light (the GL_ADD texture environment), then multiplied
+ * into the textured frame: the pools of light a light map gives, plus a light that moves.
+ *
+ * The lobe geometry is the room's surfaces again, split into portions (floor, ceiling, side
+ * walls, back wall, picture), each with its own colour that fades up and down in its own phase.
+ * The lobe texture is one layer per surface, addressed as 03_lightmap's light maps are. */
+#ifndef LOBES_H
+#define LOBES_H
+
+#include <stdbool.h>
+#include "mesh.h"
+#include "room.h"
+
+enum { LOBE_PORTIONS = 5 };
+
+/* --- pure C --- */
+/* The local light at a vertex: ambient + diffuse of a point light with soft distance falloff,
+ * each channel in [0, 1.05]; the same on every call for the same input, finite for finite input
+ * (a vertex at the light gets the ambient only). */
+void lobes_vertex_light(const float position[3], const float normal[3], const float light[3], float out[3]);
+/* Where the light is at time t: circling the room under the ceiling. */
+void lobes_light_position(double t, float out[3]);
+/* Portion k's lobe colour at time t, times gain: its hue times 0.5 + 0.5 sin(2 pi t / 4 + phase_k). */
+void lobes_portion_colour(int portion, double t, float gain, float out[3]);
+/* The lobe texture's value at p on a surface: the sum of count Gaussian pools placed on it by a
+ * fixed pseudo-random sequence (surface and index seed it), unclamped. */
+float lobes_texel(int surface, int count, const float p[3], const float n[3]);
+
+/* --- GL --- */
+typedef struct lobes {
+    bl_mesh_data data[LOBE_PORTIONS];
+    bl_mesh mesh[LOBE_PORTIONS];     /* dynamic: the vertex light lives in the colours */
+    const bl_room *room;
+    GLuint program, texture8, texture_float;
+} lobes;
+
+/* count lobes per surface; textures of size x size per surface, 8-bit (clamps) and float. */
+bool lobes_init(lobes *l, const bl_room *room, int count, int size);
+void lobes_cleanup(lobes *l);
+/* Per frame, on the CPU: every vertex's local light from the light's position. */
+void lobes_update(lobes *l, const float light[3]);
+
+typedef enum {
+    LOBES_ADD,          /* min(1, vertex light + lobe * colour): GL_ADD, clamped */
+    LOBES_LOBE_ONLY,    /* lobe * colour (modulate_first's first multiply) */
+    LOBES_VERTEX_ONLY,  /* vertex light (modulate_first's second multiply) */
+    LOBES_SINGLE,       /* base texture * min(1, vertex light + lobe * colour) in one pass */
+    LOBES_FLOAT,        /* base texture * (vertex light + lobe * colour), no clamp, float lobes */
+} lobes_mode;
+
+/* Draws every portion with its colour at time t; the caller sets the blend (03's
+ * lightmap_begin_multiply for the multiply passes). */
+void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode, double t, float gain);
+
+#endif

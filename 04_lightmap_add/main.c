@@ -1,0 +1,123 @@
+/* 04_lightmap_add: light lobes added to a moving local light, then multiplied into the frame.
+ *
+ *   pass 1 base          the room's surfaces, textured, unlit (as in 03_lightmap)
+ *   pass 2 lobes         the same surfaces again: the GL_ADD texture environment
+ *                        min(1, vertex light + lobe texel * portion colour), multiplied into the
+ *                        frame with (GL_DST_COLOR, GL_ZERO); the vertex light comes from a lamp
+ *                        circling the room, computed per vertex on the CPU every frame, and each
+ *                        portion's colour fades its lobes up and down in its own phase
+ *
+ * The order matters: the lights must be added before the sum multiplies the frame. modulate_first
+ * multiplies the lobes in first and the vertex light after (passes 3 and 4): each light then dims
+ * the other, and a lobe where the lamp does not reach goes black. singlepass does pass 2's
+ * arithmetic in one shader; float drops the clamp (the reference for what saturation loses). */
+#include <cglm/cglm.h>
+
+#include "app.h"
+#include "lightmap.h"
+#include "lobes.h"
+#include "room.h"
+#include "shader.h"
+
+enum { PASS_BASE, PASS_LOBES, PASS_LOBES_FIRST, PASS_VERTEX_LIGHT, PASS_SINGLE };
+enum { METHOD_ADD_MULTIPASS, METHOD_MODULATE_FIRST, METHOD_SINGLEPASS, METHOD_FLOAT };
+
+static const bl_pass_info passes[] = {
+    [PASS_BASE] = {"base", "the room's surfaces, textured, unlit"},
+    [PASS_LOBES] = {"lobes", "min(1, vertex light + lobe * colour) multiplied in: (dst_color, zero)"},
+    [PASS_LOBES_FIRST] = {"lobes_first", "modulate_first: the lobes alone multiplied in first"},
+    [PASS_VERTEX_LIGHT] = {"vertex_light", "modulate_first: then the vertex light multiplied in"},
+    [PASS_SINGLE] = {"single", "base * (vertex light + lobe * colour) in one shader"},
+};
+
+static const bl_method_info methods[] = {
+    [METHOD_ADD_MULTIPASS] = {"add_multipass", "GL_ADD of lobe and vertex light, then one multiply",
+                              .passes = (1u << PASS_BASE) | (1u << PASS_LOBES)},
+    [METHOD_MODULATE_FIRST] = {"modulate_first", "the wrong order: lobes multiplied, then the vertex light",
+                               .passes = (1u << PASS_BASE) | (1u << PASS_LOBES_FIRST) | (1u << PASS_VERTEX_LIGHT)},
+    [METHOD_SINGLEPASS] = {"singlepass", "one shader, clamping where GL_ADD clamps", .passes = 1u << PASS_SINGLE},
+    [METHOD_FLOAT] = {"float", "one float pass, float lobes, no clamp: what saturation loses",
+                      .reference = true, .passes = 1u << PASS_SINGLE, .target_format = GL_RGBA32F},
+};
+
+static struct {
+    float gain;      /* --lobe-gain: scales every portion's colour */
+    int count;       /* --lobe-count: lobes per surface */
+    bl_room room;
+    GLuint base_program;
+    lobes lobes;
+} state = {.gain = 1.0f, .count = 3};
+
+static const bl_option options[] = {
+    {"--lobe-gain", "K", "scales every lobe colour (0: the vertex light alone; above 1: saturation)",
+     BL_OPTION_FLOAT, &state.gain, 0, 16, NULL},
+    {"--lobe-count", "N", "lobes per surface (default 3; many overlap and saturate)", BL_OPTION_INT,
+     &state.count, 0, 256, NULL},
+};
+
+static bool init(const bl_frame *f)
+{
+    (void)f;
+    bl_room_config config = bl_room_default_config();
+    return bl_room_init(&state.room, &config) && (state.base_program = lightmap_program()) &&
+           lobes_init(&state.lobes, &state.room, state.count, 128);
+}
+
+static void update(const bl_frame *f)
+{
+    float lamp[3];
+    lobes_light_position(f->time, lamp);
+    lobes_update(&state.lobes, lamp); /* the per-vertex local light, on the CPU */
+}
+
+static void draw_lobes(lobes_mode mode, const bl_frame *f)
+{
+    lobes_draw(&state.lobes, (float *)f->camera->view_projection, mode, f->time, state.gain);
+}
+
+static void draw_pass(int pass, const bl_frame *f)
+{
+    switch (pass) {
+    case PASS_BASE:
+        glUseProgram(state.base_program);
+        bl_uniform_mat4(state.base_program, "u_view_projection", (float *)f->camera->view_projection);
+        bl_uniform_int(state.base_program, "u_mode", 0);
+        bl_uniform_int(state.base_program, "u_texture", 0);
+        bl_uniform_int(state.base_program, "u_lightmap", 1); /* unused here, but not on unit 0 with a 2D sampler */
+        lightmap_draw_room_surfaces(&state.room, state.base_program);
+        break;
+    case PASS_LOBES:
+    case PASS_LOBES_FIRST:
+    case PASS_VERTEX_LIGHT:
+        lightmap_begin_multiply(false, LIGHTMAP_DEPTH_OFFSET);
+        draw_lobes(pass == PASS_LOBES ? LOBES_ADD : pass == PASS_LOBES_FIRST ? LOBES_LOBE_ONLY : LOBES_VERTEX_ONLY, f);
+        lightmap_end_multiply();
+        break;
+    case PASS_SINGLE:
+        draw_lobes(f->method == METHOD_FLOAT ? LOBES_FLOAT : LOBES_SINGLE, f);
+        break;
+    }
+}
+
+static void cleanup(void)
+{
+    lobes_cleanup(&state.lobes);
+    if (state.base_program)
+        glDeleteProgram(state.base_program);
+    bl_room_cleanup(&state.room);
+}
+
+int main(int argc, char **argv)
+{
+    static const bl_sample sample = {
+        .name = "04_lightmap_add",
+        .summary = "GL_ADD: light lobes added to a moving per-vertex light, multiplied into the frame",
+        .passes = passes, .pass_count = 5,
+        .methods = methods, .method_count = 4,
+        .options = options, .option_count = 2,
+        .eye = {2.8f, 1.7f, 3.2f}, .look = {-0.8f, 1.1f, -2.2f},
+        .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
+        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+    };
+    return bl_run(&sample, argc, argv);
+}

@@ -1,0 +1,15 @@
+# 04_lightmap_add image tests: 256x144 frames against the goldens beside this file (thresholds as for 01).
+set(args --size 256x144 --time 1.0)
+foreach(method add_multipass modulate_first singlepass float)
+  bl_image_test(04_lightmap_add.${method} 04_lightmap_add 04_lightmap_add/${method}.png 0.008 0.2 0.25 ${args} --method ${method})
+endforeach()
+# Saturated, and later in the fade cycle (other portions up).
+bl_image_test(04_lightmap_add.saturated 04_lightmap_add 04_lightmap_add/saturated.png 0.008 0.2 0.25 ${args} --lobe-gain 4)
+bl_image_test(04_lightmap_add.phase 04_lightmap_add 04_lightmap_add/phase.png 0.008 0.2 0.25 --size 256x144 --time 3.0)
+
+add_test(NAME image.04_lightmap_add.equalities COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../lightmap_cases.py 04 $<TARGET_FILE:04_lightmap_add>)
+
+bl_step_test(04_lightmap_add.add_multipass 04_lightmap_add --expect-passes 2 --expect-blend lobes=add:dst_color:zero -- --size 128x72 --method add_multipass)
+bl_step_test(04_lightmap_add.modulate_first 04_lightmap_add --expect-passes 3 --expect-blend lobes_first=add:dst_color:zero
+             --expect-blend vertex_light=add:dst_color:zero -- --size 128x72 --method modulate_first)
+bl_step_test(04_lightmap_add.float 04_lightmap_add --expect-passes 1 -- --size 128x72 --method float)
