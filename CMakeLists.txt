@@ -55,6 +55,7 @@ add_subdirectory(01_reflection)
 add_subdirectory(02_fresnel_water)
 add_subdirectory(03_lightmap)
 add_subdirectory(04_lightmap_add)
+add_subdirectory(05_bumpmap)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -239,9 +239,11 @@ const char *lightmap_surface_source(void)
     return shader_surface;
 }
 
-GLuint lightmap_program(void)
+GLuint lightmap_program(int mode)
 {
-    GLuint program = bl_program("03_lightmap/lightmap.glsl", shader_lightmap, shader_surface);
+    char defines[2048];
+    snprintf(defines, sizeof defines, "#define MODE %d\n%s", mode, shader_surface);
+    GLuint program = bl_program("03_lightmap/lightmap.glsl", shader_lightmap, defines);
     if (program)
         lightmap_set_surfaces(program);
     return program;

@@ -1,8 +1,10 @@
 // 03_lightmap's surfaces. u_mode 0: the base texture alone (pass base); 1: the light map alone,
 // the source the multiply blend multiplies into the frame (pass lightmap); 2: base times light map
 // in one pass (singlepass); 3: min(1, 2 base light) in one pass (singlepass_2x).
+// MODE is defined when the program is built (lightmap_program): one program per mode, so the
+// compiler drops the other modes' work, which a uniform branch would not on llvmpipe.
+const int u_mode = MODE;
 uniform mat4 u_view_projection;
-uniform int u_mode;
 uniform sampler2D u_texture;
 uniform sampler2DArray u_lightmap;
 

@@ -59,8 +59,10 @@ bl_mesh_data lightmap_outline_mesh(const bl_mesh_data *const *base, int count);
 bl_mesh_data lightmap_quads_mesh(void);
 /* That outline for the room surfaces lightmap_draw_room_surfaces draws. */
 bl_mesh_data lightmap_room_outline(const bl_room *room);
-/* lightmap.glsl with its surface frames set; 0 on failure (the log is printed). */
-GLuint lightmap_program(void);
+/* lightmap.glsl for one mode (LIGHTMAP_BASE ...) with its surface frames set; 0 on failure (the log
+ * is printed). */
+enum { LIGHTMAP_BASE, LIGHTMAP_LIGHT, LIGHTMAP_SINGLE, LIGHTMAP_SINGLE_2X, LIGHTMAP_MODES };
+GLuint lightmap_program(int mode);
 /* surface.glsl, to put before a shader of one's own (bl_program's defines) that calls
  * lightmap_coord(); then lightmap_set_surfaces() on the program. */
 const char *lightmap_surface_source(void);

@@ -48,7 +48,7 @@ static struct {
     int set;         /* --lightmap-set: 0 outline, 1 quads */
     bl_room room;
     bl_lit lit;
-    GLuint program, lightmaps;
+    GLuint program[LIGHTMAP_MODES], lightmaps;
     bl_mesh surfaces;
     lightmap_spot spots[SPOTS];
     mat4 logo_model;
@@ -72,8 +72,11 @@ static bool init(const bl_frame *f)
 {
     (void)f;
     bl_room_config config = bl_room_default_config();
-    if (!bl_room_init(&state.room, &config) || !bl_lit_init(&state.lit) || !(state.program = lightmap_program()))
+    if (!bl_room_init(&state.room, &config) || !bl_lit_init(&state.lit))
         return false;
+    for (int mode = 0; mode < LIGHTMAP_MODES; mode++)
+        if (!(state.program[mode] = lightmap_program(mode)))
+            return false;
     lightmap_spot_aim(&state.spots[0], (float[]){0, 2.85f, -1.2f}, (float[]){0, 1.4f, -4}, 26, 12, 5);
     lightmap_spot_aim(&state.spots[1], (float[]){-2.5f, 2.9f, 1.5f}, (float[]){-4, 1.0f, 0.5f}, 35, 15, 4);
     lightmap_spot_aim(&state.spots[2], (float[]){2.0f, 2.9f, -1.0f}, (float[]){2.4f, 0, 1.2f}, 40, 25, 5);
@@ -95,15 +98,16 @@ static void update(const bl_frame *f)
     glm_rotate_y(state.logo_model, 0.4f * (float)f->time, state.logo_model);
 }
 
-static void use_program(int mode, const bl_frame *f)
+static GLuint use_program(int mode, const bl_frame *f)
 {
-    glUseProgram(state.program);
-    bl_uniform_mat4(state.program, "u_view_projection", (float *)f->camera->view_projection);
-    bl_uniform_int(state.program, "u_mode", mode);
-    bl_uniform_int(state.program, "u_texture", 0);
-    bl_uniform_int(state.program, "u_lightmap", 1);
+    GLuint p = state.program[mode];
+    glUseProgram(p);
+    bl_uniform_mat4(p, "u_view_projection", (float *)f->camera->view_projection);
+    bl_uniform_int(p, "u_texture", 0);
+    bl_uniform_int(p, "u_lightmap", 1);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D_ARRAY, state.lightmaps);
+    return p;
 }
 
 static void draw_pass(int pass, const bl_frame *f)
@@ -111,18 +115,16 @@ static void draw_pass(int pass, const bl_frame *f)
     bool doubled = f->method == METHOD_MULTIPASS_2X || f->method == METHOD_SINGLEPASS_2X;
     switch (pass) {
     case PASS_BASE:
-        use_program(0, f);
-        lightmap_draw_room_surfaces(&state.room, state.program);
+        lightmap_draw_room_surfaces(&state.room, use_program(LIGHTMAP_BASE, f));
         break;
     case PASS_LIGHTMAP:
-        use_program(1, f);
+        use_program(LIGHTMAP_LIGHT, f);
         lightmap_begin_multiply(doubled, (lightmap_depth_fix)state.depth_fix);
         bl_mesh_draw(&state.surfaces);
         lightmap_end_multiply();
         break;
     case PASS_SINGLE:
-        use_program(doubled ? 3 : 2, f);
-        lightmap_draw_room_surfaces(&state.room, state.program);
+        lightmap_draw_room_surfaces(&state.room, use_program(doubled ? LIGHTMAP_SINGLE_2X : LIGHTMAP_SINGLE, f));
         break;
     case PASS_OBJECTS: /* lit by the picture's spot, as if it stood in its light */
         bl_lit_begin(&state.lit, (float *)f->camera->view_projection, state.spots[0].position);
@@ -138,8 +140,9 @@ static void cleanup(void)
 {
     bl_mesh_destroy(&state.surfaces);
     glDeleteTextures(1, &state.lightmaps);
-    if (state.program)
-        glDeleteProgram(state.program);
+    for (int mode = 0; mode < LIGHTMAP_MODES; mode++)
+        if (state.program[mode])
+            glDeleteProgram(state.program[mode]);
     bl_lit_cleanup(&state.lit);
     bl_room_cleanup(&state.room);
 }

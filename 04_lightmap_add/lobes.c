@@ -2,6 +2,7 @@
 
 #include <cglm/cglm.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -96,10 +97,13 @@ bool lobes_init(lobes *l, const bl_room *room, int count, int size)
     l->texture8 = bl_texture_array_gray(size, size, LIGHTMAP_SURFACES, values, GL_R8);
     l->texture_float = bl_texture_array_gray(size, size, LIGHTMAP_SURFACES, values, GL_R32F);
     free(values);
-    l->program = bl_program("04_lightmap_add/lobes.glsl", shader_lobes, lightmap_surface_source());
-    if (!l->program)
-        return false;
-    lightmap_set_surfaces(l->program);
+    for (int mode = 0; mode < 5; mode++) {
+        char defines[2048];
+        snprintf(defines, sizeof defines, "#define MODE %d\n%s", mode, lightmap_surface_source());
+        if (!(l->program[mode] = bl_program("04_lightmap_add/lobes.glsl", shader_lobes, defines)))
+            return false;
+        lightmap_set_surfaces(l->program[mode]);
+    }
     return true;
 }
 
@@ -111,8 +115,9 @@ void lobes_cleanup(lobes *l)
     }
     GLuint textures[] = {l->texture8, l->texture_float};
     glDeleteTextures(2, textures);
-    if (l->program)
-        glDeleteProgram(l->program);
+    for (int mode = 0; mode < 5; mode++)
+        if (l->program[mode])
+            glDeleteProgram(l->program[mode]);
     memset(l, 0, sizeof *l);
 }
 
@@ -129,18 +134,18 @@ void lobes_update(lobes *l, const float light[3])
 
 void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode, double t, float gain)
 {
-    glUseProgram(l->program);
-    bl_uniform_mat4(l->program, "u_view_projection", view_projection);
-    bl_uniform_int(l->program, "u_mode", (int)mode);
-    bl_uniform_int(l->program, "u_texture", 0);
-    bl_uniform_int(l->program, "u_lobes", 1);
+    GLuint p = l->program[mode];
+    glUseProgram(p);
+    bl_uniform_mat4(p, "u_view_projection", view_projection);
+    bl_uniform_int(p, "u_texture", 0);
+    bl_uniform_int(p, "u_lobes", 1);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D_ARRAY, mode == LOBES_FLOAT ? l->texture_float : l->texture8);
     glActiveTexture(GL_TEXTURE0);
     for (int k = 0; k < LOBE_PORTIONS; k++) {
         float colour[3];
         lobes_portion_colour(k, t, gain, colour);
-        bl_uniform_vec3(l->program, "u_lobe_colour", colour);
+        bl_uniform_vec3(p, "u_lobe_colour", colour);
         glBindTexture(GL_TEXTURE_2D, l->room->texture[portion_parts[k]]);
         bl_mesh_draw(&l->mesh[k]);
     }

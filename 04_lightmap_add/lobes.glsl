@@ -1,7 +1,8 @@
 // 04_lightmap_add's lobe passes (lobes.h, lobes_mode): the GL_ADD texture environment
 // min(1, vertex light + lobe texel * lobe colour), its parts alone, and the one-pass versions.
+// MODE: one program per lobes_mode, built with it defined (see lightmap.glsl).
+const int u_mode = MODE;
 uniform mat4 u_view_projection;
-uniform int u_mode;
 uniform vec3 u_lobe_colour;
 uniform sampler2D u_texture;
 uniform sampler2DArray u_lobes;

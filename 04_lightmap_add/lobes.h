@@ -31,7 +31,7 @@ typedef struct lobes {
     bl_mesh_data data[LOBE_PORTIONS];
     bl_mesh mesh[LOBE_PORTIONS];     /* dynamic: the vertex light lives in the colours */
     const bl_room *room;
-    GLuint program, texture8, texture_float;
+    GLuint program[5], texture8, texture_float; /* a program per lobes_mode */
 } lobes;
 
 /* count lobes per surface; textures of size x size per surface, 8-bit (clamps) and float. */

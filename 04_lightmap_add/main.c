@@ -59,7 +59,7 @@ static bool init(const bl_frame *f)
 {
     (void)f;
     bl_room_config config = bl_room_default_config();
-    return bl_room_init(&state.room, &config) && (state.base_program = lightmap_program()) &&
+    return bl_room_init(&state.room, &config) && (state.base_program = lightmap_program(LIGHTMAP_BASE)) &&
            lobes_init(&state.lobes, &state.room, state.count, 128);
 }
 
@@ -81,7 +81,6 @@ static void draw_pass(int pass, const bl_frame *f)
     case PASS_BASE:
         glUseProgram(state.base_program);
         bl_uniform_mat4(state.base_program, "u_view_projection", (float *)f->camera->view_projection);
-        bl_uniform_int(state.base_program, "u_mode", 0);
         bl_uniform_int(state.base_program, "u_texture", 0);
         bl_uniform_int(state.base_program, "u_lightmap", 1); /* unused here, but not on unit 0 with a 2D sampler */
         lightmap_draw_room_surfaces(&state.room, state.base_program);

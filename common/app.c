@@ -386,6 +386,7 @@ int bl_run(const bl_sample *s, int argc, char **argv)
                    (float)app.cli.width / (float)app.cli.height);
     app.frame.camera = &app.camera;
     memcpy(app.frame.light, app.cli.has_light ? app.cli.light : s->light, sizeof app.frame.light);
+    app.frame.light_given = app.cli.has_light;
     app.frame.width = app.cli.width, app.frame.height = app.cli.height;
     set_frame_time(&app, 0, app.cli.time, 1.0 / 60.0);
 

@@ -51,6 +51,7 @@ typedef struct bl_frame {
     int method;            /* index into the sample's methods */
     const bl_camera *camera;
     float light[3];
+    bool light_given;      /* --light was on the command line (a sample may animate it otherwise) */
     GLuint target_fbo;     /* the framebuffer a pass draws into (bound when it starts) */
 } bl_frame;
 

@@ -189,8 +189,10 @@ extern "C" bool bl_oiio_compare(const bl_image *a, const bl_image *b, bl_metrics
                                    "x" + std::to_string(b->height) + ")");
         return false;
     }
-    ImageBuf A(ImageSpec(a->width, a->height, a->channels, TypeDesc::FLOAT), a->pixels);
-    ImageBuf B(ImageSpec(b->width, b->height, b->channels, TypeDesc::FLOAT), b->pixels);
+    // Over RGB in [0, 1] (DESIGN.md section 6): a float target's values beyond the displayable range
+    // count as the display would show them, so an 8-bit method is not charged for what no screen shows.
+    ImageBuf A = ImageBufAlgo::clamp(ImageBuf(ImageSpec(a->width, a->height, a->channels, TypeDesc::FLOAT), a->pixels), 0.0f, 1.0f);
+    ImageBuf B = ImageBufAlgo::clamp(ImageBuf(ImageSpec(b->width, b->height, b->channels, TypeDesc::FLOAT), b->pixels), 0.0f, 1.0f);
     int colour = std::min(std::min(a->channels, b->channels), 3);
     ROI roi = get_roi(A.spec());
     roi.chbegin = 0;

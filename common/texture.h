@@ -18,6 +18,12 @@ void bl_pixels_free(bl_pixels *p);
 GLuint bl_texture_from_pixels(const bl_pixels *p, GLenum wrap);
 GLuint bl_texture_solid(const float rgba[4]);
 
+/* A single-channel 2D texture of width x height floats (rows bottom to top), stored as format
+ * (GL_R8 clamps and rounds, GL_R16F, GL_R32F), read as (r, r, r, 1): mipmapped, trilinear. */
+GLuint bl_texture_gray(int width, int height, const float *values, GLenum format, GLenum wrap);
+/* RGBA floats (4 per texel) as GL_RGBA8 (clamped, rounded) or float: for data such as normal maps. */
+GLuint bl_texture_rgba_floats(int width, int height, const float *values, GLenum format, GLenum wrap);
+
 /* A single-channel 2D array texture (layers of width x height floats, rows bottom to top) stored as
  * format (GL_R8, GL_R16F or GL_R32F; R8 clamps to [0, 1] and rounds), read as (r, r, r, 1):
  * mipmapped, trilinear, clamped to the edge. */

@@ -77,7 +77,27 @@ images_04_lightmap_add() {
   done
 }
 
-for s in ${@:-01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add}; do
+images_05_bumpmap() {
+  fresh 05_bumpmap
+  steps 05_bumpmap --method emboss --out "$out/emboss.png"
+  # every term too: the original's diagrams show each term beside the running total
+  "$bin/05_bumpmap" --headless --size $size --time 1 --method emboss --step "$out/terms" >/dev/null
+  rm -f "$out"/terms/*_mask.png "$out"/terms/*_total.png "$out"/terms/steps.json "$out"/terms/contact.png
+  for m in emboss_float normalmap reference; do
+    "$bin/05_bumpmap" --headless --size $size --time 1 --method $m --out "$out/$m.png" >/dev/null
+  done
+  for el in 80 45 15 5; do
+    for m in emboss reference; do
+      "$bin/05_bumpmap" --headless --size 240x135 --time 1 --light-elevation $el --method $m --out "$out/elevation_${el}_$m.png" >/dev/null
+    done
+  done
+  for m in emboss emboss_float; do
+    "$bin/05_bumpmap" --headless --size $size --time 1 --bump-scale 1.5 --method $m --out "$out/clamped_$m.png" >/dev/null
+  done
+  "$bin/05_bumpmap" --headless --size $size --time 1 --shift-texels 6 --out "$out/double_vision.png" >/dev/null
+}
+
+for s in ${@:-01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap}; do
   "images_$s"
   echo "$s/images"
 done

@@ -19,6 +19,10 @@ bl_embed_shaders(test_lightmap lightmap_shaders.h ../03_lightmap/lightmap.glsl .
 bl_embed_shaders(test_lightmap lobes_shaders.h ../04_lightmap_add/lobes.glsl)
 target_link_libraries(test_lightmap PRIVATE blcommon)
 add_test(NAME unit.lightmap COMMAND test_lightmap)
+add_executable(test_emboss unit/test_emboss.c ${PROJECT_SOURCE_DIR}/05_bumpmap/emboss.c)
+target_include_directories(test_emboss PRIVATE ${PROJECT_SOURCE_DIR}/05_bumpmap)
+target_link_libraries(test_emboss PRIVATE blcommon)
+add_test(NAME unit.emboss COMMAND test_emboss)
 add_executable(test_mesh unit/test_mesh.c)
 target_link_libraries(test_mesh PRIVATE blcommon)
 add_test(NAME unit.mesh COMMAND test_mesh)
@@ -41,6 +45,7 @@ include(image/01_reflection/tests.cmake)
 include(image/02_fresnel_water/tests.cmake)
 include(image/03_lightmap/tests.cmake)
 include(image/04_lightmap_add/tests.cmake)
+include(image/05_bumpmap/tests.cmake)
 
 # The command line, for every sample built (each case: exit status, one stderr line, no file).
 # bl_bad_usage_test(sample ["STATUS ARGS..."]...): the common cases plus the sample's own.
@@ -56,6 +61,8 @@ bl_bad_usage_test(02_fresnel_water "2 --grid 0" "2 --grid 1025" "2 --grid 1.5" "
 bl_bad_usage_test(03_lightmap "2 --depth-fix polygon" "2 --lightmap-set grid" "2 --method multipass --pass single")
 bl_bad_usage_test(04_lightmap_add "2 --lobe-gain -1" "2 --lobe-gain nan" "2 --lobe-gain 17" "2 --lobe-count 257"
                   "2 --lobe-count -1" "2 --method singlepass --pass lobes")
+bl_bad_usage_test(05_bumpmap "2 --bump-scale -0.1" "2 --bump-scale 9" "2 --shift-texels inf" "2 --light-elevation 91"
+                  "2 --tile-texcoords none" "2 --light 0,1e30,0" "2 --method reference --pass bump")
 
 # Every backend gives the same pixels; frames are deterministic.
 add_test(NAME backends.01_reflection COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:01_reflection> --size 160x120)
@@ -77,6 +84,7 @@ function(bl_bench_smoke_test sample methods)
 endfunction()
 bl_bench_smoke_test(03_lightmap 4)
 bl_bench_smoke_test(04_lightmap_add 4)
+bl_bench_smoke_test(05_bumpmap 5)
 
 # The bench runs and writes its JSON (a smoke test: two frames per method, not a measurement).
 add_test(NAME bench.smoke.01_reflection

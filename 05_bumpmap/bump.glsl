@@ -1,0 +1,122 @@
+// 05_bumpmap. u_mode 0: Lz, the diffuse term (pass lz); 1: k h(s, t) (pass bump); 2: k h at the
+// shifted coordinates (pass bump_shifted); 3: the texture (pass texture); 4: per-pixel Lambert
+// with the normal map (normalmap); 5: Blinn's bump mapping from the float heights (reference).
+// u_gpu: the emboss shift computed here (emboss_gpu) instead of arriving from the CPU.
+// MODE is defined when the program is built, one program per mode: a constant lets the compiler
+// drop the other modes' work, which a uniform would not (llvmpipe runs the whole shader).
+const int u_mode = MODE;
+uniform mat4 u_view_projection;
+uniform bool u_gpu;
+uniform vec3 u_light;
+uniform float u_bump_scale;
+uniform float u_texel;       // one texel in texture coordinates
+uniform float u_shift_texels;
+uniform sampler2D u_heights;
+uniform sampler2D u_texture;
+uniform sampler2D u_normals;
+
+#ifdef VERTEX_SHADER
+in vec3 a_position;
+in vec3 a_normal;
+in vec4 a_tangent;
+in vec2 a_texcoord;
+in vec4 a_color;
+out vec3 v_world;
+out vec3 v_normal;
+out vec4 v_tangent;
+out vec2 v_texcoord;
+out float v_lz;
+
+// emboss_vertex() of emboss.c, the same steps in the same order.
+void emboss(out float lz, out vec2 shift)
+{
+    lz = 0.0;
+    shift = vec2(0.0);
+    vec3 l = u_light - a_position;
+    float big = max(abs(l.x), max(abs(l.y), abs(l.z))); // a far light: a direction, no overflow
+    if (!(big > 0.0))
+        return;
+    l = normalize(l / big);
+    vec3 n = normalize(a_normal);
+    float d = dot(l, n);
+    if (!(d > 0.0))
+        return;
+    lz = d;
+    vec3 t = a_tangent.xyz - n * dot(n, a_tangent.xyz);
+    float tlen = length(t);
+    if (tlen > 1e-6)
+        t /= tlen;
+    else
+        t = normalize(cross(n, cross(abs(n.x) > 0.9 ? vec3(0, 1, 0) : vec3(1, 0, 0), n)));
+    vec3 b = cross(n, t) * (a_tangent.w < 0.0 ? -1.0 : 1.0);
+    float x = clamp(lz / 0.3, 0.0, 1.0);
+    float k = u_texel * u_shift_texels * x * x * (3.0 - 2.0 * x);
+    shift = vec2(dot(l, t), dot(l, b)) * k;
+}
+
+void main()
+{
+    v_world = a_position;
+    v_normal = a_normal;
+    v_tangent = a_tangent;
+    v_texcoord = a_texcoord;
+    v_lz = a_color.r;
+    if (u_gpu) {
+        vec2 shift;
+        emboss(v_lz, shift);
+        if (u_mode == 2)
+            v_texcoord += shift;
+    }
+    gl_Position = u_view_projection * vec4(a_position, 1.0);
+}
+#endif
+
+#ifdef FRAGMENT_SHADER
+in vec3 v_world;
+in vec3 v_normal;
+in vec4 v_tangent;
+in vec2 v_texcoord;
+in float v_lz;
+out vec4 frag_color;
+
+// The perturbed unit normal in world space from a tangent-space one.
+vec3 to_world(vec3 tn)
+{
+    vec3 n = normalize(v_normal);
+    vec3 t = v_tangent.xyz - n * dot(n, v_tangent.xyz);
+    t = length(t) > 1e-6 ? normalize(t) : normalize(cross(n, cross(abs(n.x) > 0.9 ? vec3(0, 1, 0) : vec3(1, 0, 0), n)));
+    vec3 b = cross(n, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
+    return normalize(tn.x * t + tn.y * b + tn.z * n);
+}
+
+float diffuse(vec3 n)
+{
+    vec3 l = u_light - v_world;
+    float big = max(abs(l.x), max(abs(l.y), abs(l.z)));
+    return big > 0.0 ? max(dot(n, normalize(l / big)), 0.0) : 0.0;
+}
+
+void main()
+{
+    vec3 texel = texture(u_texture, v_texcoord).rgb;
+    vec3 c;
+    if (u_mode == 0) {
+        c = vec3(v_lz);
+    } else if (u_mode == 1 || u_mode == 2) {
+        c = vec3(u_bump_scale * texture(u_heights, v_texcoord).r);
+    } else if (u_mode == 3) {
+        c = texel;
+    } else if (u_mode == 4) {
+        vec3 tn = texture(u_normals, v_texcoord).xyz * 2.0 - 1.0; // filtered: renormalised below
+        c = 2.0 * texel * diffuse(to_world(tn));
+    } else {
+        // Central differences of the float heights, one texel apart, then Blinn's normal.
+        vec2 du = vec2(u_texel, 0.0), dv = vec2(0.0, u_texel);
+        float ds = 0.5 * (texture(u_heights, v_texcoord + du).r - texture(u_heights, v_texcoord - du).r);
+        float dt = 0.5 * (texture(u_heights, v_texcoord + dv).r - texture(u_heights, v_texcoord - dv).r);
+        vec3 tn = normalize(vec3(-u_bump_scale * ds, -u_bump_scale * dt, 1.0));
+        c = min(vec3(1.0), 2.0 * texel * diffuse(to_world(tn)));
+    }
+    frag_color = vec4(c, 1.0);
+}
+#endif

@@ -1,0 +1,149 @@
+#include "emboss.h"
+
+#include <cglm/cglm.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+float emboss_wind_down(float lz)
+{
+    float x = lz / 0.3f;
+    if (!(x > 0))
+        return 0.0f;
+    return x >= 1 ? 1.0f : x * x * (3 - 2 * x);
+}
+
+static bool finite3(const float v[3]) { return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]); }
+
+void emboss_vertex(const float position[3], const float normal[3], const float tangent[4], const float light[3],
+                   float texel, float texels, emboss_shift *out)
+{
+    *out = (emboss_shift){0};
+    vec3 l, n;
+    glm_vec3_sub((float *)light, (float *)position, l);
+    /* Scaled by its largest component first, so a light far away (1e30) still gives a direction
+     * where squaring its distance would overflow. */
+    float big = glm_max(fabsf(l[0]), glm_max(fabsf(l[1]), fabsf(l[2])));
+    if (!finite3(position) || !finite3(light) || !finite3(normal) || !(big > 0) || !isfinite(big))
+        return; /* no direction to the light (it sits on the vertex), or nothing sane to work with */
+    glm_vec3_scale(l, 1.0f / big, l);
+    float len = glm_vec3_norm(l), nlen = glm_vec3_norm((float *)normal);
+    if (!(nlen > 0))
+        return;
+    glm_vec3_scale(l, 1.0f / len, l);
+    glm_vec3_scale((float *)normal, 1.0f / nlen, n);
+    float lz = glm_vec3_dot(l, n);
+    if (!(lz > 0))
+        return; /* behind the surface or in its plane: unlit, and no bumps either */
+    out->lz = lz;
+    /* The tangent frame, orthonormalised; a degenerate tangent falls back to any basis. */
+    vec3 t, b;
+    glm_vec3_copy((float *)tangent, t);
+    glm_vec3_muladds(n, -glm_vec3_dot(n, t), t); /* t -= n (n.t) */
+    float tlen = glm_vec3_norm(t);
+    if (!(tlen > 1e-6f) || !isfinite(tlen)) {
+        vec3 a = {1, 0, 0};
+        if (fabsf(n[0]) > 0.9f)
+            glm_vec3_copy((vec3){0, 1, 0}, a);
+        glm_vec3_crossn(a, n, t);
+        glm_vec3_cross(n, t, t);
+        glm_vec3_normalize(t);
+    } else {
+        glm_vec3_scale(t, 1.0f / tlen, t);
+    }
+    glm_vec3_cross(n, t, b);
+    if (tangent[3] < 0)
+        glm_vec3_negate(b);
+    /* L projected onto the surface is l - lz n; its components along t and b are l.t and l.b. */
+    float k = texel * texels * emboss_wind_down(lz);
+    out->shift[0] = glm_vec3_dot(l, t) * k;
+    out->shift[1] = glm_vec3_dot(l, b) * k;
+}
+
+float *emboss_heights(int size)
+{
+    float *h = malloc((size_t)size * (size_t)size * sizeof *h);
+    if (!h)
+        return NULL;
+    const int cell = size / 16 > 2 ? size / 16 : 2;
+    const float radius = 0.42f * (float)cell;
+    for (int y = 0; y < size; y++)
+        for (int x = 0; x < size; x++) {
+            float dx = (float)(x % cell) + 0.5f - 0.5f * (float)cell, dy = (float)(y % cell) + 0.5f - 0.5f * (float)cell;
+            float r2 = (dx * dx + dy * dy) / (radius * radius);
+            float dome = r2 < 1 ? (1 - r2) * (1 - r2) : 0; /* smooth at the rim */
+            h[y * size + x] = dome;
+        }
+    return h;
+}
+
+void emboss_tangent_normal(const float *heights, int size, float scale, int x, int y, float out[3])
+{
+    int xm = (x + size - 1) % size, xp = (x + 1) % size, ym = (y + size - 1) % size, yp = (y + 1) % size;
+    float ds = 0.5f * (heights[y * size + xp] - heights[y * size + xm]);
+    float dt = 0.5f * (heights[yp * size + x] - heights[ym * size + x]);
+    vec3 n = {-scale * ds, -scale * dt, 1};
+    glm_vec3_normalize(n);
+    glm_vec3_copy(n, out);
+}
+
+bool emboss_surface_init(emboss_surface *s, const bl_mesh_data *mesh, GLuint texture)
+{
+    memset(s, 0, sizeof *s);
+    s->data = bl_mesh_copy(mesh);
+    s->shifted_data = bl_mesh_copy(mesh);
+    s->texture = texture;
+    if (!s->data.vertex_count || !s->shifted_data.vertex_count)
+        return false;
+    s->mesh = bl_mesh_upload(&s->data, false);
+    s->shifted = bl_mesh_upload(&s->shifted_data, true);
+    return true;
+}
+
+void emboss_surface_update(emboss_surface *s, const float light[3], float texel, float texels)
+{
+    for (int i = 0; i < s->data.vertex_count; i++) {
+        const bl_vertex *v = &s->data.vertices[i];
+        bl_vertex *out = &s->shifted_data.vertices[i];
+        emboss_shift e;
+        emboss_vertex(v->position, v->normal, v->tangent, light, texel, texels, &e);
+        out->color[0] = out->color[1] = out->color[2] = e.lz, out->color[3] = 1;
+        out->texcoord[0] = v->texcoord[0] + e.shift[0];
+        out->texcoord[1] = v->texcoord[1] + e.shift[1];
+    }
+    bl_mesh_update_vertices(&s->shifted, &s->shifted_data);
+}
+
+void emboss_surface_cleanup(emboss_surface *s)
+{
+    bl_mesh_destroy(&s->mesh);
+    bl_mesh_destroy(&s->shifted);
+    bl_mesh_data_free(&s->data);
+    bl_mesh_data_free(&s->shifted_data);
+    memset(s, 0, sizeof *s);
+}
+
+void emboss_begin_pass(emboss_pass pass)
+{
+    if (pass == EMBOSS_LZ)
+        return; /* the frame's defaults: replace, depth LESS with writes */
+    glDepthFunc(GL_LEQUAL); /* the same triangles again, through the same program */
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    /* Colour only: the alpha stays the opaque 1 of the first pass. */
+    if (pass == EMBOSS_TEXTURE) {
+        glBlendFuncSeparate(GL_DST_COLOR, GL_SRC_COLOR, GL_ZERO, GL_ONE); /* dst src + src dst = 2 T x */
+    } else {
+        glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
+        if (pass == EMBOSS_BUMP_SHIFTED)
+            glBlendEquation(GL_FUNC_REVERSE_SUBTRACT); /* dst - src */
+    }
+}
+
+void emboss_end_pass(void)
+{
+    glBlendEquation(GL_FUNC_ADD);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+}

@@ -1,0 +1,215 @@
+/* 05_bumpmap: emboss bump mapping, the original's way: no per-pixel normals, only blending.
+ *
+ *   pass 1 lz            the diffuse term Lz = L.N as a vertex colour, computed on the CPU
+ *   pass 2 bump          + k h(s, t): the height map added, (GL_ONE, GL_ONE)
+ *   pass 3 bump_shifted  - k h(s + Ls, t + Lt): the same map, its coordinates shifted per vertex
+ *                        towards the light by about a texel, subtracted with
+ *                        glBlendEquation(GL_FUNC_REVERSE_SUBTRACT)
+ *   pass 4 texture       x 2T: the texture multiplied in and doubled, (GL_DST_COLOR, GL_SRC_COLOR)
+ *
+ * Passes 2 and 3 leave the slope of the bumps along the light: the sides that face it come out
+ * brighter. The shift (Ls, Lt) is L projected onto the surface, in the tangent frame, wound down as
+ * Lz goes to 0 (emboss_vertex). The per-pixel methods (pass 5) are what it approximates. */
+#include <cglm/cglm.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "app.h"
+#include "emboss.h"
+#include "shader.h"
+#include "texture.h"
+#include "bump_shaders.h"
+
+enum { PASS_LZ, PASS_BUMP, PASS_BUMP_SHIFTED, PASS_TEXTURE, PASS_PER_PIXEL };
+enum { METHOD_EMBOSS, METHOD_EMBOSS_FLOAT, METHOD_EMBOSS_GPU, METHOD_NORMALMAP, METHOD_REFERENCE };
+enum { TILE, SPHERE, LOGO, OBJECTS, HEIGHT_SIZE = 128 };
+
+static const bl_pass_info passes[] = {
+    [PASS_LZ] = {"lz", "the diffuse term L.N, a per-vertex colour from the CPU"},
+    [PASS_BUMP] = {"bump", "+ the height map: (one, one)"},
+    [PASS_BUMP_SHIFTED] = {"bump_shifted", "- the height map shifted towards the light: reverse subtract"},
+    [PASS_TEXTURE] = {"texture", "x 2 texture: (dst_color, src_color)"},
+    [PASS_PER_PIXEL] = {"per_pixel", "2 texture max(0, L.N') with a per-pixel normal, one pass"},
+};
+
+#define EMBOSS_PASSES 0xfu
+static const bl_method_info methods[] = {
+    [METHOD_EMBOSS] = {"emboss", "the original: CPU shifts, RGBA8, clamps between passes", .passes = EMBOSS_PASSES},
+    [METHOD_EMBOSS_FLOAT] = {"emboss_float", "the same passes into RGBA16F: nothing clamps",
+                             .passes = EMBOSS_PASSES, .target_format = GL_RGBA16F},
+    [METHOD_EMBOSS_GPU] = {"emboss_gpu", "the shift computed in the vertex shader", .passes = EMBOSS_PASSES},
+    [METHOD_NORMALMAP] = {"normalmap", "the modern way: a normal map from the same heights, per pixel",
+                          .passes = 1u << PASS_PER_PIXEL},
+    [METHOD_REFERENCE] = {"reference", "Blinn exactly: the normal from the float heights per pixel, renormalised",
+                          .reference = true, .passes = 1u << PASS_PER_PIXEL, .target_format = GL_RGBA32F},
+};
+
+static const char *const tile_texcoords[] = {"fine", "collinear", "zero", NULL};
+
+static struct {
+    float bump_scale, shift_texels, elevation;
+    int tile_texcoords; /* --tile-texcoords: a degenerate tangent frame on purpose */
+    emboss_surface surface[OBJECTS];
+    GLuint program[6], heights8, heights_float, normals, textures[OBJECTS]; /* a program per mode of bump.glsl */
+    float light[3];
+} state = {.bump_scale = 0.4f, .shift_texels = 1.0f, .elevation = 35.0f};
+
+static const bl_option options[] = {
+    {"--bump-scale", "K", "height scale in texel widths (0: flat Lambert)", BL_OPTION_FLOAT, &state.bump_scale, 0, 8, NULL},
+    {"--shift-texels", "K", "the emboss shift at grazing light, in texels (default 1)", BL_OPTION_FLOAT,
+     &state.shift_texels, 0, 16, NULL},
+    {"--light-elevation", "DEG", "the circling light's height above the tile, in degrees (without --light)",
+     BL_OPTION_FLOAT, &state.elevation, -90, 90, NULL},
+    {"--tile-texcoords", "fine|collinear|zero", "the tile's texture coordinates (collinear, zero: no tangent frame)",
+     BL_OPTION_CHOICE, &state.tile_texcoords, 0, 0, tile_texcoords},
+};
+
+static void scale_texcoords(bl_mesh_data *m, float s, float t)
+{
+    for (int i = 0; i < m->vertex_count; i++)
+        m->vertices[i].texcoord[0] *= s, m->vertices[i].texcoord[1] *= t;
+    bl_mesh_compute_tangents(m);
+}
+
+static GLuint texture_of(void (*fill)(bl_pixels *))
+{
+    bl_pixels p = bl_pixels_new(128, 128);
+    fill(&p);
+    GLuint t = bl_texture_from_pixels(&p, GL_REPEAT);
+    bl_pixels_free(&p);
+    return t;
+}
+static void fill_tile(bl_pixels *p) { bl_fill_marble(p, (float[]){0.55f, 0.50f, 0.45f, 1}, (float[]){0.85f, 0.80f, 0.72f, 1}, 2, 41); }
+static void fill_sphere(bl_pixels *p) { bl_fill_noise(p, (float[]){0.45f, 0.60f, 0.75f, 1}, 0.05f, 4, 43); }
+static void fill_logo(bl_pixels *p) { bl_fill_stripes(p, 4, (float[]){0.85f, 0.20f, 0.12f, 1}, (float[]){0.95f, 0.80f, 0.30f, 1}); }
+
+static bool init(const bl_frame *f)
+{
+    (void)f;
+    bool built = true;
+    for (int mode = 0; mode < 6; mode++) {
+        char define[32];
+        snprintf(define, sizeof define, "#define MODE %d\n", mode);
+        built = built && (state.program[mode] = bl_program("05_bumpmap/bump.glsl", shader_bump, define));
+    }
+    float *heights = emboss_heights(HEIGHT_SIZE);
+    float *normals = malloc(sizeof(float) * 4 * HEIGHT_SIZE * HEIGHT_SIZE);
+    if (!built || !heights || !normals) {
+        free(heights), free(normals);
+        return false;
+    }
+    for (int y = 0; y < HEIGHT_SIZE; y++)
+        for (int x = 0; x < HEIGHT_SIZE; x++) {
+            float *n = &normals[4 * (y * HEIGHT_SIZE + x)];
+            emboss_tangent_normal(heights, HEIGHT_SIZE, state.bump_scale, x, y, n);
+            for (int k = 0; k < 3; k++)
+                n[k] = 0.5f * n[k] + 0.5f; /* [-1, 1] stored as [0, 1] */
+            n[3] = 1;
+        }
+    state.heights8 = bl_texture_gray(HEIGHT_SIZE, HEIGHT_SIZE, heights, GL_R8, GL_REPEAT);
+    state.heights_float = bl_texture_gray(HEIGHT_SIZE, HEIGHT_SIZE, heights, GL_R32F, GL_REPEAT);
+    state.normals = bl_texture_rgba_floats(HEIGHT_SIZE, HEIGHT_SIZE, normals, GL_RGBA8, GL_REPEAT);
+    free(heights), free(normals);
+
+    bl_mesh_data mesh[OBJECTS];
+    mesh[TILE] = bl_mesh_grid((float[]){-0.8f, 0, 0.8f}, (float[]){1.6f, 0, 0}, (float[]){0, 0, -1.6f}, 8, 8, (float[]){1, 1});
+    for (int i = 0; state.tile_texcoords && i < mesh[TILE].vertex_count; i++) {
+        float *uv = mesh[TILE].vertices[i].texcoord;
+        uv[1] = state.tile_texcoords == 1 ? uv[0] : 0.0f; /* on a line, or all in one point */
+        uv[0] = state.tile_texcoords == 1 ? uv[0] : 0.0f;
+    }
+    bl_mesh_compute_tangents(&mesh[TILE]); /* falls back to a basis around the normal */
+    mesh[SPHERE] = bl_mesh_sphere((float[]){-1.55f, 0.7f, -0.2f}, 0.7f, 48, 24);
+    scale_texcoords(&mesh[SPHERE], 2, 1);
+    mesh[LOGO] = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, 240, 16);
+    scale_texcoords(&mesh[LOGO], 8, 1);
+    mat4 place;
+    glm_translate_make(place, (vec3){1.6f, 0.75f, -0.2f});
+    glm_scale_uni(place, 0.75f);
+    bl_mesh_transform(&mesh[LOGO], (float *)place);
+    void (*fills[OBJECTS])(bl_pixels *) = {fill_tile, fill_sphere, fill_logo};
+    bool ok = true;
+    for (int i = 0; i < OBJECTS; i++) {
+        state.textures[i] = texture_of(fills[i]);
+        ok = ok && mesh[i].vertex_count && emboss_surface_init(&state.surface[i], &mesh[i], state.textures[i]);
+        bl_mesh_data_free(&mesh[i]);
+    }
+    return ok;
+}
+
+static void update(const bl_frame *f)
+{
+    if (f->light_given) {
+        glm_vec3_copy((float *)f->light, state.light);
+    } else { /* circling the objects at the chosen elevation above the tile */
+        float el = glm_rad(state.elevation), az = 0.6f * (float)f->time;
+        state.light[0] = 3 * cosf(el) * cosf(az), state.light[1] = 3 * sinf(el), state.light[2] = 3 * cosf(el) * sinf(az);
+    }
+    if (f->method == METHOD_EMBOSS || f->method == METHOD_EMBOSS_FLOAT) /* the CPU's per-frame work */
+        for (int i = 0; i < OBJECTS; i++)
+            emboss_surface_update(&state.surface[i], state.light, 1.0f / HEIGHT_SIZE, state.shift_texels);
+}
+
+static void use_program(int mode, const bl_frame *f)
+{
+    GLuint p = state.program[mode];
+    glUseProgram(p);
+    bl_uniform_mat4(p, "u_view_projection", (float *)f->camera->view_projection);
+    bl_uniform_int(p, "u_gpu", f->method == METHOD_EMBOSS_GPU);
+    bl_uniform_vec3(p, "u_light", state.light);
+    bl_uniform_float(p, "u_bump_scale", state.bump_scale);
+    bl_uniform_float(p, "u_texel", 1.0f / HEIGHT_SIZE);
+    bl_uniform_float(p, "u_shift_texels", state.shift_texels);
+    bl_uniform_int(p, "u_texture", 0);
+    bl_uniform_int(p, "u_heights", 1);
+    bl_uniform_int(p, "u_normals", 2);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, f->method == METHOD_REFERENCE ? state.heights_float : state.heights8);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, state.normals);
+    glActiveTexture(GL_TEXTURE0);
+}
+
+static void draw_pass(int pass, const bl_frame *f)
+{
+    /* The CPU's Lz and shifted coordinates live in the per-frame copy; emboss_gpu needs none. */
+    bool cpu = f->method == METHOD_EMBOSS || f->method == METHOD_EMBOSS_FLOAT;
+    bool from_copy = cpu && (pass == PASS_LZ || pass == PASS_BUMP_SHIFTED);
+    use_program(pass == PASS_PER_PIXEL ? (f->method == METHOD_REFERENCE ? 5 : 4) : pass, f);
+    if (pass != PASS_PER_PIXEL)
+        emboss_begin_pass((emboss_pass)pass);
+    for (int i = 0; i < OBJECTS; i++) {
+        glBindTexture(GL_TEXTURE_2D, state.surface[i].texture);
+        bl_mesh_draw(from_copy ? &state.surface[i].shifted : &state.surface[i].mesh);
+    }
+    if (pass != PASS_PER_PIXEL)
+        emboss_end_pass();
+}
+
+static void cleanup(void)
+{
+    for (int i = 0; i < OBJECTS; i++)
+        emboss_surface_cleanup(&state.surface[i]);
+    GLuint t[] = {state.heights8, state.heights_float, state.normals, state.textures[0], state.textures[1], state.textures[2]};
+    glDeleteTextures(6, t);
+    for (int mode = 0; mode < 6; mode++)
+        if (state.program[mode])
+            glDeleteProgram(state.program[mode]);
+}
+
+int main(int argc, char **argv)
+{
+    static const bl_sample sample = {
+        .name = "05_bumpmap",
+        .summary = "emboss bump mapping: L.N + height - shifted height (reverse subtract), then 2x texture",
+        .passes = passes, .pass_count = 5,
+        .methods = methods, .method_count = 5,
+        .options = options, .option_count = 4,
+        .eye = {0.0f, 1.55f, 2.35f}, .look = {0.0f, 0.45f, -0.1f},
+        .has_light = true, .light = {2.0f, 2.0f, 1.5f},
+        .clear_color = {0.04f, 0.04f, 0.05f, 1.0f},
+        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+    };
+    return bl_run(&sample, argc, argv);
+}
