@@ -56,6 +56,7 @@ add_subdirectory(02_fresnel_water)
 add_subdirectory(03_lightmap)
 add_subdirectory(04_lightmap_add)
 add_subdirectory(05_bumpmap)
+add_subdirectory(06_texture3d)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -57,9 +57,7 @@ static struct {
 } state;
 
 static const bl_option options[] = {
-    {"--hard-case", "none|crossing|open",
-     "crossing: the logo dips through the floor; open: no wall around the mirror", BL_OPTION_CHOICE,
-     &state.hard_case, 0, 0, hard_cases},
+    BL_CHOICE("--hard-case", "none|crossing|open", "crossing: the logo dips through the floor; open: no wall around the mirror", &state.hard_case, hard_cases),
 };
 
 static bool init(const bl_frame *f)

@@ -48,7 +48,7 @@ static struct {
 } state = {.grid = 8};
 
 static const bl_option options[] = {
-    {"--grid", "N", "the water surface is N x N quads (default 8)", BL_OPTION_INT, &state.grid, 1, 1024, NULL},
+    BL_INT("--grid", "N", "the water surface is N x N quads (default 8)", &state.grid, 1, 1024),
 };
 
 static bool init(const bl_frame *f)

@@ -55,10 +55,8 @@ static struct {
 } state;
 
 static const bl_option options[] = {
-    {"--depth-fix", "offset|lequal|less", "how the light-map pass passes the depth test (offset: the fix)",
-     BL_OPTION_CHOICE, &state.depth_fix, 0, 0, depth_fixes},
-    {"--lightmap-set", "outline|quads", "the light-map geometry: the base's outline (the fix) or one quad per surface",
-     BL_OPTION_CHOICE, &state.set, 0, 0, sets},
+    BL_CHOICE("--depth-fix", "offset|lequal|less", "how the light-map pass passes the depth test (offset: the fix)", &state.depth_fix, depth_fixes),
+    BL_CHOICE("--lightmap-set", "outline|quads", "the light-map geometry: the base's outline (the fix) or one quad per surface", &state.set, sets),
 };
 
 /* The baked light: a little ambient and three spots from the ceiling (picture, left wall, floor). */

@@ -49,10 +49,8 @@ static struct {
 } state = {.gain = 1.0f, .count = 3};
 
 static const bl_option options[] = {
-    {"--lobe-gain", "K", "scales every lobe colour (0: the vertex light alone; above 1: saturation)",
-     BL_OPTION_FLOAT, &state.gain, 0, 16, NULL},
-    {"--lobe-count", "N", "lobes per surface (default 3; many overlap and saturate)", BL_OPTION_INT,
-     &state.count, 0, 256, NULL},
+    BL_FLOAT("--lobe-gain", "K", "scales every lobe colour (0: the vertex light alone; above 1: saturation)", &state.gain, 0, 16),
+    BL_INT("--lobe-count", "N", "lobes per surface (default 3; many overlap and saturate)", &state.count, 0, 256),
 };
 
 static bool init(const bl_frame *f)

@@ -56,13 +56,10 @@ static struct {
 } state = {.bump_scale = 0.4f, .shift_texels = 1.0f, .elevation = 35.0f};
 
 static const bl_option options[] = {
-    {"--bump-scale", "K", "height scale in texel widths (0: flat Lambert)", BL_OPTION_FLOAT, &state.bump_scale, 0, 8, NULL},
-    {"--shift-texels", "K", "the emboss shift at grazing light, in texels (default 1)", BL_OPTION_FLOAT,
-     &state.shift_texels, 0, 16, NULL},
-    {"--light-elevation", "DEG", "the circling light's height above the tile, in degrees (without --light)",
-     BL_OPTION_FLOAT, &state.elevation, -90, 90, NULL},
-    {"--tile-texcoords", "fine|collinear|zero", "the tile's texture coordinates (collinear, zero: no tangent frame)",
-     BL_OPTION_CHOICE, &state.tile_texcoords, 0, 0, tile_texcoords},
+    BL_FLOAT("--bump-scale", "K", "height scale in texel widths (0: flat Lambert)", &state.bump_scale, 0, 8),
+    BL_FLOAT("--shift-texels", "K", "the emboss shift at grazing light, in texels (default 1)", &state.shift_texels, 0, 16),
+    BL_FLOAT("--light-elevation", "DEG", "the circling light's height above the tile, in degrees (without --light)", &state.elevation, -90, 90),
+    BL_CHOICE("--tile-texcoords", "fine|collinear|zero", "the tile's texture coordinates (collinear, zero: no tangent frame)", &state.tile_texcoords, tile_texcoords),
 };
 
 static void scale_texcoords(bl_mesh_data *m, float s, float t)

@@ -2,6 +2,7 @@
 #include "app_internal.h"
 
 #include <math.h>
+#include <stdarg.h>
 #ifdef __GLIBC__
 #include <malloc.h>
 #endif
@@ -340,8 +341,25 @@ static void keep_frame_memory(void)
 #endif
 }
 
+static struct {
+    const char *sample;
+    bool reported;
+} errors;
+
+void bl_error(const char *format, ...)
+{
+    va_list ap;
+    va_start(ap, format);
+    fprintf(stderr, "%s: ", errors.sample ? errors.sample : "bumplogo");
+    vfprintf(stderr, format, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+    errors.reported = true;
+}
+
 int bl_run(const bl_sample *s, int argc, char **argv)
 {
+    errors.sample = s->name;
     keep_frame_memory();
     bl_app app = {.sample = s};
     char err[512];
@@ -394,7 +412,8 @@ int bl_run(const bl_sample *s, int argc, char **argv)
     if (!bl_app_target(&app, app.frame.method) || !bl_hud_init()) {
         fprintf(stderr, "%s: cannot set up rendering\n", s->name);
     } else if (!s->init(&app.frame)) {
-        fprintf(stderr, "%s: initialisation failed\n", s->name);
+        if (!errors.reported)
+            fprintf(stderr, "%s: initialisation failed\n", s->name);
     } else if (!bl_gl_check(s->name)) {
         fprintf(stderr, "%s: GL error during initialisation\n", s->name);
     } else {

@@ -23,15 +23,26 @@ typedef struct bl_method_info {
 } bl_method_info;
 
 /* Options of one sample, parsed and range-checked like the common ones. */
-typedef enum { BL_OPTION_INT, BL_OPTION_FLOAT, BL_OPTION_CHOICE, BL_OPTION_FLAG } bl_option_type;
+typedef enum {
+    BL_OPTION_INT, BL_OPTION_FLOAT, BL_OPTION_CHOICE, BL_OPTION_FLAG,
+    BL_OPTION_FLOATS, /* count comma-separated numbers, each in [min, max], into float[count] */
+    BL_OPTION_PATHS,  /* 1 to count file names, the arguments that follow up to the next option */
+} bl_option_type;
+
+enum { BL_MAX_PATHS = 8 };
+typedef struct bl_paths {
+    int count;
+    const char *path[BL_MAX_PATHS];
+} bl_paths;
 typedef struct bl_option {
     const char *name;  /* "--grid" */
     const char *arg;   /* "N", shown in --help */
     const char *help;
     bl_option_type type;
-    void *value;       /* int *, float *, int * (index into choices) or bool * */
-    double min, max;   /* inclusive, for INT and FLOAT */
+    void *value;       /* int *, float *, int * (index into choices), bool *, float[count], bl_paths * */
+    double min, max;   /* inclusive, for INT, FLOAT and FLOATS */
     const char *const *choices; /* NULL-terminated, for CHOICE */
+    int count;         /* FLOATS: how many numbers; PATHS: at most how many files */
 } bl_option;
 
 /* A bench sweep: with --method all, the bench also times one method at each value of one of the
@@ -43,6 +54,14 @@ typedef struct bl_sweep {
     int values[BL_MAX_SWEEP];
     int count;
 } bl_sweep;
+
+/* Option table entries, e.g. BL_INT("--grid", "N", "the surface is N x N quads", &state.grid, 1, 1024). */
+#define BL_INT(name, arg, help, ptr, lo, hi) {name, arg, help, BL_OPTION_INT, ptr, lo, hi, NULL, 0}
+#define BL_FLOAT(name, arg, help, ptr, lo, hi) {name, arg, help, BL_OPTION_FLOAT, ptr, lo, hi, NULL, 0}
+#define BL_CHOICE(name, arg, help, ptr, choices) {name, arg, help, BL_OPTION_CHOICE, ptr, 0, 0, choices, 0}
+#define BL_FLAG(name, help, ptr) {name, NULL, help, BL_OPTION_FLAG, ptr, 0, 0, NULL, 0}
+#define BL_FLOATS(name, arg, help, ptr, n, lo, hi) {name, arg, help, BL_OPTION_FLOATS, ptr, lo, hi, NULL, n}
+#define BL_PATHS(name, arg, help, ptr, n) {name, arg, help, BL_OPTION_PATHS, ptr, 0, 0, NULL, n}
 
 typedef struct bl_frame {
     int index;             /* frame number, from 0 */
@@ -77,6 +96,10 @@ typedef struct bl_sample {
     void (*draw_pass)(int pass, const bl_frame *f);
     void (*cleanup)(void);
 } bl_sample;
+
+/* A run-time error in one line, "<sample>: message" on stderr; the run loop then adds no line of
+ * its own (a bad input gets exactly one line). */
+void bl_error(const char *format, ...) __attribute__((format(printf, 1, 2)));
 
 /* Runs the sample with the command line of DESIGN.md section 3; returns the exit status
  * (0 ok, 1 run-time failure, 2 bad usage). */

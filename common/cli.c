@@ -149,6 +149,38 @@ static bl_cli_status parse_sample_option(const bl_option *o, const char *v, char
             return fail(err, errlen, "%s: expected a number in [%g, %g], got '%s'", o->name, o->min, o->max, v);
         *(float *)o->value = (float)dv;
         return BL_CLI_RUN;
+    case BL_OPTION_FLOATS: {
+        float parsed[16];
+        const char *p = v;
+        for (int k = 0; k < o->count && k < 16; k++) {
+            char *end;
+            const char *comma = strchr(p, ',');
+            char part[64];
+            size_t len = comma ? (size_t)(comma - p) : strlen(p);
+            bool last = k == o->count - 1;
+            if (len == 0 || len >= sizeof part || (last != !comma))
+                return fail(err, errlen, "%s: expected %d comma-separated numbers in [%g, %g], got '%s'", o->name,
+                            o->count, o->min, o->max, v);
+            memcpy(part, p, len), part[len] = 0;
+            double d = strtod(part, &end);
+            if (*end || !isfinite(d) || d < o->min || d > o->max)
+                return fail(err, errlen, "%s: expected %d comma-separated numbers in [%g, %g], got '%s'", o->name,
+                            o->count, o->min, o->max, v);
+            parsed[k] = (float)d;
+            p = comma ? comma + 1 : p + len;
+        }
+        memcpy(o->value, parsed, sizeof(float) * (size_t)o->count);
+        return BL_CLI_RUN;
+    }
+    case BL_OPTION_PATHS: {
+        bl_paths *paths = o->value;
+        if (!*v)
+            return fail(err, errlen, "%s: an empty file name", o->name);
+        if (paths->count >= o->count)
+            return fail(err, errlen, "%s takes at most %d files", o->name, o->count);
+        paths->path[paths->count++] = v;
+        return BL_CLI_RUN;
+    }
     case BL_OPTION_CHOICE:
         for (int i = 0; o->choices[i]; i++)
             if (strcmp(o->choices[i], v) == 0) {
@@ -216,7 +248,13 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
         if (common >= 0 && !strncmp(name, "--bench-", 8))
             bench_detail = true;
         if (sample >= 0) {
-            bl_cli_status st = parse_sample_option(&s->options[sample], value, err, errlen);
+            const bl_option *o = &s->options[sample];
+            if (o->type == BL_OPTION_PATHS)
+                ((bl_paths *)o->value)->count = 0;
+            bl_cli_status st = parse_sample_option(o, value, err, errlen);
+            /* A list of files: the arguments that follow, up to the next option. */
+            while (st == BL_CLI_RUN && o->type == BL_OPTION_PATHS && !eq && i + 1 < argc && argv[i + 1][0] != '-')
+                st = parse_sample_option(o, argv[++i], err, errlen);
             if (st != BL_CLI_RUN)
                 return st;
             continue;

@@ -125,3 +125,17 @@ void bl_text_free(bl_text *t)
     free(t->data);
     *t = (bl_text){0};
 }
+
+bool bl_install_path(const char *relative, char *out, size_t size)
+{
+    char exe[4096];
+    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n <= 0)
+        return false;
+    exe[n] = '\0';
+    char *slash = strrchr(exe, '/');
+    if (slash)
+        *slash = '\0';
+    int len = snprintf(out, size, "%s/../%s", exe, relative);
+    return len > 0 && (size_t)len < size;
+}

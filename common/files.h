@@ -11,8 +11,10 @@ bool bl_check_output_file(const char *path, char *err, size_t errlen);
 bool bl_make_directory(const char *path, char *err, size_t errlen);
 /* Writes data to path through a temporary file in the same directory. */
 bool bl_write_file(const char *path, const char *data, size_t size, char *err, size_t errlen);
-
-
+/* "<prefix>/relative", the prefix being the folder above the running executable's bin/ (so
+ * build/lib/..., build/share/...): the binaries find their module and data from any directory.
+ * False if it does not fit or the executable cannot be found. */
+bool bl_install_path(const char *relative, char *out, size_t size);
 
 /* A growing text buffer for JSON, CSV and tables. */
 typedef struct bl_text {

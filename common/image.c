@@ -62,16 +62,8 @@ static bool load_oiio(char *err, size_t errlen)
         const char *env = getenv("BL_OIIO_MODULE");
         if (env && *env) {
             snprintf(path, sizeof path, "%s", env);
-        } else {
-            char exe[PATH_MAX];
-            ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-            if (n > 0) {
-                exe[n] = '\0';
-                char *slash = strrchr(exe, '/');
-                if (slash)
-                    *slash = '\0';
-                snprintf(path, sizeof path, "%s/../lib/libbl_oiio.so", exe);
-            }
+        } else if (!bl_install_path("lib/libbl_oiio.so", path, sizeof path)) {
+            path[0] = '\0';
         }
         oiio.lib = path[0] ? dlopen(path, RTLD_NOW | RTLD_LOCAL) : NULL;
         if (!oiio.lib) {

@@ -97,7 +97,28 @@ images_05_bumpmap() {
   "$bin/05_bumpmap" --headless --size $size --time 1 --shift-texels 6 --out "$out/double_vision.png" >/dev/null
 }
 
-for s in ${@:-01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap}; do
+images_06_texture3d() {
+  fresh 06_texture3d
+  steps 06_texture3d --method multipass_2d --out "$out/multipass_2d.png"
+  keep_terms 06_texture3d slice_2 --method multipass_2d
+  "$bin/06_texture3d" --headless --size $size --time 1 --out "$out/texture3d.png" >/dev/null
+  oiiotool 06_texture3d/slices/slice_1.png 06_texture3d/slices/slice_2.png 06_texture3d/slices/slice_3.png \
+    06_texture3d/slices/slice_4.png --mosaic 4x1 -o "$out/slices.png"
+  for wrap in repeat clamp; do # the blend over one cycle (10 s), eight frames a strip
+    frames=""
+    for t in 0 1.5 3 4.5 6 7.5 9 10.5; do
+      "$bin/06_texture3d" --headless --size 160x90 --time $t --wrap $wrap --out "$out/strip_$t.png" >/dev/null
+      frames="$frames $out/strip_$t.png"
+    done
+    oiiotool $frames --mosaic 8x1 -o "$out/strip_$wrap.png"
+    rm -f $frames
+  done
+  for g in on off; do
+    "$bin/06_texture3d" --headless --size $size --time 100000 --speed 100 --guard $g --out "$out/guard_$g.png" >/dev/null
+  done
+}
+
+for s in ${@:-01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d}; do
   "images_$s"
   echo "$s/images"
 done

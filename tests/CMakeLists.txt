@@ -23,6 +23,10 @@ add_executable(test_emboss unit/test_emboss.c ${PROJECT_SOURCE_DIR}/05_bumpmap/e
 target_include_directories(test_emboss PRIVATE ${PROJECT_SOURCE_DIR}/05_bumpmap)
 target_link_libraries(test_emboss PRIVATE blcommon)
 add_test(NAME unit.emboss COMMAND test_emboss)
+add_executable(test_texgen unit/test_texgen.c ${PROJECT_SOURCE_DIR}/06_texture3d/texgen.c)
+target_include_directories(test_texgen PRIVATE ${PROJECT_SOURCE_DIR}/06_texture3d)
+target_link_libraries(test_texgen PRIVATE blcommon)
+add_test(NAME unit.texgen COMMAND test_texgen)
 add_executable(test_mesh unit/test_mesh.c)
 target_link_libraries(test_mesh PRIVATE blcommon)
 add_test(NAME unit.mesh COMMAND test_mesh)
@@ -46,6 +50,7 @@ include(image/02_fresnel_water/tests.cmake)
 include(image/03_lightmap/tests.cmake)
 include(image/04_lightmap_add/tests.cmake)
 include(image/05_bumpmap/tests.cmake)
+include(image/06_texture3d/tests.cmake)
 
 # The command line, for every sample built (each case: exit status, one stderr line, no file).
 # bl_bad_usage_test(sample ["STATUS ARGS..."]...): the common cases plus the sample's own.
@@ -63,6 +68,9 @@ bl_bad_usage_test(04_lightmap_add "2 --lobe-gain -1" "2 --lobe-gain nan" "2 --lo
                   "2 --lobe-count -1" "2 --method singlepass --pass lobes")
 bl_bad_usage_test(05_bumpmap "2 --bump-scale -0.1" "2 --bump-scale 9" "2 --shift-texels inf" "2 --light-elevation 91"
                   "2 --tile-texcoords none" "2 --light 0,1e30,0" "2 --method reference --pass bump")
+bl_bad_usage_test(06_texture3d "2 --wrap mirror" "2 --plane 1,2,3" "2 --plane 1,2,3,4,5" "2 --plane 1,,3,4" "2 --plane 1,2,3,nan"
+                  "2 --speed 1000" "2 --guard maybe" "2 --slices a b c d e" "2 --slices" "1 --slices /no/such/slice.png"
+                  "2 --method texture3d --pass slice_2")
 
 # Every backend gives the same pixels; frames are deterministic.
 add_test(NAME backends.01_reflection COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:01_reflection> --size 160x120)
@@ -85,6 +93,7 @@ endfunction()
 bl_bench_smoke_test(03_lightmap 4)
 bl_bench_smoke_test(04_lightmap_add 4)
 bl_bench_smoke_test(05_bumpmap 5)
+bl_bench_smoke_test(06_texture3d 3)
 
 # The bench runs and writes its JSON (a smoke test: two frames per method, not a measurement).
 add_test(NAME bench.smoke.01_reflection

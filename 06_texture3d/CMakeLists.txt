@@ -1,0 +1,10 @@
+bl_add_sample(06_texture3d main.c texgen.c)
+bl_embed_shaders(06_texture3d texture3d_shaders.h texture3d.glsl)
+# The shipped slices, where the binary finds them: <build>/share/06_texture3d/ (configure_file:
+# copied again whenever one changes).
+foreach(k 1 2 3 4)
+  configure_file(slices/slice_${k}.png ${CMAKE_BINARY_DIR}/share/06_texture3d/slice_${k}.png COPYONLY)
+endforeach()
+# The generator of those slices (they are the project's own, not drawn by hand).
+add_executable(06_make_slices make_slices.c)
+target_link_libraries(06_make_slices PRIVATE blcommon)

@@ -1,0 +1,184 @@
+/* 06_texture3d: four 2D slices read from disk make one 3D texture; its r coordinate comes from a
+ * plane equation over the logo's own coordinates (texgen, object-linear), moved every frame, so the
+ * logo blends smoothly through the slices over time, in a single texturing pass.
+ *
+ *   pass 1 texture3d   the logo, (s, t) from its mesh, r = a x + b y + c z + d in the vertex shader:
+ *                      the 3D texture's linear filter mixes the two slices nearest r
+ *
+ * multipass_2d shows what it takes without 3D textures: one additive pass per slice, each a 2D
+ * texture weighted per vertex by the hat function of r (passes 2 to 5). The reference computes r
+ * per fragment into a float 3D texture (pass 6). */
+#include <cglm/cglm.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "app.h"
+#include "files.h"
+#include "image.h"
+#include "mesh.h"
+#include "shader.h"
+#include "texgen.h"
+#include "texture3d_shaders.h"
+
+enum { PASS_TEXTURE3D, PASS_SLICE_1, PASS_SLICE_2, PASS_SLICE_3, PASS_SLICE_4, PASS_REFERENCE };
+enum { METHOD_TEXTURE3D, METHOD_MULTIPASS_2D, METHOD_REFERENCE };
+
+static const bl_pass_info passes[] = {
+    [PASS_TEXTURE3D] = {"texture3d", "one pass: the 3D texture at (s, t, r), r from the texgen plane"},
+    [PASS_SLICE_1] = {"slice_1", "slice 1 as a 2D texture, times its per-vertex hat weight"},
+    [PASS_SLICE_2] = {"slice_2", "+ slice 2 times its weight: (one, one)"},
+    [PASS_SLICE_3] = {"slice_3", "+ slice 3 times its weight"},
+    [PASS_SLICE_4] = {"slice_4", "+ slice 4 times its weight"},
+    [PASS_REFERENCE] = {"reference", "r per fragment into a float 3D texture"},
+};
+
+static const bl_method_info methods[] = {
+    [METHOD_TEXTURE3D] = {"texture3d", "the technique: one pass through the 3D texture", .passes = 1u << PASS_TEXTURE3D},
+    [METHOD_MULTIPASS_2D] = {"multipass_2d", "without 3D textures: a pass per slice, per-vertex hat weights",
+                             .passes = 0xfu << PASS_SLICE_1},
+    [METHOD_REFERENCE] = {"reference", "r per fragment, float 3D texture, float target", .reference = true,
+                          .passes = 1u << PASS_REFERENCE, .target_format = GL_RGBA32F},
+};
+
+static const char *const wraps[] = {"repeat", "clamp", NULL};
+static const char *const guards[] = {"on", "off", NULL};
+
+static struct {
+    bl_paths slices;      /* --slices: the user's files, or none for the shipped ones */
+    int wrap, guard;      /* --wrap repeat|clamp, --guard on|off */
+    float plane[4];       /* --plane: the plane at time 0 */
+    float speed;          /* --speed: r per second */
+    int n;                /* slices loaded */
+    GLuint program[3], volume8, volume_float, slice[TEXGEN_MAX_SLICES];
+    bl_mesh logo;
+    float shader_plane[4];
+} state = {.plane = {0.2f, 0.6f, 0.0f, 0.0f}, .speed = 0.1f};
+
+static const bl_option options[] = {
+    BL_PATHS("--slices", "A [B C D]", "the slices, 1 to 4 images of one size and channel count (default: the shipped four)",
+             &state.slices, TEXGEN_MAX_SLICES),
+    BL_CHOICE("--wrap", "repeat|clamp", "along r: repeat loops the cycle, clamp holds the end slices", &state.wrap, wraps),
+    BL_FLOATS("--plane", "A,B,C,D", "the texgen plane at time 0 (default 0.2,0.6,0,0)", state.plane, 4, -1e6, 1e6),
+    BL_FLOAT("--speed", "S", "how fast the plane's offset runs, in r per second (default 0.1)", &state.speed, -100, 100),
+    BL_CHOICE("--guard", "on|off", "keep the plane's offset wrapped into [0, 1) (repeat only)", &state.guard, guards),
+};
+
+/* The slices: read, checked, widened to RGBA. Any failure names the file, and nothing is drawn. */
+static float *load_volume(int *width, int *height)
+{
+    char shipped[TEXGEN_MAX_SLICES][4096], err[1024];
+    const char *names[TEXGEN_MAX_SLICES];
+    int n = state.slices.count;
+    for (int i = 0; i < (n ? n : TEXGEN_MAX_SLICES); i++) {
+        if (n) {
+            names[i] = state.slices.path[i];
+        } else {
+            char rel[64];
+            snprintf(rel, sizeof rel, "share/06_texture3d/slice_%d.png", i + 1);
+            names[i] = bl_install_path(rel, shipped[i], sizeof shipped[i]) ? shipped[i] : "slice";
+        }
+    }
+    n = n ? n : TEXGEN_MAX_SLICES;
+    bl_image images[TEXGEN_MAX_SLICES] = {0};
+    float *volume = NULL;
+    bool ok = true;
+    for (int i = 0; ok && i < n; i++)
+        ok = bl_image_read(names[i], &images[i], err, sizeof err);
+    if (ok && (ok = texgen_check_slices(images, n, names, err, sizeof err)) && !(volume = texgen_rgba_volume(images, n)))
+        snprintf(err, sizeof err, "out of memory for the slices"), ok = false;
+    if (!ok)
+        bl_error("%s", err);
+    *width = images[0].width, *height = images[0].height, state.n = n;
+    for (int i = 0; i < n; i++)
+        bl_image_free(&images[i]);
+    return volume;
+}
+
+static bool init(const bl_frame *f)
+{
+    (void)f;
+    int w, h;
+    float *volume = load_volume(&w, &h);
+    if (!volume)
+        return false;
+    bool repeat = state.wrap == 0;
+    state.volume8 = texgen_texture_3d(volume, w, h, state.n, GL_RGBA8, repeat);
+    state.volume_float = texgen_texture_3d(volume, w, h, state.n, GL_RGBA32F, repeat);
+    for (int k = 0; k < state.n; k++)
+        state.slice[k] = texgen_texture_slice(volume, w, h, k);
+    free(volume);
+    for (int mode = 0; mode < 3; mode++) {
+        char define[32];
+        snprintf(define, sizeof define, "#define MODE %d\n", mode);
+        if (!(state.program[mode] = bl_program("06_texture3d/texture3d.glsl", shader_texture3d, define)))
+            return false;
+    }
+    bl_mesh_data logo = bl_mesh_torus_knot(2, 3, 0.75f, 0.2f, 240, 20);
+    for (int i = 0; i < logo.vertex_count; i++) /* the slices repeat twelve times along the knot */
+        logo.vertices[i].texcoord[0] *= 12;
+    state.logo = bl_mesh_upload(&logo, false);
+    bl_mesh_data_free(&logo);
+    return state.logo.vao != 0;
+}
+
+static void update(const bl_frame *f)
+{
+    /* The plane is animated in double and handed to the shader in float: the guard wraps its
+     * offset first, which keeps r's fraction exact however long the demo runs. */
+    double base[4] = {state.plane[0], state.plane[1], state.plane[2], state.plane[3]}, plane[4];
+    texgen_animate(base, f->time, state.speed, state.wrap == 0, plane);
+    texgen_shader_plane(plane, state.guard == 0, state.wrap == 0, state.shader_plane);
+}
+
+static void draw_pass(int pass, const bl_frame *f)
+{
+    int mode = pass == PASS_TEXTURE3D ? 0 : pass == PASS_REFERENCE ? 2 : 1, k = pass - PASS_SLICE_1;
+    if (mode == 1 && k >= state.n)
+        return; /* fewer slices than passes */
+    GLuint p = state.program[mode];
+    glUseProgram(p);
+    bl_uniform_mat4(p, "u_view_projection", (float *)f->camera->view_projection);
+    bl_uniform_vec4(p, "u_plane", state.shader_plane);
+    bl_uniform_int(p, "u_slice", k);
+    bl_uniform_int(p, "u_slices", state.n);
+    bl_uniform_int(p, "u_repeat", state.wrap == 0);
+    bl_uniform_int(p, "u_volume", 0);
+    bl_uniform_int(p, "u_slice_texture", 1);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_3D, mode == 2 ? state.volume_float : state.volume8);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, mode == 1 ? state.slice[k] : 0);
+    if (mode == 1 && k > 0) { /* every slice after the first adds onto the same pixels */
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE);
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+    }
+    bl_mesh_draw(&state.logo);
+}
+
+static void cleanup(void)
+{
+    bl_mesh_destroy(&state.logo);
+    for (int mode = 0; mode < 3; mode++)
+        if (state.program[mode])
+            glDeleteProgram(state.program[mode]);
+    glDeleteTextures(TEXGEN_MAX_SLICES, state.slice);
+    glDeleteTextures(1, &state.volume8);
+    glDeleteTextures(1, &state.volume_float);
+}
+
+int main(int argc, char **argv)
+{
+    static const bl_sample sample = {
+        .name = "06_texture3d",
+        .summary = "four slices as one 3D texture, blended by an animated texgen plane in one pass",
+        .passes = passes, .pass_count = 6,
+        .methods = methods, .method_count = 3,
+        .options = options, .option_count = 5,
+        .eye = {0.0f, 0.9f, 1.9f}, .look = {0.0f, -0.05f, 0.0f},
+        .clear_color = {0.04f, 0.04f, 0.05f, 1.0f},
+        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+    };
+    return bl_run(&sample, argc, argv);
+}

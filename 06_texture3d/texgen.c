@@ -1,0 +1,121 @@
+#include "texgen.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+double texgen_r(const double plane[4], const float p[3])
+{
+    return plane[0] * p[0] + plane[1] * p[1] + plane[2] * p[2] + plane[3];
+}
+
+void texgen_animate(const double base[4], double t, double speed, bool repeat, double out[4])
+{
+    memcpy(out, base, 4 * sizeof *out);
+    if (repeat) {
+        out[3] += speed * t;
+        return;
+    }
+    /* Clamp: the offset swings over [-0.1, 1.1] and back, 2.4 long a round trip. */
+    double phase = fmod(fabs(speed * t), 2.4);
+    out[3] += (phase < 1.2 ? phase : 2.4 - phase) - 0.1;
+}
+
+void texgen_shader_plane(const double plane[4], bool guard, bool repeat, float out[4])
+{
+    double d = plane[3];
+    if (guard && repeat && isfinite(d))
+        d -= floor(d);
+    for (int k = 0; k < 3; k++)
+        out[k] = (float)plane[k];
+    out[3] = (float)d;
+}
+
+float texgen_slice_weight(float r, int k, int n, bool repeat)
+{
+    if (n <= 1)
+        return 1.0f;
+    if (!isfinite(r))
+        return k == 0 ? 1.0f : 0.0f;
+    float u = r * (float)n - 0.5f; /* in slice units, slice k at u = k */
+    float d;
+    if (repeat) {
+        d = fmodf(u - (float)k, (float)n);
+        if (d < 0)
+            d += (float)n;
+        d = fminf(d, (float)n - d); /* around the cycle */
+    } else {
+        u = fminf(fmaxf(u, 0.0f), (float)(n - 1));
+        d = fabsf(u - (float)k);
+    }
+    return fmaxf(0.0f, 1.0f - d);
+}
+
+bool texgen_check_slices(const bl_image *slices, int n, const char *const *names, char *err, size_t errlen)
+{
+    for (int i = 1; i < n; i++) {
+        if (slices[i].width != slices[0].width || slices[i].height != slices[0].height) {
+            snprintf(err, errlen, "%s: %dx%d, but %s is %dx%d (all slices must have one size)", names[i],
+                     slices[i].width, slices[i].height, names[0], slices[0].width, slices[0].height);
+            return false;
+        }
+        if (slices[i].channels != slices[0].channels) {
+            snprintf(err, errlen, "%s: %d channels, but %s has %d (all slices must have as many)", names[i],
+                     slices[i].channels, names[0], slices[0].channels);
+            return false;
+        }
+    }
+    return true;
+}
+
+float *texgen_rgba_volume(const bl_image *slices, int n)
+{
+    int w = slices[0].width, h = slices[0].height;
+    float *v = malloc((size_t)w * (size_t)h * (size_t)n * 4 * sizeof *v);
+    if (!v)
+        return NULL;
+    for (int k = 0; k < n; k++)
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) {
+                const float *src = bl_image_at(&slices[k], x, h - 1 - y); /* images run top to bottom */
+                float *dst = v + (((size_t)k * (size_t)h + (size_t)y) * (size_t)w + (size_t)x) * 4;
+                int c = slices[k].channels;
+                float grey = src[0];
+                dst[0] = c >= 3 ? src[0] : grey;
+                dst[1] = c >= 3 ? src[1] : grey;
+                dst[2] = c >= 3 ? src[2] : grey;
+                dst[3] = c == 4 ? src[3] : c == 2 ? src[1] : 1.0f;
+            }
+    return v;
+}
+
+GLuint texgen_texture_3d(const float *volume, int width, int height, int depth, GLenum format, bool repeat)
+{
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_3D, tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage3D(GL_TEXTURE_3D, 0, (GLint)format, width, height, depth, 0, GL_RGBA, GL_FLOAT, volume);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    return tex;
+}
+
+GLuint texgen_texture_slice(const float *volume, int width, int height, int k)
+{
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_FLOAT,
+                 volume + (size_t)k * (size_t)width * (size_t)height * 4);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return tex;
+}

@@ -1,0 +1,66 @@
+// 06_texture3d. MODE (defined when the program is built) 0: the technique, one pass through the 3D
+// texture with r from the texgen plane; 1: one slice of the multipass method, as a 2D texture
+// weighted by the hat of r per vertex; 2: the reference, r per fragment into a float 3D texture.
+const int mode = MODE;
+uniform mat4 u_view_projection;
+uniform vec4 u_plane;        // r = dot(u_plane.xyz, position) + u_plane.w, object-linear
+uniform int u_slice, u_slices;
+uniform bool u_repeat;
+uniform sampler3D u_volume;
+uniform sampler2D u_slice_texture;
+
+#ifdef VERTEX_SHADER
+in vec3 a_position;
+in vec3 a_normal;
+in vec2 a_texcoord;
+out float v_shade;           // a fixed light, only so the shape reads; the same factor for every method
+out vec2 v_texcoord;
+out vec3 v_object;
+out float v_r;
+out float v_weight;
+
+// texgen_slice_weight() of texgen.c
+float slice_weight(float r, int k, int n, bool repeat)
+{
+    if (n <= 1)
+        return 1.0;
+    float u = r * float(n) - 0.5, d;
+    if (repeat) {
+        d = mod(u - float(k), float(n));
+        d = min(d, float(n) - d);
+    } else {
+        d = abs(clamp(u, 0.0, float(n - 1)) - float(k));
+    }
+    return max(0.0, 1.0 - d);
+}
+
+void main()
+{
+    v_shade = 0.45 + 0.55 * max(dot(normalize(a_normal), normalize(vec3(0.4, 0.8, 0.6))), 0.0);
+    v_texcoord = a_texcoord;
+    v_object = a_position;
+    v_r = dot(u_plane.xyz, a_position) + u_plane.w;
+    v_weight = mode == 1 ? slice_weight(v_r, u_slice, u_slices, u_repeat) : 1.0;
+    gl_Position = u_view_projection * vec4(a_position, 1.0);
+}
+#endif
+
+#ifdef FRAGMENT_SHADER
+in float v_shade;
+in vec2 v_texcoord;
+in vec3 v_object;
+in float v_r;
+in float v_weight;
+out vec4 frag_color;
+void main()
+{
+    vec4 c;
+    if (mode == 0)
+        c = texture(u_volume, vec3(v_texcoord, v_r));
+    else if (mode == 1)
+        c = v_weight * texture(u_slice_texture, v_texcoord);
+    else
+        c = texture(u_volume, vec3(v_texcoord, dot(u_plane.xyz, v_object) + u_plane.w));
+    frag_color = vec4(c.rgb * v_shade, c.a);
+}
+#endif
