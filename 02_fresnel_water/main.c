@@ -116,6 +116,16 @@ static void draw_pass(int pass, const bl_frame *f)
     }
 }
 
+/* The bench's sweep over the surface's tessellation (update() rebuilds it). */
+static void sweep_grid(int setting)
+{
+    static const int grids[] = {2, 4, 8, 16, 32, 64};
+    static int given = -1;
+    if (given < 0)
+        given = state.grid;
+    state.grid = setting < 0 ? given : grids[setting];
+}
+
 static void cleanup(void)
 {
     water_cleanup(&state.water);
@@ -125,7 +135,8 @@ static void cleanup(void)
 
 int main(int argc, char **argv)
 {
-    static const bl_sweep grid_sweep = {"--grid", METHOD_VERTEX_FRESNEL, {2, 4, 8, 16, 32, 64}, 6};
+    static const bl_sweep grid_sweep = {"--grid", METHOD_VERTEX_FRESNEL, 6, {"2", "4", "8", "16", "32", "64"},
+                                        {2, 4, 8, 16, 32, 64}, sweep_grid};
     static const bl_sample sample = {
         .name = "02_fresnel_water",
         .summary = "water that reflects by Fresnel's law, per vertex, with the bowl seen refracted",

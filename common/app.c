@@ -84,12 +84,24 @@ void bl_app_clear(const bl_app *app, GLuint fbo)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
+static bool render(bl_app *app, bl_pass_timing *timing, double *pass_ms);
+
 bool bl_app_render(bl_app *app, bl_pass_timing *timing)
+{
+    return render(app, timing, NULL);
+}
+
+bool bl_app_render_timed(bl_app *app, double pass_ms[BL_MAX_PASSES])
+{
+    return render(app, NULL, pass_ms);
+}
+
+static bool render(bl_app *app, bl_pass_timing *timing, double *pass_ms)
 {
     bl_target *t = bl_app_target(app, app->frame.method);
     if (!t)
         return false;
-    app->frame.target_fbo = t->fbo;
+    app->frame.target_fbo = app->frame.source_fbo = t->fbo;
     app->frame.width = t->width, app->frame.height = t->height;
     bl_app_clear(app, t->fbo);
     int passes[BL_MAX_PASSES];
@@ -102,10 +114,15 @@ bool bl_app_render(bl_app *app, bl_pass_timing *timing)
             glBeginQuery(GL_TIME_ELAPSED, timing->time_query[i]);
             glBeginQuery(GL_SAMPLES_PASSED, timing->samples_query[i]);
         }
+        double t0 = pass_ms ? bl_now() : 0;
         app->sample->draw_pass(passes[i], &app->frame);
         if (timing) {
             glEndQuery(GL_SAMPLES_PASSED);
             glEndQuery(GL_TIME_ELAPSED);
+        }
+        if (pass_ms) {
+            glFinish();
+            pass_ms[i] = 1000.0 * (bl_now() - t0);
         }
     }
     return bl_gl_check(app->sample->name);
@@ -204,9 +221,10 @@ static void draw_hud(bl_app *app, int width, int height, double frame_ms, bool p
     int passes[BL_MAX_PASSES], n = bl_method_passes(s, app->frame.method, passes);
     const char *pass = app->stop >= 0 && app->stop < n ? s->passes[passes[app->stop]].name : "all";
     char text[512];
-    snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   pass %s (1-%d, 0 all)\n%s",
+    const char *own = s->hud_text ? s->hud_text() : NULL;
+    snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   pass %s (1-%d, 0 all)\n%s%s%s",
              s->name, frame_ms, paused ? "  [paused]" : "", s->methods[app->frame.method].name,
-             pass, n, app->backend->describe());
+             pass, n, app->backend->describe(), own ? "\n" : "", own ? own : "");
     bl_hud_draw(width, height, 9, 9, 2, (float[]){0, 0, 0, 0.8f}, text);
     bl_hud_draw(width, height, 8, 8, 2, (float[]){1, 1, 0.6f, 1}, text);
 }
@@ -270,6 +288,8 @@ static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud
             *paused = !*paused;
         else if (k == 'H')
             *hud = !*hud;
+        else if (s->key && s->key(k))
+            continue;
         else if (k == BL_KEY_F12) {
             static int shot;
             char path[256];
@@ -302,6 +322,13 @@ static int run_frames(bl_app *app)
             if (in.drag_dx != 0 || in.drag_dy != 0 || in.scroll != 0)
                 bl_camera_orbit(&app->camera, (float)in.drag_dx * 0.005f, (float)in.drag_dy * 0.005f,
                                 powf(0.9f, (float)in.scroll));
+            /* The mouse in output pixels: the window shows the frame scaled to its size. */
+            app->frame.has_cursor = in.window_width > 0 && in.window_height > 0 && in.mouse_x >= 0 &&
+                                    in.mouse_y >= 0 && in.mouse_x < in.window_width && in.mouse_y < in.window_height;
+            if (app->frame.has_cursor) {
+                app->frame.cursor[0] = (float)(in.mouse_x * c->width / in.window_width);
+                app->frame.cursor[1] = (float)(in.mouse_y * c->height / in.window_height);
+            }
             if (i == 0) /* the first frame is exactly at --time, as headless */
                 start = last = bl_now();
             double now = paused ? paused_at : bl_now();
@@ -310,6 +337,7 @@ static int run_frames(bl_app *app)
             set_frame_time(app, i, c->time + i / 60.0, 1.0 / 60.0);
         }
         double t0 = bl_now();
+        app->frame.frame_ms = frame_ms;
         app->sample->update(&app->frame);
         if (!bl_app_render(app, NULL))
             return 1;

@@ -27,6 +27,7 @@ typedef enum {
     BL_OPTION_INT, BL_OPTION_FLOAT, BL_OPTION_CHOICE, BL_OPTION_FLAG,
     BL_OPTION_FLOATS, /* count comma-separated numbers, each in [min, max], into float[count] */
     BL_OPTION_PATHS,  /* 1 to count file names, the arguments that follow up to the next option */
+    BL_OPTION_CUSTOM, /* parsed by the option's own parse(): for values like "off|F|auto" */
 } bl_option_type;
 
 enum { BL_MAX_PATHS = 8 };
@@ -43,25 +44,42 @@ typedef struct bl_option {
     double min, max;   /* inclusive, for INT, FLOAT and FLOATS */
     const char *const *choices; /* NULL-terminated, for CHOICE */
     int count;         /* FLOATS: how many numbers; PATHS: at most how many files */
+    /* CUSTOM: stores the value, or writes a one-line reason (with the allowed values) and fails. */
+    bool (*parse)(const char *text, void *value, char *err, size_t errlen);
 } bl_option;
 
-/* A bench sweep: with --method all, the bench also times one method at each value of one of the
- * sample's INT options (its update() sees the changed value and rebuilds what depends on it). */
-enum { BL_MAX_SWEEP = 8 };
+/* A bench sweep: with --method all, the bench also times one method in each of count settings;
+ * apply(k) switches to setting k (apply(-1) back to the command line's), and update() sees the
+ * change and rebuilds what depends on it. Each row is compared with the reference rendered in the
+ * same setting. */
+enum { BL_MAX_SWEEP = 16 };
 typedef struct bl_sweep {
-    const char *option; /* the option's name, "--grid" */
+    const char *name;                   /* what is swept, "--grid" */
     int method;
-    int values[BL_MAX_SWEEP];
     int count;
+    const char *labels[BL_MAX_SWEEP];   /* "8", "0.5 bicubic" */
+    double values[BL_MAX_SWEEP];        /* the number in the reports */
+    void (*apply)(int setting);
 } bl_sweep;
 
+/* What the bench measured, for a sample's own summary (bench_summary). */
+typedef struct bl_bench_row {
+    int method;
+    int sweep;                          /* the setting, or -1 for a method row */
+    double median_ms;
+    int pass_count;
+    const char *pass_names[BL_MAX_PASSES];
+    double pass_ms[BL_MAX_PASSES];      /* wall time of each pass, each ended with glFinish */
+} bl_bench_row;
+
 /* Option table entries, e.g. BL_INT("--grid", "N", "the surface is N x N quads", &state.grid, 1, 1024). */
-#define BL_INT(name, arg, help, ptr, lo, hi) {name, arg, help, BL_OPTION_INT, ptr, lo, hi, NULL, 0}
-#define BL_FLOAT(name, arg, help, ptr, lo, hi) {name, arg, help, BL_OPTION_FLOAT, ptr, lo, hi, NULL, 0}
-#define BL_CHOICE(name, arg, help, ptr, choices) {name, arg, help, BL_OPTION_CHOICE, ptr, 0, 0, choices, 0}
-#define BL_FLAG(name, help, ptr) {name, NULL, help, BL_OPTION_FLAG, ptr, 0, 0, NULL, 0}
-#define BL_FLOATS(name, arg, help, ptr, n, lo, hi) {name, arg, help, BL_OPTION_FLOATS, ptr, lo, hi, NULL, n}
-#define BL_PATHS(name, arg, help, ptr, n) {name, arg, help, BL_OPTION_PATHS, ptr, 0, 0, NULL, n}
+#define BL_INT(name, arg, help, ptr, lo, hi) {name, arg, help, BL_OPTION_INT, ptr, lo, hi, NULL, 0, NULL}
+#define BL_FLOAT(name, arg, help, ptr, lo, hi) {name, arg, help, BL_OPTION_FLOAT, ptr, lo, hi, NULL, 0, NULL}
+#define BL_CHOICE(name, arg, help, ptr, choices) {name, arg, help, BL_OPTION_CHOICE, ptr, 0, 0, choices, 0, NULL}
+#define BL_FLAG(name, help, ptr) {name, NULL, help, BL_OPTION_FLAG, ptr, 0, 0, NULL, 0, NULL}
+#define BL_FLOATS(name, arg, help, ptr, n, lo, hi) {name, arg, help, BL_OPTION_FLOATS, ptr, lo, hi, NULL, n, NULL}
+#define BL_PATHS(name, arg, help, ptr, n) {name, arg, help, BL_OPTION_PATHS, ptr, 0, 0, NULL, n, NULL}
+#define BL_CUSTOM(name, arg, help, ptr, parse) {name, arg, help, BL_OPTION_CUSTOM, ptr, 0, 0, NULL, 0, parse}
 
 typedef struct bl_frame {
     int index;             /* frame number, from 0 */
@@ -71,7 +89,12 @@ typedef struct bl_frame {
     const bl_camera *camera;
     float light[3];
     bool light_given;      /* --light was on the command line (a sample may animate it otherwise) */
+    double frame_ms;       /* the wall time of the previous frame (0 on the first) */
+    bool has_cursor;       /* in a window: the mouse is over it */
+    float cursor[2];       /* the mouse in output pixels, origin top left */
     GLuint target_fbo;     /* the framebuffer a pass draws into (bound when it starts) */
+    GLuint source_fbo;     /* the frame as it was before this pass, for a pass that reads it back
+                            * (a post-process): the same as target_fbo, except in --step */
 } bl_frame;
 
 typedef struct bl_sample {
@@ -83,6 +106,11 @@ typedef struct bl_sample {
     const bl_option *options;
     int option_count;
     const bl_sweep *bench_sweep; /* or NULL */
+    void (*bench_summary)(const bl_bench_row *rows, int count); /* or NULL: printed after the table */
+    /* Window keys the run loop does not use ('+', '-', letters); true if the sample used it. */
+    bool (*key)(int key);
+    /* A line of the sample's own for the HUD (its state), or NULL. */
+    const char *(*hud_text)(void);
     float eye[3], look[3]; /* default camera */
     bool has_light;
     float light[3];        /* default light position, if has_light */

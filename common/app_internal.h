@@ -29,6 +29,8 @@ void bl_app_reset_state(GLuint fbo, int width, int height);
 void bl_app_clear(const bl_app *app, GLuint fbo);
 /* Clears and draws the frame's passes up to app->stop; with timing, wraps each in queries. */
 bool bl_app_render(bl_app *app, bl_pass_timing *timing);
+/* The same, with glFinish after every pass: each pass's wall time in pass_ms. */
+bool bl_app_render_timed(bl_app *app, double pass_ms[BL_MAX_PASSES]);
 
 /* --step DIR (step.c) and --bench (bench.c); both return an exit status. */
 int bl_step_write(bl_app *app, const char *dir);

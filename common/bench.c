@@ -12,10 +12,9 @@
 
 typedef struct method_result {
     int method, frames;
-    int sweep_value;   /* the swept option's value, for a sweep row */
-    bool swept;
+    int sweep;         /* the sweep's setting, or -1 */
     double min_ms, median_ms, p95_ms;
-    double gpu_ms[BL_MAX_PASSES];
+    double gpu_ms[BL_MAX_PASSES], wall_ms[BL_MAX_PASSES];
     unsigned long long samples[BL_MAX_PASSES];
     int pass_count;
     bool has_error;
@@ -112,6 +111,19 @@ static bool time_method(bl_app *app, int method, const bl_image *reference, meth
     }
     for (int k = 0; k < r->pass_count; k++)
         r->gpu_ms[k] /= n;
+    /* Wall time per pass, from a few more frames with glFinish after every pass (apart from the
+     * timed ones, which this would slow): what the passes cost where timer queries say nothing. */
+    enum { WALL_FRAMES = 5 };
+    for (int f = 0; f < WALL_FRAMES; f++) {
+        double pass_ms[BL_MAX_PASSES];
+        app->sample->update(&app->frame);
+        if (!bl_app_render_timed(app, pass_ms)) {
+            free(ms);
+            return false;
+        }
+        for (int k = 0; k < r->pass_count; k++)
+            r->wall_ms[k] += pass_ms[k] / WALL_FRAMES;
+    }
     qsort(ms, (size_t)n, sizeof *ms, compare_double);
     r->frames = n;
     r->min_ms = ms[0];
@@ -132,23 +144,12 @@ static bool time_method(bl_app *app, int method, const bl_image *reference, meth
     return bl_gl_check(app->sample->name);
 }
 
-/* The value of the option the sample's sweep names, or NULL without a sweep. */
-static int *sweep_option(const bl_sample *s)
-{
-    if (!s->bench_sweep)
-        return NULL;
-    for (int i = 0; i < s->option_count; i++)
-        if (s->options[i].type == BL_OPTION_INT && strcmp(s->options[i].name, s->bench_sweep->option) == 0)
-            return s->options[i].value;
-    return NULL;
-}
-
 /* "vertex_fresnel" or, for a sweep row, "vertex_fresnel --grid 16". */
 static const char *label(const bl_sample *s, const method_result *r, char *buf, size_t len)
 {
-    if (!r->swept)
+    if (r->sweep < 0)
         return s->methods[r->method].name;
-    snprintf(buf, len, "%s %s %d", s->methods[r->method].name, s->bench_sweep->option, r->sweep_value);
+    snprintf(buf, len, "%s %s %s", s->methods[r->method].name, s->bench_sweep->name, s->bench_sweep->labels[r->sweep]);
     return buf;
 }
 
@@ -174,13 +175,14 @@ static void write_reports(bl_app *app, const method_result *res, int count, int 
             const method_result *r = &res[i];
             bl_method_passes(s, r->method, passes);
             bl_text_printf(&j, "  {\"method\": \"%s\", ", s->methods[r->method].name);
-            if (r->swept)
-                bl_text_printf(&j, "\"sweep\": {\"option\": \"%s\", \"value\": %d}, ", s->bench_sweep->option, r->sweep_value);
+            if (r->sweep >= 0)
+                bl_text_printf(&j, "\"sweep\": {\"name\": \"%s\", \"label\": \"%s\", \"value\": %.9g}, ",
+                               s->bench_sweep->name, s->bench_sweep->labels[r->sweep], s->bench_sweep->values[r->sweep]);
             bl_text_printf(&j, "\"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"median\": %.4f, \"p95\": %.4f},\n   \"passes\": [",
                            r->frames, r->min_ms, r->median_ms, r->p95_ms);
             for (int k = 0; k < r->pass_count; k++)
-                bl_text_printf(&j, "%s{\"name\": \"%s\", \"gpu_ms\": %.4f, \"samples\": %llu}", k ? ", " : "",
-                               s->passes[passes[k]].name, r->gpu_ms[k], r->samples[k]);
+                bl_text_printf(&j, "%s{\"name\": \"%s\", \"gpu_ms\": %.4f, \"wall_ms\": %.4f, \"samples\": %llu}",
+                               k ? ", " : "", s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k], r->samples[k]);
             bl_text_printf(&j, "],\n   \"error\": ");
             if (r->has_error) {
                 bl_text_printf(&j, "{\"against\": \"%s\", \"rmse\": ", s->methods[reference].name);
@@ -211,9 +213,9 @@ static void write_reports(bl_app *app, const method_result *res, int count, int 
             const method_result *r = &res[i];
             bl_method_passes(s, r->method, passes);
             for (int k = -1; k < r->pass_count; k++) {
-                char sweep[64] = "";
-                if (r->swept)
-                    snprintf(sweep, sizeof sweep, "%s=%d", s->bench_sweep->option, r->sweep_value);
+                char sweep[96] = "";
+                if (r->sweep >= 0)
+                    snprintf(sweep, sizeof sweep, "%s=%s", s->bench_sweep->name, s->bench_sweep->labels[r->sweep]);
                 bl_text_printf(&t, "%s,%s,%s,%s,%d,%.4f,%.4f,%.4f,", s->name, s->methods[r->method].name, sweep,
                                k < 0 ? "" : s->passes[passes[k]].name, r->frames, r->min_ms, r->median_ms, r->p95_ms);
                 if (k < 0)
@@ -254,13 +256,13 @@ int bl_bench_run(bl_app *app)
             bl_image_free(&ref);
             return 1;
         }
-    int *swept = app->cli.method < 0 ? sweep_option(s) : NULL;
-    if (swept) {
-        const bl_sweep *sw = s->bench_sweep;
-        int saved = *swept;
-        for (int v = 0; v < sw->count; v++, count++) {
-            *swept = sw->values[v];
-            res[count].swept = true, res[count].sweep_value = sw->values[v];
+    for (int i = 0; i < count; i++)
+        res[i].sweep = -1;
+    const bl_sweep *sw = app->cli.method < 0 ? s->bench_sweep : NULL;
+    if (sw) {
+        for (int v = 0; v < sw->count && v < BL_MAX_SWEEP; v++, count++) {
+            sw->apply(v);
+            res[count].sweep = v;
             /* The reference with the same value: the option may change geometry, not only error. */
             bl_image_free(&ref);
             if ((reference >= 0 && !render_still(app, reference, &ref)) ||
@@ -269,7 +271,7 @@ int bl_bench_run(bl_app *app)
                 return 1;
             }
         }
-        *swept = saved;
+        sw->apply(-1);
     }
     bl_image_free(&ref);
 
@@ -291,7 +293,20 @@ int bl_bench_run(bl_app *app)
         int passes[BL_MAX_PASSES];
         bl_method_passes(s, r->method, passes);
         for (int k = 0; k < r->pass_count; k++)
-            printf("    %-18s gpu %8.3f ms  %10llu samples\n", s->passes[passes[k]].name, r->gpu_ms[k], r->samples[k]);
+            printf("    %-18s gpu %8.3f ms  wall %8.3f ms  %10llu samples\n", s->passes[passes[k]].name,
+                   r->gpu_ms[k], r->wall_ms[k], r->samples[k]);
+    }
+    if (s->bench_summary) {
+        bl_bench_row rows[BL_MAX_METHODS + BL_MAX_SWEEP];
+        for (int i = 0; i < count; i++) {
+            int passes[BL_MAX_PASSES];
+            bl_method_passes(s, res[i].method, passes);
+            rows[i] = (bl_bench_row){.method = res[i].method, .sweep = res[i].sweep, .median_ms = res[i].median_ms,
+                                     .pass_count = res[i].pass_count};
+            for (int k = 0; k < res[i].pass_count; k++)
+                rows[i].pass_names[k] = s->passes[passes[k]].name, rows[i].pass_ms[k] = res[i].wall_ms[k];
+        }
+        s->bench_summary(rows, count);
     }
     bool ok = true;
     write_reports(app, res, count, reference, &ok);

@@ -181,6 +181,12 @@ static bl_cli_status parse_sample_option(const bl_option *o, const char *v, char
         paths->path[paths->count++] = v;
         return BL_CLI_RUN;
     }
+    case BL_OPTION_CUSTOM: {
+        char why[400] = "";
+        if (!o->parse(v, o->value, why, sizeof why))
+            return fail(err, errlen, "%s: %s", o->name, why[0] ? why : "bad value");
+        return BL_CLI_RUN;
+    }
     case BL_OPTION_CHOICE:
         for (int i = 0; o->choices[i]; i++)
             if (strcmp(o->choices[i], v) == 0) {

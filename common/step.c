@@ -39,6 +39,14 @@ static void copy_depth_stencil(const bl_target *from, const bl_target *to)
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+static void copy_colour(const bl_target *from, const bl_target *to)
+{
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from->fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to->fbo);
+    glBlitFramebuffer(0, 0, from->width, from->height, 0, 0, to->width, to->height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 /* Draws the pass alone into term over a cleared colour; returns the frame read back. */
 static bool draw_term(bl_app *app, int pass, const bl_target *saved, bl_target *term, float clear, bl_image *out)
 {
@@ -48,6 +56,7 @@ static bool draw_term(bl_app *app, int pass, const bl_target *saved, bl_target *
     glClear(GL_COLOR_BUFFER_BIT);
     bl_frame f = app->frame;
     f.target_fbo = term->fbo;
+    f.source_fbo = saved->fbo;
     bl_gl_capture_begin(true);
     app->sample->draw_pass(pass, &f);
     bl_gl_capture_end(NULL);
@@ -165,6 +174,8 @@ int bl_step_write(bl_app *app, const char *dir)
         snprintf(rec[i].mask, sizeof rec[i].mask, "%02d_%s_mask.png", i + 1, name);
 
         copy_depth_stencil(frame, &saved);
+        copy_colour(frame, &saved); /* what a pass that reads the frame back reads, in every run of it */
+        app->frame.source_fbo = saved.fbo;
         bl_app_reset_state(frame->fbo, frame->width, frame->height);
         bl_gl_capture_begin(false);
         s->draw_pass(passes[i], &app->frame);
@@ -201,7 +212,7 @@ int bl_step_write(bl_app *app, const char *dir)
         }
     }
     /* Leave the frame's target as the frame's own result, for --out after --step. */
-    app->frame.target_fbo = frame->fbo;
+    app->frame.target_fbo = app->frame.source_fbo = frame->fbo;
 
     if (!status) {
         bl_text j = {0};
