@@ -57,6 +57,7 @@ add_subdirectory(03_lightmap)
 add_subdirectory(04_lightmap_add)
 add_subdirectory(05_bumpmap)
 add_subdirectory(06_texture3d)
+add_subdirectory(07_dvr)
 
 include(CTest)
 if(BUILD_TESTING)

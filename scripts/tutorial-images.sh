@@ -118,7 +118,29 @@ images_06_texture3d() {
   done
 }
 
-for s in ${@:-01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d}; do
+images_07_dvr() {
+  # keeps the plot's bench data (speed_error.svg comes from images/bench.json, measured with
+  # tests/bench/dvr_ratio.py's settings on an idle machine: regenerate both together)
+  keep=$(mktemp -d); cp 07_dvr/images/bench.json 07_dvr/images/speed_error.svg "$keep"/ 2>/dev/null || true
+  fresh 07_dvr
+  cp "$keep"/* "$out"/ 2>/dev/null || true; rm -rf "$keep"
+  steps 07_dvr --dvr 0.5 --cursor 300,100 --out "$out/dvr_0.5.png"
+  frames=""
+  for f in 1 0.75 0.5 0.375 0.25; do
+    "$bin/07_dvr" --headless --size 320x180 --time 1 --dvr $f --cursor 200,66 --out "$out/strip_$f.png" >/dev/null
+    frames="$frames $out/strip_$f.png"
+  done
+  oiiotool $frames --mosaic 5x1 -o "$out/strip.png"
+  rm -f $frames
+  for m in resized native; do
+    "$bin/07_dvr" --headless --size $size --time 1 --dvr 0.25 --cursor 300,100 --cursor-method $m --out "$out/cursor_$m.png" >/dev/null
+  done
+  for f in bilinear bicubic; do
+    "$bin/07_dvr" --headless --size $size --time 1 --dvr 0.25 --filter $f --out "$out/filter_$f.png" >/dev/null
+  done
+}
+
+for s in ${@:-01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr}; do
   "images_$s"
   echo "$s/images"
 done

@@ -27,6 +27,11 @@ add_executable(test_texgen unit/test_texgen.c ${PROJECT_SOURCE_DIR}/06_texture3d
 target_include_directories(test_texgen PRIVATE ${PROJECT_SOURCE_DIR}/06_texture3d)
 target_link_libraries(test_texgen PRIVATE blcommon)
 add_test(NAME unit.texgen COMMAND test_texgen)
+add_executable(test_dvr unit/test_dvr.c ${PROJECT_SOURCE_DIR}/07_dvr/dvr.c)
+target_include_directories(test_dvr PRIVATE ${PROJECT_SOURCE_DIR}/07_dvr)
+bl_embed_shaders(test_dvr dvr_shaders.h ../07_dvr/dvr.glsl)
+target_link_libraries(test_dvr PRIVATE blcommon)
+add_test(NAME unit.dvr COMMAND test_dvr)
 add_executable(test_mesh unit/test_mesh.c)
 target_link_libraries(test_mesh PRIVATE blcommon)
 add_test(NAME unit.mesh COMMAND test_mesh)
@@ -51,6 +56,7 @@ include(image/03_lightmap/tests.cmake)
 include(image/04_lightmap_add/tests.cmake)
 include(image/05_bumpmap/tests.cmake)
 include(image/06_texture3d/tests.cmake)
+include(image/07_dvr/tests.cmake)
 
 # The command line, for every sample built (each case: exit status, one stderr line, no file).
 # bl_bad_usage_test(sample ["STATUS ARGS..."]...): the common cases plus the sample's own.
@@ -71,6 +77,9 @@ bl_bad_usage_test(05_bumpmap "2 --bump-scale -0.1" "2 --bump-scale 9" "2 --shift
 bl_bad_usage_test(06_texture3d "2 --wrap mirror" "2 --plane 1,2,3" "2 --plane 1,2,3,4,5" "2 --plane 1,,3,4" "2 --plane 1,2,3,nan"
                   "2 --speed 1000" "2 --guard maybe" "2 --slices a b c d e" "2 --slices" "1 --slices /no/such/slice.png"
                   "2 --method texture3d --pass slice_2")
+bl_bad_usage_test(07_dvr "2 --dvr 0" "2 --dvr 1.5" "2 --dvr -0.5" "2 --dvr fast" "2 --dvr" "2 --target-ms 0" "2 --target-ms -3"
+                  "2 --min-factor 0" "2 --min-factor 2" "2 --filter nearest" "2 --cursor 10" "2 --cursor -5,5"
+                  "2 --cursor-method hardware" "2 --load 65" "2 --method reference --pass upscale")
 
 # Every backend gives the same pixels; frames are deterministic.
 add_test(NAME backends.01_reflection COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:01_reflection> --size 160x120)
@@ -94,6 +103,7 @@ bl_bench_smoke_test(03_lightmap 4)
 bl_bench_smoke_test(04_lightmap_add 4)
 bl_bench_smoke_test(05_bumpmap 5)
 bl_bench_smoke_test(06_texture3d 3)
+bl_bench_smoke_test(07_dvr 16)
 
 # The bench runs and writes its JSON (a smoke test: two frames per method, not a measurement).
 add_test(NAME bench.smoke.01_reflection

@@ -1,0 +1,303 @@
+/* 07_dvr: dynamic video resize. Every channel renders into a smaller viewport, round(F W) x
+ * round(F H), and one pass scales that region back up to the whole output, so the fill load falls
+ * with F^2 while the output size stays. Here the room with 02's water: two channels (the
+ * reflection and the main view), both resized.
+ *
+ *   passes 1-4      02_fresnel_water's reflection, water, refraction and scene, in the resized viewport
+ *   pass 5 load     --load N extra full-viewport passes (fill, and no change to the image)
+ *   pass 6 cursor   the software cursor, drawn into the resized viewport at F times its place and
+ *                   size: the upscale then puts it where the mouse is, at its size
+ *   pass 7 upscale  the region copied and drawn over the whole output, bilinear or bicubic
+ *   pass 8 cursor_native  --cursor-method native: the cursor drawn after the upscale instead (sharp)
+ *
+ * F is fixed (--dvr F), off (--dvr off: F = 1) or automatic (--dvr auto): a controller holds
+ * --target-ms from the measured frame time (dvr_controller_update). */
+#include <cglm/cglm.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "app.h"
+#include "dvr.h"
+#include "room.h"
+#include "water.h"
+
+enum { PASS_REFLECTION, PASS_WATER, PASS_REFRACTION, PASS_SCENE, PASS_LOAD, PASS_CURSOR, PASS_UPSCALE, PASS_CURSOR_NATIVE };
+enum { METHOD_DVR, METHOD_REFERENCE };
+enum { DVR_OFF, DVR_FIXED, DVR_AUTO };
+
+static const bl_pass_info passes[] = {
+    [PASS_REFLECTION] = {"reflection", "the reflected channel, in the resized viewport"},
+    [PASS_WATER] = {"water", "the water's Fresnel alpha over it (02_fresnel_water)"},
+    [PASS_REFRACTION] = {"refraction", "the bowl seen through the water"},
+    [PASS_SCENE] = {"scene", "the main channel, in the same resized viewport"},
+    [PASS_LOAD] = {"load", "--load N full-viewport passes: fill that changes nothing"},
+    [PASS_CURSOR] = {"cursor", "the software cursor, at F times its place and size"},
+    [PASS_UPSCALE] = {"upscale", "the resized region scaled over the whole output"},
+    [PASS_CURSOR_NATIVE] = {"cursor_native", "--cursor-method native: the cursor after the upscale"},
+};
+
+static const bl_method_info methods[] = {
+    [METHOD_DVR] = {"dvr", "the resized viewport, scaled up (as --dvr and --filter say)"},
+    [METHOD_REFERENCE] = {"reference", "no resize: every pass at the full size", .reference = true, .passes = 0x3fu},
+};
+
+typedef struct dvr_setting {
+    int mode;     /* DVR_OFF, DVR_FIXED, DVR_AUTO */
+    float factor; /* for DVR_FIXED */
+} dvr_setting;
+
+static const char *const filters[] = {"bilinear", "bicubic", NULL};
+static const char *const cursor_methods[] = {"resized", "native", NULL};
+
+static struct {
+    dvr_setting dvr;            /* --dvr */
+    float target_ms, minimum;   /* --target-ms, --min-factor */
+    int filter, cursor_method, load;
+    float cursor[2];            /* --cursor X,Y in output pixels; negative: none */
+    bl_room room;
+    bl_lit lit;
+    water water;
+    dvr dvr_gl;
+    dvr_controller control;
+    float factor;               /* this frame's F */
+    int vw, vh;                 /* this frame's resized viewport */
+    water_channel main, reflected;
+    mat4 logo_model;
+    char hud[128];
+} state = {.dvr = {DVR_FIXED, 0.5f}, .target_ms = 16.7f, .minimum = 0.25f, .cursor = {-1, -1}};
+
+static bool parse_dvr(const char *text, void *value, char *err, size_t errlen)
+{
+    dvr_setting *s = value;
+    char *end;
+    double f = strtod(text, &end);
+    if (!strcmp(text, "off"))
+        *s = (dvr_setting){DVR_OFF, 1};
+    else if (!strcmp(text, "auto"))
+        *s = (dvr_setting){DVR_AUTO, 1};
+    else if (*text && !*end && f > 0 && f <= 1)
+        *s = (dvr_setting){DVR_FIXED, (float)f};
+    else {
+        snprintf(err, errlen, "expected off, auto or a factor F in (0, 1], got '%s'", text);
+        return false;
+    }
+    return true;
+}
+
+static const bl_option options[] = {
+    BL_CUSTOM("--dvr", "off|F|auto", "the resize factor: off (1), F in (0, 1], or auto (default 0.5)", &state.dvr, parse_dvr),
+    BL_FLOAT("--target-ms", "T", "the frame time auto holds (default 16.7)", &state.target_ms, 0.01, 10000),
+    BL_FLOAT("--min-factor", "F", "the smallest factor auto goes to (default 0.25)", &state.minimum, 0.01, 1),
+    BL_CHOICE("--filter", "bilinear|bicubic", "the upscale's filter", &state.filter, filters),
+    BL_FLOATS("--cursor", "X,Y", "the cursor's place in output pixels (headless; a window's follows the mouse)",
+              state.cursor, 2, 0, 100000),
+    BL_CHOICE("--cursor-method", "resized|native", "draw the cursor before the upscale (resized) or after it",
+              &state.cursor_method, cursor_methods),
+    BL_INT("--load", "N", "extra full-viewport passes, to watch auto hold the target", &state.load, 0, 64),
+};
+
+static bool init(const bl_frame *f)
+{
+    (void)f;
+    char err[256];
+    if (!dvr_controller_init(&state.control, state.target_ms, state.minimum, err, sizeof err)) {
+        bl_error("%s", err);
+        return false;
+    }
+    bl_room_config room = bl_room_default_config();
+    water_config water = water_default_config();
+    return bl_room_init(&state.room, &room) && bl_lit_init(&state.lit) && water_init(&state.water, &water) &&
+           dvr_init(&state.dvr_gl);
+}
+
+static void update(const bl_frame *f)
+{
+    bool full = f->method == METHOD_REFERENCE || state.dvr.mode == DVR_OFF;
+    if (full)
+        state.factor = 1;
+    else if (state.dvr.mode == DVR_FIXED)
+        state.factor = state.dvr.factor;
+    else if (f->frame_ms > 0) /* auto: from the time the last frame took */
+        state.factor = dvr_controller_update(&state.control, (float)f->frame_ms);
+    else
+        state.factor = state.control.factor;
+    dvr_viewport(state.factor, f->width, f->height, &state.vw, &state.vh);
+    snprintf(state.hud, sizeof state.hud, "DVR F %.3f  %s  %dx%d (+/- F, A auto)", state.factor,
+             state.dvr.mode == DVR_AUTO ? "auto" : state.dvr.mode == DVR_OFF ? "off" : "fixed", state.vw, state.vh);
+
+    glm_translate_make(state.logo_model, state.room.logo_centre);
+    glm_rotate_y(state.logo_model, 0.4f * (float)f->time, state.logo_model);
+    glm_mat4_copy((vec4 *)f->camera->view_projection, state.main.view_projection);
+    memcpy(state.main.eye, f->camera->eye, sizeof state.main.eye);
+    memcpy(state.main.viewport, (int[]){0, 0, state.vw, state.vh}, sizeof state.main.viewport); /* both channels */
+    water_reflection_channel(&state.water, &state.main, &state.reflected);
+    water_update_alpha(&state.water, state.main.eye, WATER_VERTEX_EXACT);
+}
+
+static void draw_room(unsigned skip)
+{
+    for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
+        if (!(skip & (1u << part)))
+            bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part],
+                        part == BL_ROOM_LOGO ? (float *)state.logo_model : NULL, NULL, 1.0f);
+}
+
+static bool cursor_wanted(const bl_frame *f, float at[2])
+{
+    if (f->has_cursor)
+        memcpy(at, f->cursor, sizeof f->cursor);
+    else
+        memcpy(at, state.cursor, sizeof state.cursor);
+    return at[0] >= 0 && at[1] >= 0;
+}
+
+static void draw_pass(int pass, const bl_frame *f)
+{
+    water *w = &state.water;
+    bool above = water_seen_from_above(w, state.main.eye);
+    float at[2];
+    switch (pass) {
+    case PASS_REFLECTION:
+        if (above) {
+            water_begin_reflection(w, &state.reflected, &state.lit, f->light);
+            draw_room((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL));
+            water_draw_reflected_bowl(w, &state.lit);
+            water_end_reflection();
+        }
+        break;
+    case PASS_WATER:
+        if (above)
+            water_draw_surface(w, &state.main, WATER_VERTEX_EXACT, false);
+        break;
+    case PASS_REFRACTION:
+        if (above)
+            water_draw_refraction(w, &state.main, &state.lit, f->light, false);
+        break;
+    case PASS_SCENE:
+        glViewport(0, 0, state.vw, state.vh);
+        bl_lit_begin(&state.lit, (float *)state.main.view_projection, f->light);
+        draw_room(0);
+        water_draw_bowl(w, &state.lit, state.main.eye);
+        break;
+    case PASS_LOAD:
+        glViewport(0, 0, state.vw, state.vh);
+        dvr_draw_load(&state.dvr_gl, state.load);
+        break;
+    case PASS_CURSOR: /* in the resized space: the upscale will scale it like the scene */
+        if (cursor_wanted(f, at) && (state.cursor_method == 0 || f->method == METHOD_REFERENCE)) {
+            glViewport(0, 0, state.vw, state.vh);
+            float sx = (float)state.vw / (float)f->width, sy = (float)state.vh / (float)f->height;
+            dvr_draw_cursor(&state.dvr_gl, state.vw, state.vh, at[0] * sx, at[1] * sy, sx);
+        }
+        break;
+    case PASS_UPSCALE:
+        dvr_upscale(&state.dvr_gl, f->source_fbo, f->target_fbo, state.vw, state.vh, f->width, f->height,
+                    (dvr_filter)state.filter);
+        break;
+    case PASS_CURSOR_NATIVE:
+        if (cursor_wanted(f, at) && state.cursor_method == 1)
+            dvr_draw_cursor(&state.dvr_gl, f->width, f->height, at[0], at[1], 1);
+        break;
+    }
+}
+
+static bool key(int k)
+{
+    if (k == '+' || k == '-') {
+        float f = state.dvr.mode == DVR_FIXED ? state.dvr.factor : state.factor;
+        f = fminf(1, fmaxf(1.0f / 64, f + (k == '+' ? 0.0625f : -0.0625f)));
+        state.dvr = (dvr_setting){DVR_FIXED, f};
+        return true;
+    }
+    if (k == 'A') {
+        state.dvr.mode = state.dvr.mode == DVR_AUTO ? DVR_FIXED : DVR_AUTO;
+        state.dvr.factor = state.factor;
+        state.control.factor = state.factor;
+        return true;
+    }
+    return false;
+}
+
+static const char *hud_text(void) { return state.hud; }
+
+/* The bench's sweep: seven factors, each with both filters. */
+static const float sweep_factors[] = {1, 0.875f, 0.75f, 0.625f, 0.5f, 0.375f, 0.25f};
+static void sweep_apply(int setting)
+{
+    static dvr_setting given;
+    static int given_filter = -1;
+    if (given_filter < 0)
+        given = state.dvr, given_filter = state.filter;
+    if (setting < 0) {
+        state.dvr = given, state.filter = given_filter;
+        return;
+    }
+    state.dvr = (dvr_setting){DVR_FIXED, sweep_factors[setting / 2]};
+    state.filter = setting % 2;
+}
+
+/* The measured frame at each F against F = 1, beside the ideal ratio from the passes' own times:
+ * the resized passes' time at F = 1 times F^2, plus what does not scale (the upscale). */
+static void bench_summary(const bl_bench_row *rows, int count)
+{
+    const bl_bench_row *full[2] = {NULL, NULL};
+    for (int i = 0; i < count; i++)
+        if (rows[i].sweep >= 0 && sweep_factors[rows[i].sweep / 2] == 1)
+            full[rows[i].sweep % 2] = &rows[i];
+    printf("\nDVR: frame time against F = 1 (same filter), measured and ideal\n");
+    printf("%-6s %-9s %10s %9s %9s\n", "F", "filter", "frame ms", "measured", "ideal");
+    for (int i = 0; i < count; i++) {
+        const bl_bench_row *r = &rows[i], *one = r->sweep >= 0 ? full[r->sweep % 2] : NULL;
+        if (!one)
+            continue;
+        float f = sweep_factors[r->sweep / 2];
+        double scaled = 0, fixed = 0;
+        for (int k = 0; k < one->pass_count; k++)
+            if (strcmp(one->pass_names[k], "upscale") && strcmp(one->pass_names[k], "cursor_native"))
+                scaled += one->pass_ms[k];
+        for (int k = 0; k < r->pass_count; k++)
+            if (!strcmp(r->pass_names[k], "upscale") || !strcmp(r->pass_names[k], "cursor_native"))
+                fixed += r->pass_ms[k];
+        double one_total = scaled;
+        for (int k = 0; k < one->pass_count; k++)
+            if (!strcmp(one->pass_names[k], "upscale") || !strcmp(one->pass_names[k], "cursor_native"))
+                one_total += one->pass_ms[k];
+        printf("%-6.3f %-9s %10.3f %9.3f %9.3f\n", f, filters[r->sweep % 2], r->median_ms, r->median_ms / one->median_ms,
+               (scaled * f * f + fixed) / one_total);
+    }
+}
+
+static void cleanup(void)
+{
+    dvr_cleanup(&state.dvr_gl);
+    water_cleanup(&state.water);
+    bl_lit_cleanup(&state.lit);
+    bl_room_cleanup(&state.room);
+}
+
+int main(int argc, char **argv)
+{
+    static const bl_sweep sweep = {
+        "F", METHOD_DVR, 14,
+        {"1 bilinear", "1 bicubic", "0.875 bilinear", "0.875 bicubic", "0.75 bilinear", "0.75 bicubic",
+         "0.625 bilinear", "0.625 bicubic", "0.5 bilinear", "0.5 bicubic", "0.375 bilinear", "0.375 bicubic",
+         "0.25 bilinear", "0.25 bicubic"},
+        {1, 1, 0.875, 0.875, 0.75, 0.75, 0.625, 0.625, 0.5, 0.5, 0.375, 0.375, 0.25, 0.25},
+        sweep_apply,
+    };
+    static const bl_sample sample = {
+        .name = "07_dvr",
+        .summary = "dynamic video resize: a smaller viewport for every channel, scaled up, a software cursor",
+        .passes = passes, .pass_count = 8,
+        .methods = methods, .method_count = 2,
+        .options = options, .option_count = 7,
+        .bench_sweep = &sweep, .bench_summary = bench_summary, .key = key, .hud_text = hud_text,
+        .eye = {2.45f, 1.4f, 2.45f}, .look = {0.2f, 0.75f, 0.2f},
+        .has_light = true, .light = {1.5f, 2.6f, 1.2f},
+        .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
+        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+    };
+    return bl_run(&sample, argc, argv);
+}

@@ -1,0 +1,102 @@
+#!/usr/bin/env python3
+"""07_dvr's cases:
+- both channels are resized: at F = 0.5 the reflection, water, refraction and scene passes write
+  only inside the lower-left round(F W) x round(F H) region;
+- F = 1 (either filter) is the reference exactly; a tiny F renders into 1 x 1 without errors;
+- the upscale against OpenImageIO's: the same small render scaled by oiiotool --resize;
+- the cursor lands where it was asked for with both methods; auto runs."""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from pngio import read_image  # noqa: E402
+
+exe = sys.argv[1]
+tmp = tempfile.mkdtemp(prefix="bl-dvr-")
+W, H = 192, 108
+BASE = ["--headless", "--size", f"{W}x{H}", "--time", "1.0"]
+failed = 0
+
+
+def report(ok, text):
+    global failed
+    failed += not ok
+    print(f"{'ok' if ok else 'FAIL'}: {text}")
+
+
+def run(args):
+    r = subprocess.run([exe, *BASE, *args], capture_output=True, text=True, timeout=120)
+    if r.returncode:
+        report(False, f"{' '.join(args)}: exit {r.returncode}: {r.stderr.strip()}")
+    return r
+
+
+def render(args, name):
+    out = os.path.join(tmp, name + ".png")
+    run([*args, "--out", out])
+    return out
+
+
+def max_abs(args, ref):
+    r = run([*args, "--compare", ref])
+    m = re.search(r"max_abs=([0-9.]+)", r.stdout)
+    return float(m.group(1)) if m else 1.0
+
+
+# Both channels resized: every scene pass writes inside the region only.
+d = os.path.join(tmp, "step")
+run(["--dvr", "0.5", "--step", d])
+vw, vh = round(0.5 * W), round(0.5 * H)
+for name in ["01_reflection", "02_water", "03_refraction", "04_scene"]:
+    w, h, c, mask = read_image(os.path.join(d, f"{name}_mask.png"))
+    inside = sum(1 for i, m in enumerate(mask) if m and i % w < vw and i // w >= h - vh)
+    outside = sum(1 for i, m in enumerate(mask) if m and not (i % w < vw and i // w >= h - vh))
+    report(inside > 0 and outside == 0, f"F = 0.5, pass {name}: {inside} pixels inside the {vw}x{vh} region, {outside} outside")
+w, h, c, mask = read_image(os.path.join(d, "07_upscale_mask.png"))
+report(all(mask), "the upscale covers the whole output")
+
+# F = 1 is the reference; a tiny F is one pixel.
+ref = render(["--method", "reference"], "reference")
+for f in ["bilinear", "bicubic"]:
+    worst = max_abs(["--dvr", "1", "--filter", f], ref)
+    report(worst == 0, f"F = 1, {f}: equal to the reference (max {worst * 255:.2f}/255)")
+worst = max_abs(["--dvr", "off"], ref)
+report(worst == 0, f"--dvr off: equal to the reference (max {worst * 255:.2f}/255)")
+tiny = render(["--dvr", "0.0001"], "tiny")
+w, h, c, px = read_image(tiny)
+colours = {tuple(px[i * c:i * c + 3]) for i in range(w * h)}
+report(len(colours) == 1, f"F = 0.0001: a 1x1 viewport scaled over everything ({len(colours)} colour)")
+
+# The upscale against OpenImageIO's resize of the same small render.
+small = render(["--dvr", "0.5", "--pass", "cursor"], "small")
+cut = os.path.join(tmp, "cut.png")
+scaled = os.path.join(tmp, "oiio-scaled.png")
+subprocess.run(["oiiotool", small, "--cut", f"{vw}x{vh}+0+{H - vh}", "--origin", "+0+0", "--fullpixels",
+                "--resize:filter=triangle", f"{W}x{H}", "-o", scaled], check=True, capture_output=True)
+r = run(["--dvr", "0.5", "--compare", scaled])
+m = re.search(r"rmse=([0-9.]+) psnr=([0-9.inf]+) max_abs=([0-9.]+) pct_over_1lsb=([0-9.]+)", r.stdout)
+rmse, psnr, worst, pct = float(m.group(1)), m.group(2), float(m.group(3)), float(m.group(4))
+print(f"    bilinear upscale against oiiotool --resize:filter=triangle: rmse {rmse:.5f}, psnr {psnr}, max {worst:.3f}, "
+      f"{pct:.2f}% of pixels over 1/255")
+report(rmse < 0.01, "the bilinear upscale agrees with OpenImageIO's (rmse under 0.01)")
+
+# The cursor where it was asked for, with both methods.
+X, Y = 120, 40
+for method in ["resized", "native"]:
+    out = render(["--dvr", "0.5", "--cursor", f"{X},{Y}", "--cursor-method", method], f"cursor-{method}")
+    w, h, c, px = read_image(out)
+    inside = px[((Y + 9) * w + X + 2) * c:((Y + 9) * w + X + 2) * c + 3]
+    report(min(inside) > 0.75, f"cursor {method}: white inside the arrow at ({X + 2}, {Y + 9}): {min(inside):.2f}")
+    plain = render(["--dvr", "0.5"], "plain")
+    _, _, _, base = read_image(plain)
+    outside = px[((Y + 9) * w + X - 8) * c:((Y + 9) * w + X - 8) * c + 3]
+    before = base[((Y + 9) * w + X - 8) * c:((Y + 9) * w + X - 8) * c + 3]
+    report(max(abs(a - b) for a, b in zip(outside, before)) < 0.05, f"cursor {method}: nothing left of the arrow")
+
+r = run(["--dvr", "auto", "--target-ms", "5", "--frames", "20", "--load", "2"])
+report(r.returncode == 0, "auto: 20 frames with a 5 ms target and --load 2")
+print(f"{'FAILED' if failed else 'all passed'} ({failed} failures)")
+sys.exit(1 if failed else 0)
