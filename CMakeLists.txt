@@ -58,6 +58,7 @@ add_subdirectory(04_lightmap_add)
 add_subdirectory(05_bumpmap)
 add_subdirectory(06_texture3d)
 add_subdirectory(07_dvr)
+add_subdirectory(08_flybox)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -16,6 +16,7 @@
 #include "files.h"
 #include "hud.h"
 #include "image.h"
+#include "input.h"
 
 #ifndef BL_VERSION
 #define BL_VERSION "0.1.0"
@@ -221,7 +222,7 @@ static void draw_hud(bl_app *app, int width, int height, double frame_ms, bool p
     int passes[BL_MAX_PASSES], n = bl_method_passes(s, app->frame.method, passes);
     const char *pass = app->stop >= 0 && app->stop < n ? s->passes[passes[app->stop]].name : "all";
     char text[512];
-    const char *own = s->hud_text ? s->hud_text() : NULL;
+    const char *own = s->hud_text ? s->hud_text() : app->frame.input.warning[0] ? app->frame.input.warning : NULL;
     snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   pass %s (1-%d, 0 all)\n%s%s%s",
              s->name, frame_ms, paused ? "  [paused]" : "", s->methods[app->frame.method].name,
              pass, n, app->backend->describe(), own ? "\n" : "", own ? own : "");
@@ -338,6 +339,12 @@ static int run_frames(bl_app *app)
         }
         double t0 = bl_now();
         app->frame.frame_ms = frame_ms;
+        if (c->flybox || c->gamepad) {
+            bl_input_poll(&app->frame.input);
+            const bl_input_state *d = &app->frame.input;
+            if (!app->sample->own_input && d->connected) /* the stick orbits, the first lever zooms */
+                bl_camera_orbit(&app->camera, -0.03f * d->x, 0.02f * d->y, 1.0f - 0.02f * d->lever1);
+        }
         app->sample->update(&app->frame);
         if (!bl_app_render(app, NULL))
             return 1;
@@ -421,9 +428,15 @@ int bl_run(const bl_sample *s, int argc, char **argv)
         return 1;
     }
 
+    if ((app.cli.flybox || app.cli.gamepad) && !bl_input_open(&app.cli, err, sizeof err)) {
+        fprintf(stderr, "%s: %s\n", s->name, err);
+        bl_image_free(&reference);
+        return 1;
+    }
     app.backend = open_backend(&app);
     if (!app.backend) {
         bl_image_free(&reference);
+        bl_input_close();
         return 1;
     }
     app.stop = app.cli.stop_pass;
@@ -462,5 +475,6 @@ int bl_run(const bl_sample *s, int argc, char **argv)
     for (int i = 0; i < 3; i++)
         bl_target_destroy(&app.targets[i]);
     app.backend->close();
+    bl_input_close();
     return status;
 }

@@ -7,6 +7,7 @@
 #include <stdbool.h>
 #include "camera.h"
 #include "gl.h"
+#include "input.h"
 
 enum { BL_MAX_PASSES = 16, BL_MAX_METHODS = 16, BL_MAX_OPTIONS = 16 };
 
@@ -92,6 +93,7 @@ typedef struct bl_frame {
     double frame_ms;       /* the wall time of the previous frame (0 on the first) */
     bool has_cursor;       /* in a window: the mouse is over it */
     float cursor[2];       /* the mouse in output pixels, origin top left */
+    bl_input_state input;  /* --flybox / --gamepad, polled once a frame */
     GLuint target_fbo;     /* the framebuffer a pass draws into (bound when it starts) */
     GLuint source_fbo;     /* the frame as it was before this pass, for a pass that reads it back
                             * (a post-process): the same as target_fbo, except in --step */
@@ -109,6 +111,8 @@ typedef struct bl_sample {
     void (*bench_summary)(const bl_bench_row *rows, int count); /* or NULL: printed after the table */
     /* Window keys the run loop does not use ('+', '-', letters); true if the sample used it. */
     bool (*key)(int key);
+    /* True: the sample steers with frame.input itself (the run loop's orbit keeps off). */
+    bool own_input;
     /* A line of the sample's own for the HUD (its state), or NULL. */
     const char *(*hud_text)(void);
     float eye[3], look[3]; /* default camera */

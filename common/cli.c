@@ -1,4 +1,5 @@
 #include "cli.h"
+#include "serial.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -127,7 +128,7 @@ static const struct { const char *name; bool value; } common_options[] = {
     {"--bench-warmup", true}, {"--bench-json", true}, {"--bench-csv", true},
     {"--compare", true}, {"--hud", false}, {"--verbose", false}, {"-v", false},
     {"--list-methods", false}, {"--list-passes", false}, {"--help", false}, {"-h", false},
-    {"--version", false},
+    {"--version", false}, {"--flybox", true}, {"--flybox-rate", true}, {"--deadzone", true}, {"--gamepad", false},
 };
 enum { COMMON_COUNT = sizeof common_options / sizeof common_options[0] };
 
@@ -207,7 +208,7 @@ static bl_cli_status parse_sample_option(const bl_option *o, const char *v, char
 
 bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cli, char *err, size_t errlen)
 {
-    *cli = (bl_cli){.width = 1280, .height = 720, .method = 0, .stop_pass = -1,
+    *cli = (bl_cli){.width = 1280, .height = 720, .method = 0, .stop_pass = -1, .flybox_rate = 19200, .deadzone = 0.1f,
                     .bench_seconds = 5.0, .bench_warmup = 1.0};
     bool seen_common[COMMON_COUNT] = {0}, seen_sample[BL_MAX_OPTIONS] = {0};
     const char *method_name = NULL, *pass_arg = NULL;
@@ -281,6 +282,20 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
         } else if (!strcmp(name, "--size")) {
             if (!parse_size(value, &cli->width, &cli->height))
                 return fail(err, errlen, "--size: expected WxH with W and H in 1..%d, got '%s'", BL_SIZE_MAX, value);
+        } else if (!strcmp(name, "--flybox")) {
+            if (!*value)
+                return fail(err, errlen, "--flybox: expected a serial device or 'sim'");
+            cli->flybox = value;
+        } else if (!strcmp(name, "--flybox-rate")) {
+            if (!parse_long(value, &iv) || !bl_serial_rate_valid((int)iv))
+                return fail(err, errlen, "--flybox-rate: expected 2400, 4800, 9600, 19200, 38400, 57600 or 115200, got '%s'", value);
+            cli->flybox_rate = (int)iv;
+        } else if (!strcmp(name, "--deadzone")) {
+            if (!parse_double(value, &dv) || dv < 0 || dv >= 1)
+                return fail(err, errlen, "--deadzone: expected a number in [0, 1), got '%s'", value);
+            cli->deadzone = (float)dv;
+        } else if (!strcmp(name, "--gamepad")) {
+            cli->gamepad = true;
         } else if (!strcmp(name, "--frames")) {
             if (!parse_long(value, &iv) || iv < 1 || iv > BL_FRAMES_MAX)
                 return fail(err, errlen, "--frames: expected an integer in 1..%d, got '%s'", BL_FRAMES_MAX, value);
@@ -413,6 +428,9 @@ void bl_cli_print_help(const bl_sample *s, const char *program)
            "                           --bench-json FILE, --bench-csv FILE\n"
            "  --compare REF            print error metrics of the frame against image REF\n"
            "  --hud                    draw the HUD headless too (always on in a window; H toggles)\n"
+           "  --flybox DEV|sim         a BG Systems Flybox on serial device DEV, or the built-in emulator\n"
+           "  --flybox-rate N          its rate (default 19200); --deadzone D (default 0.1, 0 none)\n"
+           "  --gamepad                a gamepad, mapped onto the Flybox's axes and buttons\n"
            "  -v, --verbose            say which backend and renderer run\n"
            "  --list-methods, --list-passes, --help, --version\n");
     if (s->option_count)

@@ -30,6 +30,10 @@ typedef struct bl_cli {
     int bench_frames;      /* 0: by time */
     double bench_seconds, bench_warmup;
     bool list_methods, list_passes, help, version;
+    const char *flybox;    /* --flybox DEV|sim, or NULL */
+    int flybox_rate;       /* --flybox-rate, default 19200 */
+    float deadzone;        /* --deadzone, default 0.1 */
+    bool gamepad;          /* --gamepad */
 } bl_cli;
 
 /* Parses argv into cli and the sample's own option values. On a usage error, a one-line message

@@ -32,6 +32,31 @@ target_include_directories(test_dvr PRIVATE ${PROJECT_SOURCE_DIR}/07_dvr)
 bl_embed_shaders(test_dvr dvr_shaders.h ../07_dvr/dvr.glsl)
 target_link_libraries(test_dvr PRIVATE blcommon)
 add_test(NAME unit.dvr COMMAND test_dvr)
+add_executable(test_flybox flybox/test_flybox.c)
+target_link_libraries(test_flybox PRIVATE blcommon)
+add_test(NAME flybox.protocol COMMAND test_flybox)
+# The record parser's fuzz target: its seeds replayed always (with every one-byte change and
+# truncation), and fuzzed for a bounded time by libFuzzer where clang is installed.
+add_executable(fuzz_flybox_replay fuzz/fuzz_flybox.c)
+target_compile_definitions(fuzz_flybox_replay PRIVATE REPLAY)
+target_link_libraries(fuzz_flybox_replay PRIVATE blcommon)
+file(GLOB flybox_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/flybox_seeds/*)
+add_test(NAME fuzz.flybox.seeds COMMAND fuzz_flybox_replay ${flybox_seeds})
+find_program(CLANG_FOR_FUZZING NAMES clang clang-16 clang-15 clang-14)
+if(CLANG_FOR_FUZZING)
+  set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_flybox)
+  add_custom_command(OUTPUT ${fuzzer}
+    COMMAND ${CLANG_FOR_FUZZING} -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L
+            -I${PROJECT_SOURCE_DIR}/08_flybox -I${PROJECT_SOURCE_DIR}/common
+            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_flybox.c ${PROJECT_SOURCE_DIR}/08_flybox/flybox.c
+            ${PROJECT_SOURCE_DIR}/common/serial.c -lm -o ${fuzzer}
+    DEPENDS fuzz/fuzz_flybox.c ${PROJECT_SOURCE_DIR}/08_flybox/flybox.c ${PROJECT_SOURCE_DIR}/common/serial.c
+    COMMENT "Building the libFuzzer target for the Flybox record parser" VERBATIM)
+  add_custom_target(fuzz_flybox ALL DEPENDS ${fuzzer})
+  # A copy of the seeds as the corpus, so the committed ones stay as they are.
+  add_test(NAME fuzz.flybox COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=10 -timeout=5 \"$1\""
+           ${fuzzer} ${TEST_OUT}/flybox_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/flybox_seeds)
+endif()
 add_executable(test_mesh unit/test_mesh.c)
 target_link_libraries(test_mesh PRIVATE blcommon)
 add_test(NAME unit.mesh COMMAND test_mesh)
@@ -57,6 +82,7 @@ include(image/04_lightmap_add/tests.cmake)
 include(image/05_bumpmap/tests.cmake)
 include(image/06_texture3d/tests.cmake)
 include(image/07_dvr/tests.cmake)
+include(image/08_flybox/tests.cmake)
 
 # The command line, for every sample built (each case: exit status, one stderr line, no file).
 # bl_bad_usage_test(sample ["STATUS ARGS..."]...): the common cases plus the sample's own.
@@ -80,6 +106,8 @@ bl_bad_usage_test(06_texture3d "2 --wrap mirror" "2 --plane 1,2,3" "2 --plane 1,
 bl_bad_usage_test(07_dvr "2 --dvr 0" "2 --dvr 1.5" "2 --dvr -0.5" "2 --dvr fast" "2 --dvr" "2 --target-ms 0" "2 --target-ms -3"
                   "2 --min-factor 0" "2 --min-factor 2" "2 --filter nearest" "2 --cursor 10" "2 --cursor -5,5"
                   "2 --cursor-method hardware" "2 --load 65" "2 --method reference --pass upscale")
+bl_bad_usage_test(08_flybox "1 --flybox /dev/no-such-flybox" "1 --flybox /dev/null" "2 --flybox-rate 300" "2 --deadzone 1"
+                  "2 --deadzone nan" "2 --print-state=yes" "2 --flybox")
 
 # Every backend gives the same pixels; frames are deterministic.
 add_test(NAME backends.01_reflection COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:01_reflection> --size 160x120)
@@ -104,6 +132,7 @@ bl_bench_smoke_test(04_lightmap_add 4)
 bl_bench_smoke_test(05_bumpmap 5)
 bl_bench_smoke_test(06_texture3d 3)
 bl_bench_smoke_test(07_dvr 16)
+bl_bench_smoke_test(08_flybox 1)
 
 # The bench runs and writes its JSON (a smoke test: two frames per method, not a measurement).
 add_test(NAME bench.smoke.01_reflection

@@ -1,0 +1,136 @@
+#include "input.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli.h"
+#define GLFW_INCLUDE_NONE /* gl.h has the GL declarations */
+#include <GLFW/glfw3.h>
+#include "emulator.h"
+#include "flybox.h"
+
+static struct {
+    const char *device;       /* the path opened (the emulator's, for sim) */
+    char sim_path[128];
+    flybox_emulator *emulator;
+    flybox box;
+    bool open, gamepad, glfw, warned;
+    int rate;
+    float deadzone;
+    double retry_at;
+} in;
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+bool bl_input_open(const bl_cli *cli, char *err, size_t errlen)
+{
+    memset(&in, 0, sizeof in);
+    in.rate = cli->flybox_rate, in.deadzone = cli->deadzone, in.gamepad = cli->gamepad;
+    if (cli->flybox) {
+        in.device = cli->flybox;
+        if (!strcmp(cli->flybox, "sim")) {
+            if (!(in.emulator = flybox_emulator_start(NULL, in.sim_path, sizeof in.sim_path, err, errlen)))
+                return false;
+            in.device = in.sim_path;
+        }
+        if (!flybox_open(&in.box, in.device, in.rate, err, errlen)) {
+            flybox_emulator_stop(in.emulator);
+            in.emulator = NULL;
+            return false;
+        }
+        in.open = true;
+    }
+    if (in.gamepad) {
+        if (!glfwInit()) {
+            snprintf(err, errlen, "--gamepad: GLFW cannot start (no display?)");
+            return false;
+        }
+        in.glfw = true;
+    }
+    return true;
+}
+
+static void poll_gamepad(bl_input_state *s)
+{
+    GLFWgamepadstate g;
+    for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; j++)
+        if (glfwJoystickIsGamepad(j) && glfwGetGamepadState(j, &g)) {
+            float *a = g.axes;
+            flybox_raw raw = {0};
+            float v[5] = {a[GLFW_GAMEPAD_AXIS_LEFT_X], -a[GLFW_GAMEPAD_AXIS_LEFT_Y], a[GLFW_GAMEPAD_AXIS_RIGHT_X],
+                          a[GLFW_GAMEPAD_AXIS_LEFT_TRIGGER], a[GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER]};
+            for (int c = 0; c < 5; c++) /* through the Flybox's own scale, so the dead zone is the same */
+                raw.analog[c] = (uint16_t)((v[c] < -1 ? -1 : v[c] > 1 ? 1 : v[c]) * 2047.5f + 2047.5f);
+            for (int b = 0; b <= GLFW_GAMEPAD_BUTTON_LAST && b < 16; b++)
+                raw.buttons |= (uint16_t)(g.buttons[b] == GLFW_PRESS) << b;
+            flybox_state st;
+            flybox_state_from_raw(&raw, in.deadzone, &st);
+            s->x = st.x, s->y = st.y, s->twist = st.twist, s->lever1 = st.lever1, s->lever2 = st.lever2;
+            s->buttons = st.buttons, s->connected = true;
+            return;
+        }
+    snprintf(s->warning, sizeof s->warning, "no gamepad");
+}
+
+void bl_input_poll(bl_input_state *s)
+{
+    bool active = in.device || in.gamepad;
+    *s = (bl_input_state){.active = active, .polls = s->polls, .dropped = in.box.dropped};
+    if (in.gamepad) {
+        glfwPollEvents();
+        poll_gamepad(s);
+        return;
+    }
+    if (!in.device)
+        return;
+    char err[256];
+    if (!in.open && now_s() >= in.retry_at) { /* the device came back? */
+        in.retry_at = now_s() + 1;
+        if (flybox_open(&in.box, in.device, in.rate, err, sizeof err)) {
+            in.open = true;
+            fprintf(stderr, "flybox: %s answers again\n", in.device);
+        }
+    }
+    if (!in.open) {
+        snprintf(s->warning, sizeof s->warning, "flybox: %.200s lost, retrying", in.device);
+        return;
+    }
+    double t0 = now_s();
+    flybox_raw raw;
+    int r = flybox_read(&in.box, &raw, err, sizeof err);
+    s->poll_ms = 1000 * (now_s() - t0);
+    s->dropped = in.box.dropped;
+    if (r > 0) {
+        flybox_state st;
+        flybox_state_from_raw(&raw, in.deadzone, &st);
+        s->x = st.x, s->y = st.y, s->twist = st.twist, s->lever1 = st.lever1, s->lever2 = st.lever2;
+        s->buttons = st.buttons, s->connected = true, s->polls++;
+        in.warned = false;
+    } else if (r < 0) {
+        flybox_close(&in.box);
+        in.open = false;
+        in.retry_at = now_s() + 1;
+        snprintf(s->warning, sizeof s->warning, "%s", err);
+        if (!in.warned)
+            fprintf(stderr, "%s: going on with the stick centred, retrying every second\n", err);
+        in.warned = true;
+    } else {
+        snprintf(s->warning, sizeof s->warning, "%s", err);
+    }
+}
+
+void bl_input_close(void)
+{
+    if (in.open)
+        flybox_close(&in.box);
+    flybox_emulator_stop(in.emulator);
+    if (in.glfw)
+        glfwTerminate();
+    memset(&in, 0, sizeof in);
+}

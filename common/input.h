@@ -1,0 +1,29 @@
+/* The input devices beyond mouse and keys, all onto one state: the BG Systems Flybox over serial
+ * (--flybox DEV), the same through the built-in emulator on a pseudo-terminal (--flybox sim), and
+ * a gamepad (--gamepad: sticks to x, y and twist, triggers to the levers, buttons to the bits). */
+#ifndef BL_INPUT_H
+#define BL_INPUT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct bl_input_state {
+    bool active;            /* a device was asked for */
+    bool connected;         /* and answers now (otherwise the axes are neutral) */
+    float x, y, twist, lever1, lever2;
+    uint16_t buttons;
+    char warning[256];      /* why it is not connected, for the HUD */
+    double poll_ms;         /* the last poll's round trip */
+    unsigned long polls, dropped;
+} bl_input_state;
+
+typedef struct bl_cli bl_cli;
+/* Opens what the command line asks for; false with a one-line reason. */
+bool bl_input_open(const bl_cli *cli, char *err, size_t errlen);
+/* Once a frame. A lost Flybox leaves the state neutral with a warning (said once on stderr), and
+ * is opened again every second until it answers. */
+void bl_input_poll(bl_input_state *state);
+void bl_input_close(void);
+
+#endif

@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""08_flybox end to end, through the emulator program on a pseudo-terminal:
+  sample_cases.py SAMPLE EMULATOR
+- --print-state prints exactly the documented line each frame, after the dead zone;
+- the values of a scripted record come through (centre inside the dead zone, levers at the ends,
+  the buttons);
+- a device lost mid-run: the sample goes on with a neutral state, warns on stderr, exits 0;
+- a missing device is refused (exit 1, one line), a bad --flybox-rate or --deadzone is bad usage."""
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+sample, emulator = sys.argv[1:3]
+tmp = tempfile.mkdtemp(prefix="bl-flybox-")
+BASE = [sample, "--headless", "--size", "64x36"]
+LINE = re.compile(r"^x=[+-]\d\.\d{4} y=[+-]\d\.\d{4} twist=[+-]\d\.\d{4} lever1=[+-]\d\.\d{4} lever2=[+-]\d\.\d{4} buttons=0x[0-9a-f]{4}$")
+failed = 0
+
+
+def report(ok, text):
+    global failed
+    failed += not ok
+    print(f"{'ok' if ok else 'FAIL'}: {text}")
+
+
+def start_emulator(*args):
+    p = subprocess.Popen([emulator, *args], stdout=subprocess.PIPE, text=True)
+    return p, p.stdout.readline().strip()
+
+
+def states(out):
+    return [line for line in out.splitlines() if not line.startswith("#")]
+
+
+r = subprocess.run([*BASE, "--flybox", "sim", "--frames", "10", "--print-state"], capture_output=True, text=True, timeout=60)
+lines = states(r.stdout)
+report(r.returncode == 0 and len(lines) == 10 and all(LINE.match(x) for x in lines),
+       f"--print-state: {len(lines)} lines in the documented format")
+report(any(x.startswith("# flybox:") and "polls a second" in x for x in r.stdout.splitlines()), "the poll rate is reported")
+
+script = os.path.join(tmp, "script.txt")
+with open(script, "w") as f:
+    f.write("# x y twist lever1 lever2 buttons\n2048 2048 3500 4095 0 01a5\n")
+emu, path = start_emulator("--script", script)
+try:
+    for dz, want in [("0.1", "x=+0.0000 y=+0.0000 twist=+0.7094 lever1=+1.0000 lever2=-1.0000 buttons=0x01a5"),
+                     ("0", "x=+0.0002 y=+0.0002 twist=+0.7094 lever1=+1.0000 lever2=-1.0000 buttons=0x01a5")]:
+        r = subprocess.run([*BASE, "--flybox", path, "--frames", "3", "--print-state", "--deadzone", dz],
+                           capture_output=True, text=True, timeout=60)
+        got = states(r.stdout)
+        # twist: -1 + 2 * 3500 / 4095 = 0.7094 without a dead zone; with 0.1, (0.7094 - 0.1) / 0.9 = 0.6771
+        if dz == "0.1":
+            want = want.replace("twist=+0.7094", "twist=+0.6771")
+        report(r.returncode == 0 and got and all(x == want for x in got), f"--deadzone {dz}: {got[0] if got else r.stderr.strip()}")
+finally:
+    emu.terminate()
+    emu.wait()
+
+# Lost mid-run.
+emu, path = start_emulator()
+out_path, err_path = os.path.join(tmp, "out.txt"), os.path.join(tmp, "err.txt")
+with open(out_path, "w") as out_file, open(err_path, "w") as err_file:  # files: a pipe nobody reads would fill
+    p = subprocess.Popen([*BASE, "--flybox", path, "--frames", "100000", "--print-state"], stdout=out_file,
+                         stderr=err_file, text=True)
+    time.sleep(0.8)
+    emu.terminate()
+    emu.wait()
+    time.sleep(1.5)
+    p.terminate()
+    p.wait(timeout=30)
+out, err = open(out_path).read(), open(err_path).read()
+lines = states(out)
+tail = lines[-5:]
+report(len(lines) > 20 and all(x == "x=+0.0000 y=+0.0000 twist=+0.0000 lever1=+0.0000 lever2=+0.0000 buttons=0x0000"
+                               for x in tail), f"lost mid-run: {len(lines)} frames, neutral at the end: {tail[-1] if tail else ''}")
+report("going on with the stick centred" in err and err.count("going on") == 1, f"lost mid-run: warned once: {err.strip().splitlines()[:1]}")
+
+for args, want in [(["--flybox", "/dev/no-such-flybox"], 1), (["--flybox", "/dev/null"], 1),
+                   (["--flybox-rate", "1234", "--flybox", "sim"], 2), (["--deadzone", "1"], 2), (["--deadzone", "-0.1"], 2)]:
+    r = subprocess.run([*BASE, *args], capture_output=True, text=True, timeout=30)
+    lines = [x for x in r.stderr.splitlines() if x.strip()]
+    report(r.returncode == want and len(lines) == 1, f"{' '.join(args)}: exit {r.returncode}: {lines[0] if lines else ''}")
+print(f"{'FAILED' if failed else 'all passed'} ({failed} failures)")
+sys.exit(1 if failed else 0)

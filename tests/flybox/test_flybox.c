@@ -1,0 +1,167 @@
+/* The Flybox module: its record format by hand, then the whole serial path over the emulator on a
+ * pseudo-terminal: every 12-bit value and the buttons round-trip, every fault is survived without a
+ * corrupted value, a disconnect is an error within the timeout, bad devices are refused quickly,
+ * and the read path adds under 0.2 ms to the wire time. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "../unit/check.h"
+#include "emulator.h"
+#include "flybox.h"
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void test_record_format(void)
+{
+    /* One record by hand: buttons 0x01a5 (bank 2 = 0x01, bank 1 = 0xa5), x = 4095, y = 0, ... */
+    flybox_raw raw = {{4095, 0, 2048, 65, 1}, 0x01a5}, back;
+    char rec[FLYBOX_RECORD];
+    flybox_encode_record(&raw, rec);
+    const char expected[FLYBOX_RECORD] = {'B', 0x21 + 0x0, 0x21 + 0x1, 0x21 + 0xa, 0x21 + 0x5, 0x21 + 63, 0x21 + 63,
+                                          0x21, 0x21, 0x21 + 32, 0x21 + 0, 0x21 + 1, 0x21 + 1, 0x21, 0x21 + 1, '\n'};
+    CHECK(memcmp(rec, expected, FLYBOX_RECORD) == 0);
+    CHECK(flybox_parse_record(rec, FLYBOX_RECORD, &back) && memcmp(&back, &raw, sizeof raw) == 0);
+    /* Every value on every channel, every button word. */
+    int bad = 0;
+    for (int v = 0; v < 4096; v++) {
+        flybox_raw r = {{(uint16_t)v, (uint16_t)(4095 - v), (uint16_t)v, (uint16_t)(v ^ 0x555), (uint16_t)(v ^ 0xaaa)}, 0};
+        flybox_encode_record(&r, rec);
+        bad += !flybox_parse_record(rec, FLYBOX_RECORD, &back) || memcmp(&back, &r, sizeof r) != 0;
+    }
+    for (int b = 0; b < 65536; b++) {
+        flybox_raw r = {{0}, (uint16_t)b};
+        flybox_encode_record(&r, rec);
+        bad += !flybox_parse_record(rec, FLYBOX_RECORD, &back) || back.buttons != b;
+    }
+    CHECK(bad == 0);
+    /* Refused: a wrong header, a wrong length, no final '\n', a character out of range. */
+    flybox_encode_record(&raw, rec);
+    char copy[FLYBOX_RECORD + 1];
+    memcpy(copy, rec, FLYBOX_RECORD);
+    copy[0] = 'C';
+    CHECK(!flybox_parse_record(copy, FLYBOX_RECORD, &back));
+    CHECK(!flybox_parse_record(rec, FLYBOX_RECORD - 1, &back));
+    memcpy(copy, rec, FLYBOX_RECORD);
+    copy[FLYBOX_RECORD - 1] = 'x';
+    CHECK(!flybox_parse_record(copy, FLYBOX_RECORD, &back));
+    memcpy(copy, rec, FLYBOX_RECORD);
+    copy[6] = 0x20;
+    CHECK(!flybox_parse_record(copy, FLYBOX_RECORD, &back));
+    memcpy(copy, rec, FLYBOX_RECORD);
+    copy[2] = 0x21 + 0x10; /* a nibble with a fifth bit */
+    CHECK(!flybox_parse_record(copy, FLYBOX_RECORD, &back));
+    /* Normalising and the dead zone. */
+    CHECK_NEAR(flybox_normalise(0, 0), -1, 0);
+    CHECK_NEAR(flybox_normalise(4095, 0), 1, 0);
+    CHECK_NEAR(flybox_normalise(2048, 0), 1.0 / 4095, 1e-7);
+    CHECK_NEAR(flybox_normalise(2048, 0.1f), 0, 0);
+    CHECK_NEAR(flybox_normalise(4095, 0.1f), 1, 1e-6);
+    float v = -1 + 2 * 3500 / 4095.0f;
+    CHECK_NEAR(flybox_normalise(3500, 0.1f), (v - 0.1) / 0.9, 1e-6);
+    CHECK_NEAR(flybox_normalise(0, 0.1f), -1, 1e-6);
+    char setup[4];
+    const unsigned char *u = (const unsigned char *)setup;
+    CHECK(flybox_setup_command(19200, setup) && u[0] == 's' && u[1] == 0x21 + 0x5f && u[2] == 0x21 + 0x31 && u[3] == 0x21);
+    CHECK(flybox_setup_command(115200, setup) && u[1] == 0x21 + 0x1f);
+    CHECK(!flybox_setup_command(300, setup));
+}
+
+static void test_over_the_emulator(void)
+{
+    char path[128], err[256];
+    flybox_emulator *e = flybox_emulator_start(NULL, path, sizeof path, err, sizeof err);
+    CHECK(e != NULL);
+    if (!e)
+        return;
+    flybox box;
+    CHECK(flybox_open(&box, path, 19200, err, sizeof err));
+    CHECK(box.major == 3 && box.minor == 1 && box.board == 'g');
+    flybox_raw got, want;
+    /* Every 12-bit value round-trips exactly: five channels a record, 820 records. */
+    int wrong = 0;
+    for (int v = 0; v < 4096; v += 5) {
+        for (int c = 0; c < 5; c++)
+            want.analog[c] = (uint16_t)((v + c) % 4096);
+        want.buttons = (uint16_t)(v * 77);
+        flybox_emulator_set(e, &want);
+        wrong += flybox_read(&box, &got, err, sizeof err) != 1 || memcmp(&got, &want, sizeof want) != 0;
+    }
+    CHECK(wrong == 0);
+    CHECK(box.dropped == 0);
+    /* Each fault is survived: within two records the right value again, and never a wrong one. */
+    want = (flybox_raw){{100, 2000, 3000, 4000, 5}, 0x0123};
+    flybox_emulator_set(e, &want);
+    for (int fault = FLYBOX_FAULT_NOISE; fault < FLYBOX_FAULT_COUNT; fault++) {
+        flybox_emulator_fault(e, (flybox_fault)fault, 1);
+        int good = 0, corrupted = 0, records = 0;
+        for (int i = 0; i < 2 && !good; i++) {
+            int r = flybox_read(&box, &got, err, sizeof err);
+            records++;
+            if (r == 1 && memcmp(&got, &want, sizeof want) == 0)
+                good = 1;
+            else if (r == 1)
+                corrupted++;
+        }
+        /* and the one after that is clean */
+        int r = flybox_read(&box, &got, err, sizeof err);
+        if (!good)
+            printf("fault %s: no good record in %d reads (%s)\n", flybox_fault_names[fault], records, err);
+        CHECK(good && !corrupted && r == 1 && memcmp(&got, &want, sizeof want) == 0);
+    }
+    CHECK(box.dropped > 0);
+    /* The read path adds under 0.2 ms to the wire time (8.3 ms a record at 19200 baud). */
+    flybox_emulator_pace(e, true);
+    double t0 = now();
+    int n = 30;
+    for (int i = 0; i < n; i++)
+        flybox_read(&box, &got, err, sizeof err);
+    double per = (now() - t0) / n * 1000, wire = 1000.0 * FLYBOX_RECORD * 10 / 19200;
+    printf("a paced poll takes %.3f ms, the wire %.3f ms: %.3f ms more\n", per, wire, per - wire);
+    CHECK(per - wire < 0.2);
+    flybox_emulator_pace(e, false);
+    /* A disconnect is an error within the poll timeout. */
+    flybox_emulator_stop(e);
+    t0 = now();
+    int r = flybox_read(&box, &got, err, sizeof err);
+    double took = now() - t0;
+    CHECK(r == -1 && took < 1.0);
+    printf("after a disconnect: %s (%.3f s)\n", err, took);
+    flybox_close(&box);
+}
+
+static void test_refused(void)
+{
+    const char *bad[] = {"/dev/no-such-flybox", "/dev/null", "/etc/hostname", "/tmp"};
+    for (unsigned i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        flybox box;
+        char err[256] = "";
+        double t0 = now();
+        bool ok = flybox_open(&box, bad[i], 19200, err, sizeof err);
+        CHECK(!ok && strstr(err, bad[i]) && now() - t0 < 3.0);
+        printf("refused: %s\n", err);
+    }
+    /* A terminal with nothing behind it: no reply to 'T' within 1 s. */
+    char path[128], err[256];
+    flybox_emulator *e = flybox_emulator_start(NULL, path, sizeof path, err, sizeof err);
+    flybox_emulator_fault(e, FLYBOX_FAULT_SILENCE, 1000);
+    flybox box;
+    double t0 = now();
+    CHECK(!flybox_open(&box, path, 19200, err, sizeof err) && strstr(err, "no reply") && now() - t0 < 3.0);
+    printf("refused: %s (%.2f s)\n", err, now() - t0);
+    flybox_emulator_stop(e);
+}
+
+int main(void)
+{
+    test_record_format();
+    test_over_the_emulator();
+    test_refused();
+    return check_report();
+}
