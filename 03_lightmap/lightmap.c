@@ -253,22 +253,25 @@ static const int room_surface_parts[] = {BL_ROOM_FLOOR, BL_ROOM_CEILING, BL_ROOM
                                          BL_ROOM_OPENING};
 enum { ROOM_SURFACE_PARTS = sizeof room_surface_parts / sizeof room_surface_parts[0] };
 
-bl_mesh_data lightmap_room_outline(const bl_room *room)
+bl_mesh_data lightmap_room_outline(const bl_room *room, unsigned parts)
 {
     const bl_mesh_data *base[ROOM_SURFACE_PARTS];
+    int n = 0;
     for (int i = 0; i < ROOM_SURFACE_PARTS; i++)
-        base[i] = &room->data[room_surface_parts[i]];
-    return lightmap_outline_mesh(base, ROOM_SURFACE_PARTS);
+        if (parts & (1u << room_surface_parts[i]))
+            base[n++] = &room->data[room_surface_parts[i]];
+    return lightmap_outline_mesh(base, n);
 }
 
-void lightmap_draw_room_surfaces(const bl_room *room, GLuint program)
+void lightmap_draw_room_surfaces(const bl_room *room, GLuint program, unsigned parts)
 {
-    const int *parts = room_surface_parts;
     glUseProgram(program);
     glActiveTexture(GL_TEXTURE0);
     for (int i = 0; i < ROOM_SURFACE_PARTS; i++) {
-        glBindTexture(GL_TEXTURE_2D, room->texture[parts[i]]);
-        bl_mesh_draw(&room->mesh[parts[i]]);
+        if (!(parts & (1u << room_surface_parts[i])))
+            continue;
+        glBindTexture(GL_TEXTURE_2D, room->texture[room_surface_parts[i]]);
+        bl_mesh_draw(&room->mesh[room_surface_parts[i]]);
     }
 }
 

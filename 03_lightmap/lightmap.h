@@ -57,8 +57,12 @@ float *lightmap_bake(int size, lightmap_texel_fn texel, void *user);
 bl_mesh_data lightmap_outline_mesh(const bl_mesh_data *const *base, int count);
 /* The naive simple set, for comparison: one quad per surface. */
 bl_mesh_data lightmap_quads_mesh(void);
-/* That outline for the room surfaces lightmap_draw_room_surfaces draws. */
-bl_mesh_data lightmap_room_outline(const bl_room *room);
+/* The room's surfaces of the base pass: floor, ceiling, walls and the picture; parts is a mask of
+ * (1 << BL_ROOM_...) bits, LIGHTMAP_ROOM_ALL for all of them (99 light-maps the walls only). */
+#define LIGHTMAP_ROOM_ALL ((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_CEILING) | (1u << BL_ROOM_SIDE_WALLS) | \
+                           (1u << BL_ROOM_BACK_WALL) | (1u << BL_ROOM_OPENING))
+/* That outline for those of the room's surfaces in parts. */
+bl_mesh_data lightmap_room_outline(const bl_room *room, unsigned parts);
 /* lightmap.glsl for one mode (LIGHTMAP_BASE ...) with its surface frames set; 0 on failure (the log
  * is printed). */
 enum { LIGHTMAP_BASE, LIGHTMAP_LIGHT, LIGHTMAP_SINGLE, LIGHTMAP_SINGLE_2X, LIGHTMAP_MODES };
@@ -68,9 +72,8 @@ GLuint lightmap_program(int mode);
 const char *lightmap_surface_source(void);
 /* Loads the surface frames into a program whose source starts with surface.glsl. */
 void lightmap_set_surfaces(GLuint program);
-/* The room's surfaces of the base pass (floor, ceiling, walls, the picture) through a program
- * with u_texture on unit 0. */
-void lightmap_draw_room_surfaces(const bl_room *room, GLuint program);
+/* Those surfaces in parts, through a program with u_texture on unit 0. */
+void lightmap_draw_room_surfaces(const bl_room *room, GLuint program, unsigned parts);
 
 typedef enum { LIGHTMAP_DEPTH_OFFSET, LIGHTMAP_DEPTH_LEQUAL, LIGHTMAP_DEPTH_LESS } lightmap_depth_fix;
 /* The multiply pass's state: (GL_DST_COLOR, GL_ZERO), or doubled (GL_DST_COLOR, GL_SRC_COLOR);

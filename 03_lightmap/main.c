@@ -79,7 +79,7 @@ static bool init(const bl_frame *f)
     lightmap_spot_aim(&state.spots[1], (float[]){-2.5f, 2.9f, 1.5f}, (float[]){-4, 1.0f, 0.5f}, 35, 15, 4);
     lightmap_spot_aim(&state.spots[2], (float[]){2.0f, 2.9f, -1.0f}, (float[]){2.4f, 0, 1.2f}, 40, 25, 5);
     float *values = lightmap_bake(LIGHTMAP_SIZE, light_at, NULL);
-    bl_mesh_data surfaces = state.set ? lightmap_quads_mesh() : lightmap_room_outline(&state.room);
+    bl_mesh_data surfaces = state.set ? lightmap_quads_mesh() : lightmap_room_outline(&state.room, LIGHTMAP_ROOM_ALL);
     bool ok = values && surfaces.vertex_count;
     if (ok) {
         state.lightmaps = bl_texture_array_gray(LIGHTMAP_SIZE, LIGHTMAP_SIZE, LIGHTMAP_SURFACES, values, GL_R8);
@@ -113,7 +113,7 @@ static void draw_pass(int pass, const bl_frame *f)
     bool doubled = f->method == METHOD_MULTIPASS_2X || f->method == METHOD_SINGLEPASS_2X;
     switch (pass) {
     case PASS_BASE:
-        lightmap_draw_room_surfaces(&state.room, use_program(LIGHTMAP_BASE, f));
+        lightmap_draw_room_surfaces(&state.room, use_program(LIGHTMAP_BASE, f), LIGHTMAP_ROOM_ALL);
         break;
     case PASS_LIGHTMAP:
         use_program(LIGHTMAP_LIGHT, f);
@@ -122,7 +122,8 @@ static void draw_pass(int pass, const bl_frame *f)
         lightmap_end_multiply();
         break;
     case PASS_SINGLE:
-        lightmap_draw_room_surfaces(&state.room, use_program(doubled ? LIGHTMAP_SINGLE_2X : LIGHTMAP_SINGLE, f));
+        lightmap_draw_room_surfaces(&state.room, use_program(doubled ? LIGHTMAP_SINGLE_2X : LIGHTMAP_SINGLE, f),
+                                    LIGHTMAP_ROOM_ALL);
         break;
     case PASS_OBJECTS: /* lit by the picture's spot, as if it stood in its light */
         bl_lit_begin(&state.lit, (float *)f->camera->view_projection, state.spots[0].position);

@@ -132,7 +132,7 @@ void lobes_update(lobes *l, const float light[3])
     }
 }
 
-void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode, double t, float gain)
+void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode, double t, float gain, unsigned portions)
 {
     GLuint p = l->program[mode];
     glUseProgram(p);
@@ -143,6 +143,8 @@ void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode
     glBindTexture(GL_TEXTURE_2D_ARRAY, mode == LOBES_FLOAT ? l->texture_float : l->texture8);
     glActiveTexture(GL_TEXTURE0);
     for (int k = 0; k < LOBE_PORTIONS; k++) {
+        if (!(portions & (1u << k)))
+            continue;
         float colour[3];
         lobes_portion_colour(k, t, gain, colour);
         bl_uniform_vec3(p, "u_lobe_colour", colour);

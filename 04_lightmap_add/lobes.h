@@ -48,8 +48,9 @@ typedef enum {
     LOBES_FLOAT,        /* base texture * (vertex light + lobe * colour), no clamp, float lobes */
 } lobes_mode;
 
-/* Draws every portion with its colour at time t; the caller sets the blend (03's
- * lightmap_begin_multiply for the multiply passes). */
-void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode, double t, float gain);
+/* Draws the portions in the mask (bit k: portion k; LOBES_ALL) with their colours at time t; the
+ * caller sets the blend (03's lightmap_begin_multiply for the multiply passes). */
+enum { LOBES_ALL = (1u << LOBE_PORTIONS) - 1, LOBES_CEILING = 1u << 1 };
+void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode, double t, float gain, unsigned portions);
 
 #endif

@@ -70,7 +70,7 @@ static void update(const bl_frame *f)
 
 static void draw_lobes(lobes_mode mode, const bl_frame *f)
 {
-    lobes_draw(&state.lobes, (float *)f->camera->view_projection, mode, f->time, state.gain);
+    lobes_draw(&state.lobes, (float *)f->camera->view_projection, mode, f->time, state.gain, LOBES_ALL);
 }
 
 static void draw_pass(int pass, const bl_frame *f)
@@ -81,7 +81,7 @@ static void draw_pass(int pass, const bl_frame *f)
         bl_uniform_mat4(state.base_program, "u_view_projection", (float *)f->camera->view_projection);
         bl_uniform_int(state.base_program, "u_texture", 0);
         bl_uniform_int(state.base_program, "u_lightmap", 1); /* unused here, but not on unit 0 with a 2D sampler */
-        lightmap_draw_room_surfaces(&state.room, state.base_program);
+        lightmap_draw_room_surfaces(&state.room, state.base_program, LIGHTMAP_ROOM_ALL);
         break;
     case PASS_LOBES:
     case PASS_LOBES_FIRST:

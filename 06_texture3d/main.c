@@ -63,44 +63,16 @@ static const bl_option options[] = {
     BL_CHOICE("--guard", "on|off", "keep the plane's offset wrapped into [0, 1) (repeat only)", &state.guard, guards),
 };
 
-/* The slices: read, checked, widened to RGBA. Any failure names the file, and nothing is drawn. */
-static float *load_volume(int *width, int *height)
-{
-    char shipped[TEXGEN_MAX_SLICES][4096], err[1024];
-    const char *names[TEXGEN_MAX_SLICES];
-    int n = state.slices.count;
-    for (int i = 0; i < (n ? n : TEXGEN_MAX_SLICES); i++) {
-        if (n) {
-            names[i] = state.slices.path[i];
-        } else {
-            char rel[64];
-            snprintf(rel, sizeof rel, "share/06_texture3d/slice_%d.png", i + 1);
-            names[i] = bl_install_path(rel, shipped[i], sizeof shipped[i]) ? shipped[i] : "slice";
-        }
-    }
-    n = n ? n : TEXGEN_MAX_SLICES;
-    bl_image images[TEXGEN_MAX_SLICES] = {0};
-    float *volume = NULL;
-    bool ok = true;
-    for (int i = 0; ok && i < n; i++)
-        ok = bl_image_read(names[i], &images[i], err, sizeof err);
-    if (ok && (ok = texgen_check_slices(images, n, names, err, sizeof err)) && !(volume = texgen_rgba_volume(images, n)))
-        snprintf(err, sizeof err, "out of memory for the slices"), ok = false;
-    if (!ok)
-        bl_error("%s", err);
-    *width = images[0].width, *height = images[0].height, state.n = n;
-    for (int i = 0; i < n; i++)
-        bl_image_free(&images[i]);
-    return volume;
-}
-
 static bool init(const bl_frame *f)
 {
     (void)f;
     int w, h;
-    float *volume = load_volume(&w, &h);
-    if (!volume)
+    char err[1024];
+    float *volume = texgen_load_slices(&state.slices, &w, &h, &state.n, err, sizeof err);
+    if (!volume) {
+        bl_error("%s", err);
         return false;
+    }
     bool repeat = state.wrap == 0;
     state.volume8 = texgen_texture_3d(volume, w, h, state.n, GL_RGBA8, repeat);
     state.volume_float = texgen_texture_3d(volume, w, h, state.n, GL_RGBA32F, repeat);
@@ -142,6 +114,7 @@ static void draw_pass(int pass, const bl_frame *f)
     bl_uniform_int(p, "u_slice", k);
     bl_uniform_int(p, "u_slices", state.n);
     bl_uniform_int(p, "u_repeat", state.wrap == 0);
+    bl_uniform_int(p, "u_shaded", 1);
     bl_uniform_int(p, "u_volume", 0);
     bl_uniform_int(p, "u_slice_texture", 1);
     glActiveTexture(GL_TEXTURE0);

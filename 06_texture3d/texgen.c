@@ -1,5 +1,8 @@
 #include "texgen.h"
 
+#include "app.h"
+#include "files.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -88,6 +91,34 @@ float *texgen_rgba_volume(const bl_image *slices, int n)
                 dst[3] = c == 4 ? src[3] : c == 2 ? src[1] : 1.0f;
             }
     return v;
+}
+
+float *texgen_load_slices(const bl_paths *paths, int *width, int *height, int *count, char *err, size_t errlen)
+{
+    char shipped[TEXGEN_MAX_SLICES][4096];
+    const char *names[TEXGEN_MAX_SLICES];
+    int n = paths ? paths->count : 0;
+    for (int i = 0; i < (n ? n : TEXGEN_MAX_SLICES); i++) {
+        if (n) {
+            names[i] = paths->path[i];
+        } else {
+            char rel[64];
+            snprintf(rel, sizeof rel, "share/06_texture3d/slice_%d.png", i + 1);
+            names[i] = bl_install_path(rel, shipped[i], sizeof shipped[i]) ? shipped[i] : "slice";
+        }
+    }
+    n = n ? n : TEXGEN_MAX_SLICES;
+    bl_image images[TEXGEN_MAX_SLICES] = {0};
+    float *volume = NULL;
+    bool ok = true;
+    for (int i = 0; ok && i < n; i++)
+        ok = bl_image_read(names[i], &images[i], err, errlen);
+    if (ok && (ok = texgen_check_slices(images, n, names, err, errlen)) && !(volume = texgen_rgba_volume(images, n)))
+        snprintf(err, errlen, "out of memory for the slices");
+    *width = images[0].width, *height = images[0].height, *count = n;
+    for (int i = 0; i < n; i++)
+        bl_image_free(&images[i]);
+    return volume;
 }
 
 GLuint texgen_texture_3d(const float *volume, int width, int height, int depth, GLenum format, bool repeat)

@@ -37,6 +37,12 @@ bool texgen_check_slices(const bl_image *slices, int n, const char *const *names
  * widened; a missing alpha is 1). NULL when out of memory. */
 float *texgen_rgba_volume(const bl_image *slices, int n);
 
+/* Reads the slices (paths->count of them, or the four shipped ones in <prefix>/share/06_texture3d/
+ * when paths is NULL or empty), checks them and returns their RGBA volume; NULL with a one-line
+ * reason naming the file. */
+typedef struct bl_paths bl_paths;
+float *texgen_load_slices(const bl_paths *paths, int *width, int *height, int *count, char *err, size_t errlen);
+
 /* --- GL --- */
 /* A 3D texture of the volume: RGBA8 or RGBA32F, linear, no mipmaps (they would average the slices
  * too), s and t repeating, r repeating or clamped. */

@@ -6,6 +6,7 @@ uniform mat4 u_view_projection;
 uniform vec4 u_plane;        // r = dot(u_plane.xyz, position) + u_plane.w, object-linear
 uniform int u_slice, u_slices;
 uniform bool u_repeat;
+uniform bool u_shaded;       // a fixed light, so the shape reads (99 uses the texture alone)
 uniform sampler3D u_volume;
 uniform sampler2D u_slice_texture;
 
@@ -36,7 +37,7 @@ float slice_weight(float r, int k, int n, bool repeat)
 
 void main()
 {
-    v_shade = 0.45 + 0.55 * max(dot(normalize(a_normal), normalize(vec3(0.4, 0.8, 0.6))), 0.0);
+    v_shade = u_shaded ? 0.45 + 0.55 * max(dot(normalize(a_normal), normalize(vec3(0.4, 0.8, 0.6))), 0.0) : 1.0;
     v_texcoord = a_texcoord;
     v_object = a_position;
     v_r = dot(u_plane.xyz, a_position) + u_plane.w;
