@@ -59,6 +59,7 @@ add_subdirectory(05_bumpmap)
 add_subdirectory(06_texture3d)
 add_subdirectory(07_dvr)
 add_subdirectory(08_flybox)
+add_subdirectory(99_full_scene)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -90,6 +90,13 @@ float lightmap_irradiance(float ambient, const lightmap_spot *spots, int count, 
     return e;
 }
 
+void lightmap_room_spots(lightmap_spot out[LIGHTMAP_ROOM_SPOTS])
+{
+    lightmap_spot_aim(&out[0], (float[]){0, 2.85f, -1.2f}, (float[]){0, 1.4f, -4}, 26, 12, 5);
+    lightmap_spot_aim(&out[1], (float[]){-2.5f, 2.9f, 1.5f}, (float[]){-4, 1.0f, 0.5f}, 35, 15, 4);
+    lightmap_spot_aim(&out[2], (float[]){2.0f, 2.9f, -1.0f}, (float[]){2.4f, 0, 1.2f}, 40, 25, 5);
+}
+
 float *lightmap_bake(int size, lightmap_texel_fn texel, void *user)
 {
     float *values = malloc((size_t)size * (size_t)size * LIGHTMAP_SURFACES * sizeof *values);

@@ -41,6 +41,9 @@ bool lightmap_spot_aim(lightmap_spot *s, const float position[3], const float ta
  * surface, outside the cone, or at the lamp itself. Never NaN for finite input. */
 float lightmap_spot_irradiance(const lightmap_spot *s, const float p[3], const float n[3]);
 float lightmap_irradiance(float ambient, const lightmap_spot *spots, int count, const float p[3], const float n[3]);
+/* The bumplogo room's three spots from the ceiling: on the picture, the left wall and the floor. */
+enum { LIGHTMAP_ROOM_SPOTS = 3 };
+void lightmap_room_spots(lightmap_spot out[LIGHTMAP_ROOM_SPOTS]);
 
 /* Bakes one value per texel centre of every surface: size x size x LIGHTMAP_SURFACES floats,
  * layer by layer, rows bottom to top (s along a row); NULL when out of memory. */

@@ -22,7 +22,7 @@
 
 enum { PASS_BASE, PASS_LIGHTMAP, PASS_SINGLE, PASS_OBJECTS };
 enum { METHOD_MULTIPASS, METHOD_MULTIPASS_2X, METHOD_SINGLEPASS, METHOD_SINGLEPASS_2X };
-enum { SPOTS = 3, LIGHTMAP_SIZE = 128 };
+enum { SPOTS = LIGHTMAP_ROOM_SPOTS, LIGHTMAP_SIZE = 128 };
 
 static const bl_pass_info passes[] = {
     [PASS_BASE] = {"base", "walls, floor, ceiling and the picture, textured, unlit"},
@@ -75,9 +75,7 @@ static bool init(const bl_frame *f)
     for (int mode = 0; mode < LIGHTMAP_MODES; mode++)
         if (!(state.program[mode] = lightmap_program(mode)))
             return false;
-    lightmap_spot_aim(&state.spots[0], (float[]){0, 2.85f, -1.2f}, (float[]){0, 1.4f, -4}, 26, 12, 5);
-    lightmap_spot_aim(&state.spots[1], (float[]){-2.5f, 2.9f, 1.5f}, (float[]){-4, 1.0f, 0.5f}, 35, 15, 4);
-    lightmap_spot_aim(&state.spots[2], (float[]){2.0f, 2.9f, -1.0f}, (float[]){2.4f, 0, 1.2f}, 40, 25, 5);
+    lightmap_room_spots(state.spots);
     float *values = lightmap_bake(LIGHTMAP_SIZE, light_at, NULL);
     bl_mesh_data surfaces = state.set ? lightmap_quads_mesh() : lightmap_room_outline(&state.room, LIGHTMAP_ROOM_ALL);
     bool ok = values && surfaces.vertex_count;

@@ -4,7 +4,7 @@ add_library(blcommon STATIC
   # The Flybox module and its emulator live with their sample (08_flybox) and serve every sample's
   # --flybox through input.c.
   ${PROJECT_SOURCE_DIR}/08_flybox/flybox.c ${PROJECT_SOURCE_DIR}/08_flybox/emulator.c)
-bl_embed_shaders(blcommon common_shaders.h shaders/lit.glsl shaders/hud.glsl)
+bl_embed_shaders(blcommon common_shaders.h shaders/lit.glsl shaders/hud.glsl shaders/fill.glsl)
 target_include_directories(blcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/08_flybox ${STB_INCLUDE_DIR} ${GLCOREARB_INCLUDE_DIR})
 find_package(Threads REQUIRED)
 target_compile_definitions(blcommon PRIVATE BL_VERSION="${PROJECT_VERSION}")

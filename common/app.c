@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -234,6 +235,18 @@ static int write_output(bl_app *app, const char *path)
 {
     bl_image img;
     char err[512];
+    if (app->animation_frames > 0) {
+        bool ok = bl_image_write_frames(path, app->animation, app->animation_frames, 30, err, sizeof err);
+        for (int i = 0; i < app->animation_frames; i++)
+            bl_image_free(&app->animation[i]);
+        free(app->animation);
+        app->animation = NULL, app->animation_frames = 0;
+        if (!ok) {
+            fprintf(stderr, "%s: %s\n", app->sample->name, err);
+            return 1;
+        }
+        return 0;
+    }
     bl_target *t = bl_app_target(app, app->frame.method);
     if (!t || !bl_target_read(t, &img)) {
         fprintf(stderr, "%s: cannot read the frame back\n", app->sample->name);
@@ -302,6 +315,12 @@ static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud
     return !in->close_requested;
 }
 
+static bool is_animation(const char *path)
+{
+    size_t n = path ? strlen(path) : 0;
+    return n > 4 && !strcasecmp(path + n - 4, ".gif");
+}
+
 static int run_frames(bl_app *app)
 {
     const bl_cli *c = &app->cli;
@@ -358,6 +377,16 @@ static int run_frames(bl_app *app)
         }
         frame_ms = 1000.0 * (bl_now() - t0);
         last = bl_now();
+        if (is_animation(c->out) && !window) { /* --out x.gif: every frame, written at the end */
+            bl_image *grown = realloc(app->animation, (size_t)(app->animation_frames + 1) * sizeof *grown);
+            if (!grown || !bl_target_read(bl_app_target(app, app->frame.method), &grown[app->animation_frames])) {
+                app->animation = grown ? grown : app->animation;
+                fprintf(stderr, "%s: out of memory for the animation\n", app->sample->name);
+                return 1;
+            }
+            app->animation = grown;
+            app->animation_frames++;
+        }
     }
     return 0;
 }
@@ -446,6 +475,7 @@ int bl_run(const bl_sample *s, int argc, char **argv)
     app.frame.camera = &app.camera;
     memcpy(app.frame.light, app.cli.has_light ? app.cli.light : s->light, sizeof app.frame.light);
     app.frame.light_given = app.cli.has_light;
+    app.frame.in_window = app.backend->has_window;
     app.frame.width = app.cli.width, app.frame.height = app.cli.height;
     set_frame_time(&app, 0, app.cli.time, 1.0 / 60.0);
 

@@ -90,6 +90,7 @@ typedef struct bl_frame {
     const bl_camera *camera;
     float light[3];
     bool light_given;      /* --light was on the command line (a sample may animate it otherwise) */
+    bool in_window;        /* shown in a window (false: headless) */
     double frame_ms;       /* the wall time of the previous frame (0 on the first) */
     bool has_cursor;       /* in a window: the mouse is over it */
     float cursor[2];       /* the mouse in output pixels, origin top left */

@@ -6,6 +6,7 @@
 #include "backend.h"
 #include "cli.h"
 #include "target.h"
+#include "image.h"
 
 typedef struct bl_pass_timing {
     GLuint time_query[BL_MAX_PASSES], samples_query[BL_MAX_PASSES];
@@ -19,6 +20,8 @@ typedef struct bl_app {
     bl_camera camera;
     bl_frame frame;
     int stop;             /* last pass to draw, as an index into the method's pass list; -1 all */
+    bl_image *animation;  /* --out x.gif: the frames so far */
+    int animation_frames;
 } bl_app;
 
 double bl_now(void); /* seconds, monotonic */

@@ -9,6 +9,45 @@
 
 #include "files.h"
 #include "image.h"
+#include "shader.h"
+#include "texture.h"
+#include "common_shaders.h"
+
+/* The time one covered sample costs: from full-screen textured passes drawn at the bench's size,
+ * each ended with glFinish. The fill-rate bound of a frame is then its covered samples (occlusion
+ * queries) times this: what the frame would cost if filling pixels were all it did. */
+static double calibrate_ms_per_sample(bl_app *app)
+{
+    bl_target *t = bl_app_target(app, 0);
+    GLuint program = bl_program("common/shaders/fill.glsl", shader_fill, NULL);
+    if (!t || !program)
+        return 0;
+    bl_pixels noise = bl_pixels_new(64, 64);
+    bl_fill_noise(&noise, (float[]){0.5f, 0.5f, 0.5f, 1}, 0.3f, 4, 3);
+    GLuint tex = bl_texture_from_pixels(&noise, GL_REPEAT), vao;
+    bl_pixels_free(&noise);
+    glGenVertexArrays(1, &vao);
+    bl_app_reset_state(t->fbo, t->width, t->height);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(program);
+    bl_uniform_int(program, "u_texture", 0);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glBindVertexArray(vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3); /* once to warm up */
+    glFinish();
+    enum { PASSES = 8 };
+    double t0 = bl_now();
+    for (int i = 0; i < PASSES; i++)
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    glFinish();
+    double ms = 1000.0 * (bl_now() - t0) / PASSES;
+    glBindVertexArray(0);
+    glDeleteVertexArrays(1, &vao);
+    glDeleteTextures(1, &tex);
+    glDeleteProgram(program);
+    glEnable(GL_DEPTH_TEST);
+    return ms / ((double)t->width * t->height);
+}
 
 typedef struct method_result {
     int method, frames;
@@ -19,6 +58,7 @@ typedef struct method_result {
     int pass_count;
     bool has_error;
     bl_metrics error;
+    double fill_bound_ms;
 } method_result;
 
 static int compare_double(const void *a, const void *b)
@@ -178,8 +218,9 @@ static void write_reports(bl_app *app, const method_result *res, int count, int 
             if (r->sweep >= 0)
                 bl_text_printf(&j, "\"sweep\": {\"name\": \"%s\", \"label\": \"%s\", \"value\": %.9g}, ",
                                s->bench_sweep->name, s->bench_sweep->labels[r->sweep], s->bench_sweep->values[r->sweep]);
-            bl_text_printf(&j, "\"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"median\": %.4f, \"p95\": %.4f},\n   \"passes\": [",
-                           r->frames, r->min_ms, r->median_ms, r->p95_ms);
+            bl_text_printf(&j, "\"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"median\": %.4f, \"p95\": %.4f}, "
+                               "\"fill_bound_ms\": %.4f,\n   \"passes\": [",
+                           r->frames, r->min_ms, r->median_ms, r->p95_ms, r->fill_bound_ms);
             for (int k = 0; k < r->pass_count; k++)
                 bl_text_printf(&j, "%s{\"name\": \"%s\", \"gpu_ms\": %.4f, \"wall_ms\": %.4f, \"samples\": %llu}",
                                k ? ", " : "", s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k], r->samples[k]);
@@ -249,6 +290,7 @@ int bl_bench_run(bl_app *app)
     app->frame.index = 0;
     app->frame.time = app->cli.time;
     app->frame.dt = 0;
+    double per_sample = calibrate_ms_per_sample(app);
     if (reference >= 0 && !render_still(app, reference, &ref))
         return 1;
     for (int i = 0; i < count; i++)
@@ -274,6 +316,12 @@ int bl_bench_run(bl_app *app)
         sw->apply(-1);
     }
     bl_image_free(&ref);
+    for (int i = 0; i < count; i++) {
+        double samples = 0;
+        for (int k = 0; k < res[i].pass_count; k++)
+            samples += (double)res[i].samples[k];
+        res[i].fill_bound_ms = samples * per_sample;
+    }
 
     printf("%s  %dx%d  %s\n", s->name, app->cli.width, app->cli.height, app->backend->describe());
     printf("%-24s %7s %9s %9s %9s %8s %9s   %-26s\n", "method", "frames", "min ms", "median", "p95", "fps",
@@ -295,6 +343,8 @@ int bl_bench_run(bl_app *app)
         for (int k = 0; k < r->pass_count; k++)
             printf("    %-18s gpu %8.3f ms  wall %8.3f ms  %10llu samples\n", s->passes[passes[k]].name,
                    r->gpu_ms[k], r->wall_ms[k], r->samples[k]);
+        printf("    fill-rate bound %.3f ms (%.3f ns a sample): the median frame is %.2fx it\n", r->fill_bound_ms,
+               1e6 * per_sample, r->fill_bound_ms > 0 ? r->median_ms / r->fill_bound_ms : 0.0);
     }
     if (s->bench_summary) {
         bl_bench_row rows[BL_MAX_METHODS + BL_MAX_SWEEP];

@@ -117,6 +117,9 @@ void bl_gl_capture_begin(bool suppress_blend)
     capture.active = true;
     capture.suppress = suppress_blend;
     capture.states = 0;
+    /* A pass that draws nothing (a blit, a clear) reports replace, not the last pass's blend. */
+    capture.first = (bl_blend_state){.enabled = false, .equation = GL_FUNC_ADD, .src = GL_ONE, .dst = GL_ZERO,
+                                     .equation_alpha = GL_FUNC_ADD, .src_alpha = GL_ONE, .dst_alpha = GL_ZERO};
     capture.blend_enabled = bl_glIsEnabled(GL_BLEND);
     if (suppress_blend)
         bl_glDisable(GL_BLEND);

@@ -157,6 +157,11 @@ bool bl_image_write(const char *path, const bl_image *img, char *err, size_t err
     return load_oiio(err, errlen) && oiio.bl_oiio_write(path, img, err, errlen);
 }
 
+bool bl_image_write_frames(const char *path, const bl_image *frames, int count, int fps, char *err, size_t errlen)
+{
+    return load_oiio(err, errlen) && oiio.bl_oiio_write_frames(path, frames, count, fps, err, errlen);
+}
+
 bool bl_image_check_output(const char *path, char *err, size_t errlen)
 {
     if (!bl_check_output_file(path, err, errlen))

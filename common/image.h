@@ -29,6 +29,9 @@ bool bl_image_read(const char *path, bl_image *img, char *err, size_t errlen);
  * file in the same directory that is renamed at the end: never a half-written file. */
 bool bl_image_write(const char *path, const bl_image *img, char *err, size_t errlen);
 
+/* Writes frames as one animation (a GIF: each frame a subimage) at fps frames a second. */
+bool bl_image_write_frames(const char *path, const bl_image *frames, int count, int fps, char *err, size_t errlen);
+
 /* Checks, before any rendering, that path names a writable file of a format OpenImageIO writes. */
 bool bl_image_check_output(const char *path, char *err, size_t errlen);
 

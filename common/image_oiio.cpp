@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -168,6 +169,48 @@ extern "C" bool bl_oiio_write(const char *path, const bl_image *img, char *err, 
     if (img->channels == 4)
         spec.alpha_channel = 3;
     if (!out->open(tmp, spec) || !out->write_image(TypeDesc::FLOAT, img->pixels) || !out->close()) {
+        set_error(err, errlen, p + ": cannot write: " + out->geterror());
+        std::remove(tmp.c_str());
+        return false;
+    }
+    if (std::rename(tmp.c_str(), path) != 0) {
+        set_error(err, errlen, p + ": cannot write: " + std::strerror(errno));
+        std::remove(tmp.c_str());
+        return false;
+    }
+    return true;
+}
+
+// An animation: each frame a subimage (GIF frames are subimages in OpenImageIO), through the same
+// temporary file and rename.
+extern "C" bool bl_oiio_write_frames(const char *path, const bl_image *frames, int count, int fps, char *err,
+                                     size_t errlen)
+{
+    std::string p(path);
+    auto out = ImageOutput::create(p);
+    if (!out || !out->supports("multiimage") || !out->supports("appendsubimage")) {
+        set_error(err, errlen, p + ": this format holds no animation (try .gif)");
+        return false;
+    }
+    std::string dir = directory_of(p), base = p.substr(p.find_last_of('/') + 1);
+    std::string tmp = (dir == "." && p.find('/') == std::string::npos ? "" : dir + "/") + ".tmp-" +
+                      std::to_string(getpid()) + "-" + base;
+    std::vector<ImageSpec> specs;
+    for (int i = 0; i < count; i++) {
+        ImageSpec spec(frames[i].width, frames[i].height, 3, TypeDesc::UINT8);
+        const int rate[2] = {fps, 1};
+        spec.attribute("FramesPerSecond", TypeDesc::TypeRational, rate);
+        specs.push_back(spec);
+    }
+    bool ok = out->open(tmp, count, specs.data());
+    for (int i = 0; ok && i < count; i++) {
+        if (i > 0)
+            ok = out->open(tmp, specs[i], ImageOutput::AppendSubimage);
+        // RGB of the RGBA frames: stride past the alpha.
+        ok = ok && out->write_image(TypeDesc::FLOAT, frames[i].pixels, frames[i].channels * sizeof(float));
+    }
+    ok = ok && out->close();
+    if (!ok) {
         set_error(err, errlen, p + ": cannot write: " + out->geterror());
         std::remove(tmp.c_str());
         return false;

@@ -12,6 +12,7 @@ extern "C" {
     X(bool, bl_oiio_read, (const char *path, bl_image *img, char *err, size_t errlen))               \
     X(bool, bl_oiio_write, (const char *path, const bl_image *img, char *err, size_t errlen))        \
     X(bool, bl_oiio_check_output, (const char *path, char *err, size_t errlen))                      \
+    X(bool, bl_oiio_write_frames, (const char *path, const bl_image *frames, int count, int fps, char *err, size_t errlen)) \
     X(bool, bl_oiio_compare, (const bl_image *a, const bl_image *b, bl_metrics *m, char *err, size_t errlen))
 
 #define X(ret, name, params) ret name params;

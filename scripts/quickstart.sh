@@ -1,8 +1,9 @@
 #!/bin/sh
 # The README's quick start: installs the Debian packages bumplogo needs (only those missing),
 # configures and builds with the default preset, then
-#   scripts/quickstart.sh demo   runs the main demo: a window when a display is there, otherwise
-#                                headless, writing an image and printing its path;
+#   scripts/quickstart.sh demo   runs the full room (99_full_scene): a window when a display is
+#                                there, otherwise headless, writing a still and an animated GIF of
+#                                the tour and printing their paths;
 #   scripts/quickstart.sh test   runs the whole test suite with ctest.
 set -eu
 cd "$(dirname "$0")/.."
@@ -32,7 +33,7 @@ fi
 cmake --preset default >/dev/null
 cmake --build --preset default -j "$(nproc)"
 
-demo=01_reflection # becomes 99_full_scene when the full room exists
+demo=99_full_scene
 if [ "$what" = test ]; then
   exec ctest --preset default
 fi
@@ -40,4 +41,5 @@ if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
   exec "build/bin/$demo"
 fi
 mkdir -p build/demo
-exec "build/bin/$demo" --headless --out "build/demo/$demo.png"
+"build/bin/$demo" --headless --tour --time 4 --out "build/demo/$demo.png"
+exec "build/bin/$demo" --headless --tour --size 480x270 --frames 90 --out "build/demo/$demo-tour.gif"

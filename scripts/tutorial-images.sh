@@ -140,7 +140,18 @@ images_07_dvr() {
   done
 }
 
-for s in ${@:-01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr}; do
+images_99_full_scene() {
+  fresh 99_full_scene
+  "$bin/99_full_scene" --headless --size 960x540 --time 4 --out "$out/room.png" >/dev/null
+  "$bin/99_full_scene" --headless --size $size --time 10 --step "$out/steps" --out "$out/tour_10.png" >/dev/null
+  rm -f "$out"/steps/*.png.tmp "$out"/steps/*_mask.png "$out"/steps/*_term.png "$out"/steps/*_total.png # the sheet has them
+  for t in 0 25; do
+    "$bin/99_full_scene" --headless --size $size --time $t --out "$out/tour_$t.png" >/dev/null
+  done
+  "$bin/99_full_scene" --headless --size 240x135 --frames 60 --tour --out "$out/tour.gif" >/dev/null
+}
+
+for s in ${@:-01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 99_full_scene}; do
   "images_$s"
   echo "$s/images"
 done

@@ -83,6 +83,7 @@ include(image/05_bumpmap/tests.cmake)
 include(image/06_texture3d/tests.cmake)
 include(image/07_dvr/tests.cmake)
 include(image/08_flybox/tests.cmake)
+include(image/99_full_scene/tests.cmake)
 
 # The command line, for every sample built (each case: exit status, one stderr line, no file).
 # bl_bad_usage_test(sample ["STATUS ARGS..."]...): the common cases plus the sample's own.
@@ -108,6 +109,8 @@ bl_bad_usage_test(07_dvr "2 --dvr 0" "2 --dvr 1.5" "2 --dvr -0.5" "2 --dvr fast"
                   "2 --cursor-method hardware" "2 --load 65" "2 --method reference --pass upscale")
 bl_bad_usage_test(08_flybox "1 --flybox /dev/no-such-flybox" "1 --flybox /dev/null" "2 --flybox-rate 300" "2 --deadzone 1"
                   "2 --deadzone nan" "2 --print-state=yes" "2 --flybox")
+bl_bad_usage_test(99_full_scene "2 --dvr 0" "2 --dvr 2" "2 --dvr auto" "2 --tour=1" "1 --flybox /dev/null"
+                  "2 --method reference --pass upscale" "2 --out x.gif --bench")
 
 # Every backend gives the same pixels; frames are deterministic.
 add_test(NAME backends.01_reflection COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:01_reflection> --size 160x120)
@@ -133,6 +136,7 @@ bl_bench_smoke_test(05_bumpmap 5)
 bl_bench_smoke_test(06_texture3d 3)
 bl_bench_smoke_test(07_dvr 16)
 bl_bench_smoke_test(08_flybox 1)
+bl_bench_smoke_test(99_full_scene 2)
 
 # The bench runs and writes its JSON (a smoke test: two frames per method, not a measurement).
 add_test(NAME bench.smoke.01_reflection

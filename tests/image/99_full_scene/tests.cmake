@@ -1,0 +1,14 @@
+# 99_full_scene: the full frame at three times of the tour (256x144, thresholds as for 01), one
+# resized, and the step-through check over every pass of the composition.
+foreach(t 0 10 25)
+  bl_image_test(99_full_scene.tour_${t} 99_full_scene 99_full_scene/tour_${t}.png 0.008 0.2 0.25 --size 256x144 --time ${t})
+endforeach()
+bl_image_test(99_full_scene.dvr_0.5 99_full_scene 99_full_scene/dvr_0.5.png 0.008 0.2 0.25 --size 256x144 --time 10 --dvr 0.5)
+bl_step_test(99_full_scene.full 99_full_scene --expect-passes 14 --expect-blend mirrors=add:src_alpha:one_minus_src_alpha
+             --expect-blend lightmap=add:dst_color:zero --expect-blend lobes=add:dst_color:zero
+             --expect-blend logo_bump_shifted=reverse_subtract:one:one --expect-blend logo_texture=add:dst_color:src_color
+             -- --size 128x72 --time 10 --dvr 0.5)
+# The tour as an animated GIF: every frame a subimage.
+add_test(NAME image.99_full_scene.gif
+  COMMAND sh -c "rm -f '${TEST_OUT}/tour.gif' && \"$0\" --headless --size 96x54 --frames 6 --tour --out '${TEST_OUT}/tour.gif' && oiiotool --info '${TEST_OUT}/tour.gif' | grep -q '(6 subimages)'"
+          $<TARGET_FILE:99_full_scene>)
