@@ -60,6 +60,7 @@ add_subdirectory(06_texture3d)
 add_subdirectory(07_dvr)
 add_subdirectory(08_flybox)
 add_subdirectory(99_full_scene)
+add_subdirectory(tools)
 
 include(CTest)
 if(BUILD_TESTING)

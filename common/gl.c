@@ -7,6 +7,17 @@
 BL_GL_FUNCTIONS(X)
 #undef X
 
+#ifndef NDEBUG
+static void APIENTRY debug_message(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
+                                   const GLchar *message, const void *user)
+{
+    (void)source, (void)id, (void)length, (void)user;
+    if (severity == GL_DEBUG_SEVERITY_NOTIFICATION)
+        return; /* chatter, not trouble */
+    fprintf(stderr, "GL debug (%s): %s\n", type == GL_DEBUG_TYPE_ERROR ? "error" : "warning", message);
+}
+#endif
+
 bool bl_gl_load(bl_gl_getproc getproc, char *err, size_t errlen)
 {
 #define X(type, name, required)                                                  \
@@ -17,6 +28,15 @@ bool bl_gl_load(bl_gl_getproc getproc, char *err, size_t errlen)
     }
     BL_GL_FUNCTIONS(X)
 #undef X
+#ifndef NDEBUG
+    /* Debug builds: the driver's own messages (KHR_debug) to stderr, where it has them. Errors are
+     * caught anyway: bl_gl_check after every frame fails the run on any GL error. */
+    if (bl_glDebugMessageCallback) {
+        bl_glEnable(GL_DEBUG_OUTPUT);
+        bl_glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+        bl_glDebugMessageCallback(debug_message, NULL);
+    }
+#endif
     return true;
 }
 

@@ -68,13 +68,13 @@ static bool load_oiio(char *err, size_t errlen)
         oiio.lib = path[0] ? dlopen(path, RTLD_NOW | RTLD_LOCAL) : NULL;
         if (!oiio.lib) {
             const char *why = dlerror();
-            snprintf(oiio.error, sizeof oiio.error, "cannot load the OpenImageIO module %s: %s", path, why ? why : "?");
+            snprintf(oiio.error, sizeof oiio.error, "cannot load the OpenImageIO module %.300s: %.200s", path, why ? why : "?");
         } else {
 #define X(ret, name, params) *(void **)&oiio.name = dlsym(oiio.lib, #name);
             BL_OIIO_FUNCTIONS(X)
 #undef X
             if (!oiio.bl_oiio_read || !oiio.bl_oiio_write || !oiio.bl_oiio_check_output || !oiio.bl_oiio_compare) {
-                snprintf(oiio.error, sizeof oiio.error, "%s: not the OpenImageIO module", path);
+                snprintf(oiio.error, sizeof oiio.error, "%.400s: not the OpenImageIO module", path);
                 oiio.lib = NULL;
             }
         }

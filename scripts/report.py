@@ -1,0 +1,45 @@
+#!/usr/bin/env python3
+"""REPORT.md from the bench JSON files of scripts/report.sh:  report.py DIR REPORT.md"""
+import json
+import math
+import os
+import subprocess
+import sys
+
+d, report = sys.argv[1], sys.argv[2]
+runs = [json.load(open(os.path.join(d, f))) for f in sorted(os.listdir(d)) if f.endswith(".json")]
+lines = ["# bumplogo suite report", "",
+         f"Machine: {runs[0]['device']}, {runs[0]['size'][0]}x{runs[0]['size'][1]}. Written by `scripts/report.sh` "
+         "(every sample's `--bench --method all`); errors are against each sample's reference method at the same "
+         "frame, over RGB clamped to [0, 1].", "", "![speed against error](report/speed_error.png)", ""]
+points = []
+for r in runs:
+    lines += [f"## {r['sample']}", "", "| method | median ms | p95 ms | fill bound ms | PSNR dB | RMSE | max abs |",
+              "|---|---|---|---|---|---|---|"]
+    for m in r["methods"]:
+        name = m["method"] + (f" {m['sweep']['name']} {m['sweep']['label']}" if "sweep" in m else "")
+        e = m["error"] or {}
+        psnr = e.get("psnr")
+        psnr_text = "inf" if psnr is None and e else "—" if not e else f"{psnr:.1f}"
+        ref = any(x.get("reference") for x in [m]) or (e and e.get("rmse") == 0)
+        lines.append(f"| {name} | {m['frame_ms']['median']:.2f} | {m['frame_ms']['p95']:.2f} | {m.get('fill_bound_ms', 0):.2f} | "
+                     f"{psnr_text} | {e.get('rmse', 0):.5f} | {e.get('max_abs', 0):.4f} |")
+        if "sweep" not in m and psnr is not None:
+            points.append((r["sample"], m["method"], m["frame_ms"]["median"], psnr))
+    lines.append("")
+    if r["sample"] == "07_dvr":
+        lines += ["The DVR curve (frame ms against F, bilinear):", "", "| F | ms |", "|---|---|"]
+        lines += [f"| {m['sweep']['value']:g} | {m['frame_ms']['median']:.2f} |" for m in r["methods"]
+                  if "sweep" in m and "bilinear" in m["sweep"]["label"]]
+        lines.append("")
+    if r["sample"] == "99_full_scene":
+        m = r["methods"][0]
+        lines += [f"The full scene's frame: {m['frame_ms']['median']:.1f} ms against a fill-rate bound of "
+                  f"{m['fill_bound_ms']:.1f} ms ({m['frame_ms']['median'] / m['fill_bound_ms']:.2f}x).", ""]
+open(report, "w").write("\n".join(lines) + "\n")
+
+# The plot, drawn by the project's own code (tools/report_plot.c).
+plot = os.path.join(os.path.dirname(report) or ".", "report", "speed_error.png")
+data = "".join(f"{s} {m} {ms:.4f} {p:.3f}\n" for s, m, ms, p in points)
+subprocess.run([sys.argv[3] if len(sys.argv) > 3 else "build/bin/report_plot", plot], input=data, text=True, check=True)
+print(report)
