@@ -352,7 +352,9 @@ static int run_frames(bl_app *app)
             if (i == 0) /* the first frame is exactly at --time, as headless */
                 start = last = bl_now();
             double now = paused ? paused_at : bl_now();
-            set_frame_time(app, i, c->time + (now - start - paused_total), paused ? 0.0 : now - last);
+            /* The first frame's step is the headless one too, so frame 0 is the same frame anywhere. */
+            set_frame_time(app, i, i == 0 ? c->time : c->time + (now - start - paused_total),
+                           i == 0 ? 1.0 / 60.0 : paused ? 0.0 : now - last);
         } else {
             set_frame_time(app, i, c->time + i / 60.0, 1.0 / 60.0);
         }

@@ -113,7 +113,10 @@ bl_bad_usage_test(99_full_scene "2 --dvr 0" "2 --dvr 2" "2 --dvr auto" "2 --tour
                   "2 --method reference --pass upscale" "2 --out x.gif --bench")
 
 # Every backend gives the same pixels; frames are deterministic.
-add_test(NAME backends.01_reflection COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:01_reflection> --size 160x120)
+foreach(sample 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 08_flybox)
+  add_test(NAME backends.${sample} COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:${sample}> --size 160x120)
+endforeach()
+add_test(NAME backends.99_full_scene COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:99_full_scene> --size 160x120 --tour --dvr 0.5)
 
 # Process start to the first frame written headless at 320x240, under 0.5 s (timed alone; not in
 # sanitizer builds, whose instrumentation makes any timing meaningless).
