@@ -42,6 +42,11 @@ target_compile_definitions(fuzz_flybox_replay PRIVATE REPLAY)
 target_link_libraries(fuzz_flybox_replay PRIVATE blcommon)
 file(GLOB flybox_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/flybox_seeds/*)
 add_test(NAME fuzz.flybox.seeds COMMAND fuzz_flybox_replay ${flybox_seeds})
+add_executable(fuzz_cli_replay fuzz/fuzz_cli.c)
+target_compile_definitions(fuzz_cli_replay PRIVATE REPLAY)
+target_link_libraries(fuzz_cli_replay PRIVATE blcommon)
+file(GLOB cli_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/cli_seeds/*)
+add_test(NAME fuzz.cli.seeds COMMAND fuzz_cli_replay ${cli_seeds})
 find_program(CLANG_FOR_FUZZING NAMES clang clang-16 clang-15 clang-14)
 if(CLANG_FOR_FUZZING)
   set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_flybox)
@@ -54,6 +59,17 @@ if(CLANG_FOR_FUZZING)
     COMMENT "Building the libFuzzer target for the Flybox record parser" VERBATIM)
   add_custom_target(fuzz_flybox ALL DEPENDS ${fuzzer})
   # A copy of the seeds as the corpus, so the committed ones stay as they are.
+  set(cli_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_cli)
+  add_custom_command(OUTPUT ${cli_fuzzer}
+    COMMAND ${CLANG_FOR_FUZZING} -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L
+            -I${PROJECT_SOURCE_DIR}/common -I${PROJECT_SOURCE_DIR}/08_flybox -I${GLCOREARB_INCLUDE_DIR}
+            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_cli.c ${PROJECT_SOURCE_DIR}/common/cli.c
+            ${PROJECT_SOURCE_DIR}/common/serial.c -lm -o ${cli_fuzzer}
+    DEPENDS fuzz/fuzz_cli.c ${PROJECT_SOURCE_DIR}/common/cli.c
+    COMMENT "Building the libFuzzer target for the command line parser" VERBATIM)
+  add_custom_target(fuzz_cli ALL DEPENDS ${cli_fuzzer})
+  add_test(NAME fuzz.cli COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=10 -timeout=5 \"$1\""
+           ${cli_fuzzer} ${TEST_OUT}/cli_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/cli_seeds)
   add_test(NAME fuzz.flybox COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=10 -timeout=5 \"$1\""
            ${fuzzer} ${TEST_OUT}/flybox_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/flybox_seeds)
 endif()

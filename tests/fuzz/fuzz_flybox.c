@@ -33,30 +33,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 }
 
 #ifdef REPLAY
-int main(int argc, char **argv)
-{
-    long runs = 0;
-    for (int i = 1; i < argc; i++) {
-        FILE *f = fopen(argv[i], "rb");
-        if (!f) {
-            fprintf(stderr, "%s: cannot open\n", argv[i]);
-            return 1;
-        }
-        uint8_t buf[256];
-        size_t n = fread(buf, 1, sizeof buf, f);
-        fclose(f);
-        LLVMFuzzerTestOneInput(buf, n), runs++;
-        for (size_t at = 0; at < n; at++) /* every byte of every seed through every value */
-            for (int v = 0; v < 256; v++) {
-                uint8_t keep = buf[at];
-                buf[at] = (uint8_t)v;
-                LLVMFuzzerTestOneInput(buf, n), runs++;
-                buf[at] = keep;
-            }
-        for (size_t cut = 0; cut < n; cut++) /* and every truncation */
-            LLVMFuzzerTestOneInput(buf, cut), runs++;
-    }
-    printf("%ld inputs, no failure\n", runs);
-    return 0;
-}
+#include "replay.h"
+int main(int argc, char **argv) { return replay_main(argc, argv, 1); }
 #endif

@@ -5,8 +5,8 @@ foreach(method multipass multipass_2x singlepass singlepass_2x)
   bl_image_test(03_lightmap.${method} 03_lightmap 03_lightmap/${method}.png 0.008 0.2 0.25 ${args} --method ${method})
 endforeach()
 bl_image_test(03_lightmap.along_floor 03_lightmap 03_lightmap/along_floor.png 0.008 0.2 0.25 ${args} --eye 3.0,0.1,3.0 --look -3,0.05,-3)
-# What the fix fixes: LEQUAL alone, fighting (a golden of the failure, so a change to it shows).
-bl_image_test(03_lightmap.lequal_fighting 03_lightmap 03_lightmap/lequal_fighting.png 0.008 0.2 0.25 ${args} --depth-fix lequal)
+# (No golden of the fighting itself: its pattern follows the last bit of every vertex, and differs
+# between an optimised and a sanitizer build. lightmap_cases.py asserts that it fights.)
 
 add_test(NAME image.03_lightmap.equalities COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../lightmap_cases.py 03 $<TARGET_FILE:03_lightmap>)
 
