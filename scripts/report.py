@@ -11,7 +11,8 @@ runs = [json.load(open(os.path.join(d, f))) for f in sorted(os.listdir(d)) if f.
 lines = ["# bumplogo suite report", "",
          f"Machine: {runs[0]['device']}, {runs[0]['size'][0]}x{runs[0]['size'][1]}. Written by `scripts/report.sh` "
          "(every sample's `--bench --method all`); errors are against each sample's reference method at the same "
-         "frame, over RGB clamped to [0, 1].", "", "![speed against error](report/speed_error.png)", ""]
+         "frame, over RGB clamped to [0, 1]. Timings on a shared 2-core machine move by 10-20 % between runs: "
+         "compare methods within one sample's table.", "", "![speed against error](report/speed_error.png)", ""]
 points = []
 for r in runs:
     lines += [f"## {r['sample']}", "", "| method | median ms | p95 ms | fill bound ms | PSNR dB | RMSE | max abs |",
