@@ -49,14 +49,6 @@ static bl_mesh_data surface_mesh(const water_config *c, int grid)
     return m;
 }
 
-static GLuint texture_of(void (*fill)(bl_pixels *))
-{
-    bl_pixels p = bl_pixels_new(128, 128);
-    fill(&p);
-    GLuint t = bl_texture_from_pixels(&p, GL_REPEAT);
-    bl_pixels_free(&p);
-    return t;
-}
 static void fill_inner(bl_pixels *p)
 {
     /* Dark, as a bowl under water looks: the reflection has to read against it. */
@@ -97,9 +89,9 @@ bool water_init(water *w, const water_config *config)
     w->bowl_outer = upload_and_free(&outer);
     w->rim = upload_and_free(&rim);
     w->program = bl_program("02_fresnel_water/water.glsl", shader_water, NULL);
-    w->inner_texture = texture_of(fill_inner);
-    w->outer_texture = texture_of(fill_outer);
-    w->rim_texture = texture_of(fill_rim);
+    w->inner_texture = bl_texture_procedural(fill_inner);
+    w->outer_texture = bl_texture_procedural(fill_outer);
+    w->rim_texture = bl_texture_procedural(fill_rim);
     return ok && w->program && water_set_grid(w, config->grid);
 }
 

@@ -69,14 +69,6 @@ static void scale_texcoords(bl_mesh_data *m, float s, float t)
     bl_mesh_compute_tangents(m);
 }
 
-static GLuint texture_of(void (*fill)(bl_pixels *))
-{
-    bl_pixels p = bl_pixels_new(128, 128);
-    fill(&p);
-    GLuint t = bl_texture_from_pixels(&p, GL_REPEAT);
-    bl_pixels_free(&p);
-    return t;
-}
 static void fill_tile(bl_pixels *p) { bl_fill_marble(p, (float[]){0.55f, 0.50f, 0.45f, 1}, (float[]){0.85f, 0.80f, 0.72f, 1}, 2, 41); }
 static void fill_sphere(bl_pixels *p) { bl_fill_noise(p, (float[]){0.45f, 0.60f, 0.75f, 1}, 0.05f, 4, 43); }
 static void fill_logo(bl_pixels *p) { bl_fill_stripes(p, 4, (float[]){0.85f, 0.20f, 0.12f, 1}, (float[]){0.95f, 0.80f, 0.30f, 1}); }
@@ -128,7 +120,7 @@ static bool init(const bl_frame *f)
     void (*fills[OBJECTS])(bl_pixels *) = {fill_tile, fill_sphere, fill_logo};
     bool ok = true;
     for (int i = 0; i < OBJECTS; i++) {
-        state.textures[i] = texture_of(fills[i]);
+        state.textures[i] = bl_texture_procedural(fills[i]);
         ok = ok && mesh[i].vertex_count && emboss_surface_init(&state.surface[i], &mesh[i], state.textures[i]);
         bl_mesh_data_free(&mesh[i]);
     }

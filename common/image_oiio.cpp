@@ -150,6 +150,25 @@ extern "C" bool bl_oiio_check_output(const char *path, char *err, size_t errlen)
     return true;
 }
 
+// The temporary name beside path (same directory: the rename is atomic there; same extension: the
+// format follows it), and the rename that ends a write.
+static std::string temporary_for(const std::string &p)
+{
+    std::string dir = directory_of(p), base = p.substr(p.find_last_of('/') + 1);
+    return (dir == "." && p.find('/') == std::string::npos ? "" : dir + "/") + ".tmp-" + std::to_string(getpid()) +
+           "-" + base;
+}
+
+static bool finish_write(const std::string &tmp, const char *path, char *err, size_t errlen)
+{
+    if (std::rename(tmp.c_str(), path) != 0) {
+        set_error(err, errlen, std::string(path) + ": cannot write: " + std::strerror(errno));
+        std::remove(tmp.c_str());
+        return false;
+    }
+    return true;
+}
+
 extern "C" bool bl_oiio_write(const char *path, const bl_image *img, char *err, size_t errlen)
 {
     std::string p(path);
@@ -159,10 +178,7 @@ extern "C" bool bl_oiio_write(const char *path, const bl_image *img, char *err, 
         (void)geterror();
         return false;
     }
-    // Same directory (rename is atomic there), same extension (the format follows it).
-    std::string dir = directory_of(p), base = p.substr(p.find_last_of('/') + 1);
-    std::string tmp = (dir == "." && p.find('/') == std::string::npos ? "" : dir + "/") + ".tmp-" +
-                      std::to_string(getpid()) + "-" + base;
+    std::string tmp = temporary_for(p);
     ImageSpec spec(img->width, img->height, img->channels,
                    is_float_format(p) ? TypeDesc::FLOAT : TypeDesc::UINT8);
     spec.attribute("oiio:UnassociatedAlpha", 1);
@@ -173,12 +189,7 @@ extern "C" bool bl_oiio_write(const char *path, const bl_image *img, char *err, 
         std::remove(tmp.c_str());
         return false;
     }
-    if (std::rename(tmp.c_str(), path) != 0) {
-        set_error(err, errlen, p + ": cannot write: " + std::strerror(errno));
-        std::remove(tmp.c_str());
-        return false;
-    }
-    return true;
+    return finish_write(tmp, path, err, errlen);
 }
 
 // An animation: each frame a subimage (GIF frames are subimages in OpenImageIO), through the same
@@ -192,9 +203,7 @@ extern "C" bool bl_oiio_write_frames(const char *path, const bl_image *frames, i
         set_error(err, errlen, p + ": this format holds no animation (try .gif)");
         return false;
     }
-    std::string dir = directory_of(p), base = p.substr(p.find_last_of('/') + 1);
-    std::string tmp = (dir == "." && p.find('/') == std::string::npos ? "" : dir + "/") + ".tmp-" +
-                      std::to_string(getpid()) + "-" + base;
+    std::string tmp = temporary_for(p);
     std::vector<ImageSpec> specs;
     for (int i = 0; i < count; i++) {
         ImageSpec spec(frames[i].width, frames[i].height, 3, TypeDesc::UINT8);
@@ -215,12 +224,7 @@ extern "C" bool bl_oiio_write_frames(const char *path, const bl_image *frames, i
         std::remove(tmp.c_str());
         return false;
     }
-    if (std::rename(tmp.c_str(), path) != 0) {
-        set_error(err, errlen, p + ": cannot write: " + std::strerror(errno));
-        std::remove(tmp.c_str());
-        return false;
-    }
-    return true;
+    return finish_write(tmp, path, err, errlen);
 }
 
 extern "C" bool bl_oiio_compare(const bl_image *a, const bl_image *b, bl_metrics *m, char *err,

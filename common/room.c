@@ -82,14 +82,6 @@ static void box(bl_mesh_data *dst, float x0, float y0, float z0, float x1, float
     bl_mesh_data_free(&part);
 }
 
-static GLuint texture_of(void (*fill)(bl_pixels *))
-{
-    bl_pixels p = bl_pixels_new(128, 128);
-    fill(&p);
-    GLuint t = bl_texture_from_pixels(&p, GL_REPEAT);
-    bl_pixels_free(&p);
-    return t;
-}
 
 static void fill_floor(bl_pixels *p)
 {
@@ -167,7 +159,7 @@ bool bl_room_init(bl_room *room, const bl_room_config *config)
         if (room->data[i].vertex_count == 0 && !(i == BL_ROOM_BACK_WALL || i == BL_ROOM_FRAME))
             return false; /* out of memory */
         room->mesh[i] = bl_mesh_upload(&room->data[i], false);
-        room->texture[i] = texture_of(fills[i]);
+        room->texture[i] = bl_texture_procedural(fills[i]);
     }
     return true;
 }

@@ -100,6 +100,15 @@ GLuint bl_texture_array_gray(int width, int height, int layers, const float *val
     return tex;
 }
 
+GLuint bl_texture_procedural(void (*fill)(bl_pixels *))
+{
+    bl_pixels p = bl_pixels_new(128, 128);
+    fill(&p);
+    GLuint t = bl_texture_from_pixels(&p, GL_REPEAT);
+    bl_pixels_free(&p);
+    return t;
+}
+
 GLuint bl_texture_solid(const float rgba[4])
 {
     bl_pixels p = bl_pixels_new(1, 1);

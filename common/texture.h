@@ -17,6 +17,8 @@ void bl_pixels_free(bl_pixels *p);
 /* Mipmapped, trilinear, wrap = GL_REPEAT or GL_CLAMP_TO_EDGE. */
 GLuint bl_texture_from_pixels(const bl_pixels *p, GLenum wrap);
 GLuint bl_texture_solid(const float rgba[4]);
+/* A 128 x 128 repeating texture that fill paints (one of the bl_fill_ functions, or a sample's). */
+GLuint bl_texture_procedural(void (*fill)(bl_pixels *));
 
 /* A single-channel 2D texture of width x height floats (rows bottom to top), stored as format
  * (GL_R8 clamps and rounds, GL_R16F, GL_R32F), read as (r, r, r, 1): mipmapped, trilinear. */

@@ -34,6 +34,9 @@ target_link_libraries(test_dvr PRIVATE blcommon)
 add_test(NAME unit.dvr COMMAND test_dvr)
 add_executable(test_flybox flybox/test_flybox.c)
 target_link_libraries(test_flybox PRIVATE blcommon)
+if(BL_SANITIZE)
+  target_compile_definitions(test_flybox PRIVATE BL_NO_TIMING)
+endif()
 add_test(NAME flybox.protocol COMMAND test_flybox)
 # The record parser's fuzz target: its seeds replayed always (with every one-byte change and
 # truncation), and fuzzed for a bounded time by libFuzzer where clang is installed.

@@ -124,7 +124,9 @@ static void test_over_the_emulator(void)
         flybox_read(&box, &got, err, sizeof err);
     double per = (now() - t0) / n * 1000, wire = 1000.0 * FLYBOX_RECORD * 10 / 19200;
     printf("a paced poll takes %.3f ms, the wire %.3f ms: %.3f ms more\n", per, wire, per - wire);
+#ifndef BL_NO_TIMING /* a sanitizer build's instrumentation makes any timing meaningless */
     CHECK(per - wire < 0.2);
+#endif
     flybox_emulator_pace(e, false);
     /* A disconnect is an error within the poll timeout. */
     flybox_emulator_stop(e);
