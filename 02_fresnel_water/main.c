@@ -87,26 +87,24 @@ static void draw_room(unsigned skip)
                         part == BL_ROOM_LOGO ? (float *)state.logo_model : NULL, NULL, 1.0f);
 }
 
+/* What the water reflects: the room above it (the floor and pedestal lie wholly under it). */
+static void draw_reflected_room(void) { draw_room((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL)); }
+
 static void draw_pass(int pass, const bl_frame *f)
 {
     water *w = &state.water;
-    bool above = water_seen_from_above(w, state.main.eye); /* from below: no reflection, no refraction */
+    /* water_draw_pass: the reflection (begin, the room, end), the surface, the refraction. */
+    const water_view view = {&state.main, &state.reflected, &state.lit, f->light, fresnel_of[f->method],
+                             f->method == METHOD_REFERENCE};
     switch (pass) {
     case PASS_REFLECTION:
-        if (!above)
-            return;
-        water_begin_reflection(w, &state.reflected, &state.lit, f->light);
-        draw_room((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL)); /* wholly under the water */
-        water_draw_reflected_bowl(w, &state.lit);
-        water_end_reflection();
+        water_draw_pass(w, WATER_PASS_REFLECTION, &view, draw_reflected_room);
         break;
     case PASS_WATER:
-        if (above)
-            water_draw_surface(w, &state.main, fresnel_of[f->method], f->method == METHOD_REFERENCE);
+        water_draw_pass(w, WATER_PASS_SURFACE, &view, NULL);
         break;
     case PASS_REFRACTION:
-        if (above)
-            water_draw_refraction(w, &state.main, &state.lit, f->light, f->method == METHOD_REFERENCE);
+        water_draw_pass(w, WATER_PASS_REFRACTION, &view, NULL);
         break;
     case PASS_SCENE:
         bl_lit_begin(&state.lit, (float *)state.main.view_projection, f->light);

@@ -226,3 +226,23 @@ void water_draw_reflected_bowl(const water *w, const bl_lit *lit)
 {
     bl_lit_draw(lit, &w->rim, w->rim_texture, NULL, NULL, 1.0f);
 }
+
+void water_draw_pass(const water *w, water_pass pass, const water_view *v, void (*draw_reflected_scene)(void))
+{
+    if (!water_seen_from_above(w, v->main->eye))
+        return; /* from below: no reflection to see, nothing to refract */
+    switch (pass) {
+    case WATER_PASS_REFLECTION:
+        water_begin_reflection(w, v->reflected, v->lit, v->light);
+        draw_reflected_scene();
+        water_draw_reflected_bowl(w, v->lit);
+        water_end_reflection();
+        break;
+    case WATER_PASS_SURFACE:
+        water_draw_surface(w, v->main, v->fresnel, v->weighted);
+        break;
+    case WATER_PASS_REFRACTION:
+        water_draw_refraction(w, v->main, v->lit, v->light, v->weighted);
+        break;
+    }
+}

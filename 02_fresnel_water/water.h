@@ -73,6 +73,20 @@ void water_draw_bowl(const water *w, const bl_lit *lit, const float eye[3]);
 /* For the reflection pass: what of the bowl shows above the water (its rim). */
 void water_draw_reflected_bowl(const water *w, const bl_lit *lit);
 
+/* The three water passes as one call each, for a sample that composes them (02, 07, 99): what the
+ * frame draws them with, and the caller's scene for the reflection (drawn through v->lit, bound,
+ * between water_begin_reflection and water_end_reflection; the module adds the bowl's rim). With
+ * the eye under the water they draw nothing. */
+typedef enum { WATER_PASS_REFLECTION, WATER_PASS_SURFACE, WATER_PASS_REFRACTION } water_pass;
+typedef struct water_view {
+    const water_channel *main, *reflected;
+    const bl_lit *lit;
+    const float *light;
+    water_fresnel fresnel;
+    bool weighted; /* the reference's physically weighted sum (water_draw_surface's keep_weight) */
+} water_view;
+void water_draw_pass(const water *w, water_pass pass, const water_view *v, void (*draw_reflected_scene)(void));
+
 /* Apparent depth: a point under a flat surface seen from above appears raised to 1 / n of its
  * depth (exactly so looking straight down): a scale of y about the surface by 1 / n. */
 void water_apparent_depth_matrix(const water *w, float m[16]);

@@ -144,6 +144,8 @@ static void draw_room(unsigned skip)
                         part == BL_ROOM_LOGO ? (float *)state.logo_model : NULL, NULL, 1.0f);
 }
 
+static void draw_reflected_room(void) { draw_room((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL)); }
+
 static bool cursor_wanted(const bl_frame *f, float at[2])
 {
     if (f->has_cursor)
@@ -156,24 +158,13 @@ static bool cursor_wanted(const bl_frame *f, float at[2])
 static void draw_pass(int pass, const bl_frame *f)
 {
     water *w = &state.water;
-    bool above = water_seen_from_above(w, state.main.eye);
+    const water_view view = {&state.main, &state.reflected, &state.lit, f->light, WATER_VERTEX_EXACT, false};
     float at[2];
     switch (pass) {
     case PASS_REFLECTION:
-        if (above) {
-            water_begin_reflection(w, &state.reflected, &state.lit, f->light);
-            draw_room((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL));
-            water_draw_reflected_bowl(w, &state.lit);
-            water_end_reflection();
-        }
-        break;
     case PASS_WATER:
-        if (above)
-            water_draw_surface(w, &state.main, WATER_VERTEX_EXACT, false);
-        break;
-    case PASS_REFRACTION:
-        if (above)
-            water_draw_refraction(w, &state.main, &state.lit, f->light, false);
+    case PASS_REFRACTION: /* 02's passes, on the channels' resized viewport */
+        water_draw_pass(w, (water_pass)(pass - PASS_REFLECTION), &view, draw_reflected_room);
         break;
     case PASS_SCENE:
         glViewport(0, 0, state.vw, state.vh);

@@ -222,6 +222,11 @@ static void draw_room_lit(unsigned parts)
                         part == BL_ROOM_OPENING ? (float[]){0.55f, 0.58f, 0.62f, 1} : NULL, 1.0f);
 }
 
+static void draw_reflected_room(void)
+{
+    draw_room_lit(((1u << BL_ROOM_PART_COUNT) - 1) & ~((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL)));
+}
+
 static void draw_mirror(int m)
 {
     if (!mirror_faces(&state.mirror[m], state.main.eye))
@@ -234,6 +239,20 @@ static void draw_mirror(int m)
     draw_room_lit(state.reflected_parts[m]);
     water_draw_bowl(&state.water, &state.lit, state.main.eye);
     mirror_end_reversed_winding();
+}
+
+/* 03's program in one of its modes, the walls' light maps on unit 1. */
+static GLuint use_lightmap_program(int mode)
+{
+    GLuint p = state.lightmap_program[mode];
+    glUseProgram(p);
+    bl_uniform_mat4(p, "u_view_projection", (float *)state.main.view_projection);
+    bl_uniform_int(p, "u_texture", 0);
+    bl_uniform_int(p, "u_lightmap", 1);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, state.lightmaps);
+    glActiveTexture(GL_TEXTURE0);
+    return p;
 }
 
 static void use_bump(int mode)
@@ -253,24 +272,13 @@ static void use_bump(int mode)
 static void draw_pass(int pass, const bl_frame *f)
 {
     water *w = &state.water;
-    bool above = water_seen_from_above(w, state.main.eye);
+    const water_view view = {&state.main, &state.reflected, &state.lit, state.lamp, WATER_VERTEX_EXACT, false};
     glViewport(0, 0, state.vw, state.vh); /* 07: every channel on the resized viewport */
     switch (pass) {
     case PASS_WATER_REFLECTION:
-        if (above) {
-            water_begin_reflection(w, &state.reflected, &state.lit, state.lamp);
-            draw_room_lit(((1u << BL_ROOM_PART_COUNT) - 1) & ~((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL)));
-            water_draw_reflected_bowl(w, &state.lit);
-            water_end_reflection();
-        }
-        break;
     case PASS_WATER:
-        if (above)
-            water_draw_surface(w, &state.main, WATER_VERTEX_EXACT, false);
-        break;
     case PASS_REFRACTION:
-        if (above)
-            water_draw_refraction(w, &state.main, &state.lit, state.lamp, false);
+        water_draw_pass(w, (water_pass)(pass - PASS_WATER_REFLECTION), &view, draw_reflected_room);
         break;
     case PASS_REFLECT_FLOOR:
         draw_mirror(FLOOR_MIRROR);
@@ -287,11 +295,7 @@ static void draw_pass(int pass, const bl_frame *f)
                     (float[]){0.75f, 0.82f, 0.88f, 1}, 0.2f);
         break;
     case PASS_ROOM: {
-        GLuint p = state.lightmap_program[LIGHTMAP_BASE];
-        glUseProgram(p);
-        bl_uniform_mat4(p, "u_view_projection", (float *)state.main.view_projection);
-        bl_uniform_int(p, "u_texture", 0);
-        bl_uniform_int(p, "u_lightmap", 1);
+        GLuint p = use_lightmap_program(LIGHTMAP_BASE);
         lightmap_draw_room_surfaces(&state.room, p, (1u << BL_ROOM_CEILING) | (1u << BL_ROOM_SIDE_WALLS) | (1u << BL_ROOM_BACK_WALL));
         bl_lit_begin(&state.lit, (float *)state.main.view_projection, state.lamp);
         draw_room_lit((1u << BL_ROOM_FRAME) | (1u << BL_ROOM_PEDESTAL));
@@ -299,14 +303,7 @@ static void draw_pass(int pass, const bl_frame *f)
         break;
     }
     case PASS_LIGHTMAP: {
-        GLuint p = state.lightmap_program[LIGHTMAP_LIGHT];
-        glUseProgram(p);
-        bl_uniform_mat4(p, "u_view_projection", (float *)state.main.view_projection);
-        bl_uniform_int(p, "u_texture", 0);
-        bl_uniform_int(p, "u_lightmap", 1);
-        glActiveTexture(GL_TEXTURE1);
-        glBindTexture(GL_TEXTURE_2D_ARRAY, state.lightmaps);
-        glActiveTexture(GL_TEXTURE0);
+        use_lightmap_program(LIGHTMAP_LIGHT);
         lightmap_begin_multiply(false, LIGHTMAP_DEPTH_OFFSET);
         bl_mesh_draw(&state.wall_set);
         lightmap_end_multiply();

@@ -11,19 +11,15 @@ import re
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from caselib import finish, report  # noqa: E402
 import time
 
 sample, emulator = sys.argv[1:3]
 tmp = tempfile.mkdtemp(prefix="bl-flybox-")
 BASE = [sample, "--headless", "--size", "64x36"]
 LINE = re.compile(r"^x=[+-]\d\.\d{4} y=[+-]\d\.\d{4} twist=[+-]\d\.\d{4} lever1=[+-]\d\.\d{4} lever2=[+-]\d\.\d{4} buttons=0x[0-9a-f]{4}$")
-failed = 0
-
-
-def report(ok, text):
-    global failed
-    failed += not ok
-    print(f"{'ok' if ok else 'FAIL'}: {text}")
 
 
 def start_emulator(*args):
@@ -83,5 +79,4 @@ for args, want in [(["--flybox", "/dev/no-such-flybox"], 1), (["--flybox", "/dev
     r = subprocess.run([*BASE, *args], capture_output=True, text=True, timeout=30)
     lines = [x for x in r.stderr.splitlines() if x.strip()]
     report(r.returncode == want and len(lines) == 1, f"{' '.join(args)}: exit {r.returncode}: {lines[0] if lines else ''}")
-print(f"{'FAILED' if failed else 'all passed'} ({failed} failures)")
-sys.exit(1 if failed else 0)
+finish()

@@ -13,18 +13,12 @@ import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
 from pngio import read_image  # noqa: E402
+from caselib import finish, report  # noqa: E402
 
 exe = sys.argv[1]
 tmp = tempfile.mkdtemp(prefix="bl-dvr-")
 W, H = 192, 108
 BASE = ["--headless", "--size", f"{W}x{H}", "--time", "1.0"]
-failed = 0
-
-
-def report(ok, text):
-    global failed
-    failed += not ok
-    print(f"{'ok' if ok else 'FAIL'}: {text}")
 
 
 def run(args):
@@ -98,5 +92,4 @@ for method in ["resized", "native"]:
 
 r = run(["--dvr", "auto", "--target-ms", "5", "--frames", "20", "--load", "2"])
 report(r.returncode == 0, "auto: 20 frames with a 5 ms target and --load 2")
-print(f"{'FAILED' if failed else 'all passed'} ({failed} failures)")
-sys.exit(1 if failed else 0)
+finish()

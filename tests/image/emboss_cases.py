@@ -17,6 +17,7 @@ import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
 from pngio import read_image  # noqa: E402
+from caselib import finish, report  # noqa: E402
 
 exe = sys.argv[1]
 tmp = tempfile.mkdtemp(prefix="bl-emboss-")
@@ -30,13 +31,6 @@ CASES = {
     "texcoords_collinear": ["--tile-texcoords", "collinear"],
     "texcoords_zero": ["--tile-texcoords", "zero"],
 }
-failed = 0
-
-
-def report(ok, text):
-    global failed
-    failed += not ok
-    print(f"{'ok' if ok else 'FAIL'}: {text}")
 
 
 def run(args):
@@ -106,5 +100,4 @@ r = run(["--method", "emboss_gpu", "--compare", ref])
 worst = float(re.search(r"max_abs=([0-9.]+)", r.stdout).group(1)) if r.returncode == 0 else 1
 report(worst <= 2 / 255 + 1e-6, f"emboss_gpu = emboss within {worst * 255:.2f}/255 (limit 2)")
 
-print(f"{'FAILED' if failed else 'all passed'} ({failed} failures)")
-sys.exit(1 if failed else 0)
+finish()

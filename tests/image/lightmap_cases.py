@@ -16,6 +16,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from caselib import finish, report  # noqa: E402
+
 which, exe = sys.argv[1], sys.argv[2]
 tmp = tempfile.mkdtemp(prefix="bl-lightmap-")
 BASE = ["--headless", "--size", "240x135", "--time", "1.0"]
@@ -29,13 +32,6 @@ VIEWS = {
     "along_back_wall": ["--eye", "3.5,1.5,-3.9", "--look", "-3.5,1.2,-3.9"],
     "corner_down": ["--eye", "3.9,2.9,3.9", "--look", "-3.9,0.1,-3.9"],
 }
-failed = 0
-
-
-def report(ok, text):
-    global failed
-    failed += not ok
-    print(f"{'ok' if ok else 'FAIL'}: {text}")
 
 
 def render(args, name):
@@ -98,5 +94,4 @@ elif which == "04":
     report(worst > 0.3 and pct > 50, f"modulate_first is far off: max {worst:.3f}, {pct:.1f}% of pixels")
 else:
     sys.exit("usage: lightmap_cases.py 03|04 EXE")
-print(f"{'FAILED' if failed else 'all passed'} ({failed} failures)")
-sys.exit(1 if failed else 0)
+finish()

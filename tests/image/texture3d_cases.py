@@ -15,17 +15,11 @@ import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
 from pngio import read_image  # noqa: E402
+from caselib import finish, report  # noqa: E402
 
 exe, make_slices, shipped = sys.argv[1:4]
 tmp = tempfile.mkdtemp(prefix="bl-tex3d-")
 BASE = ["--headless", "--size", "160x90"]
-failed = 0
-
-
-def report(ok, text):
-    global failed
-    failed += not ok
-    print(f"{'ok' if ok else 'FAIL'}: {text}")
 
 
 def run(args):
@@ -126,5 +120,4 @@ worst2d, _ = error(["--method", "multipass_2d", "--time", "1"], ref)
 report(worst3d <= 2 / 255 + 1e-6, f"texture3d within {worst3d * 255:.2f}/255 of the reference")
 report(worst2d > worst3d, f"multipass_2d's per-vertex weights are further off: max {worst2d * 255:.1f}/255")
 
-print(f"{'FAILED' if failed else 'all passed'} ({failed} failures)")
-sys.exit(1 if failed else 0)
+finish()

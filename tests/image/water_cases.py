@@ -12,6 +12,7 @@ import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
 from pngio import read_image  # noqa: E402
+from caselib import finish, report  # noqa: E402
 
 exe = sys.argv[1]
 tmp = tempfile.mkdtemp(prefix="bl-water-")
@@ -27,13 +28,6 @@ CASES = {
     "grid_512": ["--grid", "512"],
     "eye_a_hair_above": ["--eye", "2.4,0.80001,2.4", "--look", "0,0.8,0"],
 }
-failed = 0
-
-
-def report(ok, text):
-    global failed
-    failed += not ok
-    print(f"{'ok' if ok else 'FAIL'}: {text}")
 
 
 def run(args):
@@ -104,5 +98,4 @@ for label, eye in [("straight down", (1.25, 2.5, 1.25)), ("grazing", (1.25, 1.0,
     report(abs(got - want) < 0.01 * want + 0.002,
            f"{label}: the water pass keeps {got:.4f} of the reflection, Fresnel says {want:.4f}")
 
-print(f"{'FAILED' if failed else 'all passed'} ({failed} failures)")
-sys.exit(1 if failed else 0)
+finish()
