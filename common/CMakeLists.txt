@@ -11,6 +11,12 @@ target_compile_definitions(blcommon PRIVATE BL_VERSION="${PROJECT_VERSION}")
 # Neither OSMesa nor OpenImageIO is linked: both are loaded with dlopen when first needed.
 target_link_libraries(blcommon PUBLIC PkgConfig::CGLM m Threads::Threads PRIVATE PkgConfig::GLFW PkgConfig::EGL ${CMAKE_DL_LIBS})
 add_dependencies(blcommon bl_oiio)
+if(BL_SANITIZE)
+  # Keeps dlopen()ed drivers loaded to the end, so LeakSanitizer can tell whose leak it sees (see the
+  # file). An interface source: compiled into each executable, exported for the drivers to bind to.
+  target_sources(blcommon INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_keep_modules.c)
+  target_link_options(blcommon INTERFACE -Wl,--export-dynamic-symbol=dlclose)
+endif()
 
 # The OpenImageIO shim (the project's one C++ file), a module in <build>/lib/.
 add_library(bl_oiio MODULE image_oiio.cpp)
