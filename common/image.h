@@ -22,7 +22,10 @@ static inline float *bl_image_at(const bl_image *img, int x, int y)
     return img->pixels + ((size_t)y * (size_t)img->width + (size_t)x) * (size_t)img->channels;
 }
 
-/* Reads any format OpenImageIO reads, alpha never premultiplied or divided. */
+enum { BL_IMAGE_SIDE_MAX = 8192 }; /* the largest image read: a side of the largest frame, BL_SIZE_MAX */
+
+/* Reads PNG, EXR or JPEG (told by the file's signature, whatever its name), alpha never
+ * premultiplied or divided, every value finite; refuses anything else with a one-line reason. */
 bool bl_image_read(const char *path, bl_image *img, char *err, size_t errlen);
 
 /* Writes with the format of the extension (8-bit for png/jpg, float for exr), through a temporary

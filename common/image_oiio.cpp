@@ -72,31 +72,29 @@ static void free_image(bl_image *img)
     *img = bl_image{};
 }
 
-extern "C" bool bl_oiio_read(const char *path, bl_image *img, char *err, size_t errlen)
+// format: the decoder image.c chose from the file's signature, after checking its header there.
+extern "C" bool bl_oiio_read(const char *path, const char *format, bl_image *img, char *err, size_t errlen)
 {
     *img = bl_image{};
-    struct stat st;
-    if (stat(path, &st) != 0) {
-        set_error(err, errlen, std::string(path) + ": " + std::strerror(errno));
-        return false;
-    }
-    if (!S_ISREG(st.st_mode)) {
-        set_error(err, errlen, std::string(path) + ": not a regular file");
-        return false;
-    }
     ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
     quiet_stderr quiet; // libpng and others print on stderr themselves; OIIO hands their words back
-    auto in = ImageInput::open(path, &config);
-    if (!in) {
+    auto in = ImageInput::create(format, false, &config);
+    ImageSpec opened;
+    if (!in || !in->open(path, opened, config)) {
+        std::string why = in ? in->geterror() : geterror();
         quiet.restore();
-        set_error(err, errlen, std::string(path) + ": cannot read image: " + geterror());
+        set_error(err, errlen, std::string(path) + ": cannot read image: " + why);
         return false;
     }
     const ImageSpec &spec = in->spec();
+    // No frame is larger (BL_SIZE_MAX), and a header alone must not make us allocate gigabytes.
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth != 1 ||
-        (long long)spec.width * spec.height > (1LL << 28)) {
-        set_error(err, errlen, std::string(path) + ": unsupported image size");
+        spec.width > BL_IMAGE_SIDE_MAX || spec.height > BL_IMAGE_SIDE_MAX) {
+        quiet.restore();
+        set_error(err, errlen, std::string(path) + ": unsupported image size " + std::to_string(spec.width) + "x" +
+                                   std::to_string(spec.height) + " (at most " + std::to_string(BL_IMAGE_SIDE_MAX) +
+                                   " a side)");
         return false;
     }
     int channels = spec.nchannels > 4 ? 4 : spec.nchannels;

@@ -9,7 +9,7 @@ extern "C" {
 #endif
 
 #define BL_OIIO_FUNCTIONS(X)                                                                         \
-    X(bool, bl_oiio_read, (const char *path, bl_image *img, char *err, size_t errlen))               \
+    X(bool, bl_oiio_read, (const char *path, const char *format, bl_image *img, char *err, size_t errlen)) \
     X(bool, bl_oiio_write, (const char *path, const bl_image *img, char *err, size_t errlen))        \
     X(bool, bl_oiio_check_output, (const char *path, char *err, size_t errlen))                      \
     X(bool, bl_oiio_write_frames, (const char *path, const bl_image *frames, int count, int fps, char *err, size_t errlen)) \

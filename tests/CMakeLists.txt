@@ -50,7 +50,17 @@ target_compile_definitions(fuzz_cli_replay PRIVATE REPLAY)
 target_link_libraries(fuzz_cli_replay PRIVATE blcommon)
 file(GLOB cli_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/cli_seeds/*)
 add_test(NAME fuzz.cli.seeds COMMAND fuzz_cli_replay ${cli_seeds})
+# The image comparison path (bl_image_read, then bl_image_compare): seeds of every format read.
+add_executable(fuzz_image_replay fuzz/fuzz_image.c)
+target_compile_definitions(fuzz_image_replay PRIVATE REPLAY)
+target_link_libraries(fuzz_image_replay PRIVATE blcommon)
+file(GLOB image_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/image_seeds/*)
+add_test(NAME fuzz.image.seeds COMMAND fuzz_image_replay ${image_seeds})
+add_executable(test_image unit/test_image.c)
+target_link_libraries(test_image PRIVATE blcommon)
+add_test(NAME unit.image COMMAND test_image ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/image_seeds)
 find_program(CLANG_FOR_FUZZING NAMES clang clang-16 clang-15 clang-14)
+find_program(CLANGXX_FOR_FUZZING NAMES clang++ clang++-16 clang++-15 clang++-14)
 if(CLANG_FOR_FUZZING)
   set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_flybox)
   add_custom_command(OUTPUT ${fuzzer}
@@ -71,6 +81,29 @@ if(CLANG_FOR_FUZZING)
     DEPENDS fuzz/fuzz_cli.c ${PROJECT_SOURCE_DIR}/common/cli.c
     COMMENT "Building the libFuzzer target for the command line parser" VERBATIM)
   add_custom_target(fuzz_cli ALL DEPENDS ${cli_fuzzer})
+  # The image path: image.c and the shim built with clang too (a module of its own, instrumented, so
+  # the fuzzer sees its branches; OpenImageIO itself is not instrumented).
+  if(CLANGXX_FOR_FUZZING)
+    set(image_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_image)
+    set(image_fuzzer_module ${CMAKE_CURRENT_BINARY_DIR}/fuzz_image_oiio.so)
+    add_custom_command(OUTPUT ${image_fuzzer} ${image_fuzzer_module}
+      COMMAND ${CLANGXX_FOR_FUZZING} -g -O1 -fPIC -shared -fsanitize=address,undefined,fuzzer-no-link ${OIIO_CFLAGS}
+              -I${PROJECT_SOURCE_DIR}/common ${PROJECT_SOURCE_DIR}/common/image_oiio.cpp ${OIIO_LINK_LIBRARIES}
+              -o ${image_fuzzer_module}
+      # C sources, linked by the C++ driver: the module's UBSan checks need the C++ part of the runtime.
+      COMMAND ${CLANGXX_FOR_FUZZING} -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L
+              -I${PROJECT_SOURCE_DIR}/common -x c ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_image.c
+              ${PROJECT_SOURCE_DIR}/common/image.c ${PROJECT_SOURCE_DIR}/common/files.c -x none -ldl -lm -o ${image_fuzzer}
+      DEPENDS fuzz/fuzz_image.c ${PROJECT_SOURCE_DIR}/common/image.c ${PROJECT_SOURCE_DIR}/common/image_oiio.cpp
+              ${PROJECT_SOURCE_DIR}/common/files.c
+      COMMENT "Building the libFuzzer target for the image comparison path" VERBATIM)
+    add_custom_target(fuzz_image ALL DEPENDS ${image_fuzzer})
+    add_test(NAME fuzz.image COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=10 -timeout=5 -rss_limit_mb=4096 \"$1\""
+             ${image_fuzzer} ${TEST_OUT}/image_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/image_seeds)
+    # The asan preset's suppressions (OpenImageIO's own leaks), and its DTLS workaround (see the preset).
+    set_tests_properties(fuzz.image PROPERTIES ENVIRONMENT
+      "BL_OIIO_MODULE=${image_fuzzer_module};LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp;ASAN_OPTIONS=intercept_tls_get_addr=0")
+  endif()
   add_test(NAME fuzz.cli COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=10 -timeout=5 \"$1\""
            ${cli_fuzzer} ${TEST_OUT}/cli_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/cli_seeds)
   add_test(NAME fuzz.flybox COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=10 -timeout=5 \"$1\""
@@ -79,6 +112,15 @@ endif()
 add_executable(test_mesh unit/test_mesh.c)
 target_link_libraries(test_mesh PRIVATE blcommon)
 add_test(NAME unit.mesh COMMAND test_mesh)
+if(BL_SANITIZE)
+  # LeakSanitizer, with the suppressions the asan preset uses, still catches a leak of ours.
+  add_executable(sanitizer_leak_is_reported sanitize/leak_is_reported.c)
+  target_link_libraries(sanitizer_leak_is_reported PRIVATE blcommon)
+  add_test(NAME sanitizer.leak_is_reported COMMAND sanitizer_leak_is_reported)
+  set_tests_properties(sanitizer.leak_is_reported PROPERTIES
+    PASS_REGULAR_EXPRESSION "Direct leak of 4242 byte.* in leak_on_purpose"
+    FAIL_REGULAR_EXPRESSION "unknown module")
+endif()
 
 # bl_image_test(name sample golden fail failpercent hardfail args...): an idiff test (image_test.py).
 function(bl_image_test name sample golden fail failpercent hardfail)
