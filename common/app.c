@@ -376,6 +376,8 @@ static int run_frames(bl_app *app)
             if (hud)
                 draw_hud(app, in.window_width, in.window_height, frame_ms, paused);
             app->backend->swap();
+            if (!bl_gl_check(app->sample->name)) /* presenting too: a resized or minimised window */
+                return 1;
         }
         frame_ms = 1000.0 * (bl_now() - t0);
         last = bl_now();

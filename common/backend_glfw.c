@@ -5,8 +5,19 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+/* BL_FAULT_WINDOW="N:WxH,..." (the fault tests): before frame N the window is resized to WxH, or
+ * with 0x0 minimised, and then reports a 0x0 framebuffer as it does on systems where a minimised
+ * window has none (X11 keeps the size, and Xvfb has no window manager to iconify it). */
+enum { FAULTS_MAX = 16 };
+typedef struct window_fault {
+    int frame, width, height;
+} window_fault;
+
 static struct {
     GLFWwindow *window;
+    window_fault faults[FAULTS_MAX];
+    int fault_count, frame;
+    bool minimised;
     bl_input pending;
     bool dragging;
     double last_x, last_y;
@@ -65,8 +76,54 @@ static void on_scroll(GLFWwindow *w, double dx, double dy)
     g.pending.scroll += dy;
 }
 
+static bool parse_faults(const char *text, char *err, size_t errlen)
+{
+    for (const char *p = text; *p;) {
+        window_fault f;
+        int used = 0;
+        if (g.fault_count == FAULTS_MAX || sscanf(p, "%d:%dx%d%n", &f.frame, &f.width, &f.height, &used) != 3 ||
+            f.frame < 0 || f.width < 0 || f.height < 0 || f.width > 16384 || f.height > 16384 ||
+            (f.width == 0) != (f.height == 0) || (p[used] && p[used] != ',')) {
+            snprintf(err, errlen, "BL_FAULT_WINDOW: expected N:WxH[,N:WxH...] (at most %d), got '%s'", FAULTS_MAX, text);
+            return false;
+        }
+        g.faults[g.fault_count++] = f;
+        p += used + (p[used] == ',');
+    }
+    return true;
+}
+
+static void apply_faults(void)
+{
+    for (int i = 0; i < g.fault_count; i++) {
+        const window_fault *f = &g.faults[i];
+        if (f->frame != g.frame)
+            continue;
+        g.minimised = f->width == 0;
+        if (g.minimised) {
+            glfwIconifyWindow(g.window);
+        } else {
+            glfwRestoreWindow(g.window);
+            glfwSetWindowSize(g.window, f->width, f->height);
+        }
+    }
+    g.frame++;
+}
+
+static void framebuffer_size(int *width, int *height)
+{
+    if (g.minimised)
+        *width = *height = 0;
+    else
+        glfwGetFramebufferSize(g.window, width, height);
+}
+
 static bool glfw_open(int width, int height, const char *title, char *err, size_t errlen)
 {
+    const char *faults = getenv("BL_FAULT_WINDOW");
+    g.fault_count = 0, g.frame = 0, g.minimised = false;
+    if (faults && !parse_faults(faults, err, errlen))
+        return false;
     glfwSetErrorCallback(on_error);
     if (!glfwInit()) {
         snprintf(err, errlen, "glfw: cannot open a window: %s", g.error[0] ? g.error : "glfwInit failed");
@@ -98,18 +155,19 @@ static void *glfw_getproc(const char *name) { return (void *)glfwGetProcAddress(
 
 static void glfw_poll(bl_input *in)
 {
+    apply_faults();
     glfwPollEvents();
     *in = g.pending;
     in->close_requested = glfwWindowShouldClose(g.window);
     glfwGetCursorPos(g.window, &in->mouse_x, &in->mouse_y);
-    glfwGetFramebufferSize(g.window, &in->window_width, &in->window_height);
+    framebuffer_size(&in->window_width, &in->window_height);
     g.pending = (bl_input){0};
 }
 
 static void glfw_present(GLuint fbo, int width, int height)
 {
     int ww, wh;
-    glfwGetFramebufferSize(g.window, &ww, &wh);
+    framebuffer_size(&ww, &wh);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);

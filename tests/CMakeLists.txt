@@ -179,6 +179,12 @@ foreach(sample 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bum
 endforeach()
 add_test(NAME backends.99_full_scene COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:99_full_scene> --size 160x120 --tour --dvr 0.5)
 
+# A window resized and minimised (0x0 framebuffer) mid-run: no GL error, the run ends normally. 07
+# resizes its channels and draws a cursor, 99 composes everything.
+foreach(sample 01_reflection 07_dvr 99_full_scene)
+  add_test(NAME faults.window.${sample} COMMAND Python3::Interpreter ${TOOLS}/window_faults.py $<TARGET_FILE:${sample}>)
+endforeach()
+
 # Process start to the first frame written headless at 320x240, under 0.5 s (timed alone; not in
 # sanitizer builds, whose instrumentation makes any timing meaningless).
 if(NOT BL_SANITIZE)
