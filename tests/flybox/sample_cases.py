@@ -5,6 +5,7 @@
 - the values of a scripted record come through (centre inside the dead zone, levers at the ends,
   the buttons);
 - a device lost mid-run: the sample goes on with a neutral state, warns on stderr, exits 0;
+- a device unplugged and plugged back in (a link moved to a new emulator) is reconnected;
 - a missing device is refused (exit 1, one line), a bad --flybox-rate or --deadzone is bad usage."""
 import os
 import re
@@ -73,6 +74,39 @@ tail = lines[-5:]
 report(len(lines) > 20 and all(x == "x=+0.0000 y=+0.0000 twist=+0.0000 lever1=+0.0000 lever2=+0.0000 buttons=0x0000"
                                for x in tail), f"lost mid-run: {len(lines)} frames, neutral at the end: {tail[-1] if tail else ''}")
 report("going on with the stick centred" in err and err.count("going on") == 1, f"lost mid-run: warned once: {err.strip().splitlines()[:1]}")
+
+# Unplugged, then plugged back in: the device is a link (as a udev rule makes one), first to one
+# emulator's terminal, then to a new emulator's, which sends the scripted record. The sample goes
+# neutral, warns once, says when the device answers again, and ends on the new emulator's values.
+link = os.path.join(tmp, "flybox")
+emu, path = start_emulator()
+os.symlink(path, link)
+with open(out_path, "w") as out_file, open(err_path, "w") as err_file:
+    p = subprocess.Popen([*BASE, "--flybox", link, "--frames", "100000", "--print-state", "--deadzone", "0"],
+                         stdout=out_file, stderr=err_file, text=True)
+    time.sleep(0.8)
+    emu.terminate()
+    emu.wait()
+    time.sleep(0.5)
+    emu, path = start_emulator("--script", script)
+    os.symlink(path, link + ".new")
+    os.replace(link + ".new", link)
+    time.sleep(2.5)  # the sample retries every second
+    p.terminate()
+    p.wait(timeout=30)
+    emu.terminate()
+    emu.wait()
+out, err = open(out_path).read(), open(err_path).read()
+lines = states(out)
+scripted = "x=+0.0002 y=+0.0002 twist=+0.7094 lever1=+1.0000 lever2=-1.0000 buttons=0x01a5"
+neutral = "x=+0.0000 y=+0.0000 twist=+0.0000 lever1=+0.0000 lever2=+0.0000 buttons=0x0000"
+first_neutral = lines.index(neutral) if neutral in lines else len(lines)
+back = lines.index(scripted, first_neutral) if scripted in lines[first_neutral:] else None
+report(back is not None and lines[-1] == scripted and all(x == scripted for x in lines[back:]),
+       f"reconnected: {len(lines)} frames, neutral from frame {first_neutral}, the new device's values from "
+       f"frame {back}, last: {lines[-1] if lines else ''}")
+report(err.count("going on") == 1 and "answers again" in err,
+       f"reconnected: warned once, then told: {' / '.join(err.strip().splitlines()[:2])}")
 
 for args, want in [(["--flybox", "/dev/no-such-flybox"], 1), (["--flybox", "/dev/null"], 1),
                    (["--flybox-rate", "1234", "--flybox", "sim"], 2), (["--deadzone", "1"], 2), (["--deadzone", "-0.1"], 2)]:
