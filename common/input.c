@@ -1,5 +1,6 @@
 #include "input.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -56,19 +57,34 @@ bool bl_input_open(const bl_cli *cli, char *err, size_t errlen)
     return true;
 }
 
+/* A gamepad as a Flybox record: the left stick is x and y (up positive: GLFW's y grows downwards),
+ * the right stick's x the twist, the triggers (-1 released, 1 pressed) the levers, each through the
+ * Flybox's 12-bit scale so that the dead zone acts the same; a value out of [-1, 1] is clamped and
+ * one that is not a number (a confused driver) reads as centred. */
+void bl_gamepad_record(const float axes[6], const unsigned char buttons[15], flybox_raw *raw)
+{
+    const float v[5] = {axes[GLFW_GAMEPAD_AXIS_LEFT_X], -axes[GLFW_GAMEPAD_AXIS_LEFT_Y],
+                        axes[GLFW_GAMEPAD_AXIS_RIGHT_X], axes[GLFW_GAMEPAD_AXIS_LEFT_TRIGGER],
+                        axes[GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER]};
+    *raw = (flybox_raw){0};
+    for (int c = 0; c < 5; c++) {
+        float a = v[c] != v[c] ? 0.0f : v[c] < -1 ? -1.0f : v[c] > 1 ? 1.0f : v[c];
+        raw->analog[c] = (uint16_t)lrintf(a * 2047.5f + 2047.5f);
+    }
+    for (int b = 0; b <= GLFW_GAMEPAD_BUTTON_LAST && b < 16; b++)
+        raw->buttons |= (uint16_t)((buttons[b] == GLFW_PRESS) << b);
+}
+
 static void poll_gamepad(bl_input_state *s)
 {
     GLFWgamepadstate g;
     for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; j++)
         if (glfwJoystickIsGamepad(j) && glfwGetGamepadState(j, &g)) {
-            float *a = g.axes;
-            flybox_raw raw = {0};
-            float v[5] = {a[GLFW_GAMEPAD_AXIS_LEFT_X], -a[GLFW_GAMEPAD_AXIS_LEFT_Y], a[GLFW_GAMEPAD_AXIS_RIGHT_X],
-                          a[GLFW_GAMEPAD_AXIS_LEFT_TRIGGER], a[GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER]};
-            for (int c = 0; c < 5; c++) /* through the Flybox's own scale, so the dead zone is the same */
-                raw.analog[c] = (uint16_t)((v[c] < -1 ? -1 : v[c] > 1 ? 1 : v[c]) * 2047.5f + 2047.5f);
-            for (int b = 0; b <= GLFW_GAMEPAD_BUTTON_LAST && b < 16; b++)
-                raw.buttons |= (uint16_t)(g.buttons[b] == GLFW_PRESS) << b;
+            if (in.warned)
+                fprintf(stderr, "gamepad: %s connected\n", glfwGetGamepadName(j));
+            in.warned = false;
+            flybox_raw raw;
+            bl_gamepad_record(g.axes, g.buttons, &raw);
             flybox_state st;
             flybox_state_from_raw(&raw, in.deadzone, &st);
             s->x = st.x, s->y = st.y, s->twist = st.twist, s->lever1 = st.lever1, s->lever2 = st.lever2;
@@ -76,6 +92,9 @@ static void poll_gamepad(bl_input_state *s)
             return;
         }
     snprintf(s->warning, sizeof s->warning, "no gamepad");
+    if (!in.warned) /* once, as for a Flybox lost; GLFW reports one plugged in later */
+        fprintf(stderr, "gamepad: none connected, going on with the stick centred\n");
+    in.warned = true;
 }
 
 void bl_input_poll(bl_input_state *s)

@@ -26,4 +26,8 @@ bool bl_input_open(const bl_cli *cli, char *err, size_t errlen);
 void bl_input_poll(bl_input_state *state);
 void bl_input_close(void);
 
+/* A gamepad's state (GLFW's 6 axes and 15 buttons) as the Flybox record it stands for. */
+struct flybox_raw;
+void bl_gamepad_record(const float axes[6], const unsigned char buttons[15], struct flybox_raw *raw);
+
 #endif

@@ -6,9 +6,11 @@
   the buttons);
 - a device lost mid-run: the sample goes on with a neutral state, warns on stderr, exits 0;
 - a device unplugged and plugged back in (a link moved to a new emulator) is reconnected;
+- --gamepad with none connected runs neutral and says so once;
 - a missing device is refused (exit 1, one line), a bad --flybox-rate or --deadzone is bad usage."""
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -107,6 +109,19 @@ report(back is not None and lines[-1] == scripted and all(x == scripted for x in
        f"frame {back}, last: {lines[-1] if lines else ''}")
 report(err.count("going on") == 1 and "answers again" in err,
        f"reconnected: warned once, then told: {' / '.join(err.strip().splitlines()[:2])}")
+
+# --gamepad with none plugged in (a window system is needed for GLFW's joysticks: Xvfb): neutral,
+# and said once.
+xvfb = shutil.which("xvfb-run")
+if xvfb:
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    r = subprocess.run([xvfb, "-a", *BASE, "--gamepad", "--frames", "5", "--print-state"], capture_output=True,
+                       text=True, timeout=60, env=env)
+    lines, err = states(r.stdout), r.stderr.strip().splitlines()
+    report(r.returncode == 0 and lines == [neutral] * 5 and err == ["gamepad: none connected, going on with the stick centred"],
+           f"--gamepad, none connected: exit {r.returncode}, {len(lines)} neutral frames, stderr {err}")
+else:
+    report(False, "xvfb-run is missing (the quick start installs xvfb): --gamepad is untested")
 
 for args, want in [(["--flybox", "/dev/no-such-flybox"], 1), (["--flybox", "/dev/null"], 1),
                    (["--flybox-rate", "1234", "--flybox", "sim"], 2), (["--deadzone", "1"], 2), (["--deadzone", "-0.1"], 2)]:

@@ -1,15 +1,19 @@
 /* The Flybox module: its record format by hand, then the whole serial path over the emulator on a
  * pseudo-terminal: every 12-bit value and the buttons round-trip, every fault is survived without a
  * corrupted value, a disconnect is an error within the timeout, bad devices are refused quickly,
- * and the read path adds under 0.2 ms to the wire time. */
+ * and the read path adds under 0.2 ms to the wire time. A gamepad's state maps onto the same record. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
 #include "../unit/check.h"
 #include "emulator.h"
 #include "flybox.h"
+#include "input.h"
 
 static double now(void)
 {
@@ -160,8 +164,37 @@ static void test_refused(void)
     flybox_emulator_stop(e);
 }
 
+/* A gamepad's state as a Flybox record (GLFW's axis order: left x, left y, right x, right y, left
+ * trigger, right trigger; buttons A, B, X, Y, ...). */
+static void test_gamepad(void)
+{
+    unsigned char buttons[15] = {0};
+    flybox_raw raw;
+    flybox_state st;
+    /* At rest: sticks centred, triggers released (-1); the levers' ends. */
+    bl_gamepad_record((float[6]){0, 0, 0, 0, -1, -1}, buttons, &raw);
+    flybox_state_from_raw(&raw, 0.05f, &st);
+    CHECK(st.x == 0 && st.y == 0 && st.twist == 0 && st.lever1 == -1 && st.lever2 == -1 && st.buttons == 0);
+    /* Left stick up and right (GLFW's y grows down: up is -1, the Flybox's forward +1), right stick
+     * left for the twist, triggers pressed, buttons A and the last one. */
+    buttons[0] = buttons[14] = GLFW_PRESS;
+    bl_gamepad_record((float[6]){1, -1, -1, 0.7f, 1, 1}, buttons, &raw);
+    flybox_state_from_raw(&raw, 0, &st);
+    CHECK(st.x == 1 && st.y == 1 && st.twist == -1 && st.lever1 == 1 && st.lever2 == 1);
+    CHECK(st.buttons == (1u | 1u << 14));
+    /* The same through the 12-bit scale as the box: half a stick reads half, within one step. */
+    bl_gamepad_record((float[6]){0.5f, 0, 0, 0, -1, -1}, (unsigned char[15]){0}, &raw);
+    flybox_state_from_raw(&raw, 0, &st);
+    CHECK_NEAR(st.x, 0.5, 1.0 / 4095);
+    /* Degenerate values from a driver: beyond the ends clamp, not-a-number centres. */
+    bl_gamepad_record((float[6]){5, -1e30f, NAN, 0, INFINITY, -INFINITY}, (unsigned char[15]){0}, &raw);
+    flybox_state_from_raw(&raw, 0, &st);
+    CHECK(st.x == 1 && st.y == 1 && fabsf(st.twist) <= 1.5f / 4095 && st.lever1 == 1 && st.lever2 == -1);
+}
+
 int main(void)
 {
+    test_gamepad();
     test_record_format();
     test_over_the_emulator();
     test_refused();
