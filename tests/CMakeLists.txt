@@ -38,24 +38,26 @@ if(BL_SANITIZE)
   target_compile_definitions(test_flybox PRIVATE BL_NO_TIMING)
 endif()
 add_test(NAME flybox.protocol COMMAND test_flybox)
-# The record parser's fuzz target: its seeds replayed always (with every one-byte change and
-# truncation), and fuzzed for a bounded time by libFuzzer where clang is installed.
-add_executable(fuzz_flybox_replay fuzz/fuzz_flybox.c)
-target_compile_definitions(fuzz_flybox_replay PRIVATE REPLAY)
-target_link_libraries(fuzz_flybox_replay PRIVATE blcommon)
-file(GLOB flybox_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/flybox_seeds/*)
-add_test(NAME fuzz.flybox.seeds COMMAND fuzz_flybox_replay ${flybox_seeds})
-add_executable(fuzz_cli_replay fuzz/fuzz_cli.c)
-target_compile_definitions(fuzz_cli_replay PRIVATE REPLAY)
-target_link_libraries(fuzz_cli_replay PRIVATE blcommon)
-file(GLOB cli_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/cli_seeds/*)
-add_test(NAME fuzz.cli.seeds COMMAND fuzz_cli_replay ${cli_seeds})
-# The image comparison path (bl_image_read, then bl_image_compare): seeds of every format read.
-add_executable(fuzz_image_replay fuzz/fuzz_image.c)
-target_compile_definitions(fuzz_image_replay PRIVATE REPLAY)
-target_link_libraries(fuzz_image_replay PRIVATE blcommon)
-file(GLOB image_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/image_seeds/*)
-add_test(NAME fuzz.image.seeds COMMAND fuzz_image_replay ${image_seeds})
+# The fuzz targets (tests/fuzz/fuzz_NAME.c, seeds in fuzz/NAME_seeds/): their seeds replayed always
+# (for the record parser with every one-byte change and truncation), and fuzzed for a bounded time by
+# libFuzzer where clang is installed. The targets: the Flybox record parser, the command line
+# parser, and the image comparison path (bl_image_read, then bl_image_compare).
+function(bl_fuzz_replay_test name)
+  add_executable(fuzz_${name}_replay fuzz/fuzz_${name}.c)
+  target_compile_definitions(fuzz_${name}_replay PRIVATE REPLAY)
+  target_link_libraries(fuzz_${name}_replay PRIVATE blcommon)
+  file(GLOB seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}_seeds/*)
+  add_test(NAME fuzz.${name}.seeds COMMAND fuzz_${name}_replay ${seeds})
+endfunction()
+# bl_fuzz_test(name fuzzer [libFuzzer options]): 10 s of libFuzzer on a copy of the seeds as the
+# corpus, so the committed ones stay as they are.
+function(bl_fuzz_test name fuzzer)
+  add_test(NAME fuzz.${name} COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=10 -timeout=5 ${ARGN} \"$1\""
+           ${fuzzer} ${TEST_OUT}/${name}_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}_seeds)
+endfunction()
+foreach(name flybox cli image)
+  bl_fuzz_replay_test(${name})
+endforeach()
 add_executable(test_image unit/test_image.c)
 target_link_libraries(test_image PRIVATE blcommon)
 add_test(NAME unit.image COMMAND test_image ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/image_seeds)
@@ -71,7 +73,6 @@ if(CLANG_FOR_FUZZING)
     DEPENDS fuzz/fuzz_flybox.c ${PROJECT_SOURCE_DIR}/08_flybox/flybox.c ${PROJECT_SOURCE_DIR}/common/serial.c
     COMMENT "Building the libFuzzer target for the Flybox record parser" VERBATIM)
   add_custom_target(fuzz_flybox ALL DEPENDS ${fuzzer})
-  # A copy of the seeds as the corpus, so the committed ones stay as they are.
   set(cli_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_cli)
   add_custom_command(OUTPUT ${cli_fuzzer}
     COMMAND ${CLANG_FOR_FUZZING} -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L
@@ -98,16 +99,13 @@ if(CLANG_FOR_FUZZING)
               ${PROJECT_SOURCE_DIR}/common/files.c
       COMMENT "Building the libFuzzer target for the image comparison path" VERBATIM)
     add_custom_target(fuzz_image ALL DEPENDS ${image_fuzzer})
-    add_test(NAME fuzz.image COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=10 -timeout=5 -rss_limit_mb=4096 \"$1\""
-             ${image_fuzzer} ${TEST_OUT}/image_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/image_seeds)
+    bl_fuzz_test(image ${image_fuzzer} -rss_limit_mb=4096)
     # The asan preset's suppressions (OpenImageIO's own leaks), and its DTLS workaround (see the preset).
     set_tests_properties(fuzz.image PROPERTIES ENVIRONMENT
       "BL_OIIO_MODULE=${image_fuzzer_module};LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp;ASAN_OPTIONS=intercept_tls_get_addr=0")
   endif()
-  add_test(NAME fuzz.cli COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=10 -timeout=5 \"$1\""
-           ${cli_fuzzer} ${TEST_OUT}/cli_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/cli_seeds)
-  add_test(NAME fuzz.flybox COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=10 -timeout=5 \"$1\""
-           ${fuzzer} ${TEST_OUT}/flybox_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/flybox_seeds)
+  bl_fuzz_test(cli ${cli_fuzzer})
+  bl_fuzz_test(flybox ${fuzzer})
 endif()
 add_executable(test_mesh unit/test_mesh.c)
 target_link_libraries(test_mesh PRIVATE blcommon)
