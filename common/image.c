@@ -149,8 +149,8 @@ static bool write_png(const char *path, const bl_image *img, char *err, size_t e
 /* The formats read are PNG, EXR and JPEG, told by their signatures, never by the name. Each header
  * is checked here first, for a size no frame exceeds and (EXR) attributes that fit in the file: a
  * decoder handed a header that claims gigabytes allocates and clears them, and hangs or dies
- * (the image fuzz target found both in OpenEXR and giflib; decoders of other formats were dropped
- * for what they would let in). */
+ * (the image fuzz target found such a hang in OpenEXR and in the GIF reader within a minute; the
+ * decoders of other formats were dropped rather than vouched for). */
 static uint32_t be32(const unsigned char *b) { return (uint32_t)b[0] << 24 | (uint32_t)b[1] << 16 | (uint32_t)b[2] << 8 | b[3]; }
 static uint32_t le32(const unsigned char *b) { return (uint32_t)b[3] << 24 | (uint32_t)b[2] << 16 | (uint32_t)b[1] << 8 | b[0]; }
 
@@ -263,7 +263,7 @@ static const char *image_format(FILE *f, const unsigned char *b, size_t n, uint6
     if (n >= 8 && !memcmp(b, png, 8)) {
         /* IHDR comes first, its width and height right after the chunk's length and type. */
         if (n < 24 || memcmp(b + 12, "IHDR", 4) || !png_chunks_ok(f, file_size)) {
-            snprintf(why, whylen, "a truncated or corrupt PNG header");
+            snprintf(why, whylen, "a truncated or corrupt PNG file");
             return NULL;
         }
         return side_ok(be32(b + 16), be32(b + 20), why, whylen) ? "png" : NULL;
