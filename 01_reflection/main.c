@@ -71,7 +71,7 @@ static bool init(const bl_frame *f)
 
     mirror_plane_through((float[]){0, 1, 0}, (float[]){0, 0, 0}, &state.mirror[FLOOR_MIRROR]);
     mirror_plane_through((float[]){0, 0, 1}, (float[]){0, 0, -4}, &state.mirror[WALL_MIRROR]);
-    unsigned all = (1u << BL_ROOM_PART_COUNT) - 1;
+    unsigned all = BL_ROOM_ALL_PARTS;
     if (state.hard_case == CASE_CROSSING) /* the logo stands on the floor itself */
         all &= ~(1u << BL_ROOM_PEDESTAL);
     state.scene_parts = all & ~((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_OPENING));

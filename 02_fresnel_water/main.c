@@ -79,16 +79,10 @@ static void update(const bl_frame *f)
         water_update_alpha(&state.water, state.main.eye, fresnel_of[f->method]); /* the CPU's per-frame work */
 }
 
-static void draw_room(unsigned skip)
+static void draw_reflected_room(void)
 {
-    for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
-        if (!(skip & (1u << part)))
-            bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part],
-                        part == BL_ROOM_LOGO ? (float *)state.logo_model : NULL, NULL, 1.0f);
+    bl_room_draw(&state.room, &state.lit, WATER_REFLECTED_PARTS, (float *)state.logo_model);
 }
-
-/* What the water reflects: the room above it (the floor and pedestal lie wholly under it). */
-static void draw_reflected_room(void) { draw_room((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL)); }
 
 static void draw_pass(int pass, const bl_frame *f)
 {
@@ -108,7 +102,7 @@ static void draw_pass(int pass, const bl_frame *f)
         break;
     case PASS_SCENE:
         bl_lit_begin(&state.lit, (float *)state.main.view_projection, f->light);
-        draw_room(0);
+        bl_room_draw(&state.room, &state.lit, BL_ROOM_ALL_PARTS, (float *)state.logo_model);
         water_draw_bowl(w, &state.lit, state.main.eye);
         break;
     }

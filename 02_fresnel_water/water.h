@@ -86,6 +86,8 @@ typedef struct water_view {
     bool weighted; /* the reference's physically weighted sum (water_draw_surface's keep_weight) */
 } water_view;
 void water_draw_pass(const water *w, water_pass pass, const water_view *v, void (*draw_reflected_scene)(void));
+/* What the water reflects of the shared room: all above it (the floor and pedestal lie wholly under it). */
+#define WATER_REFLECTED_PARTS (BL_ROOM_ALL_PARTS & ~((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL)))
 
 /* Apparent depth: a point under a flat surface seen from above appears raised to 1 / n of its
  * depth (exactly so looking straight down): a scale of y about the surface by 1 / n. */

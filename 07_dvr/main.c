@@ -136,15 +136,10 @@ static void update(const bl_frame *f)
     water_update_alpha(&state.water, state.main.eye, WATER_VERTEX_EXACT);
 }
 
-static void draw_room(unsigned skip)
+static void draw_reflected_room(void)
 {
-    for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
-        if (!(skip & (1u << part)))
-            bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part],
-                        part == BL_ROOM_LOGO ? (float *)state.logo_model : NULL, NULL, 1.0f);
+    bl_room_draw(&state.room, &state.lit, WATER_REFLECTED_PARTS, (float *)state.logo_model);
 }
-
-static void draw_reflected_room(void) { draw_room((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL)); }
 
 static bool cursor_wanted(const bl_frame *f, float at[2])
 {
@@ -169,7 +164,7 @@ static void draw_pass(int pass, const bl_frame *f)
     case PASS_SCENE:
         glViewport(0, 0, state.vw, state.vh);
         bl_lit_begin(&state.lit, (float *)state.main.view_projection, f->light);
-        draw_room(0);
+        bl_room_draw(&state.room, &state.lit, BL_ROOM_ALL_PARTS, (float *)state.logo_model);
         water_draw_bowl(w, &state.lit, state.main.eye);
         break;
     case PASS_LOAD:

@@ -129,11 +129,7 @@ static void draw_pass(int pass, const bl_frame *f)
 {
     (void)pass;
     bl_lit_begin(&state.lit, (float *)state.camera.view_projection, f->light);
-    mat4 logo;
-    glm_translate_make(logo, state.room.logo_centre);
-    for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
-        bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part],
-                    part == BL_ROOM_LOGO ? (float *)logo : NULL, NULL, 1.0f);
+    bl_room_draw(&state.room, &state.lit, BL_ROOM_ALL_PARTS, NULL);
 }
 
 static void cleanup(void)

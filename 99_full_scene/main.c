@@ -108,9 +108,8 @@ static bool init(const bl_frame *f)
     /* 01: the floor and the back wall's opening are mirrors. */
     mirror_plane_through((float[]){0, 1, 0}, (float[]){0, 0, 0}, &state.mirror[FLOOR_MIRROR]);
     mirror_plane_through((float[]){0, 0, 1}, (float[]){0, 0, -4}, &state.mirror[WALL_MIRROR]);
-    unsigned all = (1u << BL_ROOM_PART_COUNT) - 1;
-    state.reflected_parts[FLOOR_MIRROR] = all & ~(1u << BL_ROOM_FLOOR);
-    state.reflected_parts[WALL_MIRROR] = all & ~((1u << BL_ROOM_BACK_WALL) | (1u << BL_ROOM_OPENING));
+    state.reflected_parts[FLOOR_MIRROR] = BL_ROOM_ALL_PARTS & ~(1u << BL_ROOM_FLOOR);
+    state.reflected_parts[WALL_MIRROR] = BL_ROOM_ALL_PARTS & ~((1u << BL_ROOM_BACK_WALL) | (1u << BL_ROOM_OPENING));
     /* 03: light maps for the walls, on the walls' outline. */
     lightmap_spot spots[LIGHTMAP_ROOM_SPOTS];
     lightmap_room_spots(spots);
@@ -224,7 +223,7 @@ static void draw_room_lit(unsigned parts)
 
 static void draw_reflected_room(void)
 {
-    draw_room_lit(((1u << BL_ROOM_PART_COUNT) - 1) & ~((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL)));
+    draw_room_lit(WATER_REFLECTED_PARTS);
 }
 
 static void draw_mirror(int m)

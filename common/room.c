@@ -226,3 +226,13 @@ void bl_lit_draw(const bl_lit *lit, const bl_mesh *mesh, GLuint texture, const f
     glBindTexture(GL_TEXTURE_2D, texture);
     bl_mesh_draw(mesh);
 }
+
+void bl_room_draw(const bl_room *room, const bl_lit *lit, unsigned parts, const float logo_model[16])
+{
+    mat4 at_rest;
+    glm_translate_make(at_rest, (float *)room->logo_centre);
+    for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
+        if (parts & (1u << part))
+            bl_lit_draw(lit, &room->mesh[part], room->texture[part],
+                        part == BL_ROOM_LOGO ? (logo_model ? logo_model : (float *)at_rest) : NULL, NULL, 1.0f);
+}

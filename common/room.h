@@ -22,6 +22,7 @@ typedef enum {
     BL_ROOM_LOGO,
     BL_ROOM_PART_COUNT
 } bl_room_part;
+#define BL_ROOM_ALL_PARTS ((1u << BL_ROOM_PART_COUNT) - 1) /* a mask with a bit per part */
 
 typedef struct bl_room_config {
     float logo_height;      /* centre of the logo above the floor (default 1.3) */
@@ -56,5 +57,8 @@ void bl_lit_set_light(const bl_lit *lit, const float light[3]);
 /* Draws one mesh; model NULL means identity; tint multiplies the texture (NULL: white). */
 void bl_lit_draw(const bl_lit *lit, const bl_mesh *mesh, GLuint texture, const float model[16],
                  const float tint[4], float alpha);
+/* Draws the room's parts whose bits are set in parts (bl_lit_begin first), each with its texture;
+ * the logo with logo_model, or where it stands on the pedestal when that is NULL. */
+void bl_room_draw(const bl_room *room, const bl_lit *lit, unsigned parts, const float logo_model[16]);
 
 #endif

@@ -39,13 +39,15 @@ static void mix(const float a[4], const float b[4], float t, float out[4])
         out[k] = a[k] + (b[k] - a[k]) * t;
 }
 
-GLuint bl_texture_from_pixels(const bl_pixels *p, GLenum wrap)
+/* A mipmapped, linearly filtered 2D texture of the given texels. */
+static GLuint texture_2d(int width, int height, const void *texels, GLenum format, GLenum source, GLenum type,
+                         GLenum wrap)
 {
     GLuint tex;
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_2D, tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, p->width, p->height, 0, GL_RGBA, GL_UNSIGNED_BYTE, p->rgba);
+    glTexImage2D(GL_TEXTURE_2D, 0, (GLint)format, width, height, 0, source, type, texels);
     glGenerateMipmap(GL_TEXTURE_2D);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -54,24 +56,14 @@ GLuint bl_texture_from_pixels(const bl_pixels *p, GLenum wrap)
     return tex;
 }
 
-static GLuint texture_2d(int width, int height, const float *values, GLenum format, GLenum source, GLenum wrap)
+GLuint bl_texture_from_pixels(const bl_pixels *p, GLenum wrap)
 {
-    GLuint tex;
-    glGenTextures(1, &tex);
-    glBindTexture(GL_TEXTURE_2D, tex);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, (GLint)format, width, height, 0, source, GL_FLOAT, values);
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, (GLint)wrap);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, (GLint)wrap);
-    return tex;
+    return texture_2d(p->width, p->height, p->rgba, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, wrap);
 }
 
 GLuint bl_texture_gray(int width, int height, const float *values, GLenum format, GLenum wrap)
 {
-    GLuint tex = texture_2d(width, height, values, format, GL_RED, wrap);
+    GLuint tex = texture_2d(width, height, values, format, GL_RED, GL_FLOAT, wrap);
     const GLint swizzle[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
     glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
     return tex;
@@ -79,7 +71,7 @@ GLuint bl_texture_gray(int width, int height, const float *values, GLenum format
 
 GLuint bl_texture_rgba_floats(int width, int height, const float *values, GLenum format, GLenum wrap)
 {
-    return texture_2d(width, height, values, format, GL_RGBA, wrap);
+    return texture_2d(width, height, values, format, GL_RGBA, GL_FLOAT, wrap);
 }
 
 GLuint bl_texture_array_gray(int width, int height, int layers, const float *values, GLenum format)
