@@ -151,10 +151,8 @@ static void draw_pass(int pass, const bl_frame *f)
     const bl_room *room = &state.room;
     switch (pass) {
     case PASS_MASK: /* stencil 1 where the floor is, 2 where the wall mirror is; nothing visible */
-        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-        glDepthMask(GL_FALSE);
         bl_lit_begin(&state.lit, (float *)f->camera->view_projection, f->light);
-        mirror_stencil_mark(1);
+        mirror_stencil_mark_aperture(1);
         bl_lit_draw(&state.lit, &room->mesh[BL_ROOM_FLOOR], room->texture[BL_ROOM_FLOOR], NULL, NULL, 1.0f);
         mirror_stencil_mark(2);
         bl_lit_draw(&state.lit, &room->mesh[BL_ROOM_OPENING], state.glass, NULL, NULL, 1.0f);
@@ -166,8 +164,7 @@ static void draw_pass(int pass, const bl_frame *f)
         draw_reflection(WALL_MIRROR, f);
         break;
     case PASS_MIRRORS: /* the mirrors' own surfaces, so the planes look lit; alpha kept opaque */
-        glEnable(GL_BLEND);
-        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+        mirror_begin_surfaces();
         bl_lit_begin(&state.lit, (float *)f->camera->view_projection, f->light);
         bl_lit_draw(&state.lit, &room->mesh[BL_ROOM_FLOOR], room->texture[BL_ROOM_FLOOR], NULL, NULL, 0.6f);
         bl_lit_draw(&state.lit, &room->mesh[BL_ROOM_OPENING], state.glass, NULL, NULL, 0.2f);

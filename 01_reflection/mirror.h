@@ -41,5 +41,13 @@ void mirror_end_reversed_winding(void);
 /* The textbook alternative: the mirror's aperture in the stencil buffer. */
 void mirror_stencil_mark(int ref);  /* draws that follow write ref where they pass the depth test */
 void mirror_stencil_only(int ref);  /* draws that follow land only where the stencil holds ref */
+/* Marking alone: draws that follow write ref where they pass the depth test, and neither colour nor
+ * depth; end restores both writes. */
+void mirror_stencil_mark_aperture(int ref);
+void mirror_stencil_end_aperture(void);
+
+/* The mirrors' own surfaces over their reflections: blended by their alpha (the glass's sheen, the
+ * floor's polish), the frame's alpha kept as it is. */
+void mirror_begin_surfaces(void);
 
 #endif

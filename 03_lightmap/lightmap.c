@@ -141,17 +141,22 @@ static float perimeter(float si, float ti)
     return -1;
 }
 
-static bool outline_surface(int k, const bl_mesh_data *const *base, int count, bl_mesh_data *out)
+/* Where (s, t) lies on the border of the rectangle r = (s0, s1, t0, t1), as perimeter() does for
+ * the unit square; -1 off it. */
+static float rect_perimeter(float si, float ti, const float r[4])
+{
+    const float e = 1e-4f, u = (si - r[0]) / (r[1] - r[0]), v = (ti - r[2]) / (r[3] - r[2]);
+    return u < -e || u > 1 + e || v < -e || v > 1 + e ? -1 : perimeter(u, v);
+}
+
+/* The border points of surface k's base vertices, sorted counter-clockwise and unique: on the unit
+ * square's border (hole NULL), or on the hole's. */
+static int border_points(int k, const bl_mesh_data *const *base, int count, const float *hole, border_point *pts)
 {
     lightmap_surface s;
     lightmap_room_surface(k, &s);
-    int n = 0, capacity = 0;
-    for (int m = 0; m < count; m++)
-        capacity += base[m]->vertex_count;
-    border_point *pts = malloc((size_t)(capacity ? capacity : 1) * sizeof *pts);
-    if (!pts)
-        return false;
     float uu = glm_vec3_norm2(s.u), vv = glm_vec3_norm2(s.v);
+    int n = 0;
     for (int m = 0; m < count; m++)
         for (int i = 0; i < base[m]->vertex_count; i++) {
             const bl_vertex *v = &base[m]->vertices[i];
@@ -159,7 +164,8 @@ static bool outline_surface(int k, const bl_mesh_data *const *base, int count, b
                 continue;
             vec3 d;
             glm_vec3_sub((float *)v->position, s.origin, d);
-            float along = perimeter(glm_vec3_dot(d, s.u) / uu, glm_vec3_dot(d, s.v) / vv);
+            float si = glm_vec3_dot(d, s.u) / uu, ti = glm_vec3_dot(d, s.v) / vv;
+            float along = hole ? rect_perimeter(si, ti, hole) : perimeter(si, ti);
             if (along >= 0) {
                 pts[n].along = along >= 4 - 1e-4f ? 0 : along;
                 glm_vec3_copy((float *)v->position, pts[n++].position);
@@ -170,20 +176,97 @@ static bool outline_surface(int k, const bl_mesh_data *const *base, int count, b
     for (int i = 0; i < n; i++)
         if (unique == 0 || pts[i].along - pts[unique - 1].along > 1e-5f)
             pts[unique++] = pts[i];
+    return unique;
+}
+
+static void set_vertex(bl_vertex *v, const float position[3], const lightmap_surface *s)
+{
+    glm_vec3_copy((float *)position, v->position);
+    glm_vec3_copy((float *)s->normal, v->normal);
+    glm_vec4_copy((vec4){1, 1, 1, 1}, v->color);
+}
+
+/* The points of one side (k = 0 bottom, 1 right, 2 top, 3 left) of a sorted border, both corners
+ * included: the indices into pts, the side's first corner again at the end for the last side. */
+static int side_chain(const border_point *pts, int n, int k, int *chain)
+{
+    int c = 0;
+    for (int i = 0; i < n; i++)
+        if (pts[i].along >= k - 1e-4f && pts[i].along <= k + 1 + 1e-4f)
+            chain[c++] = i;
+    if (k == 3 && n > 0 && pts[0].along < 1e-4f)
+        chain[c++] = 0; /* the corner at 0 is also the end at 4 */
+    return c;
+}
+
+static float side_fraction(const border_point *p, int k) { return p->along < 1e-4f && k == 3 ? 1.0f : p->along - (float)k; }
+
+/* The ring between the outer border and a rectangular hole: on each side the strip between the two
+ * parallel chains, zipped (a convex region, so any such triangulation is valid), counter-clockwise
+ * in (s, t). */
+static bool ring_mesh(const lightmap_surface *s, const border_point *outer, int no, const border_point *inner, int ni,
+                      bl_mesh_data *out)
+{
+    int *a = malloc((size_t)(no + 1) * sizeof *a), *b = malloc((size_t)(ni + 1) * sizeof *b);
+    bl_mesh_data ring = {.vertices = calloc((size_t)(no + ni + 8), sizeof(bl_vertex)),
+                         .indices = malloc((size_t)(no + ni + 8) * 3 * sizeof(uint32_t))};
+    bool ok = a && b && ring.vertices && ring.indices;
+    for (int i = 0; ok && i < no; i++)
+        set_vertex(&ring.vertices[i], outer[i].position, s);
+    for (int i = 0; ok && i < ni; i++)
+        set_vertex(&ring.vertices[no + i], inner[i].position, s);
+    ring.vertex_count = no + ni;
+    for (int k = 0; ok && k < 4; k++) {
+        int na = side_chain(outer, no, k, a), nb = side_chain(inner, ni, k, b), i = 0, j = 0;
+        while (ok && (i + 1 < na || j + 1 < nb)) {
+            uint32_t *t = ring.indices + ring.index_count;
+            bool outer_next = j + 1 >= nb ||
+                              (i + 1 < na && side_fraction(&outer[a[i + 1]], k) <= side_fraction(&inner[b[j + 1]], k));
+            t[0] = (uint32_t)a[i];
+            t[1] = outer_next ? (uint32_t)a[i + 1] : (uint32_t)(no + b[j + 1]);
+            t[2] = (uint32_t)(no + b[j]);
+            outer_next ? i++ : j++;
+            ring.index_count += 3;
+            ok = ring.index_count + 3 <= (no + ni + 8) * 3;
+        }
+    }
+    ok = ok && bl_mesh_append(out, &ring);
+    bl_mesh_data_free(&ring);
+    free(a), free(b);
+    return ok;
+}
+
+/* Surface k's outline: a fan from its centre to its border points, or, around a hole (s0, s1, t0,
+ * t1 in the surface's frame, or NULL), the ring between its border and the hole's. */
+static bool outline_surface(int k, const bl_mesh_data *const *base, int count, const float *hole, bl_mesh_data *out)
+{
+    lightmap_surface s;
+    lightmap_room_surface(k, &s);
+    int capacity = 0;
+    for (int m = 0; m < count; m++)
+        capacity += base[m]->vertex_count;
+    border_point *pts = malloc((size_t)(capacity ? capacity : 1) * sizeof *pts);
+    border_point *inner = hole ? malloc((size_t)(capacity ? capacity : 1) * sizeof *inner) : NULL;
+    if (!pts || (hole && !inner)) {
+        free(pts), free(inner);
+        return false;
+    }
+    int unique = border_points(k, base, count, NULL, pts);
+    int holes = hole ? border_points(k, base, count, hole, inner) : 0;
     bool ok = true;
-    if (unique >= 3) {
+    if (unique >= 3 && holes >= 4) {
+        ok = ring_mesh(&s, pts, unique, inner, holes, out);
+    } else if (unique >= 3) {
         bl_mesh_data fan = {.vertices = calloc((size_t)unique + 1, sizeof(bl_vertex)),
                             .indices = malloc((size_t)unique * 3 * sizeof(uint32_t)),
                             .vertex_count = unique + 1, .index_count = unique * 3};
         ok = fan.vertices && fan.indices;
         if (ok) {
-            lightmap_surface_point(&s, 0.5f, 0.5f, fan.vertices[0].position);
+            float centre[3];
+            lightmap_surface_point(&s, 0.5f, 0.5f, centre);
+            set_vertex(&fan.vertices[0], centre, &s);
             for (int i = 0; i < unique; i++)
-                glm_vec3_copy(pts[i].position, fan.vertices[i + 1].position);
-            for (int i = 0; i <= unique; i++) {
-                glm_vec3_copy(s.normal, fan.vertices[i].normal);
-                glm_vec4_copy((vec4){1, 1, 1, 1}, fan.vertices[i].color);
-            }
+                set_vertex(&fan.vertices[i + 1], pts[i].position, &s);
             for (int i = 0; i < unique; i++) { /* (s, t) counter-clockwise: front faces the room */
                 fan.indices[3 * i] = 0;
                 fan.indices[3 * i + 1] = (uint32_t)(1 + i);
@@ -193,7 +276,7 @@ static bool outline_surface(int k, const bl_mesh_data *const *base, int count, b
         }
         bl_mesh_data_free(&fan);
     }
-    free(pts);
+    free(pts), free(inner);
     return ok;
 }
 
@@ -214,15 +297,20 @@ bl_mesh_data lightmap_quads_mesh(void)
     return all;
 }
 
-bl_mesh_data lightmap_outline_mesh(const bl_mesh_data *const *base, int count)
+static bl_mesh_data outline_mesh(const bl_mesh_data *const *base, int count, int hole_surface, const float *hole)
 {
     bl_mesh_data all = {0};
     for (int k = 0; k < LIGHTMAP_SURFACES; k++)
-        if (!outline_surface(k, base, count, &all)) {
+        if (!outline_surface(k, base, count, k == hole_surface ? hole : NULL, &all)) {
             bl_mesh_data_free(&all);
             break;
         }
     return all;
+}
+
+bl_mesh_data lightmap_outline_mesh(const bl_mesh_data *const *base, int count)
+{
+    return outline_mesh(base, count, -1, NULL);
 }
 
 void lightmap_set_surfaces(GLuint program)
@@ -267,6 +355,25 @@ bl_mesh_data lightmap_room_outline(const bl_room *room, unsigned parts)
     for (int i = 0; i < ROOM_SURFACE_PARTS; i++)
         if (parts & (1u << room_surface_parts[i]))
             base[n++] = &room->data[room_surface_parts[i]];
+    /* The back wall without its opening (a mirror there, in 99): its light map leaves the hole. */
+    unsigned wall = 1u << BL_ROOM_BACK_WALL, opening = 1u << BL_ROOM_OPENING;
+    if ((parts & wall) && !(parts & opening) && !room->config.no_back_wall) {
+        lightmap_surface s;
+        lightmap_room_surface(LIGHTMAP_WALL_BACK, &s);
+        const float *o = room->config.opening, z = -BL_ROOM_HALF_WIDTH;
+        float corners[2][3] = {{o[0], o[2], z}, {o[1], o[3], z}}, hole[4];
+        float uu = glm_vec3_norm2(s.u), vv = glm_vec3_norm2(s.v);
+        for (int c = 0; c < 2; c++) {
+            vec3 d;
+            glm_vec3_sub(corners[c], s.origin, d);
+            hole[c] = glm_vec3_dot(d, s.u) / uu, hole[2 + c] = glm_vec3_dot(d, s.v) / vv;
+        }
+        if (hole[0] > hole[1]) /* the frame's u may run against x */
+            glm_swapf(&hole[0], &hole[1]);
+        if (hole[2] > hole[3])
+            glm_swapf(&hole[2], &hole[3]);
+        return outline_mesh(base, n, LIGHTMAP_WALL_BACK, hole);
+    }
     return lightmap_outline_mesh(base, n);
 }
 

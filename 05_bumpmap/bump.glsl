@@ -4,6 +4,8 @@
 // u_gpu: the emboss shift computed here (emboss_gpu) instead of arriving from the CPU.
 // MODE is defined when the program is built, one program per mode: a constant lets the compiler
 // drop the other modes' work, which a uniform would not (llvmpipe runs the whole shader).
+// SURFACE_TEXTURE_3D (defined or not): the surface's texture T is 06's 3D texture of slices at
+// (s, t, r), r = dot(u_plane.xyz, position) + u_plane.w per fragment, instead of a 2D texture.
 const int u_mode = MODE;
 uniform mat4 u_view_projection;
 uniform bool u_gpu;
@@ -12,7 +14,12 @@ uniform float u_bump_scale;
 uniform float u_texel;       // one texel in texture coordinates
 uniform float u_shift_texels;
 uniform sampler2D u_heights;
+#ifdef SURFACE_TEXTURE_3D
+uniform sampler3D u_texture;
+uniform vec4 u_plane;
+#else
 uniform sampler2D u_texture;
+#endif
 uniform sampler2D u_normals;
 
 #ifdef VERTEX_SHADER
@@ -96,9 +103,18 @@ float diffuse(vec3 n)
     return big > 0.0 ? max(dot(n, normalize(l / big)), 0.0) : 0.0;
 }
 
+vec3 surface_texture()
+{
+#ifdef SURFACE_TEXTURE_3D
+    return texture(u_texture, vec3(v_texcoord, dot(u_plane.xyz, v_world) + u_plane.w)).rgb;
+#else
+    return texture(u_texture, v_texcoord).rgb;
+#endif
+}
+
 void main()
 {
-    vec3 texel = texture(u_texture, v_texcoord).rgb;
+    vec3 texel = surface_texture();
     vec3 c;
     if (u_mode == 0) {
         c = vec3(v_lz);

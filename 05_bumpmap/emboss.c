@@ -3,7 +3,11 @@
 #include <cglm/cglm.h>
 #include <math.h>
 #include <stdlib.h>
+#include <stdio.h>
 #include <string.h>
+
+#include "shader.h"
+#include "bump_shaders.h"
 
 float emboss_wind_down(float lz)
 {
@@ -125,8 +129,12 @@ void emboss_surface_cleanup(emboss_surface *s)
 
 void emboss_begin_pass(emboss_pass pass)
 {
-    if (pass == EMBOSS_LZ)
-        return; /* the frame's defaults: replace, depth LESS with writes */
+    if (pass == EMBOSS_LZ) { /* replace, and the depth the other three test against */
+        glDisable(GL_BLEND);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        return;
+    }
     glDepthFunc(GL_LEQUAL); /* the same triangles again, through the same program */
     glDepthMask(GL_FALSE);
     glEnable(GL_BLEND);
@@ -146,4 +154,61 @@ void emboss_end_pass(void)
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
+}
+
+emboss_draw_mode emboss_pass_mode(emboss_pass pass)
+{
+    switch (pass) {
+    case EMBOSS_LZ: return EMBOSS_DRAW_LZ;
+    case EMBOSS_BUMP: return EMBOSS_DRAW_HEIGHT;
+    case EMBOSS_BUMP_SHIFTED: return EMBOSS_DRAW_HEIGHT_SHIFTED;
+    case EMBOSS_TEXTURE: break;
+    }
+    return EMBOSS_DRAW_TEXTURE;
+}
+
+bool emboss_programs_init(emboss_programs *p, bool volume)
+{
+    *p = (emboss_programs){.volume = volume};
+    for (int mode = 0; mode < EMBOSS_DRAW_MODES; mode++) {
+        char defines[64];
+        snprintf(defines, sizeof defines, "#define MODE %d\n%s", mode, volume ? "#define SURFACE_TEXTURE_3D\n" : "");
+        if (!(p->program[mode] = bl_program("05_bumpmap/bump.glsl", shader_bump, defines)))
+            return false;
+    }
+    return true;
+}
+
+void emboss_programs_cleanup(emboss_programs *p)
+{
+    for (int mode = 0; mode < EMBOSS_DRAW_MODES; mode++)
+        if (p->program[mode])
+            glDeleteProgram(p->program[mode]);
+    *p = (emboss_programs){0};
+}
+
+void emboss_use(const emboss_programs *p, emboss_draw_mode mode, const emboss_view *v, GLuint texture,
+                GLuint heights, GLuint normals)
+{
+    static const float no_plane[4] = {0, 0, 0, 0};
+    GLuint program = p->program[mode];
+    glUseProgram(program);
+    bl_uniform_mat4(program, "u_view_projection", v->view_projection);
+    bl_uniform_int(program, "u_gpu", v->gpu);
+    bl_uniform_vec3(program, "u_light", v->light);
+    bl_uniform_float(program, "u_bump_scale", v->bump_scale);
+    bl_uniform_float(program, "u_texel", v->texel);
+    bl_uniform_float(program, "u_shift_texels", v->shift_texels);
+    if (p->volume)
+        bl_uniform_vec4(program, "u_plane", v->plane ? v->plane : no_plane);
+    bl_uniform_int(program, "u_texture", 0);
+    bl_uniform_int(program, "u_heights", 1);
+    bl_uniform_int(program, "u_normals", 2);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, heights);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, normals);
+    glActiveTexture(GL_TEXTURE0);
+    if (texture)
+        glBindTexture(p->volume ? GL_TEXTURE_3D : GL_TEXTURE_2D, texture);
 }

@@ -52,10 +52,44 @@ void emboss_surface_update(emboss_surface *s, const float light[3], float texel,
 void emboss_surface_cleanup(emboss_surface *s);
 
 typedef enum { EMBOSS_LZ, EMBOSS_BUMP, EMBOSS_BUMP_SHIFTED, EMBOSS_TEXTURE } emboss_pass;
-/* The blend and depth of each pass: replace with depth writes; add (one, one); reverse subtract
- * (one, one); the doubling modulate (dst_color, src_color). The last three test LEQUAL against
- * the first's depth, without writing it. */
+/* The blend and depth of each pass, all of it set here: replace, depth LESS with writes; add
+ * (one, one); reverse subtract (one, one); the doubling modulate (dst_color, src_color). The last
+ * three test LEQUAL against the first's depth, without writing it. Alpha stays the first's 1. */
 void emboss_begin_pass(emboss_pass pass);
 void emboss_end_pass(void);
+
+/* The programs of bump.glsl, one per mode. */
+typedef enum {
+    EMBOSS_DRAW_LZ,           /* Lz as the vertex colour (from the CPU, or computed with u_gpu) */
+    EMBOSS_DRAW_HEIGHT,       /* k h(s, t) */
+    EMBOSS_DRAW_HEIGHT_SHIFTED, /* k h at the shifted coordinates */
+    EMBOSS_DRAW_TEXTURE,      /* T */
+    EMBOSS_DRAW_NORMALMAP,    /* 2 T max(0, L.N') from a normal map, per pixel */
+    EMBOSS_DRAW_BLINN,        /* 2 T max(0, L.N') from the float heights, renormalised: the reference */
+    EMBOSS_DRAW_MODES
+} emboss_draw_mode;
+/* What each emboss pass draws with. */
+emboss_draw_mode emboss_pass_mode(emboss_pass pass);
+
+typedef struct emboss_programs {
+    GLuint program[EMBOSS_DRAW_MODES];
+    bool volume; /* T is a 3D texture of slices (06) */
+} emboss_programs;
+/* volume: T is 06's 3D texture at (s, t, r), r from the texgen plane per fragment. */
+bool emboss_programs_init(emboss_programs *p, bool volume);
+void emboss_programs_cleanup(emboss_programs *p);
+
+typedef struct emboss_view {
+    const float *view_projection; /* 16 */
+    const float *light;           /* 3: the light's position */
+    const float *plane;           /* 4: the texgen plane, for a 3D T */
+    float bump_scale;             /* k */
+    float texel, shift_texels;    /* one texel of the height map; the shift at grazing light, in texels */
+    bool gpu;                     /* Lz and the shift computed in the vertex shader */
+} emboss_view;
+/* Binds mode's program with every uniform set: T on unit 0 (bind it, or pass it here), the heights
+ * on unit 1, the normal map on unit 2. */
+void emboss_use(const emboss_programs *p, emboss_draw_mode mode, const emboss_view *v, GLuint texture,
+                GLuint heights, GLuint normals);
 
 #endif

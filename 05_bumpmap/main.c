@@ -17,9 +17,7 @@
 
 #include "app.h"
 #include "emboss.h"
-#include "shader.h"
 #include "texture.h"
-#include "bump_shaders.h"
 
 enum { PASS_LZ, PASS_BUMP, PASS_BUMP_SHIFTED, PASS_TEXTURE, PASS_PER_PIXEL };
 enum { METHOD_EMBOSS, METHOD_EMBOSS_FLOAT, METHOD_EMBOSS_GPU, METHOD_NORMALMAP, METHOD_REFERENCE };
@@ -51,7 +49,8 @@ static struct {
     float bump_scale, shift_texels, elevation;
     int tile_texcoords; /* --tile-texcoords: a degenerate tangent frame on purpose */
     emboss_surface surface[OBJECTS];
-    GLuint program[6], heights8, heights_float, normals, textures[OBJECTS]; /* a program per mode of bump.glsl */
+    emboss_programs programs;
+    GLuint heights8, heights_float, normals, textures[OBJECTS];
     float light[3];
 } state = {.bump_scale = 0.4f, .shift_texels = 1.0f, .elevation = 35.0f};
 
@@ -76,12 +75,7 @@ static void fill_logo(bl_pixels *p) { bl_fill_stripes(p, 4, (float[]){0.85f, 0.2
 static bool init(const bl_frame *f)
 {
     (void)f;
-    bool built = true;
-    for (int mode = 0; mode < 6; mode++) {
-        char define[32];
-        snprintf(define, sizeof define, "#define MODE %d\n", mode);
-        built = built && (state.program[mode] = bl_program("05_bumpmap/bump.glsl", shader_bump, define));
-    }
+    bool built = emboss_programs_init(&state.programs, false);
     float *heights = emboss_heights(HEIGHT_SIZE);
     float *normals = malloc(sizeof(float) * 4 * HEIGHT_SIZE * HEIGHT_SIZE);
     if (!built || !heights || !normals) {
@@ -140,40 +134,44 @@ static void update(const bl_frame *f)
             emboss_surface_update(&state.surface[i], state.light, 1.0f / HEIGHT_SIZE, state.shift_texels);
 }
 
-static void use_program(int mode, const bl_frame *f)
+/* The emboss passes in order: what each draws, through which program, with which blend (set by
+ * emboss_begin_pass, all of it). Lz and the shifted coordinates come from the CPU's per-frame copy of
+ * each mesh (emboss_gpu computes both in the vertex shader and draws the mesh as built). */
+static const struct {
+    emboss_pass step;
+    bool per_frame_copy;
+} emboss_passes[] = {
+    [PASS_LZ] = {EMBOSS_LZ, true},
+    [PASS_BUMP] = {EMBOSS_BUMP, false},
+    [PASS_BUMP_SHIFTED] = {EMBOSS_BUMP_SHIFTED, true},
+    [PASS_TEXTURE] = {EMBOSS_TEXTURE, false},
+};
+
+static void draw_objects(emboss_draw_mode mode, const bl_frame *f, bool per_frame_copy)
 {
-    GLuint p = state.program[mode];
-    glUseProgram(p);
-    bl_uniform_mat4(p, "u_view_projection", (float *)f->camera->view_projection);
-    bl_uniform_int(p, "u_gpu", f->method == METHOD_EMBOSS_GPU);
-    bl_uniform_vec3(p, "u_light", state.light);
-    bl_uniform_float(p, "u_bump_scale", state.bump_scale);
-    bl_uniform_float(p, "u_texel", 1.0f / HEIGHT_SIZE);
-    bl_uniform_float(p, "u_shift_texels", state.shift_texels);
-    bl_uniform_int(p, "u_texture", 0);
-    bl_uniform_int(p, "u_heights", 1);
-    bl_uniform_int(p, "u_normals", 2);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, f->method == METHOD_REFERENCE ? state.heights_float : state.heights8);
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, state.normals);
-    glActiveTexture(GL_TEXTURE0);
+    const emboss_view view = {.view_projection = (float *)f->camera->view_projection, .light = state.light,
+                              .bump_scale = state.bump_scale, .texel = 1.0f / HEIGHT_SIZE,
+                              .shift_texels = state.shift_texels, .gpu = f->method == METHOD_EMBOSS_GPU};
+    GLuint heights = f->method == METHOD_REFERENCE ? state.heights_float : state.heights8;
+    for (int i = 0; i < OBJECTS; i++) {
+        emboss_use(&state.programs, mode, &view, state.surface[i].texture, heights, state.normals);
+        bl_mesh_draw(per_frame_copy ? &state.surface[i].shifted : &state.surface[i].mesh);
+    }
 }
 
 static void draw_pass(int pass, const bl_frame *f)
 {
-    /* The CPU's Lz and shifted coordinates live in the per-frame copy; emboss_gpu needs none. */
-    bool cpu = f->method == METHOD_EMBOSS || f->method == METHOD_EMBOSS_FLOAT;
-    bool from_copy = cpu && (pass == PASS_LZ || pass == PASS_BUMP_SHIFTED);
-    use_program(pass == PASS_PER_PIXEL ? (f->method == METHOD_REFERENCE ? 5 : 4) : pass, f);
-    if (pass != PASS_PER_PIXEL)
-        emboss_begin_pass((emboss_pass)pass);
-    for (int i = 0; i < OBJECTS; i++) {
-        glBindTexture(GL_TEXTURE_2D, state.surface[i].texture);
-        bl_mesh_draw(from_copy ? &state.surface[i].shifted : &state.surface[i].mesh);
+    if (pass == PASS_PER_PIXEL) { /* one pass: replace, depth LESS with writes */
+        glDisable(GL_BLEND);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        draw_objects(f->method == METHOD_REFERENCE ? EMBOSS_DRAW_BLINN : EMBOSS_DRAW_NORMALMAP, f, false);
+        return;
     }
-    if (pass != PASS_PER_PIXEL)
-        emboss_end_pass();
+    bool cpu = f->method == METHOD_EMBOSS || f->method == METHOD_EMBOSS_FLOAT;
+    emboss_begin_pass(emboss_passes[pass].step);
+    draw_objects(emboss_pass_mode(emboss_passes[pass].step), f, cpu && emboss_passes[pass].per_frame_copy);
+    emboss_end_pass();
 }
 
 static void cleanup(void)
@@ -182,9 +180,7 @@ static void cleanup(void)
         emboss_surface_cleanup(&state.surface[i]);
     GLuint t[] = {state.heights8, state.heights_float, state.normals, state.textures[0], state.textures[1], state.textures[2]};
     glDeleteTextures(6, t);
-    for (int mode = 0; mode < 6; mode++)
-        if (state.program[mode])
-            glDeleteProgram(state.program[mode]);
+    emboss_programs_cleanup(&state.programs);
 }
 
 int main(int argc, char **argv)

@@ -16,9 +16,7 @@
 #include "files.h"
 #include "image.h"
 #include "mesh.h"
-#include "shader.h"
 #include "texgen.h"
-#include "texture3d_shaders.h"
 
 enum { PASS_TEXTURE3D, PASS_SLICE_1, PASS_SLICE_2, PASS_SLICE_3, PASS_SLICE_4, PASS_REFERENCE };
 enum { METHOD_TEXTURE3D, METHOD_MULTIPASS_2D, METHOD_REFERENCE };
@@ -49,14 +47,14 @@ static struct {
     float plane[4];       /* --plane: the plane at time 0 */
     float speed;          /* --speed: r per second */
     int n;                /* slices loaded */
-    GLuint program[3], volume8, volume_float, slice[TEXGEN_MAX_SLICES];
+    texgen_programs programs;
+    GLuint volume8, volume_float, slice[TEXGEN_MAX_SLICES];
     bl_mesh logo;
     float shader_plane[4];
 } state = {.plane = {0.2f, 0.6f, 0.0f, 0.0f}, .speed = 0.1f};
 
 static const bl_option options[] = {
-    BL_PATHS("--slices", "A [B C D]", "the slices, 1 to 4 images of one size and channel count (default: the shipped four)",
-             &state.slices, TEXGEN_MAX_SLICES),
+    TEXGEN_SLICES_OPTION(&state.slices),
     BL_CHOICE("--wrap", "repeat|clamp", "along r: repeat loops the cycle, clamp holds the end slices", &state.wrap, wraps),
     BL_FLOATS("--plane", "A,B,C,D", "the texgen plane at time 0 (default 0.2,0.6,0,0)", state.plane, 4, -1e6, 1e6),
     BL_FLOAT("--speed", "S", "how fast the plane's offset runs, in r per second (default 0.1)", &state.speed, -100, 100),
@@ -68,8 +66,9 @@ static bool init(const bl_frame *f)
     (void)f;
     int w, h;
     char err[1024];
-    float *volume = texgen_load_slices(&state.slices, &w, &h, &state.n, err, sizeof err);
-    if (!volume) {
+    float *volume = texgen_load_slices(state.slices.path, state.slices.count, &w, &h, &state.n, err, sizeof err);
+    if (!volume || !texgen_check_size(w, h, state.n, err, sizeof err)) {
+        free(volume);
         bl_error("%s", err);
         return false;
     }
@@ -79,12 +78,8 @@ static bool init(const bl_frame *f)
     for (int k = 0; k < state.n; k++)
         state.slice[k] = texgen_texture_slice(volume, w, h, k);
     free(volume);
-    for (int mode = 0; mode < 3; mode++) {
-        char define[32];
-        snprintf(define, sizeof define, "#define MODE %d\n", mode);
-        if (!(state.program[mode] = bl_program("06_texture3d/texture3d.glsl", shader_texture3d, define)))
-            return false;
-    }
+    if (!texgen_programs_init(&state.programs))
+        return false;
     bl_mesh_data logo = bl_mesh_torus_knot(2, 3, 0.75f, 0.2f, 240, 20);
     for (int i = 0; i < logo.vertex_count; i++) /* the slices repeat twelve times along the knot */
         logo.vertices[i].texcoord[0] *= 12;
@@ -104,24 +99,16 @@ static void update(const bl_frame *f)
 
 static void draw_pass(int pass, const bl_frame *f)
 {
-    int mode = pass == PASS_TEXTURE3D ? 0 : pass == PASS_REFERENCE ? 2 : 1, k = pass - PASS_SLICE_1;
-    if (mode == 1 && k >= state.n)
+    texgen_draw_mode mode = pass == PASS_TEXTURE3D ? TEXGEN_DRAW_3D : pass == PASS_REFERENCE ? TEXGEN_DRAW_REFERENCE
+                                                                                              : TEXGEN_DRAW_SLICE;
+    int k = pass - PASS_SLICE_1;
+    if (mode == TEXGEN_DRAW_SLICE && k >= state.n)
         return; /* fewer slices than passes */
-    GLuint p = state.program[mode];
-    glUseProgram(p);
-    bl_uniform_mat4(p, "u_view_projection", (float *)f->camera->view_projection);
-    bl_uniform_vec4(p, "u_plane", state.shader_plane);
-    bl_uniform_int(p, "u_slice", k);
-    bl_uniform_int(p, "u_slices", state.n);
-    bl_uniform_int(p, "u_repeat", state.wrap == 0);
-    bl_uniform_int(p, "u_shaded", 1);
-    bl_uniform_int(p, "u_volume", 0);
-    bl_uniform_int(p, "u_slice_texture", 1);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_3D, mode == 2 ? state.volume_float : state.volume8);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, mode == 1 ? state.slice[k] : 0);
-    if (mode == 1 && k > 0) { /* every slice after the first adds onto the same pixels */
+    const texgen_view view = {.view_projection = (float *)f->camera->view_projection, .plane = state.shader_plane,
+                              .slice = k, .slices = state.n, .repeat = state.wrap == 0, .shaded = true};
+    texgen_use(&state.programs, mode, &view, mode == TEXGEN_DRAW_REFERENCE ? state.volume_float : state.volume8,
+               mode == TEXGEN_DRAW_SLICE ? state.slice[k] : 0);
+    if (mode == TEXGEN_DRAW_SLICE && k > 0) { /* every slice after the first adds onto the same pixels */
         glEnable(GL_BLEND);
         glBlendFunc(GL_ONE, GL_ONE);
         glDepthFunc(GL_LEQUAL);
@@ -133,9 +120,7 @@ static void draw_pass(int pass, const bl_frame *f)
 static void cleanup(void)
 {
     bl_mesh_destroy(&state.logo);
-    for (int mode = 0; mode < 3; mode++)
-        if (state.program[mode])
-            glDeleteProgram(state.program[mode]);
+    texgen_programs_cleanup(&state.programs);
     glDeleteTextures(TEXGEN_MAX_SLICES, state.slice);
     glDeleteTextures(1, &state.volume8);
     glDeleteTextures(1, &state.volume_float);

@@ -1,7 +1,8 @@
 #include "texgen.h"
 
-#include "app.h"
 #include "files.h"
+#include "shader.h"
+#include "texture3d_shaders.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -93,14 +94,15 @@ float *texgen_rgba_volume(const bl_image *slices, int n)
     return v;
 }
 
-float *texgen_load_slices(const bl_paths *paths, int *width, int *height, int *count, char *err, size_t errlen)
+float *texgen_load_slices(const char *const *paths, int count, int *width, int *height, int *slices, char *err,
+                          size_t errlen)
 {
     char shipped[TEXGEN_MAX_SLICES][4096];
     const char *names[TEXGEN_MAX_SLICES];
-    int n = paths ? paths->count : 0;
+    int n = count < TEXGEN_MAX_SLICES ? count : TEXGEN_MAX_SLICES;
     for (int i = 0; i < (n ? n : TEXGEN_MAX_SLICES); i++) {
         if (n) {
-            names[i] = paths->path[i];
+            names[i] = paths[i];
         } else {
             char rel[64];
             snprintf(rel, sizeof rel, "share/06_texture3d/slice_%d.png", i + 1);
@@ -115,7 +117,7 @@ float *texgen_load_slices(const bl_paths *paths, int *width, int *height, int *c
         ok = bl_image_read(names[i], &images[i], err, errlen);
     if (ok && (ok = texgen_check_slices(images, n, names, err, errlen)) && !(volume = texgen_rgba_volume(images, n)))
         snprintf(err, errlen, "out of memory for the slices");
-    *width = images[0].width, *height = images[0].height, *count = n;
+    *width = images[0].width, *height = images[0].height, *slices = n;
     for (int i = 0; i < n; i++)
         bl_image_free(&images[i]);
     return volume;
@@ -149,4 +151,58 @@ GLuint texgen_texture_slice(const float *volume, int width, int height, int k)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     return tex;
+}
+
+bool texgen_check_size(int width, int height, int depth, char *err, size_t errlen)
+{
+    GLint max = 0;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max);
+    if (width <= max && height <= max && depth <= max)
+        return true;
+    snprintf(err, errlen, "slices of %dx%d are larger than this GL's 3D textures (GL_MAX_3D_TEXTURE_SIZE %d)", width,
+             height, (int)max);
+    return false;
+}
+
+bool texgen_programs_init(texgen_programs *p)
+{
+    *p = (texgen_programs){0};
+    for (int mode = 0; mode < TEXGEN_DRAW_MODES; mode++) {
+        char define[32];
+        snprintf(define, sizeof define, "#define MODE %d\n", mode);
+        if (!(p->program[mode] = bl_program("06_texture3d/texture3d.glsl", shader_texture3d, define)))
+            return false;
+    }
+    return true;
+}
+
+void texgen_programs_cleanup(texgen_programs *p)
+{
+    for (int mode = 0; mode < TEXGEN_DRAW_MODES; mode++)
+        if (p->program[mode])
+            glDeleteProgram(p->program[mode]);
+    *p = (texgen_programs){0};
+}
+
+void texgen_use(const texgen_programs *p, texgen_draw_mode mode, const texgen_view *v, GLuint volume, GLuint slice)
+{
+    static const float identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}, no_clip[4] = {0, 0, 0, 1},
+                       no_light[3] = {0, 0, 0};
+    GLuint program = p->program[mode];
+    glUseProgram(program);
+    bl_uniform_mat4(program, "u_view_projection", v->view_projection);
+    bl_uniform_mat4(program, "u_mirror", v->mirror ? v->mirror : identity);
+    bl_uniform_vec4(program, "u_clip_plane", v->clip_plane ? v->clip_plane : no_clip);
+    bl_uniform_vec4(program, "u_plane", v->plane);
+    bl_uniform_vec3(program, "u_light", v->light ? v->light : no_light);
+    bl_uniform_int(program, "u_slice", v->slice);
+    bl_uniform_int(program, "u_slices", v->slices);
+    bl_uniform_int(program, "u_repeat", v->repeat);
+    bl_uniform_int(program, "u_shaded", v->shaded);
+    bl_uniform_int(program, "u_volume", 0);
+    bl_uniform_int(program, "u_slice_texture", 1);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, slice);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_3D, volume);
 }

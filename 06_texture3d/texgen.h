@@ -37,17 +37,53 @@ bool texgen_check_slices(const bl_image *slices, int n, const char *const *names
  * widened; a missing alpha is 1). NULL when out of memory. */
 float *texgen_rgba_volume(const bl_image *slices, int n);
 
-/* Reads the slices (paths->count of them, or the four shipped ones in <prefix>/share/06_texture3d/
- * when paths is NULL or empty), checks them and returns their RGBA volume; NULL with a one-line
- * reason naming the file. */
-typedef struct bl_paths bl_paths;
-float *texgen_load_slices(const bl_paths *paths, int *width, int *height, int *count, char *err, size_t errlen);
+/* Reads the slices (count of them, or the four shipped ones in <prefix>/share/06_texture3d/ when
+ * count is 0), checks them and returns their RGBA volume; NULL with a one-line reason naming the
+ * file. */
+float *texgen_load_slices(const char *const *paths, int count, int *width, int *height, int *slices, char *err,
+                          size_t errlen);
+/* The --slices option of every sample that shows the slices (06, 99): the same words, the same
+ * checks. value is a bl_paths. */
+#define TEXGEN_SLICES_OPTION(value)                                                                            \
+    BL_PATHS("--slices", "A [B C D]", "the slices, 1 to 4 PNG, EXR or JPEG images of one size and channel count " \
+             "(default: the shipped four)", value, TEXGEN_MAX_SLICES)
 
 /* --- GL --- */
+/* Checks the volume fits this context's 3D textures (GL_MAX_3D_TEXTURE_SIZE); false with a
+ * one-line reason naming the limit. */
+bool texgen_check_size(int width, int height, int depth, char *err, size_t errlen);
 /* A 3D texture of the volume: RGBA8 or RGBA32F, linear, no mipmaps (they would average the slices
  * too), s and t repeating, r repeating or clamped. */
 GLuint texgen_texture_3d(const float *volume, int width, int height, int depth, GLenum format, bool repeat);
 /* Slice k of the volume as a 2D texture (RGBA8, linear, repeating), for the multipass method. */
 GLuint texgen_texture_slice(const float *volume, int width, int height, int k);
+
+/* The programs of texture3d.glsl, one per mode: built once, used by every sample that draws the
+ * slices. */
+typedef enum {
+    TEXGEN_DRAW_3D,        /* the technique: the 3D texture at (s, t, r), r from the plane per vertex */
+    TEXGEN_DRAW_SLICE,     /* one slice of the multipass method, times its per-vertex hat weight */
+    TEXGEN_DRAW_REFERENCE, /* r per fragment (bind a float volume) */
+    TEXGEN_DRAW_LIT,       /* TEXGEN_DRAW_3D times 2 (ambient + diffuse), clamped: a reflected embossed copy */
+    TEXGEN_DRAW_MODES
+} texgen_draw_mode;
+typedef struct texgen_programs {
+    GLuint program[TEXGEN_DRAW_MODES];
+} texgen_programs;
+bool texgen_programs_init(texgen_programs *p);
+void texgen_programs_cleanup(texgen_programs *p);
+
+/* What a draw of the slices needs; NULL pointers mean none (no mirror, no clip plane). */
+typedef struct texgen_view {
+    const float *view_projection; /* 16 */
+    const float *mirror;          /* 16, applied after texgen and lighting (a reflection) */
+    const float *clip_plane;      /* 4: with GL_CLIP_DISTANCE0 enabled, keeps dot(plane, p) >= 0 */
+    const float *plane;           /* 4: the texgen plane, as texgen_shader_plane gives it */
+    const float *light;           /* 3: TEXGEN_DRAW_LIT's light */
+    int slice, slices;            /* TEXGEN_DRAW_SLICE: which, of how many */
+    bool repeat, shaded;          /* r repeats (else clamps); 06's fixed shading */
+} texgen_view;
+/* Binds mode's program with every uniform set, the volume on unit 0 and a slice on unit 1. */
+void texgen_use(const texgen_programs *p, texgen_draw_mode mode, const texgen_view *v, GLuint volume, GLuint slice);
 
 #endif

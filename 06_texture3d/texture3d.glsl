@@ -1,12 +1,18 @@
 // 06_texture3d. MODE (defined when the program is built) 0: the technique, one pass through the 3D
 // texture with r from the texgen plane; 1: one slice of the multipass method, as a 2D texture
-// weighted by the hat of r per vertex; 2: the reference, r per fragment into a float 3D texture.
+// weighted by the hat of r per vertex; 2: the reference, r per fragment into a float 3D texture;
+// 3: mode 0 lit by a point light, min(1, 2 T (a + (1 - a) max(0, L.N))) with the room's ambient a:
+// the emboss's mean without its bumps, for the copies of an embossed object seen in a mirror (99),
+// which mostly show the side the emboss (no ambient term) would leave black.
 const int mode = MODE;
 uniform mat4 u_view_projection;
+uniform mat4 u_mirror;       // applied after texgen and lighting: a reflection keeps r and light
+uniform vec4 u_clip_plane;   // gl_ClipDistance[0], for a reflection clipped at its mirror
 uniform vec4 u_plane;        // r = dot(u_plane.xyz, position) + u_plane.w, object-linear
 uniform int u_slice, u_slices;
 uniform bool u_repeat;
 uniform bool u_shaded;       // a fixed light, so the shape reads (99 uses the texture alone)
+uniform vec3 u_light;        // mode 3's light
 uniform sampler3D u_volume;
 uniform sampler2D u_slice_texture;
 
@@ -19,6 +25,7 @@ out vec2 v_texcoord;
 out vec3 v_object;
 out float v_r;
 out float v_weight;
+out vec3 v_normal;
 
 // texgen_slice_weight() of texgen.c
 float slice_weight(float r, int k, int n, bool repeat)
@@ -42,7 +49,9 @@ void main()
     v_object = a_position;
     v_r = dot(u_plane.xyz, a_position) + u_plane.w;
     v_weight = mode == 1 ? slice_weight(v_r, u_slice, u_slices, u_repeat) : 1.0;
-    gl_Position = u_view_projection * vec4(a_position, 1.0);
+    v_normal = a_normal;
+    gl_ClipDistance[0] = dot(u_clip_plane, vec4(a_position, 1.0));
+    gl_Position = u_view_projection * (u_mirror * vec4(a_position, 1.0));
 }
 #endif
 
@@ -52,10 +61,19 @@ in vec2 v_texcoord;
 in vec3 v_object;
 in float v_r;
 in float v_weight;
+in vec3 v_normal;
 out vec4 frag_color;
 void main()
 {
     vec4 c;
+    if (mode == 3) {
+        vec3 l = u_light - v_object;
+        float lambert = dot(l, l) > 0.0 ? max(dot(normalize(v_normal), normalize(l)), 0.0) : 0.0;
+        const float ambient = 0.35; // bl_lit's
+        c = texture(u_volume, vec3(v_texcoord, v_r));
+        frag_color = vec4(min(vec3(1.0), 2.0 * c.rgb * (ambient + (1.0 - ambient) * lambert)), c.a);
+        return;
+    }
     if (mode == 0)
         c = texture(u_volume, vec3(v_texcoord, v_r));
     else if (mode == 1)

@@ -25,12 +25,12 @@ static struct {
     bl_lit lit;
     bl_camera camera;
     float position[3], yaw, pitch;
-    float keys[5];          /* the keyboard's stand-in for the axes: W/S, A/D, Q/E, R/F */
+    float keys[5];          /* the keyboard's stand-in for the axes: W/S, A/D, Q/E, R/F, T/G */
     char hud[512];
     double started, last_time;       /* for the achieved poll rate */
     unsigned long polls, dropped;
     bool device;
-} state = {.position = {2.6f, 1.6f, 3.2f}, .yaw = -2.3f};
+} state = {.position = {2.6f, 1.6f, 3.2f}, .yaw = -2.3f, .keys = {0, 0, 0, BL_LEVER_REST, BL_LEVER_REST}};
 
 static const bl_option options[] = {
     BL_FLAG("--print-state", "print x, y, twist, levers and buttons each frame", &state.print_state),
@@ -62,8 +62,8 @@ static void update(const bl_frame *f)
     float lever2 = in->connected ? in->lever2 : state.keys[4];
     unsigned buttons = in->connected ? in->buttons : 0;
     if (state.print_state) { /* a line a frame, flushed: scripts read it as it comes */
-        printf("x=%+.4f y=%+.4f twist=%+.4f lever1=%+.4f lever2=%+.4f buttons=0x%04x\n", x, y, twist, lever1, lever2,
-               buttons);
+        printf("x=%+.4f y=%+.4f twist=%+.4f lever1=%+.4f lever2=%+.4f buttons=0x%04x eye=%.4f,%.4f,%.4f\n", x, y,
+               twist, lever1, lever2, buttons, state.camera.eye[0], state.camera.eye[1], state.camera.eye[2]);
         fflush(stdout);
     }
     if (in->active) { /* the achieved poll rate (wall clock), reported at the end */
@@ -79,7 +79,7 @@ static void update(const bl_frame *f)
     float dt = (float)f->dt;
     state.yaw -= (0.9f * x + 0.6f * twist) * dt;
     state.pitch = glm_clamp(state.pitch + 0.6f * y * dt, -0.7f, 0.7f);
-    float speed = 1.2f * (lever1 + 1) * 0.5f;
+    float speed = 1.2f * bl_lever_throttle(lever1); /* lever 1 at rest (pulled back): stopped */
     float dir[3] = {cosf(state.pitch) * cosf(state.yaw), sinf(state.pitch), cosf(state.pitch) * sinf(state.yaw)};
     for (int k = 0; k < 3; k++)
         state.position[k] += speed * dt * dir[k];
@@ -112,8 +112,9 @@ static bool key(int k)
 {
     static const char up[] = "SDERT", down[] = "WAQFG";
     const char *u = strchr(up, k), *d = strchr(down, k);
-    if (k == 'X') {
+    if (k == 'X') { /* centred, both levers back at rest: still */
         memset(state.keys, 0, sizeof state.keys);
+        state.keys[3] = state.keys[4] = BL_LEVER_REST;
         return true;
     }
     if (!u && !d)

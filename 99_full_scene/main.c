@@ -5,17 +5,22 @@
  *   4-6   01's mirrors: the room through the floor and through the wall mirror, then the two mirror
  *         surfaces blended over them; each reflection is masked by depth alone
  *   7     the room itself: walls and ceiling with their bare textures, the frame, pedestal, bowl lit
- *   8     03: the walls' spotlight light maps multiplied in, (dst_color, zero)
+ *   8     03: the walls' spotlight light maps multiplied in, (dst_color, zero); the mirror's
+ *         aperture is a hole in the light-map geometry: a mirror shows its light, it is not lit
  *   9     04: the ceiling's lobes added to the moving lamp's vertex light, multiplied in
  *   10-13 05: the logo embossed (Lz, + height, - shifted height, x 2 texture), the texture being
  *         06's 3D texture of slices with r from the moving texgen plane
  *   14    07: the resized viewport that every pass above drew into, scaled up
  *
- * Why this order: the water's pass clears the depth buffer (02), so it goes first, and the mirrors
- * after it mask themselves against its refraction; everything the light maps and lobes multiply
- * must be drawn (7) before they are (8, 9); the logo comes last because its four passes test
- * LEQUAL against its own first pass. The camera flies a tour (--tour, the default headless), the
- * Flybox or gamepad (--flybox, --gamepad), or follows the mouse. */
+ * Every copy of the logo (in the water, in both mirrors) carries the same slices at the same r, lit
+ * one level simpler: 2 T max(0, L.N), the emboss without its bumps. Why this order: the water's
+ * pass clears the depth buffer (02), so it goes first, and the mirrors after it mask themselves
+ * against its refraction; everything the light maps and lobes multiply must be drawn (7) before
+ * they are (8, 9); the logo comes last because its four passes test LEQUAL against its own first.
+ *
+ * The reference composes each module's reference (01's stencil and clip plane, 02's exact Fresnel
+ * per pixel, 03's and 04's single float pass, 05's Blinn bump with 06's r per fragment, no DVR);
+ * each ref_* method swaps one module alone, which makes the bench's error budget. */
 #include <cglm/cglm.h>
 #include <math.h>
 #include <stdio.h>
@@ -34,13 +39,17 @@
 #include "texgen.h"
 #include "texture.h"
 #include "water.h"
-#include "full_shaders.h"
 
 enum { PASS_WATER_REFLECTION, PASS_WATER, PASS_REFRACTION, PASS_REFLECT_FLOOR, PASS_REFLECT_WALL, PASS_MIRRORS,
        PASS_ROOM, PASS_LIGHTMAP, PASS_LOBES, PASS_LOGO_LZ, PASS_LOGO_BUMP, PASS_LOGO_SHIFTED, PASS_LOGO_TEXTURE,
-       PASS_UPSCALE, PASS_COUNT };
-enum { METHOD_FULL, METHOD_REFERENCE };
+       PASS_LOGO_PER_PIXEL, PASS_UPSCALE, PASS_COUNT };
+enum { METHOD_FULL, METHOD_REFERENCE, METHOD_REF_MIRRORS, METHOD_REF_WATER, METHOD_REF_LIGHTMAP, METHOD_REF_LOBES,
+       METHOD_REF_LOGO, METHOD_REF_DVR, METHOD_COUNT };
+/* The modules a method draws as their reference does. */
+enum { EXACT_MIRRORS = 1, EXACT_WATER = 2, EXACT_LIGHTMAP = 4, EXACT_LOBES = 8, EXACT_LOGO = 16, EXACT_SIZE = 32,
+       EXACT_ALL = 63 };
 enum { FLOOR_MIRROR, WALL_MIRROR };
+#define TOUR_SECONDS 48.0 /* one loop of the tour */
 
 static const bl_pass_info passes[] = {
     [PASS_WATER_REFLECTION] = {"water_reflection", "02: the room from the water's reflected channel"},
@@ -50,23 +59,43 @@ static const bl_pass_info passes[] = {
     [PASS_REFLECT_WALL] = {"reflect_wall", "01: the room through the wall mirror"},
     [PASS_MIRRORS] = {"mirrors", "01: floor and glass blended over their reflections"},
     [PASS_ROOM] = {"room", "walls and ceiling bare, frame, pedestal and bowl lit"},
-    [PASS_LIGHTMAP] = {"lightmap", "03: the walls' light maps multiplied in"},
+    [PASS_LIGHTMAP] = {"lightmap", "03: the walls' light maps multiplied in, the mirror left out"},
     [PASS_LOBES] = {"lobes", "04: the ceiling's lobes plus the lamp's vertex light, multiplied in"},
     [PASS_LOGO_LZ] = {"logo_lz", "05: the logo's diffuse term from the CPU"},
     [PASS_LOGO_BUMP] = {"logo_bump", "05: + the height map"},
     [PASS_LOGO_SHIFTED] = {"logo_bump_shifted", "05: - the height map shifted towards the lamp"},
     [PASS_LOGO_TEXTURE] = {"logo_texture", "05 x 06: x 2 the 3D texture's slices, r from the texgen plane"},
+    [PASS_LOGO_PER_PIXEL] = {"logo_per_pixel", "05 x 06 reference: Blinn's bump x the slices, r per fragment"},
     [PASS_UPSCALE] = {"upscale", "07: the resized viewport scaled over the output"},
 };
 
+#define PASSES(first, last) (((1u << ((last) + 1)) - 1) & ~((1u << (first)) - 1))
+#define LOGO_EMBOSS PASSES(PASS_LOGO_LZ, PASS_LOGO_TEXTURE)
+#define FULL (PASSES(0, PASS_UPSCALE) & ~(1u << PASS_LOGO_PER_PIXEL))
+#define REF_LOGO ((FULL & ~LOGO_EMBOSS) | (1u << PASS_LOGO_PER_PIXEL))
 static const bl_method_info methods[] = {
-    [METHOD_FULL] = {"full", "every technique, the viewport resized as --dvr says"},
-    [METHOD_REFERENCE] = {"reference", "the same at the full size", .reference = true, .passes = (1u << PASS_UPSCALE) - 1},
+    [METHOD_FULL] = {"full", "every technique, the viewport resized as --dvr says", .passes = FULL},
+    [METHOD_REFERENCE] = {"reference", "every module's reference: stencil, exact Fresnel, float light, Blinn, no DVR",
+                          .reference = true, .target_format = GL_RGBA32F,
+                          .passes = REF_LOGO & ~((1u << PASS_LIGHTMAP) | (1u << PASS_LOBES) | (1u << PASS_UPSCALE))},
+    [METHOD_REF_MIRRORS] = {"ref_mirrors", "full, 01's mirrors exact: stencil aperture and clip plane", .passes = FULL},
+    [METHOD_REF_WATER] = {"ref_water", "full, 02's water exact: Fresnel per pixel, weighted sum", .passes = FULL},
+    [METHOD_REF_LIGHTMAP] = {"ref_lightmap", "full, 03's light maps in one pass with the base",
+                             .passes = FULL & ~(1u << PASS_LIGHTMAP)},
+    [METHOD_REF_LOBES] = {"ref_lobes", "full, 04's lobes in one unclamped pass", .passes = FULL & ~(1u << PASS_LOBES)},
+    [METHOD_REF_LOGO] = {"ref_logo", "full, 05 x 06's logo per pixel: Blinn's bump, r per fragment", .passes = REF_LOGO},
+    [METHOD_REF_DVR] = {"ref_dvr", "full, without 07's resize", .passes = FULL & ~(1u << PASS_UPSCALE)},
 };
+static const unsigned exact_modules[METHOD_COUNT] = {
+    [METHOD_REFERENCE] = EXACT_ALL, [METHOD_REF_MIRRORS] = EXACT_MIRRORS, [METHOD_REF_WATER] = EXACT_WATER,
+    [METHOD_REF_LIGHTMAP] = EXACT_LIGHTMAP, [METHOD_REF_LOBES] = EXACT_LOBES, [METHOD_REF_LOGO] = EXACT_LOGO,
+    [METHOD_REF_DVR] = EXACT_SIZE};
 
 static struct {
     float dvr;              /* --dvr F (1: off) */
     bool tour;              /* --tour */
+    bl_paths slices;        /* --slices */
+    unsigned exact;         /* the frame's method's EXACT_ bits */
     bl_room room;
     bl_lit lit;
     water water;
@@ -77,10 +106,14 @@ static struct {
     bl_mesh wall_set;
     lobes lobes;
     emboss_surface logo;
-    GLuint bump_program[3], heights, volume, slice_program;
+    emboss_programs bump;
+    texgen_programs slice_programs;
+    GLuint heights8, heights_float, volume8, volume_float;
+    int slice_count;
     dvr dvr_gl;
     bl_camera camera;
     float lamp[3], key[3], plane[4]; /* 04's lamp for the room; a key light over the eye for the logo */
+    double time;
     int vw, vh;
     char hud[320];
     double vertex_ms;        /* the CPU's per-vertex work, summed over frames */
@@ -90,6 +123,7 @@ static struct {
 static const bl_option options[] = {
     BL_FLOAT("--dvr", "F", "dynamic video resize: render at F of the size, scale up (default 1: off)", &state.dvr, 0.05, 1),
     BL_FLAG("--tour", "fly the scripted tour (the default headless; in a window the mouse or Flybox steers)", &state.tour),
+    TEXGEN_SLICES_OPTION(&state.slices),
 };
 
 static float spot_light(int surface, const float p[3], const float n[3], void *spots)
@@ -98,19 +132,9 @@ static float spot_light(int surface, const float p[3], const float n[3], void *s
     return lightmap_irradiance(0.12f, spots, LIGHTMAP_ROOM_SPOTS, p, n);
 }
 
-static bool init(const bl_frame *f)
+/* 03: light maps for the walls, on the walls' outline (which leaves the mirror's aperture out). */
+static bool init_lightmaps(void)
 {
-    bl_room_config rc = bl_room_default_config();
-    water_config wc = water_default_config();
-    if (!bl_room_init(&state.room, &rc) || !bl_lit_init(&state.lit) || !water_init(&state.water, &wc) ||
-        !dvr_init(&state.dvr_gl) || !lobes_init(&state.lobes, &state.room, 3, 128))
-        return false;
-    /* 01: the floor and the back wall's opening are mirrors. */
-    mirror_plane_through((float[]){0, 1, 0}, (float[]){0, 0, 0}, &state.mirror[FLOOR_MIRROR]);
-    mirror_plane_through((float[]){0, 0, 1}, (float[]){0, 0, -4}, &state.mirror[WALL_MIRROR]);
-    state.reflected_parts[FLOOR_MIRROR] = BL_ROOM_ALL_PARTS & ~(1u << BL_ROOM_FLOOR);
-    state.reflected_parts[WALL_MIRROR] = BL_ROOM_ALL_PARTS & ~((1u << BL_ROOM_BACK_WALL) | (1u << BL_ROOM_OPENING));
-    /* 03: light maps for the walls, on the walls' outline. */
     lightmap_spot spots[LIGHTMAP_ROOM_SPOTS];
     lightmap_room_spots(spots);
     float *maps = lightmap_bake(128, spot_light, spots);
@@ -124,64 +148,82 @@ static bool init(const bl_frame *f)
     bl_mesh_data_free(&walls);
     for (int m = 0; ok && m < LIGHTMAP_MODES; m++)
         ok = (state.lightmap_program[m] = lightmap_program(m)) != 0;
-    /* 05 and 06: the logo, embossed, textured by the slices. */
+    return ok;
+}
+
+/* 05 and 06: the logo, embossed, textured by the slices (--slices, checked as 06 checks them). */
+static bool init_logo(void)
+{
     bl_mesh_data logo = bl_mesh_copy(&state.room.data[BL_ROOM_LOGO]);
     for (int i = 0; i < logo.vertex_count; i++)
         logo.vertices[i].texcoord[0] *= 12;
     bl_mesh_compute_tangents(&logo);
     mat4 place;
     glm_translate_make(place, state.room.logo_centre);
-    bl_mesh_transform(&logo, (float *)place);
-    ok = ok && logo.vertex_count && emboss_surface_init(&state.logo, &logo, 0);
+    bl_mesh_transform(&logo, (float *)place); /* r comes from these coordinates, in every copy */
+    bool ok = logo.vertex_count && emboss_surface_init(&state.logo, &logo, 0);
     bl_mesh_data_free(&logo);
     float *h = emboss_heights(128);
-    ok = ok && h;
-    if (h)
-        state.heights = bl_texture_gray(128, 128, h, GL_R8, GL_REPEAT);
-    free(h);
-    for (int m = 0; ok && m < 3; m++) {
-        char define[32];
-        snprintf(define, sizeof define, "#define MODE %d\n", m);
-        ok = (state.bump_program[m] = bl_program("05_bumpmap/bump.glsl", shader_bump, define)) != 0;
+    if (!ok || !h || !emboss_programs_init(&state.bump, true) || !texgen_programs_init(&state.slice_programs)) {
+        free(h);
+        return false;
     }
-    int w, hh, n;
+    state.heights8 = bl_texture_gray(128, 128, h, GL_R8, GL_REPEAT);
+    state.heights_float = bl_texture_gray(128, 128, h, GL_R32F, GL_REPEAT);
+    free(h);
+    int w, hh;
     char err[1024];
-    float *volume = ok ? texgen_load_slices(NULL, &w, &hh, &n, err, sizeof err) : NULL;
-    if (ok && !volume) {
+    float *volume = texgen_load_slices(state.slices.path, state.slices.count, &w, &hh, &state.slice_count, err, sizeof err);
+    if (!volume || !texgen_check_size(w, hh, state.slice_count, err, sizeof err)) {
+        free(volume);
         bl_error("%s", err);
         return false;
     }
-    if (volume)
-        state.volume = texgen_texture_3d(volume, w, hh, n, GL_RGBA8, true);
+    state.volume8 = texgen_texture_3d(volume, w, hh, state.slice_count, GL_RGBA8, true);
+    state.volume_float = texgen_texture_3d(volume, w, hh, state.slice_count, GL_RGBA32F, true);
     free(volume);
-    ok = ok && (state.slice_program = bl_program("06_texture3d/texture3d.glsl", shader_texture3d, "#define MODE 0\n"));
-    bl_camera_init(&state.camera, f->camera->eye, f->camera->look, (float)f->width / (float)f->height);
-    return ok;
+    return true;
 }
 
-/* The tour: a slow loop round the room at changing heights, looking at the logo and the bowl. */
+static bool init(const bl_frame *f)
+{
+    bl_room_config rc = bl_room_default_config();
+    water_config wc = water_default_config();
+    if (!bl_room_init(&state.room, &rc) || !bl_lit_init(&state.lit) || !water_init(&state.water, &wc) ||
+        !dvr_init(&state.dvr_gl) || !lobes_init(&state.lobes, &state.room, 3, 128) || !init_lightmaps() || !init_logo())
+        return false;
+    /* 01: the floor and the back wall's opening are mirrors. */
+    mirror_plane_through((float[]){0, 1, 0}, (float[]){0, 0, 0}, &state.mirror[FLOOR_MIRROR]);
+    mirror_plane_through((float[]){0, 0, 1}, (float[]){0, 0, -4}, &state.mirror[WALL_MIRROR]);
+    state.reflected_parts[FLOOR_MIRROR] = BL_ROOM_ALL_PARTS & ~(1u << BL_ROOM_FLOOR);
+    state.reflected_parts[WALL_MIRROR] = BL_ROOM_ALL_PARTS & ~((1u << BL_ROOM_BACK_WALL) | (1u << BL_ROOM_OPENING));
+    bl_camera_init(&state.camera, f->camera->eye, f->camera->look, (float)f->width / (float)f->height);
+    return true;
+}
+
+/* The tour: one loop round the room in TOUR_SECONDS, rising and falling twice, looking at the logo
+ * and the bowl. */
 static void tour(double t, bl_camera *c)
 {
-    float a = 0.8f + 0.12f * (float)t;
-    glm_vec3_copy((vec3){3.4f * cosf(a), 1.75f + 0.35f * sinf(0.31f * (float)t), 3.4f * sinf(a)}, c->eye);
+    float a = 0.8f + (float)(2 * GLM_PI * t / TOUR_SECONDS), bob = (float)(4 * GLM_PI * t / TOUR_SECONDS);
+    glm_vec3_copy((vec3){3.4f * cosf(a), 1.75f + 0.35f * sinf(bob), 3.4f * sinf(a)}, c->eye);
     glm_vec3_copy((vec3){0.5f * cosf(a + 2.0f), 0.95f, 0.5f * sinf(a + 2.0f)}, c->look);
     bl_camera_update(c);
 }
 
 static void update(const bl_frame *f)
 {
+    state.exact = exact_modules[f->method];
+    state.time = f->time;
     /* The camera: the tour, or the Flybox / gamepad orbiting, or the run loop's (the mouse). */
     if (state.tour || !f->in_window) {
         tour(f->time, &state.camera);
     } else {
         glm_vec3_copy((float *)f->camera->eye, state.camera.eye);
         glm_vec3_copy((float *)f->camera->look, state.camera.look);
-        if (f->input.connected)
-            bl_camera_orbit(&state.camera, -0.03f * f->input.x, 0.02f * f->input.y, 1.0f - 0.02f * f->input.lever1);
-        else
-            bl_camera_update(&state.camera);
+        bl_camera_update(&state.camera);
     }
-    float factor = f->method == METHOD_REFERENCE ? 1.0f : state.dvr;
+    float factor = state.exact & EXACT_SIZE ? 1.0f : state.dvr;
     dvr_viewport(factor, f->width, f->height, &state.vw, &state.vh);
     snprintf(state.hud, sizeof state.hud, "DVR F %.2f (%dx%d)%s%s", factor, state.vw, state.vh,
              f->input.warning[0] ? "  " : "", f->input.warning);
@@ -208,35 +250,60 @@ static void update(const bl_frame *f)
     texgen_shader_plane(plane, true, true, state.plane);
 }
 
-/* The room's parts through the lit shader (in the reflections the logo is plainly lit, and the
- * other mirror is silver: one level of reflection, as in 01). */
-static void draw_room_lit(unsigned parts)
+/* A copy of the logo seen in a reflection: its own slices at its own r, lit by the key light, through
+ * the reflection's matrix and clip plane (NULL: none). The lit program is bound again after it. */
+static void draw_reflected_logo(const float *view_projection, const float *mirror, const float *clip)
 {
-    mat4 logo;
-    glm_translate_make(logo, state.room.logo_centre);
+    const texgen_view v = {.view_projection = view_projection, .mirror = mirror, .clip_plane = clip,
+                           .plane = state.plane, .light = state.key, .repeat = true};
+    texgen_use(&state.slice_programs, TEXGEN_DRAW_LIT, &v, state.volume8, 0);
+    bl_mesh_draw(&state.logo.mesh);
+}
+
+/* The room's parts through the lit shader, the other mirror silver (one level of reflection, as in
+ * 01); the logo as draw_reflected_logo draws it. */
+static void draw_room_parts(unsigned parts)
+{
     for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
-        if (parts & (1u << part))
-            bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part],
-                        part == BL_ROOM_LOGO ? (float *)logo : NULL,
+        if (parts & (1u << part) & ~(1u << BL_ROOM_LOGO))
+            bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part], NULL,
                         part == BL_ROOM_OPENING ? (float[]){0.55f, 0.58f, 0.62f, 1} : NULL, 1.0f);
 }
 
-static void draw_reflected_room(void)
+static void draw_water_reflection(void)
 {
-    draw_room_lit(WATER_REFLECTED_PARTS);
+    float clip[4];
+    mirror_clip_plane(&state.water.plane, clip);
+    draw_room_parts(WATER_REFLECTED_PARTS);
+    draw_reflected_logo((float *)state.reflected.view_projection, NULL, clip);
 }
 
+/* 01's reflection through mirror m: masked by depth alone, or (exact) by the stencil marked with
+ * the mirror's visible aperture and clipped at its plane, as 01's reference does. */
 static void draw_mirror(int m)
 {
-    if (!mirror_faces(&state.mirror[m], state.main.eye))
+    const mirror_plane *plane = &state.mirror[m];
+    if (!mirror_faces(plane, state.main.eye))
         return;
-    mat4 reflect;
-    mirror_matrix(&state.mirror[m], (float *)reflect);
+    bool exact = state.exact & EXACT_MIRRORS;
+    float reflect[16], clip[4];
+    mirror_matrix(plane, reflect);
+    mirror_clip_plane(plane, clip);
     bl_lit_begin(&state.lit, (float *)state.main.view_projection, state.lamp);
-    bl_lit_set_mirror(&state.lit, (float *)reflect);
+    if (exact) {
+        int part = m == FLOOR_MIRROR ? BL_ROOM_FLOOR : BL_ROOM_OPENING;
+        mirror_stencil_mark_aperture(1 + m);
+        bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part], NULL, NULL, 1.0f);
+        mirror_stencil_end_aperture();
+        mirror_stencil_only(1 + m);
+        bl_lit_set_clip_plane(&state.lit, clip);
+        glEnable(GL_CLIP_DISTANCE0);
+    }
+    bl_lit_set_mirror(&state.lit, reflect);
     mirror_begin_reversed_winding();
-    draw_room_lit(state.reflected_parts[m]);
+    draw_room_parts(state.reflected_parts[m]);
     water_draw_bowl(&state.water, &state.lit, state.main.eye);
+    draw_reflected_logo((float *)state.main.view_projection, reflect, exact ? clip : NULL);
     mirror_end_reversed_winding();
 }
 
@@ -254,30 +321,60 @@ static GLuint use_lightmap_program(int mode)
     return p;
 }
 
-static void use_bump(int mode)
+/* The room pass: walls and ceiling bare for the multiply passes to light, or lit in one pass where
+ * their module is exact; then frame, pedestal and bowl. */
+static void draw_room(void)
 {
-    GLuint p = state.bump_program[mode];
-    glUseProgram(p);
-    bl_uniform_mat4(p, "u_view_projection", (float *)state.main.view_projection);
-    bl_uniform_int(p, "u_gpu", 0);
-    bl_uniform_vec3(p, "u_light", state.key);
-    bl_uniform_float(p, "u_bump_scale", 0.4f);
-    bl_uniform_int(p, "u_heights", 1);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, state.heights);
-    glActiveTexture(GL_TEXTURE0);
+    const unsigned walls = (1u << BL_ROOM_SIDE_WALLS) | (1u << BL_ROOM_BACK_WALL), ceiling = 1u << BL_ROOM_CEILING;
+    bool lit_walls = state.exact & EXACT_LIGHTMAP, lit_ceiling = state.exact & EXACT_LOBES;
+    lightmap_draw_room_surfaces(&state.room, use_lightmap_program(LIGHTMAP_BASE),
+                                (lit_walls ? 0 : walls) | (lit_ceiling ? 0 : ceiling));
+    if (lit_walls)
+        lightmap_draw_room_surfaces(&state.room, use_lightmap_program(LIGHTMAP_SINGLE), walls);
+    if (lit_ceiling)
+        lobes_draw(&state.lobes, (float *)state.main.view_projection, LOBES_FLOAT, state.time, 1.0f, LOBES_CEILING);
+    bl_lit_begin(&state.lit, (float *)state.main.view_projection, state.lamp);
+    draw_room_parts((1u << BL_ROOM_FRAME) | (1u << BL_ROOM_PEDESTAL));
+    water_draw_bowl(&state.water, &state.lit, state.main.eye);
+}
+
+static void draw_logo(int pass)
+{
+    const emboss_view view = {.view_projection = (float *)state.main.view_projection, .light = state.key,
+                              .plane = state.plane, .bump_scale = 0.4f, .texel = 1.0f / 128, .shift_texels = 1};
+    if (pass == PASS_LOGO_PER_PIXEL) { /* one pass: replace, depth LESS with writes */
+        emboss_use(&state.bump, EMBOSS_DRAW_BLINN, &view, state.volume_float, state.heights_float, 0);
+        bl_mesh_draw(&state.logo.mesh);
+        return;
+    }
+    static const emboss_pass steps[] = {[PASS_LOGO_LZ - PASS_LOGO_LZ] = EMBOSS_LZ, [PASS_LOGO_BUMP - PASS_LOGO_LZ] = EMBOSS_BUMP,
+                                        [PASS_LOGO_SHIFTED - PASS_LOGO_LZ] = EMBOSS_BUMP_SHIFTED,
+                                        [PASS_LOGO_TEXTURE - PASS_LOGO_LZ] = EMBOSS_TEXTURE};
+    emboss_pass step = steps[pass - PASS_LOGO_LZ];
+    if (step == EMBOSS_TEXTURE) { /* 06's texgen instead of a 2D texture: r per vertex from the plane */
+        const texgen_view v = {.view_projection = (float *)state.main.view_projection, .plane = state.plane, .repeat = true};
+        texgen_use(&state.slice_programs, TEXGEN_DRAW_3D, &v, state.volume8, 0);
+    } else {
+        emboss_use(&state.bump, emboss_pass_mode(step), &view, 0, state.heights8, 0);
+    }
+    emboss_begin_pass(step);
+    /* Lz and the shifted coordinates come from the CPU's per-frame copy. */
+    bl_mesh_draw(step == EMBOSS_LZ || step == EMBOSS_BUMP_SHIFTED ? &state.logo.shifted : &state.logo.mesh);
+    emboss_end_pass();
 }
 
 static void draw_pass(int pass, const bl_frame *f)
 {
     water *w = &state.water;
-    const water_view view = {&state.main, &state.reflected, &state.lit, state.lamp, WATER_VERTEX_EXACT, false};
+    bool exact_water = state.exact & EXACT_WATER;
+    const water_view view = {&state.main, &state.reflected, &state.lit, state.lamp,
+                             exact_water ? WATER_PIXEL_EXACT : WATER_VERTEX_EXACT, exact_water};
     glViewport(0, 0, state.vw, state.vh); /* 07: every channel on the resized viewport */
     switch (pass) {
     case PASS_WATER_REFLECTION:
     case PASS_WATER:
     case PASS_REFRACTION:
-        water_draw_pass(w, (water_pass)(pass - PASS_WATER_REFLECTION), &view, draw_reflected_room);
+        water_draw_pass(w, (water_pass)(pass - PASS_WATER_REFLECTION), &view, draw_water_reflection);
         break;
     case PASS_REFLECT_FLOOR:
         draw_mirror(FLOOR_MIRROR);
@@ -286,87 +383,74 @@ static void draw_pass(int pass, const bl_frame *f)
         draw_mirror(WALL_MIRROR);
         break;
     case PASS_MIRRORS:
-        glEnable(GL_BLEND);
-        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+        mirror_begin_surfaces();
         bl_lit_begin(&state.lit, (float *)state.main.view_projection, state.lamp);
         bl_lit_draw(&state.lit, &state.room.mesh[BL_ROOM_FLOOR], state.room.texture[BL_ROOM_FLOOR], NULL, NULL, 0.6f);
         bl_lit_draw(&state.lit, &state.room.mesh[BL_ROOM_OPENING], state.room.texture[BL_ROOM_OPENING], NULL,
                     (float[]){0.75f, 0.82f, 0.88f, 1}, 0.2f);
         break;
-    case PASS_ROOM: {
-        GLuint p = use_lightmap_program(LIGHTMAP_BASE);
-        lightmap_draw_room_surfaces(&state.room, p, (1u << BL_ROOM_CEILING) | (1u << BL_ROOM_SIDE_WALLS) | (1u << BL_ROOM_BACK_WALL));
-        bl_lit_begin(&state.lit, (float *)state.main.view_projection, state.lamp);
-        draw_room_lit((1u << BL_ROOM_FRAME) | (1u << BL_ROOM_PEDESTAL));
-        water_draw_bowl(w, &state.lit, state.main.eye);
+    case PASS_ROOM:
+        draw_room();
         break;
-    }
-    case PASS_LIGHTMAP: {
+    case PASS_LIGHTMAP:
         use_lightmap_program(LIGHTMAP_LIGHT);
         lightmap_begin_multiply(false, LIGHTMAP_DEPTH_OFFSET);
         bl_mesh_draw(&state.wall_set);
         lightmap_end_multiply();
         break;
-    }
     case PASS_LOBES:
         lightmap_begin_multiply(false, LIGHTMAP_DEPTH_OFFSET);
         lobes_draw(&state.lobes, (float *)state.main.view_projection, LOBES_ADD, f->time, 1.0f, LOBES_CEILING);
         lightmap_end_multiply();
         break;
-    case PASS_LOGO_LZ:
-    case PASS_LOGO_BUMP:
-    case PASS_LOGO_SHIFTED:
-        use_bump(pass - PASS_LOGO_LZ);
-        emboss_begin_pass((emboss_pass)(pass - PASS_LOGO_LZ));
-        bl_mesh_draw(pass == PASS_LOGO_BUMP ? &state.logo.mesh : &state.logo.shifted);
-        emboss_end_pass();
-        break;
-    case PASS_LOGO_TEXTURE: {
-        GLuint p = state.slice_program;
-        glUseProgram(p);
-        bl_uniform_mat4(p, "u_view_projection", (float *)state.main.view_projection);
-        bl_uniform_vec4(p, "u_plane", state.plane);
-        bl_uniform_int(p, "u_shaded", 0);
-        bl_uniform_int(p, "u_volume", 0);
-        bl_uniform_int(p, "u_slice_texture", 1);
-        glActiveTexture(GL_TEXTURE0);
-        glBindTexture(GL_TEXTURE_3D, state.volume);
-        emboss_begin_pass(EMBOSS_TEXTURE);
-        bl_mesh_draw(&state.logo.mesh);
-        emboss_end_pass();
-        break;
-    }
     case PASS_UPSCALE:
         dvr_upscale(&state.dvr_gl, f->source_fbo, f->target_fbo, state.vw, state.vh, f->width, f->height, DVR_BILINEAR);
+        break;
+    default:
+        draw_logo(pass);
         break;
     }
 }
 
 static const char *hud_text(void) { return state.hud; }
+static double animation_period(void) { return state.tour ? TOUR_SECONDS : 0; }
 
+/* The error budget: what each module's approximation costs in accuracy, and saves in time. */
 static void bench_summary(const bl_bench_row *rows, int count)
 {
-    (void)rows, (void)count;
     printf("\nCPU per-vertex work (Fresnel alphas, lamp light, emboss shifts, their uploads): %.3f ms a frame "
            "(goal: under 0.5)\n", state.vertex_frames ? state.vertex_ms / (double)state.vertex_frames : 0.0);
+    const bl_bench_row *full = NULL;
+    for (int i = 0; i < count; i++)
+        if (rows[i].method == METHOD_FULL && rows[i].sweep < 0)
+            full = &rows[i];
+    if (!full || !full->has_error || count < 3)
+        return;
+    printf("\nError budget (each module alone swapped for its reference; errors against the reference):\n");
+    printf("%-14s %10s %10s %10s %10s %12s\n", "method", "median ms", "vs full", "PSNR dB", "RMSE", "RMSE removed");
+    for (int i = 0; i < count; i++) {
+        const bl_bench_row *r = &rows[i];
+        if (r->sweep >= 0 || r->method == METHOD_REFERENCE || !r->has_error)
+            continue;
+        printf("%-14s %10.3f %+9.1f%% %10.2f %10.5f %11.0f%%\n", methods[r->method].name, r->median_ms,
+               100.0 * (r->median_ms / full->median_ms - 1), r->psnr, r->rmse,
+               full->rmse > 0 ? 100.0 * (1 - r->rmse / full->rmse) : 0.0);
+    }
 }
 
 static void cleanup(void)
 {
     emboss_surface_cleanup(&state.logo);
+    emboss_programs_cleanup(&state.bump);
+    texgen_programs_cleanup(&state.slice_programs);
     lobes_cleanup(&state.lobes);
     dvr_cleanup(&state.dvr_gl);
     water_cleanup(&state.water);
     for (int m = 0; m < LIGHTMAP_MODES; m++)
         if (state.lightmap_program[m])
             glDeleteProgram(state.lightmap_program[m]);
-    for (int m = 0; m < 3; m++)
-        if (state.bump_program[m])
-            glDeleteProgram(state.bump_program[m]);
-    if (state.slice_program)
-        glDeleteProgram(state.slice_program);
-    GLuint t[] = {state.lightmaps, state.heights, state.volume};
-    glDeleteTextures(3, t);
+    GLuint t[] = {state.lightmaps, state.heights8, state.heights_float, state.volume8, state.volume_float};
+    glDeleteTextures(BL_COUNT(t), t);
     bl_mesh_destroy(&state.wall_set);
     bl_lit_cleanup(&state.lit);
     bl_room_cleanup(&state.room);
@@ -377,10 +461,11 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "99_full_scene",
         .summary = "the whole bumplogo room: mirrors, water, light maps, lobes, emboss, 3D texture, DVR, Flybox",
-        .passes = passes, .pass_count = PASS_COUNT,
-        .methods = methods, .method_count = 2,
-        .options = options, .option_count = 2,
-        .own_input = true, .hud_text = hud_text, .bench_summary = bench_summary,
+        .passes = passes, .pass_count = BL_COUNT(passes),
+        .methods = methods, .method_count = BL_COUNT(methods),
+        .options = options, .option_count = BL_COUNT(options),
+        .own_input = false, .hud_text = hud_text, .bench_summary = bench_summary,
+        .animation_period = animation_period,
         .eye = {2.6f, 1.7f, 3.0f}, .look = {0, 0.9f, 0},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
         .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,

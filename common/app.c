@@ -217,16 +217,35 @@ static const bl_backend *open_backend(bl_app *app)
     return NULL;
 }
 
-static void draw_hud(bl_app *app, int width, int height, double frame_ms, bool paused)
+/* "(1-9, [ ] step, 0 all)": the keys that reach every pass of the method, as they are. */
+static void pass_keys_hint(int n, char *out, size_t size)
+{
+    if (n <= 1)
+        snprintf(out, size, "(its only pass)");
+    else
+        snprintf(out, size, "(1-%d%s, 0 all)", n < 9 ? n : 9, n > 1 ? ", [ ] step" : "");
+}
+
+/* The overlays, in output space: after every pass (an upscale included), with the state reset to
+ * the whole target, whatever viewport the last pass left. */
+static void draw_hud(bl_app *app, GLuint fbo, int width, int height, double frame_ms, bool paused)
 {
     const bl_sample *s = app->sample;
     int passes[BL_MAX_PASSES], n = bl_method_passes(s, app->frame.method, passes);
-    const char *pass = app->stop >= 0 && app->stop < n ? s->passes[passes[app->stop]].name : "all";
-    char text[512];
+    bool one = app->stop >= 0 && app->stop < n;
+    char pass[256], keys[64];
+    pass_keys_hint(n, keys, sizeof keys);
+    if (one)
+        snprintf(pass, sizeof pass, "pass %d/%d %s %s\n  %s", app->stop + 1, n, s->passes[passes[app->stop]].name, keys,
+                 s->passes[passes[app->stop]].summary);
+    else
+        snprintf(pass, sizeof pass, "pass all %d %s", n, keys);
+    char text[768];
     const char *own = s->hud_text ? s->hud_text() : app->frame.input.warning[0] ? app->frame.input.warning : NULL;
-    snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   pass %s (1-%d, 0 all)\n%s%s%s",
-             s->name, frame_ms, paused ? "  [paused]" : "", s->methods[app->frame.method].name,
-             pass, n, app->backend->describe(), own ? "\n" : "", own ? own : "");
+    snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   %s\n%s%s%s", s->name, frame_ms,
+             paused ? "  [paused]" : "", s->methods[app->frame.method].name, pass, app->backend->describe(),
+             own ? "\n" : "", own ? own : "");
+    bl_app_reset_state(fbo, width, height);
     bl_hud_draw(width, height, 9, 9, 2, (float[]){0, 0, 0, 0.8f}, text);
     bl_hud_draw(width, height, 8, 8, 2, (float[]){1, 1, 0.6f, 1}, text);
 }
@@ -291,6 +310,10 @@ static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud
             return false;
         if (k >= '1' && k <= '9' && k - '1' < n)
             app->stop = k - '1';
+        else if (k == ']') /* the next pass, after the last all of them */
+            app->stop = app->stop < 0 ? 0 : app->stop + 1 < n ? app->stop + 1 : -1;
+        else if (k == '[') /* the previous pass, before the first all of them */
+            app->stop = app->stop < 0 ? n - 1 : app->stop - 1;
         else if (k == '0')
             app->stop = -1;
         else if (k == 'M') {
@@ -326,6 +349,9 @@ static int run_frames(bl_app *app)
     const bl_cli *c = &app->cli;
     bool window = app->backend->has_window;
     int frames = c->frames ? c->frames : window ? 0 : 1;
+    /* An animated output of a looping animation spans the loop: its frames spread evenly over it. */
+    double period = !window && is_animation(c->out) && app->sample->animation_period ? app->sample->animation_period() : 0;
+    double step = period > 0 ? period / frames : 1.0 / 60.0;
     bool paused = false, hud = window || c->hud;
     double start = bl_now(), paused_at = 0, paused_total = 0, last = start, frame_ms = 0;
     for (int i = 0; frames == 0 || i < frames; i++) {
@@ -356,25 +382,27 @@ static int run_frames(bl_app *app)
             set_frame_time(app, i, i == 0 ? c->time : c->time + (now - start - paused_total),
                            i == 0 ? 1.0 / 60.0 : paused ? 0.0 : now - last);
         } else {
-            set_frame_time(app, i, c->time + i / 60.0, 1.0 / 60.0);
+            set_frame_time(app, i, c->time + i * step, step);
         }
         double t0 = bl_now();
         app->frame.frame_ms = frame_ms;
         if (c->flybox || c->gamepad) {
             bl_input_poll(&app->frame.input);
             const bl_input_state *d = &app->frame.input;
-            if (!app->sample->own_input && d->connected) /* the stick orbits, the first lever zooms */
-                bl_camera_orbit(&app->camera, -0.03f * d->x, 0.02f * d->y, 1.0f - 0.02f * d->lever1);
+            /* The stick orbits; lever 1 pushed forward flies in, lever 2 out; both at rest: still. */
+            if (!app->sample->own_input && d->connected)
+                bl_camera_orbit(&app->camera, -0.03f * d->x, 0.02f * d->y,
+                                1.0f - 0.02f * (bl_lever_throttle(d->lever1) - bl_lever_throttle(d->lever2)));
         }
         app->sample->update(&app->frame);
         if (!bl_app_render(app, NULL))
             return 1;
         if (hud && !window) /* headless --hud: into the image itself */
-            draw_hud(app, c->width, c->height, frame_ms, paused);
+            draw_hud(app, app->frame.target_fbo, c->width, c->height, frame_ms, paused);
         if (window) {
             app->backend->present(app->frame.target_fbo, c->width, c->height);
             if (hud)
-                draw_hud(app, in.window_width, in.window_height, frame_ms, paused);
+                draw_hud(app, 0, in.window_width, in.window_height, frame_ms, paused);
             app->backend->swap();
             if (!bl_gl_check(app->sample->name)) /* presenting too: a resized or minimised window */
                 return 1;

@@ -10,6 +10,7 @@
 #include "input.h"
 
 enum { BL_MAX_PASSES = 16, BL_MAX_METHODS = 16, BL_MAX_OPTIONS = 16 };
+#define BL_COUNT(array) ((int)(sizeof(array) / sizeof((array)[0]))) /* the entries of a table */
 
 typedef struct bl_pass_info {
     const char *name;    /* the --pass NAME and the step-through file names */
@@ -71,6 +72,8 @@ typedef struct bl_bench_row {
     int pass_count;
     const char *pass_names[BL_MAX_PASSES];
     double pass_ms[BL_MAX_PASSES];      /* wall time of each pass, each ended with glFinish */
+    bool has_error;                     /* compared with the reference: */
+    double rmse, psnr;
 } bl_bench_row;
 
 /* Option table entries, e.g. BL_INT("--grid", "N", "the surface is N x N quads", &state.grid, 1, 1024). */
@@ -116,6 +119,9 @@ typedef struct bl_sample {
     bool own_input;
     /* A line of the sample's own for the HUD (its state), or NULL. */
     const char *(*hud_text)(void);
+    /* The length of one loop of the sample's animation in seconds, for an animated --out to span:
+     * its --frames are spread evenly over the loop (0, or NULL: frames keep their 1/60 s step). */
+    double (*animation_period)(void);
     float eye[3], look[3]; /* default camera */
     bool has_light;
     float light[3];        /* default light position, if has_light */

@@ -49,6 +49,10 @@ static void on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
         queue_key('+');
     else if (key == GLFW_KEY_KP_SUBTRACT || key == GLFW_KEY_MINUS)
         queue_key('-');
+    else if (key == GLFW_KEY_PAGE_UP || key == GLFW_KEY_LEFT_BRACKET)
+        queue_key('['); /* the previous pass */
+    else if (key == GLFW_KEY_PAGE_DOWN || key == GLFW_KEY_RIGHT_BRACKET)
+        queue_key(']'); /* the next pass */
     else if (key >= 32 && key < 128)
         queue_key(key); /* GLFW's printable key codes are upper-case ASCII */
 }

@@ -352,7 +352,8 @@ int bl_bench_run(bl_app *app)
             int passes[BL_MAX_PASSES];
             bl_method_passes(s, res[i].method, passes);
             rows[i] = (bl_bench_row){.method = res[i].method, .sweep = res[i].sweep, .median_ms = res[i].median_ms,
-                                     .pass_count = res[i].pass_count};
+                                     .pass_count = res[i].pass_count, .has_error = res[i].has_error,
+                                     .rmse = res[i].error.rmse, .psnr = res[i].error.psnr};
             for (int k = 0; k < res[i].pass_count; k++)
                 rows[i].pass_names[k] = s->passes[passes[k]].name, rows[i].pass_ms[k] = res[i].wall_ms[k];
         }

@@ -100,7 +100,8 @@ static void poll_gamepad(bl_input_state *s)
 void bl_input_poll(bl_input_state *s)
 {
     bool active = in.device || in.gamepad;
-    *s = (bl_input_state){.active = active, .polls = s->polls, .dropped = in.box.dropped};
+    *s = (bl_input_state){.active = active, .lever1 = BL_LEVER_REST, .lever2 = BL_LEVER_REST, .polls = s->polls,
+                          .dropped = in.box.dropped};
     if (in.gamepad) {
         glfwPollEvents();
         poll_gamepad(s);

@@ -8,9 +8,15 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* A lever's rest end is pulled fully back, -1 (a gamepad's trigger released): "stop". Its
+ * throttle runs from 0 there to 1 pushed fully forward. A neutral state (no device, a device lost)
+ * has the stick and twist centred and both levers at rest: nothing moves. */
+#define BL_LEVER_REST (-1.0f)
+static inline float bl_lever_throttle(float lever) { return 0.5f * (lever - BL_LEVER_REST); }
+
 typedef struct bl_input_state {
     bool active;            /* a device was asked for */
-    bool connected;         /* and answers now (otherwise the axes are neutral) */
+    bool connected;         /* and answers now (otherwise the state is neutral: see BL_LEVER_REST) */
     float x, y, twist, lever1, lever2;
     uint16_t buttons;
     char warning[256];      /* why it is not connected, for the HUD */

@@ -219,6 +219,7 @@ void bl_lit_draw(const bl_lit *lit, const bl_mesh *mesh, GLuint texture, const f
                  const float tint[4], float alpha)
 {
     mat4 identity = GLM_MAT4_IDENTITY_INIT;
+    glUseProgram(lit->program); /* bound again: a draw of another program may come between */
     bl_uniform_mat4(lit->program, "u_model", model ? model : (float *)identity);
     bl_uniform_vec4(lit->program, "u_tint", tint ? tint : (float[]){1, 1, 1, 1});
     bl_uniform_float(lit->program, "u_alpha", alpha);

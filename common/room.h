@@ -54,7 +54,8 @@ void bl_lit_begin(const bl_lit *lit, const float view_projection[16], const floa
 void bl_lit_set_mirror(const bl_lit *lit, const float matrix[16]);
 void bl_lit_set_clip_plane(const bl_lit *lit, const float plane[4]);
 void bl_lit_set_light(const bl_lit *lit, const float light[3]);
-/* Draws one mesh; model NULL means identity; tint multiplies the texture (NULL: white). */
+/* Draws one mesh with the view of the last bl_lit_begin (the program is bound again, so draws of
+ * other programs may come between); model NULL means identity; tint multiplies the texture (NULL: white). */
 void bl_lit_draw(const bl_lit *lit, const bl_mesh *mesh, GLuint texture, const float model[16],
                  const float tint[4], float alpha);
 /* Draws the room's parts whose bits are set in parts (bl_lit_begin first), each with its texture;

@@ -7,6 +7,8 @@
 - a device lost mid-run: the sample goes on with a neutral state, warns on stderr, exits 0;
 - a device unplugged and plugged back in (a link moved to a new emulator) is reconnected;
 - --gamepad with none connected runs neutral and says so once;
+- at rest means still: with no device, or a device centred with both levers at their rest end,
+  120 frames leave the camera where it started;
 - a missing device is refused (exit 1, one line), a bad --flybox-rate or --deadzone is bad usage."""
 import os
 import re
@@ -22,7 +24,9 @@ import time
 sample, emulator = sys.argv[1:3]
 tmp = tempfile.mkdtemp(prefix="bl-flybox-")
 BASE = [sample, "--headless", "--size", "64x36"]
-LINE = re.compile(r"^x=[+-]\d\.\d{4} y=[+-]\d\.\d{4} twist=[+-]\d\.\d{4} lever1=[+-]\d\.\d{4} lever2=[+-]\d\.\d{4} buttons=0x[0-9a-f]{4}$")
+LINE = re.compile(r"^x=[+-]\d\.\d{4} y=[+-]\d\.\d{4} twist=[+-]\d\.\d{4} lever1=[+-]\d\.\d{4} lever2=[+-]\d\.\d{4} buttons=0x[0-9a-f]{4}"
+                  r" eye=-?\d+\.\d{4},-?\d+\.\d{4},-?\d+\.\d{4}$")
+NEUTRAL = "x=+0.0000 y=+0.0000 twist=+0.0000 lever1=-1.0000 lever2=-1.0000 buttons=0x0000"
 
 
 def start_emulator(*args):
@@ -30,12 +34,21 @@ def start_emulator(*args):
     return p, p.stdout.readline().strip()
 
 
-def states(out):
+def full_states(out):
     return [line for line in out.splitlines() if not line.startswith("#")]
 
 
+def states(out):
+    """The device's values of each frame (the camera's eye left out)."""
+    return [line.split(" eye=")[0] for line in full_states(out)]
+
+
+def eyes(out):
+    return [line.split(" eye=")[1] for line in full_states(out) if " eye=" in line]
+
+
 r = subprocess.run([*BASE, "--flybox", "sim", "--frames", "10", "--print-state"], capture_output=True, text=True, timeout=60)
-lines = states(r.stdout)
+lines = full_states(r.stdout)
 report(r.returncode == 0 and len(lines) == 10 and all(LINE.match(x) for x in lines),
        f"--print-state: {len(lines)} lines in the documented format")
 report(any(x.startswith("# flybox:") and "polls a second" in x for x in r.stdout.splitlines()), "the poll rate is reported")
@@ -73,8 +86,7 @@ with open(out_path, "w") as out_file, open(err_path, "w") as err_file:  # files:
 out, err = open(out_path).read(), open(err_path).read()
 lines = states(out)
 tail = lines[-5:]
-report(len(lines) > 20 and all(x == "x=+0.0000 y=+0.0000 twist=+0.0000 lever1=+0.0000 lever2=+0.0000 buttons=0x0000"
-                               for x in tail), f"lost mid-run: {len(lines)} frames, neutral at the end: {tail[-1] if tail else ''}")
+report(len(lines) > 20 and all(x == NEUTRAL for x in tail), f"lost mid-run: {len(lines)} frames, neutral at the end: {tail[-1] if tail else ''}")
 report("going on with the stick centred" in err and err.count("going on") == 1, f"lost mid-run: warned once: {err.strip().splitlines()[:1]}")
 
 # Unplugged, then plugged back in: the device is a link (as a udev rule makes one), first to one
@@ -101,7 +113,7 @@ with open(out_path, "w") as out_file, open(err_path, "w") as err_file:
 out, err = open(out_path).read(), open(err_path).read()
 lines = states(out)
 scripted = "x=+0.0002 y=+0.0002 twist=+0.7094 lever1=+1.0000 lever2=-1.0000 buttons=0x01a5"
-neutral = "x=+0.0000 y=+0.0000 twist=+0.0000 lever1=+0.0000 lever2=+0.0000 buttons=0x0000"
+neutral = NEUTRAL
 first_neutral = lines.index(neutral) if neutral in lines else len(lines)
 back = lines.index(scripted, first_neutral) if scripted in lines[first_neutral:] else None
 report(back is not None and lines[-1] == scripted and all(x == scripted for x in lines[back:]),
@@ -122,6 +134,26 @@ if xvfb:
            f"--gamepad, none connected: exit {r.returncode}, {len(lines)} neutral frames, stderr {err}")
 else:
     report(False, "xvfb-run is missing (the quick start installs xvfb): --gamepad is untested")
+
+# At rest means still: no device (the keys' stand-in at rest), and a device centred with both
+# levers pulled back to their rest end.
+r = subprocess.run([*BASE, "--frames", "120", "--print-state"], capture_output=True, text=True, timeout=60)
+seen = eyes(r.stdout)
+report(r.returncode == 0 and len(seen) == 120 and len(set(seen)) == 1 and states(r.stdout)[0] == NEUTRAL,
+       f"no device, 120 frames: the camera stays at {seen[0] if seen else '?'} ({len(set(seen))} places)")
+rest = os.path.join(tmp, "rest.txt")
+with open(rest, "w") as f:
+    f.write("# centred, levers at rest\n2048 2048 2048 0 0 0000\n")
+emu, path = start_emulator("--script", rest)
+try:
+    r = subprocess.run([*BASE, "--flybox", path, "--frames", "120", "--print-state"], capture_output=True, text=True,
+                       timeout=60)
+finally:
+    emu.terminate()
+    emu.wait()
+seen = eyes(r.stdout)
+report(r.returncode == 0 and len(seen) == 120 and len(set(seen)) == 1,
+       f"a device at rest, 120 frames: the camera stays at {seen[0] if seen else '?'} ({len(set(seen))} places)")
 
 for args, want in [(["--flybox", "/dev/no-such-flybox"], 1), (["--flybox", "/dev/null"], 1),
                    (["--flybox-rate", "1234", "--flybox", "sim"], 2), (["--deadzone", "1"], 2), (["--deadzone", "-0.1"], 2)]:
