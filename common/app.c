@@ -299,6 +299,19 @@ static int compare_output(bl_app *app, const bl_image *reference)
     return 0;
 }
 
+int bl_pass_key(int stop, int n, int key)
+{
+    if (key >= '1' && key <= '9')
+        return key - '1' < n ? key - '1' : stop;
+    if (key == '0')
+        return -1;
+    if (key == ']') /* the next pass; after the last, all of them */
+        return stop < 0 ? 0 : stop + 1 < n ? stop + 1 : -1;
+    if (key == '[') /* the previous pass; before the first, all of them */
+        return stop < 0 ? n - 1 : stop - 1;
+    return stop;
+}
+
 /* Handles the window's keys; returns false to quit. */
 static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud)
 {
@@ -308,14 +321,8 @@ static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud
         int passes[BL_MAX_PASSES], n = bl_method_passes(s, app->frame.method, passes);
         if (k == BL_KEY_ESCAPE)
             return false;
-        if (k >= '1' && k <= '9' && k - '1' < n)
-            app->stop = k - '1';
-        else if (k == ']') /* the next pass, after the last all of them */
-            app->stop = app->stop < 0 ? 0 : app->stop + 1 < n ? app->stop + 1 : -1;
-        else if (k == '[') /* the previous pass, before the first all of them */
-            app->stop = app->stop < 0 ? n - 1 : app->stop - 1;
-        else if (k == '0')
-            app->stop = -1;
+        if ((k >= '0' && k <= '9') || k == '[' || k == ']')
+            app->stop = bl_pass_key(app->stop, n, k);
         else if (k == 'M') {
             app->frame.method = (app->frame.method + 1) % s->method_count;
             n = bl_method_passes(s, app->frame.method, passes);

@@ -35,6 +35,10 @@ bool bl_app_render(bl_app *app, bl_pass_timing *timing);
 /* The same, with glFinish after every pass: each pass's wall time in pass_ms. */
 bool bl_app_render_timed(bl_app *app, double pass_ms[BL_MAX_PASSES]);
 
+/* The pass to stop after (-1: all of the method's n) once key is pressed: '1'-'9' that pass, '0'
+ * all, ']' the next and '[' the previous, through "all" at either end; any other key none. */
+int bl_pass_key(int stop, int n, int key);
+
 /* --step DIR (step.c) and --bench (bench.c); both return an exit status. */
 int bl_step_write(bl_app *app, const char *dir);
 int bl_bench_run(bl_app *app);

@@ -37,6 +37,20 @@ for r in runs:
         m = r["methods"][0]
         lines += [f"The full scene's frame: {m['frame_ms']['median']:.1f} ms against a fill-rate bound of "
                   f"{m['fill_bound_ms']:.1f} ms ({m['frame_ms']['median'] / m['fill_bound_ms']:.2f}x).", ""]
+        # The error budget: each ref_* method is the full scene with one module swapped for its reference.
+        full = m
+        lines += ["The error budget (each `ref_*` method: the full scene with one module swapped for its reference; "
+                  "errors against `reference`):", "",
+                  "| method | swapped | median ms | vs full | PSNR dB | RMSE | of full's RMSE removed |",
+                  "|---|---|---|---|---|---|---|"]
+        for b in r["methods"]:
+            if not b["method"].startswith("ref_") or not b["error"] or not full["error"]:
+                continue
+            removed = 1 - b["error"]["rmse"] / full["error"]["rmse"] if full["error"]["rmse"] else 0
+            lines.append(f"| {b['method']} | {b['method'][4:]} | {b['frame_ms']['median']:.2f} | "
+                         f"{100 * (b['frame_ms']['median'] / full['frame_ms']['median'] - 1):+.1f} % | "
+                         f"{b['error']['psnr']:.2f} | {b['error']['rmse']:.5f} | {100 * removed:.0f} % |")
+        lines.append("")
 open(report, "w").write("\n".join(lines) + "\n")
 
 # The plot, drawn by the project's own code (tools/report_plot.c).

@@ -12,3 +12,7 @@ bl_step_test(99_full_scene.full 99_full_scene --expect-passes 14 --expect-blend 
 add_test(NAME image.99_full_scene.gif
   COMMAND sh -c "rm -f '${TEST_OUT}/tour.gif' && \"$0\" --headless --size 96x54 --frames 6 --tour --out '${TEST_OUT}/tour.gif' && oiiotool --info '${TEST_OUT}/tour.gif' | grep -q '(6 subimages)'"
           $<TARGET_FILE:99_full_scene>)
+# The room's truths: the slices in every copy of the logo, the mirror outside the light map, the
+# HUD in output space at any --dvr, an animated tour spanning its loop.
+add_test(NAME image.99_full_scene.cases COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../full_scene_cases.py
+         $<TARGET_FILE:99_full_scene>)
