@@ -1,6 +1,7 @@
 /* The run loop: command line, backend, frames, outputs. */
 #include "app_internal.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #ifdef __GLIBC__
@@ -157,29 +158,63 @@ static int print_lists(const bl_sample *s, const bl_cli *cli)
     return 0;
 }
 
+static bool is_animation(const char *path)
+{
+    size_t n = path ? strlen(path) : 0;
+    return n > 4 && !strcasecmp(path + n - 4, ".gif");
+}
+
+/* No output may be an input or another output: --out r.png --compare r.png would replace the
+ * reference it compares with, equal --bench-json and --bench-csv paths would lose one report. */
+static bool paths_distinct(const bl_app *app, char *err, size_t errlen)
+{
+    const bl_cli *c = &app->cli;
+    const char *outputs[][2] = {{"--out", c->out}, {"--bench-json", c->bench_json}, {"--bench-csv", c->bench_csv}};
+    const char *inputs[1 + BL_MAX_OPTIONS * BL_MAX_PATHS][2] = {{"--compare", c->compare}};
+    int n_in = 1;
+    for (int i = 0; i < app->sample->option_count; i++) {
+        const bl_option *o = &app->sample->options[i];
+        if (o->type == BL_OPTION_PATHS)
+            for (int k = 0; k < ((const bl_paths *)o->value)->count; k++) {
+                inputs[n_in][0] = o->name;
+                inputs[n_in++][1] = ((const bl_paths *)o->value)->path[k];
+            }
+    }
+    for (int i = 0; i < BL_COUNT(outputs); i++) {
+        if (!outputs[i][1])
+            continue;
+        for (int k = 0; k < n_in; k++)
+            if (inputs[k][1] && bl_same_file(outputs[i][1], inputs[k][1])) {
+                snprintf(err, errlen, "%s %s is also %s: it would be replaced by what it is read for", outputs[i][0],
+                         outputs[i][1], inputs[k][0]);
+                return false;
+            }
+        for (int k = i + 1; k < BL_COUNT(outputs); k++)
+            if (outputs[k][1] && bl_same_file(outputs[i][1], outputs[k][1])) {
+                snprintf(err, errlen, "%s and %s name the same file %s: one would replace the other", outputs[i][0],
+                         outputs[k][0], outputs[i][1]);
+                return false;
+            }
+    }
+    return true;
+}
+
 /* Everything the command line names is checked before a context is made: nothing is rendered
- * for a run that would fail at its end. */
+ * for a run that would fail at its end. A step directory this run makes is taken back (every
+ * level of it) when anything fails, as is everything the run writes (bl_cleanup_run). */
 static int check_paths(const bl_app *app)
 {
     const bl_cli *c = &app->cli;
     char err[512];
-    /* The step directory first, so --out may name a file inside it; removed again (if this run
-     * made it) when another path is refused. */
-    struct stat st;
-    bool made_step_dir = c->step_dir && stat(c->step_dir, &st) != 0;
-    if (c->step_dir && !bl_make_directory(c->step_dir, err, sizeof err))
-        goto usage;
-    if ((c->out && !bl_image_check_output(c->out, err, sizeof err)) ||
+    /* The step directory first, so --out may name a file inside it. */
+    if ((c->step_dir && !bl_make_directory(c->step_dir, err, sizeof err)) ||
+        (c->out && !bl_image_check_output(c->out, c->width, c->height, is_animation(c->out), err, sizeof err)) ||
         (c->bench_json && !bl_check_output_file(c->bench_json, err, sizeof err)) ||
-        (c->bench_csv && !bl_check_output_file(c->bench_csv, err, sizeof err))) {
-        if (made_step_dir)
-            rmdir(c->step_dir);
-        goto usage;
+        (c->bench_csv && !bl_check_output_file(c->bench_csv, err, sizeof err)) || !paths_distinct(app, err, sizeof err)) {
+        fprintf(stderr, "%s: %s\n", app->sample->name, err);
+        return 2;
     }
     return 0;
-usage:
-    fprintf(stderr, "%s: %s\n", app->sample->name, err);
-    return 2;
 }
 
 static const bl_backend *open_backend(bl_app *app)
@@ -254,12 +289,9 @@ static int write_output(bl_app *app, const char *path)
 {
     bl_image img;
     char err[512];
-    if (app->animation_frames > 0) {
-        bool ok = bl_image_write_frames(path, app->animation, app->animation_frames, 30, err, sizeof err);
-        for (int i = 0; i < app->animation_frames; i++)
-            bl_image_free(&app->animation[i]);
-        free(app->animation);
-        app->animation = NULL, app->animation_frames = 0;
+    if (app->animation) { /* every frame is in it already */
+        bool ok = bl_animation_end(app->animation, true, err, sizeof err);
+        app->animation = NULL;
         if (!ok) {
             fprintf(stderr, "%s: %s\n", app->sample->name, err);
             return 1;
@@ -345,10 +377,26 @@ static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud
     return !in->close_requested;
 }
 
-static bool is_animation(const char *path)
+/* --out x.gif: each frame goes into the encoder as it is rendered (memory stays one frame). */
+static bool add_animation_frame(bl_app *app, int frames)
 {
-    size_t n = path ? strlen(path) : 0;
-    return n > 4 && !strcasecmp(path + n - 4, ".gif");
+    char err[512];
+    bl_image img;
+    bl_target *t = bl_app_target(app, app->frame.method);
+    if (!app->animation &&
+        !(app->animation = bl_animation_begin(app->cli.out, t->width, t->height, 30, frames, err, sizeof err))) {
+        fprintf(stderr, "%s: %s\n", app->sample->name, err);
+        return false;
+    }
+    if (!bl_target_read(t, &img)) {
+        fprintf(stderr, "%s: out of memory for the animation's frame\n", app->sample->name);
+        return false;
+    }
+    bool ok = bl_animation_add(app->animation, &img, err, sizeof err);
+    bl_image_free(&img);
+    if (!ok)
+        fprintf(stderr, "%s: %s\n", app->sample->name, err);
+    return ok;
 }
 
 static int run_frames(bl_app *app)
@@ -416,16 +464,8 @@ static int run_frames(bl_app *app)
         }
         frame_ms = 1000.0 * (bl_now() - t0);
         last = bl_now();
-        if (is_animation(c->out) && !window) { /* --out x.gif: every frame, written at the end */
-            bl_image *grown = realloc(app->animation, (size_t)(app->animation_frames + 1) * sizeof *grown);
-            if (!grown || !bl_target_read(bl_app_target(app, app->frame.method), &grown[app->animation_frames])) {
-                app->animation = grown ? grown : app->animation;
-                fprintf(stderr, "%s: out of memory for the animation\n", app->sample->name);
-                return 1;
-            }
-            app->animation = grown;
-            app->animation_frames++;
-        }
+        if (is_animation(c->out) && !window && !add_animation_frame(app, frames))
+            return 1;
     }
     return 0;
 }
@@ -460,6 +500,25 @@ void bl_error(const char *format, ...)
     errors.reported = true;
 }
 
+/* A failed run takes back what it made: a step directory, its files, temporary files. */
+static int fail(int status)
+{
+    bl_cleanup_run();
+    return status;
+}
+
+/* A run that succeeded keeps its files; what it printed must have reached standard output (a full
+ * disk, a closed pipe), or it did not succeed. */
+static int finish(void)
+{
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "%s: cannot write to standard output: %s\n", errors.sample, strerror(errno ? errno : EIO));
+        return fail(1);
+    }
+    bl_cleanup_keep_all();
+    return 0;
+}
+
 int bl_run(const bl_sample *s, int argc, char **argv)
 {
     errors.sample = s->name;
@@ -473,39 +532,37 @@ int bl_run(const bl_sample *s, int argc, char **argv)
     }
     if (app.cli.help) {
         bl_cli_print_help(s, s->name);
-        return 0;
+        return finish();
     }
     if (app.cli.version) {
         printf("%s %s\n", s->name, BL_VERSION);
-        return 0;
+        return finish();
     }
-    if (app.cli.list_methods || app.cli.list_passes)
-        return print_lists(s, &app.cli);
+    if (app.cli.list_methods || app.cli.list_passes) {
+        print_lists(s, &app.cli);
+        return finish();
+    }
+    bl_cleanup_on_signals(); /* from here on, files may be made: a signal takes them back */
     int status = check_paths(&app);
     if (status)
-        return status;
+        return fail(status);
     bl_image reference = {0};
-    if (app.cli.compare && !bl_image_read(app.cli.compare, &reference, err, sizeof err)) {
+    /* The reference's size from its header, before it is decoded. */
+    if (app.cli.compare &&
+        !bl_image_read_sized(app.cli.compare, app.cli.width, app.cli.height, &reference, err, sizeof err)) {
         fprintf(stderr, "%s: --compare: %s\n", s->name, err);
-        return 1;
+        return fail(1);
     }
-    if (reference.pixels && (reference.width != app.cli.width || reference.height != app.cli.height)) {
-        fprintf(stderr, "%s: --compare: %s is %dx%d, the frame is %dx%d\n", s->name, app.cli.compare,
-                reference.width, reference.height, app.cli.width, app.cli.height);
-        bl_image_free(&reference);
-        return 1;
-    }
-
     if ((app.cli.flybox || app.cli.gamepad) && !bl_input_open(&app.cli, err, sizeof err)) {
         fprintf(stderr, "%s: %s\n", s->name, err);
         bl_image_free(&reference);
-        return 1;
+        return fail(1);
     }
     app.backend = open_backend(&app);
     if (!app.backend) {
         bl_image_free(&reference);
         bl_input_close();
-        return 1;
+        return fail(1);
     }
     app.stop = app.cli.stop_pass;
     app.frame.method = app.cli.method >= 0 ? app.cli.method : 0;
@@ -539,11 +596,13 @@ int bl_run(const bl_sample *s, int argc, char **argv)
         }
         s->cleanup();
     }
+    if (app.animation) /* a run that ended before writing it */
+        bl_animation_end(app.animation, false, err, sizeof err);
     bl_image_free(&reference);
     bl_hud_cleanup();
     for (int i = 0; i < 3; i++)
         bl_target_destroy(&app.targets[i]);
     app.backend->close();
     bl_input_close();
-    return status;
+    return status ? fail(status) : finish();
 }

@@ -20,8 +20,7 @@ typedef struct bl_app {
     bl_camera camera;
     bl_frame frame;
     int stop;             /* last pass to draw, as an index into the method's pass list; -1 all */
-    bl_image *animation;  /* --out x.gif: the frames so far */
-    int animation_frames;
+    bl_animation *animation; /* --out x.gif: the frames so far, encoded */
 } bl_app;
 
 double bl_now(void); /* seconds, monotonic */

@@ -33,14 +33,44 @@ static bool parse_long(const char *s, long *out)
     return true;
 }
 
+/* strtod for decimal numbers only: [+-] digits [. digits] [e [+-] digits]. strtod also takes
+ * hexadecimal ("0x10" is 16), "inf", "nan" and "infinity", which no option means; for those end is s. */
+static double decimal_strtod(const char *s, char **end)
+{
+    const char *p = s;
+    p += *p == '+' || *p == '-';
+    size_t digits = strspn(p, "0123456789");
+    p += digits;
+    if (*p == '.') {
+        size_t fraction = strspn(p + 1, "0123456789");
+        digits += fraction;
+        p += 1 + fraction;
+    }
+    if (digits && (*p == 'e' || *p == 'E')) {
+        const char *q = p + 1;
+        q += *q == '+' || *q == '-';
+        size_t exponent = strspn(q, "0123456789");
+        if (exponent)
+            p = q + exponent;
+    }
+    if (!digits) {
+        *end = (char *)s;
+        return 0;
+    }
+    double v = strtod(s, end);
+    if (*end != p) /* strtod read another form than the one checked */
+        *end = (char *)s;
+    return v;
+}
+
 static bool parse_double(const char *s, double *out)
 {
     if (!*s || isspace((unsigned char)*s))
         return false;
     char *end;
     errno = 0;
-    double v = strtod(s, &end);
-    if (errno == ERANGE || *end || !isfinite(v))
+    double v = decimal_strtod(s, &end);
+    if (errno == ERANGE || *end || end == s || !isfinite(v))
         return false;
     *out = v;
     return true;
@@ -163,8 +193,8 @@ static bl_cli_status parse_sample_option(const bl_option *o, const char *v, char
                 return fail(err, errlen, "%s: expected %d comma-separated numbers in [%g, %g], got '%s'", o->name,
                             o->count, o->min, o->max, v);
             memcpy(part, p, len), part[len] = 0;
-            double d = strtod(part, &end);
-            if (*end || !isfinite(d) || d < o->min || d > o->max)
+            double d = decimal_strtod(part, &end);
+            if (*end || end == part || !isfinite(d) || d < o->min || d > o->max)
                 return fail(err, errlen, "%s: expected %d comma-separated numbers in [%g, %g], got '%s'", o->name,
                             o->count, o->min, o->max, v);
             parsed[k] = (float)d;
@@ -213,6 +243,7 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
     bool seen_common[COMMON_COUNT] = {0}, seen_sample[BL_MAX_OPTIONS] = {0};
     const char *method_name = NULL, *pass_arg = NULL;
     bool bench_detail = false; /* an option that only --bench reads */
+    bool bench_frames_given = false, bench_seconds_given = false;
 
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
@@ -330,11 +361,13 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
             if (!parse_long(value, &iv) || iv < 1 || iv > BL_FRAMES_MAX)
                 return fail(err, errlen, "--bench-frames: expected an integer in 1..%d, got '%s'", BL_FRAMES_MAX, value);
             cli->bench_frames = (int)iv;
+            bench_frames_given = true;
         } else if (!strcmp(name, "--bench-seconds") || !strcmp(name, "--bench-warmup")) {
             bool warmup = !strcmp(name, "--bench-warmup");
             if (!parse_double(value, &dv) || dv > 3600 || dv < 0 || (!warmup && dv == 0))
                 return fail(err, errlen, "%s: expected seconds in %s0, 3600], got '%s'", name, warmup ? "[" : "(", value);
             *(warmup ? &cli->bench_warmup : &cli->bench_seconds) = dv;
+            bench_seconds_given = bench_seconds_given || !warmup;
         } else if (!strcmp(name, "--hud")) {
             cli->hud = true;
         } else if (!strcmp(name, "--verbose") || !strcmp(name, "-v")) {
@@ -406,6 +439,10 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
         return fail(err, errlen, "--bench-frames, --bench-seconds, --bench-warmup, --bench-json and --bench-csv need --bench");
     if (cli->bench && (cli->out || cli->step_dir || cli->compare))
         return fail(err, errlen, "--bench cannot be combined with --out, --step or --compare");
+    if (cli->bench && cli->frames)
+        return fail(err, errlen, "--bench times its own frames: --bench-frames N (or --bench-seconds S), not --frames");
+    if (bench_frames_given && bench_seconds_given)
+        return fail(err, errlen, "--bench-frames and --bench-seconds both say how long to time: give one of them");
     return BL_CLI_RUN;
 }
 
@@ -424,7 +461,8 @@ void bl_cli_print_help(const bl_sample *s, const char *program)
            "  --pass N|NAME            stop after that pass (--list-passes; keys 1-9 in a window)\n"
            "  --out FILE               write the last frame (png 8-bit, exr float, ...)\n"
            "  --step DIR               write every pass of the last frame: term, total, mask, steps.json\n"
-           "  --bench                  benchmark; --bench-frames N, --bench-seconds S, --bench-warmup S,\n"
+           "  --bench                  benchmark: a warm-up (--bench-warmup S, default 1), then timed frames:\n"
+           "                           --bench-frames N of them, or for --bench-seconds S (default 5), not both;\n"
            "                           --bench-json FILE, --bench-csv FILE\n"
            "  --compare REF            print error metrics of the frame against image REF\n"
            "  --hud                    draw the HUD headless too (always on in a window; H toggles)\n"

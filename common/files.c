@@ -1,6 +1,8 @@
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "files.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,6 +20,107 @@ static void directory_of(const char *path, char *dir, size_t size)
         snprintf(dir, size, "%.*s", (int)(slash - path), path);
 }
 
+static const char *base_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    return slash ? slash + 1 : path;
+}
+
+/* ---- cleanup: what a failed run takes back ---- */
+
+enum { CLEANUP_MAX = 256 };
+static struct {
+    char *path[CLEANUP_MAX];
+    bool directory[CLEANUP_MAX];
+    volatile sig_atomic_t count;
+} made;
+
+/* Entries change with the signals held back, so a handler never sees half an entry. */
+static void hold_signals(sigset_t *saved)
+{
+    sigset_t all;
+    sigfillset(&all);
+    sigprocmask(SIG_BLOCK, &all, saved);
+}
+
+void bl_cleanup_add(const char *path, bool directory)
+{
+    char *copy = strdup(path);
+    sigset_t saved;
+    hold_signals(&saved);
+    if (copy && made.count < CLEANUP_MAX) {
+        made.path[made.count] = copy, made.directory[made.count] = directory;
+        made.count++;
+        copy = NULL;
+    }
+    sigprocmask(SIG_SETMASK, &saved, NULL);
+    free(copy);
+}
+
+void bl_cleanup_forget(const char *path)
+{
+    sigset_t saved;
+    hold_signals(&saved);
+    char *gone = NULL;
+    for (int i = made.count - 1; i >= 0; i--)
+        if (!strcmp(made.path[i], path)) {
+            gone = made.path[i];
+            for (int k = i; k + 1 < made.count; k++)
+                made.path[k] = made.path[k + 1], made.directory[k] = made.directory[k + 1];
+            made.count--;
+            break;
+        }
+    sigprocmask(SIG_SETMASK, &saved, NULL);
+    free(gone);
+}
+
+/* Only unlink and rmdir: safe in a signal handler. A directory that is not empty (files of another
+ * run in it) stays. */
+static void remove_made(void)
+{
+    for (int i = made.count - 1; i >= 0; i--)
+        made.directory[i] ? rmdir(made.path[i]) : unlink(made.path[i]);
+}
+
+void bl_cleanup_run(void)
+{
+    sigset_t saved;
+    hold_signals(&saved);
+    remove_made();
+    for (int i = 0; i < made.count; i++)
+        free(made.path[i]);
+    made.count = 0;
+    sigprocmask(SIG_SETMASK, &saved, NULL);
+}
+
+void bl_cleanup_keep_all(void)
+{
+    sigset_t saved;
+    hold_signals(&saved);
+    for (int i = 0; i < made.count; i++)
+        free(made.path[i]);
+    made.count = 0;
+    sigprocmask(SIG_SETMASK, &saved, NULL);
+}
+
+static void on_signal(int sig)
+{
+    remove_made();
+    signal(sig, SIG_DFL);
+    raise(sig); /* the status a shell expects of a process ended by sig */
+}
+
+void bl_cleanup_on_signals(void)
+{
+    struct sigaction sa = {.sa_handler = on_signal};
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
+}
+
+/* ---- paths ---- */
+
 bool bl_check_output_file(const char *path, char *err, size_t errlen)
 {
     struct stat st;
@@ -26,8 +129,17 @@ bool bl_check_output_file(const char *path, char *err, size_t errlen)
         snprintf(err, errlen, "empty output path");
         return false;
     }
+    if (strlen(path) >= sizeof dir) {
+        snprintf(err, errlen, "%.200s...: the path is too long", path);
+        return false;
+    }
     if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
         snprintf(err, errlen, "%s: exists and is not a regular file", path);
+        return false;
+    }
+    const char *base = base_of(path);
+    if (!*base || !strcmp(base, ".") || !strcmp(base, "..")) {
+        snprintf(err, errlen, "%s: names a directory, not a file", path);
         return false;
     }
     directory_of(path, dir, sizeof dir);
@@ -39,14 +151,36 @@ bool bl_check_output_file(const char *path, char *err, size_t errlen)
         snprintf(err, errlen, "%s: directory %s is not writable", path, dir);
         return false;
     }
+    long name_max = pathconf(dir, _PC_NAME_MAX);
+    if (name_max > 0 && (long)strlen(base) > name_max) {
+        snprintf(err, errlen, "%.200s...: the file name is longer than the %ld characters this file system allows",
+                 path, name_max);
+        return false;
+    }
     return true;
+}
+
+bool bl_same_file(const char *a, const char *b)
+{
+    struct stat sa, sb;
+    bool ea = stat(a, &sa) == 0, eb = stat(b, &sb) == 0;
+    if (ea && eb)
+        return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    if (ea != eb)
+        return false;
+    char da[4096], db[4096], ra[4096], rb[4096];
+    directory_of(a, da, sizeof da);
+    directory_of(b, db, sizeof db);
+    if (!realpath(da, ra) || !realpath(db, rb))
+        return !strcmp(a, b);
+    return !strcmp(ra, rb) && !strcmp(base_of(a), base_of(b));
 }
 
 bool bl_make_directory(const char *path, char *err, size_t errlen)
 {
     char buf[4096];
     if (!*path || strlen(path) >= sizeof buf) {
-        snprintf(err, errlen, "bad directory name '%s'", path);
+        snprintf(err, errlen, "bad directory name '%.200s'", path);
         return false;
     }
     snprintf(buf, sizeof buf, "%s", path);
@@ -60,6 +194,7 @@ bool bl_make_directory(const char *path, char *err, size_t errlen)
                     snprintf(err, errlen, "%s: cannot create directory: %s", buf, strerror(errno));
                     return false;
                 }
+                bl_cleanup_add(buf, true); /* this run made it: a failed run takes it back */
             } else if (!S_ISDIR(st.st_mode)) {
                 snprintf(err, errlen, "%s: exists and is not a directory", buf);
                 return false;
@@ -76,25 +211,86 @@ bool bl_make_directory(const char *path, char *err, size_t errlen)
     return true;
 }
 
-bool bl_write_file(const char *path, const char *data, size_t size, char *err, size_t errlen)
+/* ---- outputs ---- */
+
+bool bl_output_open(bl_output *o, const char *path, char *err, size_t errlen)
 {
-    char dir[4096], tmp[4400];
+    char dir[4096];
+    *o = (bl_output){0};
     directory_of(path, dir, sizeof dir);
-    const char *base = strrchr(path, '/') ? strrchr(path, '/') + 1 : path;
-    snprintf(tmp, sizeof tmp, "%s/.tmp-%ld-%s", dir, (long)getpid(), base);
-    FILE *f = fopen(tmp, "wb");
-    if (!f) {
-        snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
+    int n = snprintf(o->tmp, sizeof o->tmp, "%s/.bl-tmp-XXXXXX", dir);
+    if (n < 0 || (size_t)n >= sizeof o->tmp || snprintf(o->path, sizeof o->path, "%s", path) >= (int)sizeof o->path) {
+        snprintf(err, errlen, "%.200s: the path is too long", path);
         return false;
     }
-    bool ok = fwrite(data, 1, size, f) == size;
-    ok = (fclose(f) == 0) && ok;
-    if (!ok || rename(tmp, path) != 0) {
+    sigset_t saved;
+    hold_signals(&saved); /* made and registered as one step: no signal between them */
+    int fd = mkstemp(o->tmp);
+    int made_errno = errno;
+    if (fd >= 0)
+        bl_cleanup_add(o->tmp, false);
+    sigprocmask(SIG_SETMASK, &saved, NULL);
+    if (fd < 0) {
+        snprintf(err, errlen, "%s: cannot write: %s", path, strerror(made_errno));
+        return false;
+    }
+    /* mkstemp makes 0600; an output gets what any new file of the user's gets. */
+    mode_t mask = umask(0);
+    umask(mask);
+    fchmod(fd, 0666 & ~mask);
+    if (!(o->file = fdopen(fd, "wb"))) {
         snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
-        remove(tmp);
+        close(fd);
+        bl_output_abandon(o);
         return false;
     }
     return true;
+}
+
+void bl_output_abandon(bl_output *o)
+{
+    if (o->file)
+        fclose(o->file);
+    o->file = NULL;
+    if (o->tmp[0]) {
+        unlink(o->tmp);
+        bl_cleanup_forget(o->tmp);
+    }
+    o->tmp[0] = '\0';
+}
+
+bool bl_output_commit(bl_output *o, char *err, size_t errlen)
+{
+    int why = 0;
+    if (fflush(o->file) != 0 || ferror(o->file))
+        why = errno ? errno : EIO;
+    if (fclose(o->file) != 0 && !why)
+        why = errno ? errno : EIO;
+    o->file = NULL;
+    if (!why && rename(o->tmp, o->path) != 0)
+        why = errno;
+    if (why) {
+        snprintf(err, errlen, "%s: cannot write: %s", o->path, strerror(why));
+        bl_output_abandon(o);
+        return false;
+    }
+    bl_cleanup_forget(o->tmp);
+    o->tmp[0] = '\0';
+    return true;
+}
+
+bool bl_write_file(const char *path, const char *data, size_t size, char *err, size_t errlen)
+{
+    bl_output o;
+    if (!bl_output_open(&o, path, err, errlen))
+        return false;
+    errno = 0;
+    if (size && fwrite(data, 1, size, o.file) != size) {
+        snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno ? errno : EIO));
+        bl_output_abandon(&o);
+        return false;
+    }
+    return bl_output_commit(&o, err, errlen);
 }
 
 #include <stdarg.h>

@@ -1,16 +1,47 @@
-/* Small file helpers: atomic writes (temporary name, then rename) and path checks. */
+/* Small file helpers: outputs written whole or not at all, path checks, and the cleanup of what a
+ * failed or interrupted run made. */
 #ifndef BL_FILES_H
 #define BL_FILES_H
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 
-/* Checks that path can be created or replaced as a regular file. */
+/* Checks that path can be created or replaced as a regular file: its directory exists and is
+ * writable, it is no directory or device, and its name fits the file system. */
 bool bl_check_output_file(const char *path, char *err, size_t errlen);
-/* Creates the directory and its parents (like mkdir -p); fails if it exists as a non-directory. */
+/* True when a and b name the same file: the same inode if both exist, else the same directory
+ * (after resolving links) and the same name. */
+bool bl_same_file(const char *a, const char *b);
+/* Creates the directory and its parents (like mkdir -p); fails if it exists as a non-directory.
+ * Every level it creates is removed again if the run fails (bl_cleanup_run). */
 bool bl_make_directory(const char *path, char *err, size_t errlen);
-/* Writes data to path through a temporary file in the same directory. */
+
+/* An output being written: a temporary file beside the target, created with O_EXCL (mkstemp: no
+ * name to guess, no link followed), renamed over the target only when every write and the close
+ * succeeded; the target is then a plain file, and a target that existed stays as it was on any
+ * failure. The temporary file is removed on failure and by a signal (bl_cleanup_run). */
+typedef struct bl_output {
+    char path[4096], tmp[4096];
+    FILE *file;
+} bl_output;
+bool bl_output_open(bl_output *o, const char *path, char *err, size_t errlen);
+/* Flushes and closes, checking both, then renames; false (and the temporary file removed) with a
+ * one-line reason naming the target. */
+bool bl_output_commit(bl_output *o, char *err, size_t errlen);
+void bl_output_abandon(bl_output *o);
+/* Writes data to path as one bl_output. */
 bool bl_write_file(const char *path, const char *data, size_t size, char *err, size_t errlen);
+
+/* What a run made and must take back if it fails or is interrupted: files and directories, removed
+ * in the reverse order of their making. bl_cleanup_forget drops an entry (the file was renamed,
+ * the run kept it); bl_cleanup_keep_all ends a successful run. SIGINT, SIGTERM and SIGHUP clean up
+ * and then end the process with the signal (bl_cleanup_on_signals). */
+void bl_cleanup_add(const char *path, bool directory);
+void bl_cleanup_forget(const char *path);
+void bl_cleanup_run(void);
+void bl_cleanup_keep_all(void);
+void bl_cleanup_on_signals(void);
 /* "<prefix>/relative", the prefix being the folder above the running executable's bin/ (so
  * build/lib/..., build/share/...): the binaries find their module and data from any directory.
  * False if it does not fit or the executable cannot be found. */

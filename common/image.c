@@ -75,7 +75,11 @@ static bool load_oiio(char *err, size_t errlen)
 #define X(ret, name, params) *(void **)&oiio.name = dlsym(oiio.lib, #name);
             BL_OIIO_FUNCTIONS(X)
 #undef X
-            if (!oiio.bl_oiio_read || !oiio.bl_oiio_write || !oiio.bl_oiio_check_output || !oiio.bl_oiio_compare) {
+            bool all = true;
+#define X(ret, name, params) all = all && oiio.name;
+            BL_OIIO_FUNCTIONS(X)
+#undef X
+            if (!all) {
                 snprintf(oiio.error, sizeof oiio.error, "%.400s: not the OpenImageIO module", path);
                 oiio.lib = NULL;
             }
@@ -150,7 +154,14 @@ static bool write_png(const char *path, const bl_image *img, char *err, size_t e
  * is checked here first, for a size no frame exceeds and (EXR) attributes that fit in the file: a
  * decoder handed a header that claims gigabytes allocates and clears them, and hangs or dies
  * (the image fuzz target found such a hang in OpenEXR and in the GIF reader within a minute; the
- * decoders of other formats were dropped rather than vouched for). */
+ * decoders of other formats were dropped rather than vouched for). The bytes checked are the bytes
+ * decoded: the file is read once, into memory. */
+enum {
+    EXR_HEADER_MAX = 64 << 20, /* bytes of attributes: far more than any real header */
+    JPEG_SCANS_MAX = 64,       /* a progressive JPEG has ten or so; each scan is a pass over the image */
+};
+#define FILE_MAX ((size_t)3 << 29) /* 1.5 GiB: the largest float EXR a side of BL_IMAGE_SIDE_MAX makes */
+
 static uint32_t be32(const unsigned char *b) { return (uint32_t)b[0] << 24 | (uint32_t)b[1] << 16 | (uint32_t)b[2] << 8 | b[3]; }
 static uint32_t le32(const unsigned char *b) { return (uint32_t)b[3] << 24 | (uint32_t)b[2] << 16 | (uint32_t)b[1] << 8 | b[0]; }
 
@@ -165,7 +176,7 @@ static bool side_ok(int64_t w, int64_t h, char *why, size_t whylen)
 
 /* EXR: a single-part scanline or tiled image; walks the header's attributes (name, type, size,
  * value) to the empty name that ends it, each inside the file, and takes dataWindow's size. */
-static bool exr_header_ok(const unsigned char *b, size_t n, uint64_t file_size, char *why, size_t whylen)
+static bool exr_header_ok(const unsigned char *b, size_t n, int64_t size_out[2], char *why, size_t whylen)
 {
     unsigned flags = b[5];
     if (b[4] != 2 || (flags & (0x08 | 0x10))) {
@@ -174,12 +185,22 @@ static bool exr_header_ok(const unsigned char *b, size_t n, uint64_t file_size, 
     }
     size_t at = 8;
     int64_t w = -1, h = -1;
-    for (;;) {
-        const unsigned char *name = b + at, *end = memchr(name, '\0', n > at ? (n - at < 256 ? n - at : 256) : 0);
+    while (at < n) {
+        if (at > EXR_HEADER_MAX) {
+            snprintf(why, whylen, "an EXR header of more than the %d MiB accepted", EXR_HEADER_MAX >> 20);
+            return false;
+        }
+        const unsigned char *name = b + at, *end = memchr(name, '\0', n - at < 256 ? n - at : 256);
         if (!end)
             break;
-        if (end == name) /* the empty name: the end of the header */
-            return w >= 0 ? side_ok(w, h, why, whylen) : (snprintf(why, whylen, "an EXR header without dataWindow"), false);
+        if (end == name) { /* the empty name: the end of the header */
+            if (w < 0) {
+                snprintf(why, whylen, "an EXR header without dataWindow");
+                return false;
+            }
+            size_out[0] = w, size_out[1] = h;
+            return side_ok(w, h, why, whylen);
+        }
         size_t type_at = (size_t)(end - b) + 1;
         const unsigned char *tend = type_at < n ? memchr(b + type_at, '\0', n - type_at < 256 ? n - type_at : 256) : NULL;
         if (!tend || (size_t)(tend - b) + 5 > n)
@@ -187,7 +208,7 @@ static bool exr_header_ok(const unsigned char *b, size_t n, uint64_t file_size, 
         size_t size_at = (size_t)(tend - b) + 1;
         uint32_t size = le32(b + size_at);
         size_t value_at = size_at + 4;
-        if ((uint64_t)value_at > file_size || size > file_size - value_at) {
+        if (size > n - value_at) {
             char shown[41]; /* the name as far as it is printable: the message stays one line */
             size_t k = 0;
             for (; k < sizeof shown - 1 && name[k] >= 0x20 && name[k] < 0x7f; k++)
@@ -196,141 +217,265 @@ static bool exr_header_ok(const unsigned char *b, size_t n, uint64_t file_size, 
             snprintf(why, whylen, "a corrupt EXR header (attribute '%s' is longer than the file)", shown);
             return false;
         }
-        if (!strcmp((const char *)name, "dataWindow") && size == 16 && value_at + 16 <= n) {
+        if (!strcmp((const char *)name, "dataWindow") && size == 16) {
             int64_t box[4];
             for (int k = 0; k < 4; k++)
                 box[k] = (int32_t)le32(b + value_at + 4 * k);
             w = box[2] - box[0] + 1, h = box[3] - box[1] + 1;
         }
-        if (size > n - value_at)
-            break;
         at = value_at + size;
     }
     snprintf(why, whylen, "a truncated or corrupt EXR header");
     return false;
 }
 
-/* JPEG: the segments up to the first start of frame (SOF0..SOF15 but DHT, JPG and DAC), whose
- * height and width follow its length and precision. */
-static bool jpeg_header_ok(const unsigned char *b, size_t n, char *why, size_t whylen)
+/* After a scan's header, its entropy-coded data: up to a marker, 0xff followed by anything but a
+ * stuffed 0 or a restart marker. */
+static size_t skip_entropy_data(const unsigned char *b, size_t n, size_t at)
+{
+    while (at + 1 < n && !(b[at] == 0xff && b[at + 1] != 0 && !(b[at + 1] >= 0xd0 && b[at + 1] <= 0xd7)))
+        at++;
+    return at;
+}
+
+/* JPEG: the frame's height and width from the first start of frame (SOF0..SOF15 but DHT, JPG and
+ * DAC), and a count of the scans (SOS) in the whole file: a progressive JPEG that repeats a scan
+ * thousands of times makes the decoder run over the image as often. */
+static bool jpeg_header_ok(const unsigned char *b, size_t n, int64_t size_out[2], char *why, size_t whylen)
 {
     size_t at = 2;
+    int64_t w = -1, h = -1;
+    int scans = 0;
     while (at + 4 <= n && b[at] == 0xff) {
         unsigned marker = b[at + 1];
         if (marker == 0xff || marker == 0xd8 || (marker >= 0xd0 && marker <= 0xd7) || marker == 0x01) {
             at += marker == 0xff ? 1 : 2; /* fill bytes and markers that carry no length */
             continue;
         }
+        if (marker == 0xd9)
+            break; /* the end of the image */
         size_t length = (size_t)b[at + 2] << 8 | b[at + 3];
         if (length < 2)
             break;
-        if (marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc) {
+        if (marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc && w < 0) {
             if (at + 9 > n)
                 break;
-            return side_ok((int64_t)b[at + 7] << 8 | b[at + 8], (int64_t)b[at + 5] << 8 | b[at + 6], why, whylen);
+            h = (int64_t)b[at + 5] << 8 | b[at + 6], w = (int64_t)b[at + 7] << 8 | b[at + 8];
+            if (!side_ok(w, h, why, whylen))
+                return false;
         }
-        if (marker == 0xda || marker == 0xd9)
-            break; /* scan data or the end before any frame header */
         at += 2 + length;
+        if (marker == 0xda) {
+            if (w < 0)
+                break; /* scan data before any frame header */
+            if (++scans > JPEG_SCANS_MAX) {
+                snprintf(why, whylen, "a JPEG of more than %d scans (a progressive JPEG has ten or so)", JPEG_SCANS_MAX);
+                return false;
+            }
+            at = skip_entropy_data(b, n, at);
+        }
     }
-    snprintf(why, whylen, "a truncated or corrupt JPEG header");
-    return false;
+    if (w < 0 || scans == 0) {
+        snprintf(why, whylen, "a truncated or corrupt JPEG header");
+        return false;
+    }
+    size_out[0] = w, size_out[1] = h;
+    return true;
 }
 
 /* PNG: every chunk inside the file, up to IEND. A PNG cut short makes libpng fail inside
  * OpenImageIO's read callback, which leaks its error message (libpng's longjmp skips a std::string's
  * destructor): a truncated file is refused here instead. */
-static bool png_chunks_ok(FILE *f, uint64_t file_size)
+static bool png_chunks_ok(const unsigned char *b, size_t n)
 {
     uint64_t at = 8;
-    unsigned char chunk[8];
-    while (at + 12 <= file_size && fseek(f, (long)at, SEEK_SET) == 0 && fread(chunk, 1, 8, f) == 8) {
-        uint32_t length = be32(chunk);
-        if (length > 0x7fffffffu || at + 12 + length > file_size)
+    while (at + 12 <= n) {
+        uint32_t length = be32(b + at);
+        if (length > 0x7fffffffu || at + 12 + length > n)
             return false;
-        if (!memcmp(chunk + 4, "IEND", 4))
+        if (!memcmp(b + at + 4, "IEND", 4))
             return true;
         at += 12 + (uint64_t)length;
     }
     return false;
 }
 
-/* The decoder's name for OpenImageIO, or NULL with the reason in why. */
-static const char *image_format(FILE *f, const unsigned char *b, size_t n, uint64_t file_size, char *why, size_t whylen)
+/* The decoder's name for OpenImageIO and the image's size, or NULL with the reason in why. */
+static const char *image_format(const unsigned char *b, size_t n, int64_t size[2], char *why, size_t whylen)
 {
     static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     static const unsigned char exr[4] = {0x76, 0x2f, 0x31, 0x01};
     if (n >= 8 && !memcmp(b, png, 8)) {
         /* IHDR comes first, its width and height right after the chunk's length and type. */
-        if (n < 24 || memcmp(b + 12, "IHDR", 4) || !png_chunks_ok(f, file_size)) {
+        if (n < 24 || memcmp(b + 12, "IHDR", 4) || !png_chunks_ok(b, n)) {
             snprintf(why, whylen, "a truncated or corrupt PNG file");
             return NULL;
         }
-        return side_ok(be32(b + 16), be32(b + 20), why, whylen) ? "png" : NULL;
+        size[0] = be32(b + 16), size[1] = be32(b + 20);
+        return side_ok(size[0], size[1], why, whylen) ? "png" : NULL;
     }
     if (n >= 8 && !memcmp(b, exr, 4))
-        return exr_header_ok(b, n, file_size, why, whylen) ? "openexr" : NULL;
+        return exr_header_ok(b, n, size, why, whylen) ? "openexr" : NULL;
     if (n >= 3 && b[0] == 0xff && b[1] == 0xd8 && b[2] == 0xff)
-        return jpeg_header_ok(b, n, why, whylen) ? "jpeg" : NULL;
+        return jpeg_header_ok(b, n, size, why, whylen) ? "jpeg" : NULL;
     snprintf(why, whylen, "not a PNG, EXR or JPEG image");
     return NULL;
 }
 
-/* ---- the API ---- */
-
-bool bl_image_read(const char *path, bl_image *img, char *err, size_t errlen)
+/* The whole file, read once through one open: what is checked is what is decoded. */
+static unsigned char *read_whole(const char *path, size_t *size, char *err, size_t errlen)
 {
-    enum { HEADER_MAX = 1 << 20 }; /* what is looked at before decoding: any header fits */
-    *img = (bl_image){0};
+    FILE *f = fopen(path, "rb");
     struct stat st;
-    if (stat(path, &st) != 0) {
+    if (!f || fstat(fileno(f), &st) != 0) {
         snprintf(err, errlen, "%s: %s", path, strerror(errno));
-        return false;
+        if (f)
+            fclose(f);
+        return NULL;
     }
     if (!S_ISREG(st.st_mode)) {
         snprintf(err, errlen, "%s: not a regular file", path);
-        return false;
+        fclose(f);
+        return NULL;
     }
-    FILE *f = fopen(path, "rb");
-    unsigned char *head = malloc(HEADER_MAX);
-    if (!f || !head) {
-        snprintf(err, errlen, "%s: %s", path, f ? "out of memory" : strerror(errno));
-        if (f)
-            fclose(f);
-        free(head);
-        return false;
+    if ((uint64_t)st.st_size > FILE_MAX) {
+        snprintf(err, errlen, "%s: a file of %lld bytes, more than the %zu MiB accepted", path, (long long)st.st_size,
+                 FILE_MAX >> 20);
+        fclose(f);
+        return NULL;
     }
-    size_t n = fread(head, 1, HEADER_MAX, f);
-    char why[256];
-    const char *format = image_format(f, head, n, (uint64_t)st.st_size, why, sizeof why);
+    size_t n = (size_t)st.st_size;
+    unsigned char *data = malloc(n ? n : 1);
+    size_t got = data ? fread(data, 1, n, f) : 0;
     fclose(f);
-    free(head);
-    if (!format) {
-        snprintf(err, errlen, "%s: %s", path, why);
-        return false;
+    if (!data || got != n) {
+        snprintf(err, errlen, "%s: %s", path, data ? "cannot read the whole file" : "out of memory");
+        free(data);
+        return NULL;
     }
-    return load_oiio(err, errlen) && oiio.bl_oiio_read(path, format, img, err, errlen);
+    *size = n;
+    return data;
+}
+
+/* ---- the API ---- */
+
+bool bl_image_read_sized(const char *path, int width, int height, bl_image *img, char *err, size_t errlen)
+{
+    *img = (bl_image){0};
+    size_t n = 0;
+    unsigned char *data = read_whole(path, &n, err, errlen);
+    if (!data)
+        return false;
+    char why[256];
+    int64_t size[2] = {0, 0};
+    const char *format = image_format(data, n, size, why, sizeof why);
+    bool ok = false;
+    if (!format)
+        snprintf(err, errlen, "%s: %s", path, why);
+    else if (width > 0 && (size[0] != width || size[1] != height))
+        snprintf(err, errlen, "%s is %lldx%lld, the frame is %dx%d", path, (long long)size[0], (long long)size[1], width,
+                 height);
+    else
+        ok = load_oiio(err, errlen) && oiio.bl_oiio_read(path, format, data, n, img, err, errlen);
+    free(data);
+    return ok;
+}
+
+bool bl_image_read(const char *path, bl_image *img, char *err, size_t errlen)
+{
+    return bl_image_read_sized(path, 0, 0, img, err, errlen);
+}
+
+/* The formats OpenImageIO writes only through a file of its own (SGI, HEIF, FITS, ICO, RLA, zfile):
+ * their writers do not all report a failed write (a full disk leaves holes that even read back). */
+static void refuse_unchecked_writer(const char *path, char *err, size_t errlen)
+{
+    snprintf(err, errlen, "%s: this format's writer cannot report a failed write: use .png, .exr, .tif, .jpg, .bmp, "
+             ".tga, .webp, ...", path);
 }
 
 bool bl_image_write(const char *path, const bl_image *img, char *err, size_t errlen)
 {
     if (is_png(path))
         return write_png(path, img, err, errlen);
-    return load_oiio(err, errlen) && oiio.bl_oiio_write(path, img, err, errlen);
+    bl_oiio_format format;
+    if (!load_oiio(err, errlen) || !oiio.bl_oiio_output_format(path, img->width, img->height, &format, err, errlen))
+        return false;
+    if (format.through_fd) { /* the module writes into our temporary file, each write checked */
+        bl_output o;
+        if (!bl_output_open(&o, path, err, errlen))
+            return false;
+        if (!oiio.bl_oiio_write(path, fileno(o.file), img, err, errlen)) {
+            bl_output_abandon(&o);
+            return false;
+        }
+        return bl_output_commit(&o, err, errlen);
+    }
+    refuse_unchecked_writer(path, err, errlen);
+    return false;
 }
 
-bool bl_image_write_frames(const char *path, const bl_image *frames, int count, int fps, char *err, size_t errlen)
+struct bl_animation {
+    bl_output file;
+    bl_oiio_animation *encoder;
+};
+
+bl_animation *bl_animation_begin(const char *path, int width, int height, int fps, int frames, char *err,
+                                 size_t errlen)
 {
-    return load_oiio(err, errlen) && oiio.bl_oiio_write_frames(path, frames, count, fps, err, errlen);
+    bl_animation *a = calloc(1, sizeof *a);
+    if (!a) {
+        snprintf(err, errlen, "%s: out of memory", path);
+        return NULL;
+    }
+    if (!load_oiio(err, errlen) || !bl_output_open(&a->file, path, err, errlen)) {
+        free(a);
+        return NULL;
+    }
+    if (!(a->encoder = oiio.bl_oiio_animation_begin(path, fileno(a->file.file), width, height, fps, frames, err, errlen))) {
+        bl_output_abandon(&a->file);
+        free(a);
+        return NULL;
+    }
+    return a;
 }
 
-bool bl_image_check_output(const char *path, char *err, size_t errlen)
+bool bl_animation_add(bl_animation *a, const bl_image *frame, char *err, size_t errlen)
+{
+    return oiio.bl_oiio_animation_add(a->encoder, frame, err, errlen);
+}
+
+bool bl_animation_end(bl_animation *a, bool keep, char *err, size_t errlen)
+{
+    if (!a)
+        return false;
+    char ignored[256];
+    bool ok = oiio.bl_oiio_animation_end(a->encoder, keep ? err : ignored, keep ? errlen : sizeof ignored) && keep;
+    ok = ok ? bl_output_commit(&a->file, err, errlen) : (bl_output_abandon(&a->file), false);
+    free(a);
+    return ok;
+}
+
+bool bl_image_check_output(const char *path, int width, int height, bool animation, char *err, size_t errlen)
 {
     if (!bl_check_output_file(path, err, errlen))
         return false;
-    if (is_png(path))
+    if (is_png(path) && !animation)
         return true;
-    return load_oiio(err, errlen) && oiio.bl_oiio_check_output(path, err, errlen);
+    bl_oiio_format format;
+    if (!load_oiio(err, errlen) || !oiio.bl_oiio_output_format(path, width, height, &format, err, errlen))
+        return false;
+    if (animation && !format.animation) {
+        snprintf(err, errlen, "%s: this format holds no animation (try .gif)", path);
+        return false;
+    }
+    /* Formats whose writers open their own file may fail silently (a full disk leaves holes that
+     * even read back): refused before anything is rendered. */
+    if (!format.through_fd) {
+        refuse_unchecked_writer(path, err, errlen);
+        return false;
+    }
+    return true;
 }
 
 bool bl_image_compare(const bl_image *a, const bl_image *b, bl_metrics *m, char *err, size_t errlen)

@@ -24,25 +24,38 @@ static inline float *bl_image_at(const bl_image *img, int x, int y)
 
 enum { BL_IMAGE_SIDE_MAX = 8192 }; /* the largest image read: a side of the largest frame, BL_SIZE_MAX */
 
-/* Reads PNG, EXR or JPEG (told by the file's signature, whatever its name), alpha never
- * premultiplied or divided, every value finite; refuses anything else with a one-line reason. */
+/* Reads PNG, EXR or JPEG (told by the file's signature, whatever its name), read once into memory
+ * and its header checked before the decoder sees the same bytes; alpha never premultiplied or
+ * divided, every value finite. The channels are taken by name: R, G, B (and A), or Y (and A) for
+ * grey, so img->channels is 3 or 4, or 1 or 2 for grey; anything else is refused with a one-line
+ * reason naming the channels. */
 bool bl_image_read(const char *path, bl_image *img, char *err, size_t errlen);
+/* The same, refused from the header, before any decoding, unless it is width x height. */
+bool bl_image_read_sized(const char *path, int width, int height, bl_image *img, char *err, size_t errlen);
 
-/* Writes with the format of the extension (8-bit for png/jpg, float for exr), through a temporary
- * file in the same directory that is renamed at the end: never a half-written file. */
+/* Writes with the format of the extension (8-bit for png/jpg, float for exr; RGB where the format
+ * has no alpha): into a temporary file made with O_EXCL beside the target, every write and the close
+ * checked, renamed over the target only then. On failure the temporary file is gone, an existing
+ * target is as it was, and err has one line. */
 bool bl_image_write(const char *path, const bl_image *img, char *err, size_t errlen);
 
-/* Writes frames as one animation (a GIF: each frame a subimage) at fps frames a second. */
-bool bl_image_write_frames(const char *path, const bl_image *frames, int count, int fps, char *err, size_t errlen);
+/* An animation (a GIF: each frame a subimage) at fps frames a second, each frame encoded into the
+ * temporary file as it comes; end with keep false abandons it (nothing is left). */
+typedef struct bl_animation bl_animation;
+bl_animation *bl_animation_begin(const char *path, int width, int height, int fps, int frames, char *err,
+                                 size_t errlen);
+bool bl_animation_add(bl_animation *a, const bl_image *frame, char *err, size_t errlen);
+bool bl_animation_end(bl_animation *a, bool keep, char *err, size_t errlen);
 
-/* Checks, before any rendering, that path names a writable file of a format OpenImageIO writes. */
-bool bl_image_check_output(const char *path, char *err, size_t errlen);
+/* Checks, before any rendering, that path names a writable file of a format that takes a frame of
+ * width x height (an animation, if animation). */
+bool bl_image_check_output(const char *path, int width, int height, bool animation, char *err, size_t errlen);
 
 typedef struct bl_metrics {
     double rmse, psnr, max_abs, pct_over_1lsb; /* over RGB in [0,1]; psnr is INFINITY if equal */
 } bl_metrics;
 
-/* Error of a against reference b (same size; grey is compared as grey). */
+/* Error of a against reference b (same size), over RGB: a grey image is R = G = B = its grey. */
 bool bl_image_compare(const bl_image *a, const bl_image *b, bl_metrics *m, char *err, size_t errlen);
 
 #ifdef __cplusplus

@@ -6,6 +6,7 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <cerrno>
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 #include <fcntl.h>
@@ -59,6 +61,8 @@ struct quiet_stderr {
     ~quiet_stderr() { restore(); }
 };
 
+#include <algorithm>
+
 static bool alloc_image(bl_image *img, int width, int height, int channels)
 {
     img->width = width, img->height = height, img->channels = channels;
@@ -72,19 +76,106 @@ static void free_image(bl_image *img)
     *img = bl_image{};
 }
 
-// format: the decoder image.c chose from the file's signature, after checking its header there.
-extern "C" bool bl_oiio_read(const char *path, const char *format, bl_image *img, char *err, size_t errlen)
+// A file descriptor of image.c's as OpenImageIO's I/O proxy. Every write is checked here, and the
+// first failure kept: the libraries are told every byte went out, because some of them end the
+// process on a write error (libjpeg's default error_exit) and others ignore it (the GIF writer),
+// so the failure is reported once, by the caller, after the close.
+class checked_fd : public Filesystem::IOProxy {
+public:
+    explicit checked_fd(int fd) : IOProxy("", Write), m_fd(fd) {}
+    const char *proxytype() const override { return "bumplogo-checked-fd"; }
+    size_t pwrite(const void *buf, size_t size, int64_t offset) override
+    {
+        const char *p = (const char *)buf;
+        size_t left = size;
+        int64_t at = offset;
+        while (left && !m_failed) {
+            ssize_t n = ::pwrite(m_fd, p, left, (off_t)at);
+            if (n > 0)
+                p += n, left -= (size_t)n, at += n;
+            else if (n < 0 && errno == EINTR)
+                continue;
+            else
+                m_failed = n < 0 ? errno : ENOSPC;
+        }
+        m_end = std::max(m_end, offset + (int64_t)size);
+        return size;
+    }
+    size_t pread(void *buf, size_t size, int64_t offset) override
+    {
+        ssize_t n = ::pread(m_fd, buf, size, (off_t)offset);
+        return n > 0 ? (size_t)n : 0;
+    }
+    size_t write(const void *buf, size_t size) override
+    {
+        size_t n = pwrite(buf, size, m_pos);
+        m_pos += (int64_t)n;
+        return n;
+    }
+    size_t read(void *buf, size_t size) override
+    {
+        size_t n = pread(buf, size, m_pos);
+        m_pos += (int64_t)n;
+        return n;
+    }
+    size_t size() const override { return (size_t)m_end; }
+    int failed() const { return m_failed; }
+
+private:
+    int m_fd, m_failed = 0;
+    int64_t m_end = 0;
+};
+
+static int channel_named(const ImageSpec &spec, const char *name)
+{
+    for (int c = 0; c < spec.nchannels; c++)
+        if (spec.channel_name(c) == name)
+            return c;
+    return -1;
+}
+
+// The channels read, by name: R, G, B (and A), or Y (and A) for grey; a grey image compares as
+// R = G = B = Y. Anything else (a Z-only EXR, say) is refused, naming what it has.
+static bool colour_channels(const ImageSpec &spec, int pick[4], int *count, std::string &why)
+{
+    int r = channel_named(spec, "R"), g = channel_named(spec, "G"), b = channel_named(spec, "B");
+    int y = channel_named(spec, "Y"), a = channel_named(spec, "A");
+    if (r >= 0 && g >= 0 && b >= 0) {
+        pick[0] = r, pick[1] = g, pick[2] = b, pick[3] = a;
+        *count = a >= 0 ? 4 : 3;
+        return true;
+    }
+    if (y >= 0) {
+        pick[0] = y, pick[1] = a;
+        *count = a >= 0 ? 2 : 1;
+        return true;
+    }
+    std::string names;
+    for (int c = 0; c < spec.nchannels && c < 8; c++)
+        names += std::string(c ? "," : "") + std::string(spec.channel_name(c));
+    why = "has " + std::to_string(spec.nchannels) + " channel" + (spec.nchannels == 1 ? "" : "s") + " (" + names +
+          (spec.nchannels > 8 ? ",..." : "") + "): a colour image needs R, G and B, or Y for grey, and A if any";
+    return false;
+}
+
+// format: the decoder image.c chose from the bytes' signature, after checking their header there;
+// the bytes are the ones checked (read once into memory), so nothing can swap the file between.
+extern "C" bool bl_oiio_read(const char *name, const char *format, const void *data, size_t size, bl_image *img,
+                             char *err, size_t errlen)
 {
     *img = bl_image{};
+    Filesystem::IOMemReader memory(data, size);
+    Filesystem::IOProxy *proxy = &memory;
     ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
+    config.attribute("oiio:ioproxy", TypeDesc::PTR, &proxy);
     quiet_stderr quiet; // libpng and others print on stderr themselves; OIIO hands their words back
     auto in = ImageInput::create(format, false, &config);
     ImageSpec opened;
-    if (!in || !in->open(path, opened, config)) {
+    if (!in || !in->open(name, opened, config)) {
         std::string why = in ? in->geterror() : geterror();
         quiet.restore();
-        set_error(err, errlen, std::string(path) + ": cannot read image: " + why);
+        set_error(err, errlen, std::string(name) + ": cannot read image: " + why);
         return false;
     }
     const ImageSpec &spec = in->spec();
@@ -92,137 +183,204 @@ extern "C" bool bl_oiio_read(const char *path, const char *format, bl_image *img
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth != 1 ||
         spec.width > BL_IMAGE_SIDE_MAX || spec.height > BL_IMAGE_SIDE_MAX) {
         quiet.restore();
-        set_error(err, errlen, std::string(path) + ": unsupported image size " + std::to_string(spec.width) + "x" +
+        set_error(err, errlen, std::string(name) + ": unsupported image size " + std::to_string(spec.width) + "x" +
                                    std::to_string(spec.height) + " (at most " + std::to_string(BL_IMAGE_SIDE_MAX) +
                                    " a side)");
         return false;
     }
-    int channels = spec.nchannels > 4 ? 4 : spec.nchannels;
-    if (!alloc_image(img, spec.width, spec.height, channels)) {
-        set_error(err, errlen, std::string(path) + ": out of memory");
+    int pick[4], channels;
+    std::string why;
+    if (!colour_channels(spec, pick, &channels, why)) {
+        quiet.restore();
+        set_error(err, errlen, std::string(name) + ": " + why);
         return false;
     }
-    bool read_ok = in->read_image(0, 0, 0, channels, TypeDesc::FLOAT, img->pixels);
+    if (!alloc_image(img, spec.width, spec.height, channels)) {
+        quiet.restore();
+        set_error(err, errlen, std::string(name) + ": out of memory");
+        return false;
+    }
+    // One channel at a time, into its place: the file's order and its other channels do not matter.
+    bool read_ok = true;
+    for (int k = 0; k < channels && read_ok; k++)
+        read_ok = in->read_image(0, 0, pick[k], pick[k] + 1, TypeDesc::FLOAT, img->pixels + k,
+                                 (stride_t)(channels * sizeof(float)));
     quiet.restore();
     if (!read_ok) {
-        set_error(err, errlen, std::string(path) + ": corrupt image: " + in->geterror());
+        set_error(err, errlen, std::string(name) + ": corrupt image: " + in->geterror());
         free_image(img);
         return false;
     }
     for (size_t i = 0, n = (size_t)img->width * img->height * channels; i < n; i++)
         if (!std::isfinite(img->pixels[i])) {
-            set_error(err, errlen, std::string(path) + ": image holds NaN or infinite values");
+            set_error(err, errlen, std::string(name) + ": image holds NaN or infinite values");
             free_image(img);
             return false;
         }
     return true;
 }
 
-static std::string directory_of(const std::string &path)
+static std::string extension_of(const std::string &path)
 {
-    size_t slash = path.find_last_of('/');
-    if (slash == std::string::npos)
-        return ".";
-    return slash == 0 ? "/" : path.substr(0, slash);
+    size_t dot = path.find_last_of('.'), slash = path.find_last_of('/');
+    std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot + 1);
+    for (char &c : ext)
+        c = (char)std::tolower((unsigned char)c);
+    return ext;
 }
 
 static bool is_float_format(const std::string &path)
 {
-    size_t dot = path.find_last_of('.');
-    std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-    for (char &c : ext)
-        c = (char)std::tolower((unsigned char)c);
+    std::string ext = extension_of(path);
     return ext == "exr" || ext == "hdr" || ext == "pfm";
 }
 
-// The path itself was checked by bl_check_output_file (files.c); here only the format.
-extern "C" bool bl_oiio_check_output(const char *path, char *err, size_t errlen)
+// The largest side a format holds where OpenImageIO finds out only when writing.
+static int max_side(const std::string &format)
+{
+    return format == "ico" ? 256 : format == "gif" || format == "jpeg" || format == "targa" ? 65535 :
+           format == "webp" ? 16383 : 1 << 30;
+}
+
+extern "C" bool bl_oiio_output_format(const char *path, int width, int height, bl_oiio_format *out, char *err,
+                                      size_t errlen)
 {
     std::string p(path);
-    auto out = ImageOutput::create(p);
-    if (!out) {
+    auto o = ImageOutput::create(p);
+    if (!o) {
         set_error(err, errlen, p + ": no image format for this file name (use .png, .exr, ...)");
         (void)geterror();
         return false;
     }
-    return true;
-}
-
-// The temporary name beside path (same directory: the rename is atomic there; same extension: the
-// format follows it), and the rename that ends a write.
-static std::string temporary_for(const std::string &p)
-{
-    std::string dir = directory_of(p), base = p.substr(p.find_last_of('/') + 1);
-    return (dir == "." && p.find('/') == std::string::npos ? "" : dir + "/") + ".tmp-" + std::to_string(getpid()) +
-           "-" + base;
-}
-
-static bool finish_write(const std::string &tmp, const char *path, char *err, size_t errlen)
-{
-    if (std::rename(tmp.c_str(), path) != 0) {
-        set_error(err, errlen, std::string(path) + ": cannot write: " + std::strerror(errno));
-        std::remove(tmp.c_str());
+    std::string format = o->format_name();
+    int side = max_side(format);
+    if (width > side || height > side) {
+        set_error(err, errlen, p + ": " + format + " images are at most " + std::to_string(side) + " pixels a side, the frame is " +
+                                   std::to_string(width) + "x" + std::to_string(height));
         return false;
     }
+    out->through_fd = o->supports("ioproxy");
+    out->alpha = o->supports("alpha");
+    out->animation = o->supports("appendsubimage") && out->through_fd;
+    out->floats = is_float_format(p);
     return true;
 }
 
-extern "C" bool bl_oiio_write(const char *path, const bl_image *img, char *err, size_t errlen)
+static ImageSpec output_spec(const std::string &name, ImageOutput &out, int width, int height, int channels)
 {
-    std::string p(path);
-    auto out = ImageOutput::create(p);
+    int kept = channels == 4 && !out.supports("alpha") ? 3 : channels; // no alpha there: the RGB
+    ImageSpec spec(width, height, kept, is_float_format(name) ? TypeDesc::FLOAT : TypeDesc::UINT8);
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    if (kept == 4)
+        spec.alpha_channel = 3;
+    // The same pixels, the same bytes: no time of writing in the file. TIFF's and EXR's writers add
+    // the current DateTime where the spec has none, and leave it out where it is empty.
+    spec.attribute("DateTime", "");
+    return spec;
+}
+
+extern "C" bool bl_oiio_write(const char *name, int fd, const bl_image *img, char *err, size_t errlen)
+{
+    std::string n(name);
+    auto out = ImageOutput::create(n);
     if (!out) {
-        set_error(err, errlen, p + ": no image format for this file name");
+        set_error(err, errlen, n + ": no image format for this file name");
         (void)geterror();
         return false;
     }
-    std::string tmp = temporary_for(p);
-    ImageSpec spec(img->width, img->height, img->channels,
-                   is_float_format(p) ? TypeDesc::FLOAT : TypeDesc::UINT8);
-    spec.attribute("oiio:UnassociatedAlpha", 1);
-    if (img->channels == 4)
-        spec.alpha_channel = 3;
-    if (!out->open(tmp, spec) || !out->write_image(TypeDesc::FLOAT, img->pixels) || !out->close()) {
-        set_error(err, errlen, p + ": cannot write: " + out->geterror());
-        std::remove(tmp.c_str());
-        return false;
-    }
-    return finish_write(tmp, path, err, errlen);
+    ImageSpec spec = output_spec(n, *out, img->width, img->height, img->channels);
+    checked_fd proxy(fd);
+    out->set_ioproxy(&proxy);
+    quiet_stderr quiet;
+    bool ok = out->open(n, spec) &&
+              out->write_image(TypeDesc::FLOAT, img->pixels, (stride_t)(img->channels * sizeof(float))) && out->close();
+    std::string why = ok ? "" : out->geterror();
+    if (ok && proxy.failed())
+        ok = false, why = std::strerror(proxy.failed());
+    quiet.restore();
+    if (!ok)
+        set_error(err, errlen, n + ": cannot write: " + why);
+    return ok;
 }
 
-// An animation: each frame a subimage (GIF frames are subimages in OpenImageIO), through the same
-// temporary file and rename.
-extern "C" bool bl_oiio_write_frames(const char *path, const bl_image *frames, int count, int fps, char *err,
-                                     size_t errlen)
+struct bl_oiio_animation {
+    std::string name;
+    std::unique_ptr<ImageOutput> out;
+    checked_fd proxy;
+    ImageSpec spec;
+    int written = 0;
+    explicit bl_oiio_animation(int fd) : proxy(fd) {}
+};
+
+// An animation: each frame a subimage (GIF frames are subimages in OpenImageIO), encoded as it
+// comes, into image.c's file.
+extern "C" bl_oiio_animation *bl_oiio_animation_begin(const char *name, int fd, int width, int height, int fps,
+                                                      int frames, char *err, size_t errlen)
 {
-    std::string p(path);
-    auto out = ImageOutput::create(p);
-    if (!out || !out->supports("multiimage") || !out->supports("appendsubimage")) {
-        set_error(err, errlen, p + ": this format holds no animation (try .gif)");
+    (void)frames;
+    auto a = new (std::nothrow) bl_oiio_animation(fd);
+    if (!a) {
+        set_error(err, errlen, std::string(name) + ": out of memory");
+        return nullptr;
+    }
+    a->name = name;
+    a->out = ImageOutput::create(a->name);
+    if (!a->out || !a->out->supports("appendsubimage") || !a->out->supports("ioproxy")) {
+        set_error(err, errlen, a->name + ": this format holds no animation (try .gif)");
+        delete a;
+        return nullptr;
+    }
+    a->spec = ImageSpec(width, height, 3, TypeDesc::UINT8);
+    const int rate[2] = {fps, 1};
+    a->spec.attribute("FramesPerSecond", TypeDesc::TypeRational, rate);
+    a->out->set_ioproxy(&a->proxy);
+    return a;
+}
+
+extern "C" bool bl_oiio_animation_add(bl_oiio_animation *a, const bl_image *frame, char *err, size_t errlen)
+{
+    quiet_stderr quiet;
+    bool ok = a->out->open(a->name, a->spec, a->written ? ImageOutput::AppendSubimage : ImageOutput::Create) &&
+              // RGB of the RGBA frames: stride past the alpha.
+              a->out->write_image(TypeDesc::FLOAT, frame->pixels, (stride_t)(frame->channels * sizeof(float)));
+    std::string why = ok ? "" : a->out->geterror();
+    if (ok && a->proxy.failed())
+        ok = false, why = std::strerror(a->proxy.failed());
+    quiet.restore();
+    a->written++;
+    if (!ok)
+        set_error(err, errlen, a->name + ": cannot write: " + why);
+    return ok;
+}
+
+extern "C" bool bl_oiio_animation_end(bl_oiio_animation *a, char *err, size_t errlen)
+{
+    if (!a)
         return false;
-    }
-    std::string tmp = temporary_for(p);
-    std::vector<ImageSpec> specs;
-    for (int i = 0; i < count; i++) {
-        ImageSpec spec(frames[i].width, frames[i].height, 3, TypeDesc::UINT8);
-        const int rate[2] = {fps, 1};
-        spec.attribute("FramesPerSecond", TypeDesc::TypeRational, rate);
-        specs.push_back(spec);
-    }
-    bool ok = out->open(tmp, count, specs.data());
-    for (int i = 0; ok && i < count; i++) {
-        if (i > 0)
-            ok = out->open(tmp, specs[i], ImageOutput::AppendSubimage);
-        // RGB of the RGBA frames: stride past the alpha.
-        ok = ok && out->write_image(TypeDesc::FLOAT, frames[i].pixels, frames[i].channels * sizeof(float));
-    }
-    ok = ok && out->close();
-    if (!ok) {
-        set_error(err, errlen, p + ": cannot write: " + out->geterror());
-        std::remove(tmp.c_str());
-        return false;
-    }
-    return finish_write(tmp, path, err, errlen);
+    quiet_stderr quiet;
+    bool ok = a->out->close();
+    std::string why = ok ? "" : a->out->geterror();
+    if (ok && a->proxy.failed())
+        ok = false, why = std::strerror(a->proxy.failed());
+    quiet.restore();
+    if (!ok && err)
+        set_error(err, errlen, a->name + ": cannot write: " + why);
+    delete a;
+    return ok;
+}
+
+// RGB in [0, 1] of an image read or rendered: grey is R = G = B.
+static ImageBuf rgb_of(const bl_image *img)
+{
+    ImageBuf out(ImageSpec(img->width, img->height, 3, TypeDesc::FLOAT));
+    std::vector<float> rgb((size_t)img->width * img->height * 3);
+    for (size_t i = 0, n = (size_t)img->width * img->height; i < n; i++)
+        for (int k = 0; k < 3; k++) {
+            float v = img->pixels[i * img->channels + (img->channels >= 3 ? k : 0)];
+            rgb[3 * i + k] = v < 0 ? 0 : v > 1 ? 1 : v;
+        }
+    out.set_pixels(get_roi(out.spec()), TypeDesc::FLOAT, rgb.data());
+    return out;
 }
 
 extern "C" bool bl_oiio_compare(const bl_image *a, const bl_image *b, bl_metrics *m, char *err,
@@ -234,24 +392,23 @@ extern "C" bool bl_oiio_compare(const bl_image *a, const bl_image *b, bl_metrics
                                    "x" + std::to_string(b->height) + ")");
         return false;
     }
-    // Over RGB in [0, 1] (DESIGN.md section 6): a float target's values beyond the displayable range
-    // count as the display would show them, so an 8-bit method is not charged for what no screen shows.
-    ImageBuf A = ImageBufAlgo::clamp(ImageBuf(ImageSpec(a->width, a->height, a->channels, TypeDesc::FLOAT), a->pixels), 0.0f, 1.0f);
-    ImageBuf B = ImageBufAlgo::clamp(ImageBuf(ImageSpec(b->width, b->height, b->channels, TypeDesc::FLOAT), b->pixels), 0.0f, 1.0f);
-    int colour = std::min(std::min(a->channels, b->channels), 3);
-    ROI roi = get_roi(A.spec());
-    roi.chbegin = 0;
-    roi.chend = colour;
+    // Over RGB in [0, 1]: a float target's values beyond the displayable range count as the display
+    // would show them, so an 8-bit method is not charged for what no screen shows; grey compares as
+    // the grey RGB it shows.
+    ImageBuf A = rgb_of(a), B = rgb_of(b);
     // "Off by more than 1/255": 2 or more 8-bit steps, so 1.5 steps is the robust threshold.
-    auto r = ImageBufAlgo::compare(A, B, 1.5f / 255.0f, 1.5f / 255.0f, roi);
+    auto r = ImageBufAlgo::compare(A, B, 1.5f / 255.0f, 1.5f / 255.0f);
     // r.error only says that some pixel is over failthresh: not an error here, the count is used.
     if (A.has_error() || B.has_error()) {
         set_error(err, errlen, "image comparison failed: " + A.geterror() + B.geterror());
         return false;
     }
-    m->rmse = r.rms_error;
-    m->psnr = r.rms_error > 0 ? 20.0 * std::log10(1.0 / r.rms_error) : INFINITY;
-    m->max_abs = r.maxerror;
+    // Below a millionth, a difference is the same 8-bit value converted to float two ways (the GL
+    // read-back's k / 255 against the PNG decoder's): equal images, PSNR infinite, as the bench says.
+    bool equal = r.maxerror < 1e-6;
+    m->rmse = equal ? 0 : r.rms_error;
+    m->psnr = m->rmse > 0 ? 20.0 * std::log10(1.0 / m->rmse) : INFINITY;
+    m->max_abs = equal ? 0 : r.maxerror;
     m->pct_over_1lsb = 100.0 * (double)r.nfail / ((double)a->width * a->height);
     return true;
 }

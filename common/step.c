@@ -30,6 +30,22 @@ static bool join_path(char *out, size_t size, const char *dir, const char *name)
     return n > 0 && (size_t)n < size;
 }
 
+/* dir/name written, and taken back if the run fails later (the step's files come whole, with their
+ * steps.json, or not at all). */
+static bool write_step_file(const char *dir, const char *name, const bl_image *img, const bl_text *text, char *err,
+                            size_t errlen)
+{
+    char path[4200];
+    if (!join_path(path, sizeof path, dir, name)) {
+        snprintf(err, errlen, "directory name too long");
+        return false;
+    }
+    bool ok = img ? bl_image_write(path, img, err, errlen) : bl_write_file(path, text->data, text->length, err, errlen);
+    if (ok)
+        bl_cleanup_add(path, false);
+    return ok;
+}
+
 static void copy_depth_stencil(const bl_target *from, const bl_target *to)
 {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, from->fbo);
@@ -128,8 +144,7 @@ static bool write_contact_sheet(const bl_app *app, const char *dir, step_record 
                          operation_text(&rec[i].blend, op, sizeof op));
         paste(&sheet, &rec[i].total_img, label_w + tw + 2 * pad + op_w, y, tw, th, false);
     }
-    char path[4200];
-    bool ok = join_path(path, sizeof path, dir, "contact.png") && bl_image_write(path, &sheet, err, errlen);
+    bool ok = write_step_file(dir, "contact.png", &sheet, NULL, err, errlen);
     bl_image_free(&sheet);
     return ok;
 }
@@ -195,12 +210,9 @@ int bl_step_write(bl_app *app, const char *dir)
                 bool written = a[0] == b[0] || a[1] == b[1] || a[2] == b[2] || a[3] == b[3];
                 mask.pixels[p] = written ? 1.0f : 0.0f;
             }
-            char path[4200];
-            ok = join_path(path, sizeof path, dir, rec[i].total) && bl_image_write(path, &rec[i].total_img, err, sizeof err) &&
-                 join_path(path, sizeof path, dir, rec[i].term) && bl_image_write(path, &rec[i].term_img, err, sizeof err) &&
-                 join_path(path, sizeof path, dir, rec[i].mask) && bl_image_write(path, &mask, err, sizeof err);
-            if (!ok && !err[0])
-                snprintf(err, sizeof err, "directory name too long");
+            ok = write_step_file(dir, rec[i].total, &rec[i].total_img, NULL, err, sizeof err) &&
+                 write_step_file(dir, rec[i].term, &rec[i].term_img, NULL, err, sizeof err) &&
+                 write_step_file(dir, rec[i].mask, &mask, NULL, err, sizeof err);
         } else {
             snprintf(err, sizeof err, "cannot read pass %s back", name);
         }
@@ -229,8 +241,7 @@ int bl_step_write(bl_app *app, const char *dir)
             bl_text_printf(&j, "}%s\n", i + 1 < n ? "," : "");
         }
         bl_text_printf(&j, " ]}\n");
-        char path[4200];
-        if (!j.data || !join_path(path, sizeof path, dir, "steps.json") || !bl_write_file(path, j.data, j.length, err, sizeof err) ||
+        if (!j.data || !write_step_file(dir, "steps.json", NULL, &j, err, sizeof err) ||
             !write_contact_sheet(app, dir, rec, n, err, sizeof err)) {
             fprintf(stderr, "%s: --step: %s\n", s->name, err);
             status = 1;

@@ -176,6 +176,12 @@ bl_bad_usage_test(08_flybox "1 --flybox /dev/no-such-flybox" "1 --flybox /dev/nu
 bl_bad_usage_test(99_full_scene "2 --dvr 0" "2 --dvr 2" "2 --dvr auto" "2 --tour=1" "1 --flybox /dev/null"
                   "2 --method reference --pass upscale" "2 --out x.gif --bench")
 
+# Outputs and inputs under faults: a full disk for every writer, links, signals, a failed run's step
+# directory, standard output, streamed animations, byte-identical files, hostile images read.
+add_test(NAME cli.file_faults COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/file_faults.py
+         ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(cli.file_faults PROPERTIES SKIP_RETURN_CODE 77)
+
 # Every backend gives the same pixels; frames are deterministic.
 foreach(sample 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 08_flybox)
   add_test(NAME backends.${sample} COMMAND Python3::Interpreter ${TOOLS}/backends_test.py $<TARGET_FILE:${sample}> --size 160x120)

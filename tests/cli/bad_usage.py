@@ -1,13 +1,20 @@
 #!/usr/bin/env python3
 """Bad usage: every case exits with its status (2 usage, 1 run time), prints exactly one line on
-stderr, creates no output file and leaves an existing one untouched.
+stderr, creates no output file, no directory and no temporary file, and leaves an existing one
+untouched.
 
   bad_usage.py EXE [--case "STATUS ARG ..."]...   (the sample's own cases, beside the common ones)"""
 import os
 import shlex
+import struct
 import subprocess
 import sys
 import tempfile
+import zlib
+
+
+def chunk(kind, body):
+    return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xffffffff)
 
 
 def main():
@@ -27,6 +34,12 @@ def main():
     corrupt = os.path.join(tmp, "corrupt.png")
     with open(corrupt, "wb") as f:
         f.write(b"\x89PNG\r\n\x1a\nthis is not a png")
+    long_name = os.path.join(tmp, "n" * 300 + ".png")
+    huge = os.path.join(tmp, "huge.png")  # a header of 8192x8192 and no image: refused by its size
+    with open(huge, "wb") as f:
+        f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 8192, 8192, 8, 2, 0, 0, 0)) +
+                chunk(b"IDAT", b"never decoded") + chunk(b"IEND", b""))
+    report = os.path.join(tmp, "report.json")
     cases = [
         (2, ["--no-such-option"]),
         (2, ["--size", "0x0"]),
@@ -61,6 +74,26 @@ def main():
         (1, ["--compare", os.path.join(tmp, "missing.png")]),
         (1, ["--compare", corrupt]),
         (1, ["--compare", tmp]),
+        (1, ["--compare", huge]),
+        # An output that is an input, or another output.
+        (2, ["--out", keep, "--compare", keep]),
+        (2, ["--out", os.path.join(tmp, ".", "keep.png"), "--compare", keep]),
+        (2, ["--bench", "--bench-json", report, "--bench-csv", report]),
+        # Formats that cannot take the frame, or whose writer cannot report a failed write.
+        (2, ["--out", os.path.join(tmp, "x.sgi")]),
+        (2, ["--out", os.path.join(tmp, "x.fits")]),
+        (2, ["--size", "300x300", "--out", os.path.join(tmp, "x.ico")]),
+        (2, ["--out", long_name]),
+        (2, ["--out", os.path.join(tmp, "x.png.tif.exr.nosuch")]),
+        # A step directory made for a run that fails: every level taken back.
+        (1, ["--step", os.path.join(tmp, "a", "b", "c"), "--compare", os.path.join(tmp, "missing.png")]),
+        (2, ["--step", os.path.join(tmp, "a", "b", "c"), "--out", os.path.join(tmp, "missing", "x.png")]),
+        # Numbers are decimal; the bench's length is said once, by its own options.
+        (2, ["--time", "0x10"]),
+        (2, ["--time", "1e"]),
+        (2, ["--time", "infinity"]),
+        (2, ["--bench", "--bench-frames", "3", "--bench-seconds", "1"]),
+        (2, ["--bench", "--frames", "3"]),
         *extra,
     ]
     failures = 0

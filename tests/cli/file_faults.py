@@ -1,0 +1,218 @@
+#!/usr/bin/env python3
+"""Nothing lost, nothing lied about: what a run writes, and what it reads, under faults.
+
+  file_faults.py SAMPLE_BIN_DIR
+
+- a full disk (a 64 KiB tmpfs): every writer (each --out format, the GIF animation, --step,
+  --bench-json) exits 1 with one line, keeps an existing file of that name as it was, and leaves no
+  temporary file; every sample's --out too;
+- a target that is a symbolic link is replaced by a plain file; the file it pointed at is untouched;
+- SIGINT and SIGTERM during a GIF and during --step: the process ends with the signal, and no
+  temporary file, step file or step directory is left;
+- a failed run takes back the step directory it made, every level of it;
+- a failed write to standard output fails the run (exit 1, one line);
+- an animation's frames are streamed: 600 frames take about the memory of 150;
+- EXR and TIFF outputs are byte-identical between runs (no time of writing in them);
+- images read: a progressive JPEG of hundreds of scans is refused, one of ten reads; a reference of
+  the wrong size is refused from its header (a PNG whose header says 8192x8192 and whose data is
+  garbage gets the size message, not a decoder's); a valid EXR with a header over 1 MiB reads;
+  slices wider than the 3D texture limit get one line naming GL_MAX_3D_TEXTURE_SIZE.
+Exits 77 (skipped) only when no tmpfs can be mounted here, after running everything else."""
+import os
+import resource
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from caselib import finish, report  # noqa: E402
+
+bin_dir = sys.argv[1]
+SAMPLES = ["01_reflection", "02_fresnel_water", "03_lightmap", "04_lightmap_add", "05_bumpmap", "06_texture3d",
+           "07_dvr", "08_flybox", "99_full_scene"]
+tmp = tempfile.mkdtemp(prefix="bl-files-")
+
+
+def exe(name):
+    return os.path.join(bin_dir, name)
+
+
+def run(sample, *args, **kw):
+    return subprocess.run([exe(sample), "--headless", *args], capture_output=True, text=True, timeout=120, **kw)
+
+
+def one_line(r):
+    return [x for x in r.stderr.splitlines() if x.strip()]
+
+
+def temporaries(d):
+    return [f for f in os.listdir(d) if f.startswith(".bl-tmp") or f.startswith(".tmp")]
+
+
+# --- a full disk ---
+full = os.path.join(tmp, "full")
+os.mkdir(full)
+mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", full], capture_output=True).returncode == 0
+if mounted:
+    try:
+        def full_disk_case(label, sample, target, *args):
+            with open(target, "wb") as f:
+                f.write(b"precious")
+            r = run(sample, *args)
+            lines = one_line(r)
+            kept = open(target, "rb").read() == b"precious"
+            left = temporaries(os.path.dirname(target))
+            report(r.returncode == 1 and len(lines) == 1 and kept and not left and "No space left" in r.stderr,
+                   f"full disk, {label}: exit {r.returncode}, kept {kept}, left {left}: {lines[:1]}")
+            os.remove(target)
+
+        for ext in ["png", "exr", "tif", "jpg", "bmp", "tga", "jp2", "webp", "ppm", "hdr", "dpx"]:
+            target = os.path.join(full, f"x.{ext}")
+            full_disk_case(f"01 --out .{ext}", "01_reflection", target, "--size", "640x480", "--out", target)
+        gif = os.path.join(full, "x.gif")
+        full_disk_case("99 --tour --out .gif", "99_full_scene", gif, "--size", "160x120", "--frames", "30", "--tour",
+                       "--out", gif)
+        json_path = os.path.join(full, "b.json")
+        # The bench report is small: fill the disk first, leaving less than it needs.
+        with open(os.path.join(full, "filler"), "wb") as f:
+            try:
+                f.write(b"\0" * (60 * 1024))
+            except OSError:
+                pass
+        full_disk_case("01 --bench-json", "01_reflection", json_path, "--size", "32x24", "--bench", "--method",
+                       "all", "--bench-warmup", "0", "--bench-frames", "1", "--bench-json", json_path)
+        os.remove(os.path.join(full, "filler"))
+        for sample in SAMPLES:
+            target = os.path.join(full, "frame.png")
+            full_disk_case(f"{sample} --out .png", sample, target, "--size", "1024x768", "--out", target)
+        step = os.path.join(full, "step", "deep")
+        r = run("01_reflection", "--size", "320x240", "--step", step)
+        report(r.returncode == 1 and len(one_line(r)) == 1 and not os.listdir(full),
+               f"full disk, --step: exit {r.returncode}, left {os.listdir(full)}: {one_line(r)[:1]}")
+    finally:
+        subprocess.run(["umount", full])
+else:
+    print("not run: the full-disk cases (no tmpfs can be mounted here)")
+
+# --- a target that is a symbolic link ---
+victim, link = os.path.join(tmp, "victim.png"), os.path.join(tmp, "link.png")
+with open(victim, "wb") as f:
+    f.write(b"victim")
+os.symlink(victim, link)
+r = run("01_reflection", "--size", "32x24", "--out", link)
+report(r.returncode == 0 and not os.path.islink(link) and os.path.isfile(link) and open(victim, "rb").read() == b"victim",
+       f"--out over a symbolic link: a plain file now ({not os.path.islink(link)}), the file it named untouched")
+
+# --- signals ---
+for sig in (signal.SIGINT, signal.SIGTERM):
+    for label, args in [("a GIF", ["--frames", "100000", "--out", os.path.join(tmp, "sig", "x.gif")]),
+                        ("--step", ["--frames", "100000", "--step", os.path.join(tmp, "sig", "steps", "a")])]:
+        os.makedirs(os.path.join(tmp, "sig"), exist_ok=True)
+        p = subprocess.Popen([exe("01_reflection"), "--headless", "--size", "96x54", *args], stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL)
+        time.sleep(1.5)
+        p.send_signal(sig)
+        status = p.wait(timeout=30)
+        left = os.listdir(os.path.join(tmp, "sig"))
+        report(status == -sig and not left, f"{sig.name} during {label}: ended by it ({status}), left {left}")
+
+# --- a failed run takes back its step directory ---
+deep = os.path.join(tmp, "made", "a", "b")
+r = run("01_reflection", "--size", "32x24", "--step", deep, "--compare", os.path.join(tmp, "missing.png"))
+report(r.returncode == 1 and not os.path.exists(os.path.join(tmp, "made")),
+       f"--step a/b with a missing --compare: exit {r.returncode}, the directories gone: "
+       f"{not os.path.exists(os.path.join(tmp, 'made'))}")
+r = run("01_reflection", "--size", "32x24", "--step", deep, "--out", os.path.join(tmp, "nodir", "x.png"))
+report(r.returncode == 2 and not os.path.exists(os.path.join(tmp, "made")),
+       f"--step a/b with a bad --out: exit {r.returncode}, every level gone")
+
+# --- standard output ---
+with open("/dev/full", "w") as devfull:
+    r = subprocess.run([exe("08_flybox"), "--headless", "--size", "32x24", "--frames", "3", "--print-state"],
+                       stdout=devfull, stderr=subprocess.PIPE, text=True, timeout=60)
+report(r.returncode == 1 and len(one_line(r)) == 1 and "standard output" in r.stderr,
+       f"--print-state >/dev/full: exit {r.returncode}: {one_line(r)[:1]}")
+
+
+# --- an animation is streamed ---
+def peak_kib(frames):
+    out = os.path.join(tmp, f"stream{frames}.gif")
+    code = (f"import resource, subprocess, sys; r = subprocess.run([{exe('01_reflection')!r}, '--headless', '--size', "
+            f"'160x120', '--frames', '{frames}', '--out', {out!r}], capture_output=True); "
+            f"print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
+    status, kib = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300).stdout.split()
+    return int(status), int(kib)
+
+
+(s150, k150), (s600, k600) = peak_kib(150), peak_kib(600)
+# Held whole, 450 more frames would take 450 x 160 x 120 x 16 bytes, some 140 MB.
+report(s150 == 0 and s600 == 0 and k600 - k150 < 30 * 1024,
+       f"a GIF of 600 frames peaks at {k600 // 1024} MB, of 150 at {k150 // 1024} MB")
+
+# --- byte-identical outputs ---
+for ext in ["exr", "tif"]:
+    a, b = os.path.join(tmp, f"a.{ext}"), os.path.join(tmp, f"b.{ext}")
+    run("01_reflection", "--size", "32x24", "--out", a)
+    time.sleep(1.1)
+    run("01_reflection", "--size", "32x24", "--out", b)
+    report(open(a, "rb").read() == open(b, "rb").read(), f".{ext} twice, a second apart: the same bytes")
+
+# --- images read ---
+frame = os.path.join(tmp, "frame.png")
+run("01_reflection", "--size", "64x48", "--out", frame)
+progressive = os.path.join(tmp, "progressive.jpg")
+subprocess.run(["oiiotool", frame, "--ch", "R,G,B", "--attrib", "jpeg:progressive", "1", "-o", progressive], check=True)
+data = open(progressive, "rb").read()
+at, last_scan = 2, None
+while at < len(data) and data[at + 1] != 0xd9:
+    length = data[at + 2] << 8 | data[at + 3]
+    start, at = at, at + 2 + length
+    if data[start + 1] == 0xda:
+        while not (data[at] == 0xff and data[at + 1] != 0 and not 0xd0 <= data[at + 1] <= 0xd7):
+            at += 1
+        last_scan = data[start:at]
+bomb = os.path.join(tmp, "bomb.jpg")
+with open(bomb, "wb") as f:
+    f.write(data[:at] + last_scan * 300 + data[at:])
+r = run("01_reflection", "--size", "64x48", "--compare", progressive)
+report(r.returncode == 0 and "psnr=" in r.stdout, f"a progressive JPEG of ten scans compares: {r.stdout.strip()}")
+r = run("01_reflection", "--size", "64x48", "--compare", bomb)
+report(r.returncode == 1 and len(one_line(r)) == 1 and "scans" in r.stderr, f"a JPEG of 310 scans: {one_line(r)[:1]}")
+r = run("06_texture3d", "--size", "64x48", "--slices", bomb)
+report(r.returncode == 1 and len(one_line(r)) == 1 and "scans" in r.stderr, f"--slices, the same: {one_line(r)[:1]}")
+
+import struct, zlib  # noqa: E402,E401
+
+
+def chunk(kind, body):
+    return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xffffffff)
+
+
+huge = os.path.join(tmp, "huge.png")
+with open(huge, "wb") as f:
+    f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 8192, 8192, 8, 2, 0, 0, 0)) +
+            chunk(b"IDAT", b"garbage, never decoded") + chunk(b"IEND", b""))
+r = run("01_reflection", "--size", "160x120", "--compare", huge)
+report(r.returncode == 1 and "is 8192x8192, the frame is 160x120" in r.stderr and len(one_line(r)) == 1,
+       f"an 8192x8192 reference against 160x120, from its header: {one_line(r)[:1]}")
+
+exr, big_exr = os.path.join(tmp, "frame.exr"), os.path.join(tmp, "big_header.exr")
+run("01_reflection", "--size", "64x48", "--out", exr)
+padding = [arg for k in range(12) for arg in ("--attrib", f"bumplogo:padding{k}", "x" * 100000)]  # 128 KiB an argument
+subprocess.run(["oiiotool", exr, *padding, "-o", big_exr], check=True)
+r = run("01_reflection", "--size", "64x48", "--compare", big_exr)
+report(r.returncode == 0 and os.path.getsize(big_exr) > (1 << 20) and "psnr=inf" in r.stdout,
+       f"an EXR with a {os.path.getsize(big_exr) >> 20} MiB header reads: {r.stdout.strip() or one_line(r)[:1]}")
+
+wide = os.path.join(tmp, "wide.png")
+subprocess.run(["oiiotool", "--create", "8192x4", "3", "-o", wide], check=True)
+r = run("06_texture3d", "--size", "32x24", "--slices", wide)
+report(r.returncode == 1 and len(one_line(r)) == 1 and "GL_MAX_3D_TEXTURE_SIZE" in r.stderr,
+       f"a slice 8192 wide: {one_line(r)[:1]}")
+import caselib  # noqa: E402
+if not mounted and not caselib.failed:
+    print("skipped: the full-disk cases need a tmpfs (mount -t tmpfs), which this machine does not allow")
+    sys.exit(77)
+finish()
