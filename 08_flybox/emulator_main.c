@@ -10,7 +10,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "emulator.h"
+#include "flybox_emulator.h"
 
 static volatile sig_atomic_t stop;
 static void on_signal(int sig) { (void)sig, stop = 1; }

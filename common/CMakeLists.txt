@@ -1,11 +1,10 @@
 add_library(blcommon STATIC
   app.c cli.c step.c bench.c files.c gl.c shader.c mesh.c texture.c camera.c hud.c target.c room.c
   image.c backend_glfw.c backend_osmesa.c backend_egl.c serial.c input.c
-  # The Flybox module and its emulator live with their sample (08_flybox) and serve every sample's
-  # --flybox through input.c.
-  ${PROJECT_SOURCE_DIR}/08_flybox/flybox.c ${PROJECT_SOURCE_DIR}/08_flybox/emulator.c)
+  # The Flybox protocol and its emulator: every sample can be flown with it (input.c).
+  flybox.c flybox_emulator.c)
 bl_embed_shaders(blcommon common_shaders.h shaders/lit.glsl shaders/hud.glsl shaders/fill.glsl)
-target_include_directories(blcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/08_flybox ${STB_INCLUDE_DIR} ${GLCOREARB_INCLUDE_DIR})
+target_include_directories(blcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${STB_INCLUDE_DIR} ${GLCOREARB_INCLUDE_DIR})
 find_package(Threads REQUIRED)
 target_compile_definitions(blcommon PRIVATE BL_VERSION="${PROJECT_VERSION}")
 # Neither OSMesa nor OpenImageIO is linked: both are loaded with dlopen when first needed.

@@ -1,6 +1,7 @@
 #include "input.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -8,19 +9,39 @@
 #include "cli.h"
 #define GLFW_INCLUDE_NONE /* gl.h has the GL declarations */
 #include <GLFW/glfw3.h>
-#include "emulator.h"
+#include "flybox_emulator.h"
 #include "flybox.h"
+
+/* The Flybox is read on a thread of its own, so that no frame ever waits for the serial line: the
+ * frame takes the latest good record, which holds for GRACE_S (a garbled reply or two between good
+ * ones changes nothing); a box quiet for QUIET_S, or gone, is reported once as lost, the state goes
+ * neutral, and the thread opens it again every second, however long that takes, while frames keep
+ * their pace. */
+#define GRACE_S 0.25
+#define QUIET_S 0.5
+#define RETRY_S 1.0
+enum { POLL_TIMEOUT_MS = 100 };
 
 static struct {
     const char *device;       /* the path opened (the emulator's, for sim) */
     char sim_path[128];
     flybox_emulator *emulator;
-    flybox box;
-    bool open, gamepad, glfw, warned;
+    bool gamepad, glfw, warned;
     int rate;
     float deadzone;
+    pthread_t reader;         /* the reader thread; what follows is shared with the frames, under lock */
+    bool reader_running;
+    flybox box;
+    bool open, stop;
     double retry_at;
+    flybox_raw last;          /* the latest good record */
+    double last_at;           /* when it came */
+    bool lost;                /* said so on stderr; waiting for the device to answer again */
+    char why[256];            /* why there is no state, for the HUD */
+    double poll_ms;
+    unsigned long polls, dropped;
 } in;
+static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
 
 static double now_s(void)
 {
@@ -29,9 +50,76 @@ static double now_s(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+static void sleep_s(double seconds)
+{
+    struct timespec t = {(time_t)seconds, (long)((seconds - (double)(time_t)seconds) * 1e9)};
+    nanosleep(&t, NULL);
+}
+
+/* Lost: closed, neutral from now on, said once; the thread retries. With the lock held. */
+static void lose(const char *why)
+{
+    flybox_close(&in.box);
+    in.open = false;
+    in.retry_at = now_s() + RETRY_S;
+    snprintf(in.why, sizeof in.why, "%.200s", why);
+    if (!in.lost)
+        fprintf(stderr, "%s: going on with the stick centred, retrying every second\n", in.why);
+    in.lost = true;
+}
+
+static void *read_flybox(void *unused)
+{
+    (void)unused;
+    char err[256];
+    for (;;) {
+        pthread_mutex_lock(&lock);
+        bool stop = in.stop, open = in.open, retry = !open && now_s() >= in.retry_at;
+        pthread_mutex_unlock(&lock);
+        if (stop)
+            return NULL;
+        if (!open) {
+            if (!retry) {
+                sleep_s(0.02);
+                continue;
+            }
+            flybox box;
+            bool ok = flybox_open(&box, in.device, in.rate, err, sizeof err); /* up to 3 s: frames go on */
+            pthread_mutex_lock(&lock);
+            if (ok) {
+                box.poll_timeout_ms = POLL_TIMEOUT_MS;
+                box.dropped += in.box.dropped;
+                in.box = box, in.open = true, in.lost = false, in.last_at = now_s();
+                fprintf(stderr, "flybox: %s answers again\n", in.device);
+            } else {
+                in.retry_at = now_s() + RETRY_S;
+            }
+            pthread_mutex_unlock(&lock);
+            continue;
+        }
+        /* The device is this thread's alone while it is open: read without the lock. */
+        flybox_raw raw;
+        double t0 = now_s();
+        int r = flybox_read(&in.box, &raw, err, sizeof err); /* at most 2 x POLL_TIMEOUT_MS */
+        double t1 = now_s();
+        pthread_mutex_lock(&lock);
+        in.poll_ms = 1000 * (t1 - t0), in.dropped = in.box.dropped;
+        if (r > 0) {
+            in.last = raw, in.last_at = t1, in.polls++;
+        } else if (r < 0) {
+            lose(err);
+        } else if (t1 - in.last_at > QUIET_S) {
+            char why[256];
+            snprintf(why, sizeof why, "flybox: %.150s quiet for %.1f s", in.device, QUIET_S);
+            lose(why);
+        }
+        pthread_mutex_unlock(&lock);
+    }
+}
+
 bool bl_input_open(const bl_cli *cli, char *err, size_t errlen)
 {
-    memset(&in, 0, sizeof in);
+    bl_input_close();
     in.rate = cli->flybox_rate, in.deadzone = cli->deadzone, in.gamepad = cli->gamepad;
     if (cli->flybox) {
         in.device = cli->flybox;
@@ -45,7 +133,20 @@ bool bl_input_open(const bl_cli *cli, char *err, size_t errlen)
             in.emulator = NULL;
             return false;
         }
+        in.box.poll_timeout_ms = POLL_TIMEOUT_MS;
         in.open = true;
+        /* The first record before the first frame: frame 0 already has the device's state. */
+        flybox_raw raw;
+        char why[256];
+        if (flybox_read(&in.box, &raw, why, sizeof why) > 0)
+            in.last = raw, in.polls = 1;
+        in.last_at = now_s();
+        if (pthread_create(&in.reader, NULL, read_flybox, NULL) != 0) {
+            snprintf(err, errlen, "flybox: cannot start its reader thread");
+            bl_input_close();
+            return false;
+        }
+        in.reader_running = true;
     }
     if (in.gamepad) {
         if (!glfwInit()) {
@@ -100,8 +201,7 @@ static void poll_gamepad(bl_input_state *s)
 void bl_input_poll(bl_input_state *s)
 {
     bool active = in.device || in.gamepad;
-    *s = (bl_input_state){.active = active, .lever1 = BL_LEVER_REST, .lever2 = BL_LEVER_REST, .polls = s->polls,
-                          .dropped = in.box.dropped};
+    *s = (bl_input_state){.active = active, .lever1 = BL_LEVER_REST, .lever2 = BL_LEVER_REST, .polls = s->polls};
     if (in.gamepad) {
         glfwPollEvents();
         poll_gamepad(s);
@@ -109,44 +209,30 @@ void bl_input_poll(bl_input_state *s)
     }
     if (!in.device)
         return;
-    char err[256];
-    if (!in.open && now_s() >= in.retry_at) { /* the device came back? */
-        in.retry_at = now_s() + 1;
-        if (flybox_open(&in.box, in.device, in.rate, err, sizeof err)) {
-            in.open = true;
-            fprintf(stderr, "flybox: %s answers again\n", in.device);
-        }
-    }
-    if (!in.open) {
-        snprintf(s->warning, sizeof s->warning, "flybox: %.200s lost, retrying", in.device);
-        return;
-    }
-    double t0 = now_s();
-    flybox_raw raw;
-    int r = flybox_read(&in.box, &raw, err, sizeof err);
-    s->poll_ms = 1000 * (now_s() - t0);
-    s->dropped = in.box.dropped;
-    if (r > 0) {
+    /* Never waits for the device: the reader thread's latest record, if it is fresh enough. */
+    pthread_mutex_lock(&lock);
+    if (in.open && in.polls > 0 && now_s() - in.last_at <= GRACE_S) {
         flybox_state st;
-        flybox_state_from_raw(&raw, in.deadzone, &st);
+        flybox_state_from_raw(&in.last, in.deadzone, &st);
         s->x = st.x, s->y = st.y, s->twist = st.twist, s->lever1 = st.lever1, s->lever2 = st.lever2;
-        s->buttons = st.buttons, s->connected = true, s->polls++;
-        in.warned = false;
-    } else if (r < 0) {
-        flybox_close(&in.box);
-        in.open = false;
-        in.retry_at = now_s() + 1;
-        snprintf(s->warning, sizeof s->warning, "%s", err);
-        if (!in.warned)
-            fprintf(stderr, "%s: going on with the stick centred, retrying every second\n", err);
-        in.warned = true;
+        s->buttons = st.buttons, s->connected = true;
+    } else if (in.lost) {
+        snprintf(s->warning, sizeof s->warning, "%.200s (retrying)", in.why);
     } else {
-        snprintf(s->warning, sizeof s->warning, "%s", err);
+        snprintf(s->warning, sizeof s->warning, "flybox: no good record for %.2f s", now_s() - in.last_at);
     }
+    s->polls = in.polls, s->dropped = in.dropped, s->poll_ms = in.poll_ms;
+    pthread_mutex_unlock(&lock);
 }
 
 void bl_input_close(void)
 {
+    if (in.reader_running) {
+        pthread_mutex_lock(&lock);
+        in.stop = true;
+        pthread_mutex_unlock(&lock);
+        pthread_join(in.reader, NULL); /* its waits are bounded: a poll's 200 ms, an open's 3 s */
+    }
     if (in.open)
         flybox_close(&in.box);
     flybox_emulator_stop(in.emulator);

@@ -87,6 +87,7 @@ bool bl_serial_open(bl_serial *s, const char *path, int baud, char *err, size_t 
         return false;
     }
     s->fd = fd;
+    s->restore = tcgetattr(fd, &s->saved) == 0;
     if (!bl_serial_set_baud(s, baud, err, errlen)) {
         bl_serial_close(s);
         return false;
@@ -178,7 +179,37 @@ void bl_serial_flush(bl_serial *s)
 
 void bl_serial_close(bl_serial *s)
 {
-    if (s->fd >= 0)
+    if (s->fd >= 0) {
+        if (s->restore)
+            tcsetattr(s->fd, TCSANOW, &s->saved);
         close(s->fd);
+    }
     s->fd = -1;
+    s->restore = false;
+}
+
+void bl_serial_escape(const char *bytes, size_t n, char *out, size_t size)
+{
+    size_t at = 0;
+    if (!size)
+        return;
+    for (size_t i = 0; i < n; i++) {
+        unsigned char c = (unsigned char)bytes[i];
+        char piece[8];
+        if (c >= 0x20 && c < 0x7f && c != '\\')
+            piece[0] = (char)c, piece[1] = '\0';
+        else if (c == '\\' || c == '\r' || c == '\n' || c == '\t')
+            snprintf(piece, sizeof piece, "\\%c", c == '\\' ? '\\' : c == '\r' ? 'r' : c == '\n' ? 'n' : 't');
+        else
+            snprintf(piece, sizeof piece, "\\x%02x", c);
+        size_t len = strlen(piece);
+        if (at + len + (i + 1 < n ? 3 : 0) + 1 > size) { /* room for "..." if more follows, and the end */
+            if (at + 4 <= size)
+                memcpy(out + at, "...", 3), at += 3;
+            break;
+        }
+        memcpy(out + at, piece, len);
+        at += len;
+    }
+    out[at < size ? at : size - 1] = '\0';
 }

@@ -7,10 +7,13 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <termios.h>
 
 typedef struct bl_serial {
     int fd;
     int baud;
+    struct termios saved; /* the line's settings before the open: put back on every path out */
+    bool restore;
 } bl_serial;
 
 /* False for a rate termios has no speed for (2400, 4800, 9600, 19200, 38400, 57600, 115200). */
@@ -27,6 +30,11 @@ int bl_serial_read(bl_serial *s, void *buf, size_t size, int timeout_ms, char *e
 int bl_serial_read_line(bl_serial *s, char *line, size_t size, int timeout_ms, char *err, size_t errlen);
 /* Drops whatever has been received and not read. */
 void bl_serial_flush(bl_serial *s);
+/* Puts the line's settings back as they were before the open, and closes it. */
 void bl_serial_close(bl_serial *s);
+
+/* Device bytes for a message: printable ASCII as it is, anything else escaped (\r, \n, \t, \xNN),
+ * cut with "..." to fit size: always one line, never a control character. */
+void bl_serial_escape(const char *bytes, size_t n, char *out, size_t size);
 
 #endif

@@ -51,6 +51,14 @@ for r in runs:
                          f"{100 * (b['frame_ms']['median'] / full['frame_ms']['median'] - 1):+.1f} % | "
                          f"{b['error']['psnr']:.2f} | {b['error']['rmse']:.5f} | {100 * removed:.0f} % |")
         lines.append("")
+# The benches beside the samples' own: start-up and the Flybox's poll (scripts/report.sh).
+startup, poll = os.path.join(d, "startup.md"), os.path.join(d, "flybox_poll.txt")
+if os.path.exists(startup):
+    lines += ["## Start-up", "", "Process start to the first 320x240 headless frame written (`tests/bench/startup.py`):",
+              "", open(startup).read().strip(), ""]
+if os.path.exists(poll):
+    lines += ["## The Flybox's poll", "", "`bench_flybox_poll` over the emulator's pseudo-terminal, paced at the wire's "
+              "speed: " + open(poll).read().strip().replace("flybox paced poll: ", ""), ""]
 open(report, "w").write("\n".join(lines) + "\n")
 
 # The plot, drawn by the project's own code (tools/report_plot.c).

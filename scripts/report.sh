@@ -17,4 +17,7 @@ for s in 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 0
     --bench-json "$out/$s.json" > "$out/$s.txt"
   echo "$out/$s.json"
 done
+# The benches that are not a sample's --bench: start-up times, the Flybox's poll against the wire.
+python3 tests/bench/startup.py "$bin" > "$out/startup.md"
+"$bin/bench_flybox_poll" > "$out/flybox_poll.txt"
 python3 scripts/report.py "$out" REPORT.md "$bin/report_plot"

@@ -36,10 +36,10 @@ target_link_libraries(test_dvr PRIVATE blcommon)
 add_test(NAME unit.dvr COMMAND test_dvr)
 add_executable(test_flybox flybox/test_flybox.c)
 target_link_libraries(test_flybox PRIVATE blcommon)
-if(BL_SANITIZE)
-  target_compile_definitions(test_flybox PRIVATE BL_NO_TIMING)
-endif()
 add_test(NAME flybox.protocol COMMAND test_flybox)
+# Benches (built, run by scripts/report.sh, never by the tests: they measure time).
+add_executable(bench_flybox_poll bench/flybox_poll.c)
+target_link_libraries(bench_flybox_poll PRIVATE blcommon)
 # The fuzz targets (tests/fuzz/fuzz_NAME.c, seeds in fuzz/NAME_seeds/): their seeds replayed always
 # (for the record parser with every one-byte change and truncation), and fuzzed for a bounded time by
 # libFuzzer where clang is installed. The targets: the Flybox record parser, the command line
@@ -69,16 +69,16 @@ if(CLANG_FOR_FUZZING)
   set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_flybox)
   add_custom_command(OUTPUT ${fuzzer}
     COMMAND ${CLANG_FOR_FUZZING} -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L
-            -I${PROJECT_SOURCE_DIR}/08_flybox -I${PROJECT_SOURCE_DIR}/common
-            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_flybox.c ${PROJECT_SOURCE_DIR}/08_flybox/flybox.c
+            -I${PROJECT_SOURCE_DIR}/common
+            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_flybox.c ${PROJECT_SOURCE_DIR}/common/flybox.c
             ${PROJECT_SOURCE_DIR}/common/serial.c -lm -o ${fuzzer}
-    DEPENDS fuzz/fuzz_flybox.c ${PROJECT_SOURCE_DIR}/08_flybox/flybox.c ${PROJECT_SOURCE_DIR}/common/serial.c
+    DEPENDS fuzz/fuzz_flybox.c ${PROJECT_SOURCE_DIR}/common/flybox.c ${PROJECT_SOURCE_DIR}/common/serial.c
     COMMENT "Building the libFuzzer target for the Flybox record parser" VERBATIM)
   add_custom_target(fuzz_flybox ALL DEPENDS ${fuzzer})
   set(cli_fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_cli)
   add_custom_command(OUTPUT ${cli_fuzzer}
     COMMAND ${CLANG_FOR_FUZZING} -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L
-            -I${PROJECT_SOURCE_DIR}/common -I${PROJECT_SOURCE_DIR}/08_flybox -I${GLCOREARB_INCLUDE_DIR}
+            -I${PROJECT_SOURCE_DIR}/common -I${GLCOREARB_INCLUDE_DIR}
             ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_cli.c ${PROJECT_SOURCE_DIR}/common/cli.c
             ${PROJECT_SOURCE_DIR}/common/serial.c -lm -o ${cli_fuzzer}
     DEPENDS fuzz/fuzz_cli.c ${PROJECT_SOURCE_DIR}/common/cli.c
@@ -194,12 +194,6 @@ foreach(sample 01_reflection 07_dvr 99_full_scene)
   add_test(NAME faults.window.${sample} COMMAND Python3::Interpreter ${TOOLS}/window_faults.py $<TARGET_FILE:${sample}>)
 endforeach()
 
-# Process start to the first frame written headless at 320x240, under 0.5 s (timed alone; not in
-# sanitizer builds, whose instrumentation makes any timing meaningless).
-if(NOT BL_SANITIZE)
-  add_test(NAME speed.startup.01_reflection COMMAND Python3::Interpreter ${TOOLS}/startup_time.py $<TARGET_FILE:01_reflection> 0.5)
-  set_tests_properties(speed.startup.01_reflection PROPERTIES RUN_SERIAL TRUE)
-endif()
 
 # bl_bench_smoke_test(sample methods): --bench --method all runs and writes JSON with every method
 # compared with the reference (a smoke test: two frames each, not a measurement).

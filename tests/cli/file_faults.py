@@ -13,6 +13,8 @@
 - a failed write to standard output fails the run (exit 1, one line);
 - an animation's frames are streamed: 600 frames take about the memory of 150;
 - EXR and TIFF outputs are byte-identical between runs (no time of writing in them);
+- a single-channel reference compares as grey; one whose channels are no colour is refused;
+- formats without alpha (ppm, pnm, hdr) take the frame's RGB;
 - images read: a progressive JPEG of hundreds of scans is refused, one of ten reads; a reference of
   the wrong size is refused from its header (a PNG whose header says 8192x8192 and whose data is
   garbage gets the size message, not a decoder's); a valid EXR with a header over 1 MiB reads;
@@ -205,6 +207,27 @@ subprocess.run(["oiiotool", exr, *padding, "-o", big_exr], check=True)
 r = run("01_reflection", "--size", "64x48", "--compare", big_exr)
 report(r.returncode == 0 and os.path.getsize(big_exr) > (1 << 20) and "psnr=inf" in r.stdout,
        f"an EXR with a {os.path.getsize(big_exr) >> 20} MiB header reads: {r.stdout.strip() or one_line(r)[:1]}")
+
+# One channel compares as grey (R = G = B), never against red alone; a channel that is no colour is
+# refused, naming what the file has.
+red_only, red_alpha, z_only, y_only = (os.path.join(tmp, n) for n in ("red.png", "red_alpha.png", "z.exr", "y.exr"))
+subprocess.run(["oiiotool", frame, "--ch", "R", "-o", red_only], check=True)
+subprocess.run(["oiiotool", frame, "--ch", "R,A", "-o", red_alpha], check=True)
+subprocess.run(["oiiotool", exr, "--ch", "Z=R", "-o", z_only], check=True)
+subprocess.run(["oiiotool", exr, "--ch", "Y=R", "-o", y_only], check=True)
+for ref in (red_only, red_alpha, y_only):
+    r = run("01_reflection", "--size", "64x48", "--compare", ref)
+    rmse = float(r.stdout.split("rmse=")[1].split()[0]) if "rmse=" in r.stdout else 0
+    report(r.returncode == 0 and rmse > 0.01, f"{os.path.basename(ref)}, the frame's red as grey: rmse {rmse} (not 0)")
+r = run("01_reflection", "--size", "64x48", "--compare", z_only)
+report(r.returncode == 1 and len(one_line(r)) == 1 and "(Z)" in r.stderr, f"a Z-only EXR: {one_line(r)[:1]}")
+
+# Formats without alpha take the frame's RGB, checked before rendering like any other.
+for ext in ["ppm", "pnm", "hdr"]:
+    target = os.path.join(tmp, f"rgb.{ext}")
+    r = run("01_reflection", "--size", "32x24", "--out", target)
+    info = subprocess.run(["oiiotool", "--info", target], capture_output=True, text=True).stdout
+    report(r.returncode == 0 and "32 x   24, 3 channel" in info, f"--out .{ext}: exit {r.returncode}, {info.strip()}")
 
 wide = os.path.join(tmp, "wide.png")
 subprocess.run(["oiiotool", "--create", "8192x4", "3", "-o", wide], check=True)

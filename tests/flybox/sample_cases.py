@@ -19,6 +19,9 @@ import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
 from caselib import finish, report  # noqa: E402
+import signal
+import termios
+import threading
 import time
 
 sample, emulator = sys.argv[1:3]
@@ -30,8 +33,14 @@ NEUTRAL = "x=+0.0000 y=+0.0000 twist=+0.0000 lever1=-1.0000 lever2=-1.0000 butto
 
 
 def start_emulator(*args):
-    p = subprocess.Popen([emulator, *args], stdout=subprocess.PIPE, text=True)
-    return p, p.stdout.readline().strip()
+    """The emulator program and its device's path; a test that cannot start it fails with the reason."""
+    p = subprocess.Popen([emulator, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    path = p.stdout.readline().strip()
+    if not path:
+        p.wait(timeout=30)
+        report(False, f"the emulator did not start: {p.stderr.read().strip() or 'no device path'}")
+        finish()
+    return p, path
 
 
 def full_states(out):
@@ -134,6 +143,75 @@ if xvfb:
            f"--gamepad, none connected: exit {r.returncode}, {len(lines)} neutral frames, stderr {err}")
 else:
     report(False, "xvfb-run is missing (the quick start installs xvfb): --gamepad is untested")
+
+# A box that goes quiet (the emulator stopped, its terminal still open): every frame keeps going on
+# the state the thread last had, then neutral, reported once; no frame waits for the device. Frames
+# of 64x36 take a millisecond or so: in 3 s of silence a sample that waited 400 ms a frame (as a
+# blocking poll did) renders 7, one that never waits hundreds.
+emu, path = start_emulator("--script", script)
+with open(out_path, "w") as out_file, open(err_path, "w") as err_file:
+    p = subprocess.Popen([*BASE, "--flybox", path, "--frames", "100000", "--print-state", "--deadzone", "0"],
+                         stdout=out_file, stderr=err_file, text=True)
+    time.sleep(1.0)
+    emu.send_signal(signal.SIGSTOP)
+    before = len(open(out_path).read().splitlines())
+    time.sleep(3.0)
+    during = len(open(out_path).read().splitlines()) - before
+    emu.send_signal(signal.SIGCONT)
+    time.sleep(2.5)
+    p.terminate()
+    p.wait(timeout=30)
+emu.terminate()
+emu.wait()
+out, err = open(out_path).read(), open(err_path).read()
+lines = states(out)
+report(during >= 50, f"quiet for 3 s: {during} frames rendered meanwhile (a blocking poll would give some 7)")
+report(err.count("quiet") == 1 and err.count("going on") == 1 and NEUTRAL in lines,
+       f"quiet: reported once, neutral meanwhile: {' / '.join(err.strip().splitlines()[:2])}")
+report("answers again" in err and lines[-1] == scripted, f"quiet, then answering again: last {lines[-1] if lines else ''}")
+
+# Garbled replies between good ones (a dropped byte in every other record): the last good state
+# holds for a short grace; no frame snaps to neutral.
+emu, path = start_emulator("--script", script, "--fault", "drop", "--every", "2")
+try:
+    r = subprocess.run([*BASE, "--flybox", path, "--frames", "300", "--print-state", "--deadzone", "0"],
+                       capture_output=True, text=True, timeout=60)
+finally:
+    emu.terminate()
+    emu.wait()
+lines = states(r.stdout)
+good = sum(x == scripted for x in lines)
+report(r.returncode == 0 and len(lines) == 300 and good == len(lines),
+       f"garbled replies: {good} of {len(lines)} frames hold the device's values")
+
+# A device that answers with terminal control bytes: the message shows them escaped, on one line;
+# and a failed open leaves the terminal's settings as they were.
+master, slave = os.openpty()
+slave_path = os.ttyname(slave)
+attrs = termios.tcgetattr(slave)
+attrs[3] |= termios.ECHO | termios.ICANON
+attrs[4] = attrs[5] = termios.B9600
+termios.tcsetattr(slave, termios.TCSANOW, attrs)
+before = termios.tcgetattr(slave)
+
+
+def hostile_device():
+    try:
+        while True:
+            if b"T" in os.read(master, 64):
+                os.write(master, b"\x1b[31mEVIL\x07 box\r\x1b]0;title\x07" + b"x" * 40 + b"\n")
+    except OSError:
+        pass
+
+
+threading.Thread(target=hostile_device, daemon=True).start()
+r = subprocess.run([*BASE, "--flybox", slave_path], capture_output=True, text=True, timeout=60)
+lines = [x for x in r.stderr.splitlines() if x.strip()]
+clean = len(lines) == 1 and not any(ord(c) < 0x20 or ord(c) == 0x7f for c in r.stderr.rstrip("\n"))
+report(r.returncode == 1 and clean and "\\x1b" in r.stderr, f"a hostile identify reply: exit {r.returncode}, escaped: {lines[:1]}")
+report(termios.tcgetattr(slave) == before, "the terminal's settings are as they were after the failed open")
+os.close(slave)
+os.close(master)
 
 # At rest means still: no device (the keys' stand-in at rest), and a device centred with both
 # levers pulled back to their rest end.

@@ -1,7 +1,8 @@
 /* The Flybox module: its record format by hand, then the whole serial path over the emulator on a
  * pseudo-terminal: every 12-bit value and the buttons round-trip, every fault is survived without a
- * corrupted value, a disconnect is an error within the timeout, bad devices are refused quickly,
- * and the read path adds under 0.2 ms to the wire time. A gamepad's state maps onto the same record. */
+ * corrupted value, a disconnect is an error, bad devices are refused (each within a generous bound
+ * that only tells an end from a hang: no time is asserted). A gamepad's state maps onto the same
+ * record. The paced poll's time against the wire's is a bench (tests/bench/flybox_poll.c). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -11,9 +12,12 @@
 #include <GLFW/glfw3.h>
 
 #include "../unit/check.h"
-#include "emulator.h"
+#include "flybox_emulator.h"
 #include "flybox.h"
 #include "input.h"
+#include "serial.h"
+
+#define HANG_S 20.0 /* far beyond every timeout of the protocol (1 s, 2 s): not a timing, a hang guard */
 
 static double now(void)
 {
@@ -120,24 +124,12 @@ static void test_over_the_emulator(void)
         CHECK(good && !corrupted && r == 1 && memcmp(&got, &want, sizeof want) == 0);
     }
     CHECK(box.dropped > 0);
-    /* The read path adds under 0.2 ms to the wire time (8.3 ms a record at 19200 baud). */
-    flybox_emulator_pace(e, true);
-    double t0 = now();
-    int n = 30;
-    for (int i = 0; i < n; i++)
-        flybox_read(&box, &got, err, sizeof err);
-    double per = (now() - t0) / n * 1000, wire = 1000.0 * FLYBOX_RECORD * 10 / 19200;
-    printf("a paced poll takes %.3f ms, the wire %.3f ms: %.3f ms more\n", per, wire, per - wire);
-#ifndef BL_NO_TIMING /* a sanitizer build's instrumentation makes any timing meaningless */
-    CHECK(per - wire < 0.2);
-#endif
-    flybox_emulator_pace(e, false);
-    /* A disconnect is an error within the poll timeout. */
+    /* A disconnect is an error, not a wait (HANG_S only tells an end from a hang). */
     flybox_emulator_stop(e);
-    t0 = now();
+    double t0 = now();
     int r = flybox_read(&box, &got, err, sizeof err);
     double took = now() - t0;
-    CHECK(r == -1 && took < 1.0);
+    CHECK(r == -1 && took < HANG_S);
     printf("after a disconnect: %s (%.3f s)\n", err, took);
     flybox_close(&box);
 }
@@ -150,16 +142,21 @@ static void test_refused(void)
         char err[256] = "";
         double t0 = now();
         bool ok = flybox_open(&box, bad[i], 19200, err, sizeof err);
-        CHECK(!ok && strstr(err, bad[i]) && now() - t0 < 3.0);
+        CHECK(!ok && strstr(err, bad[i]) && now() - t0 < HANG_S);
         printf("refused: %s\n", err);
     }
     /* A terminal with nothing behind it: no reply to 'T' within 1 s. */
     char path[128], err[256];
     flybox_emulator *e = flybox_emulator_start(NULL, path, sizeof path, err, sizeof err);
+    CHECK(e != NULL);
+    if (!e) {
+        fprintf(stderr, "cannot start the emulator: %s\n", err);
+        return;
+    }
     flybox_emulator_fault(e, FLYBOX_FAULT_SILENCE, 1000);
     flybox box;
     double t0 = now();
-    CHECK(!flybox_open(&box, path, 19200, err, sizeof err) && strstr(err, "no reply") && now() - t0 < 3.0);
+    CHECK(!flybox_open(&box, path, 19200, err, sizeof err) && strstr(err, "no reply") && now() - t0 < HANG_S);
     printf("refused: %s (%.2f s)\n", err, now() - t0);
     flybox_emulator_stop(e);
 }
@@ -192,8 +189,21 @@ static void test_gamepad(void)
     CHECK(st.x == 1 && st.y == 1 && fabsf(st.twist) <= 1.5f / 4095 && st.lever1 == 1 && st.lever2 == -1);
 }
 
+/* Device bytes in a message: escaped, one line, cut with "..." to fit. */
+static void test_escape(void)
+{
+    char out[32];
+    bl_serial_escape("ok\x1b[1m\a\r\n\\", 10, out, sizeof out);
+    CHECK(!strcmp(out, "ok\\x1b[1m\\x07\\r\\n\\\\"));
+    bl_serial_escape("0123456789abcdefghijklmnopqrstuvwxyz", 36, out, 12);
+    CHECK(!strcmp(out, "01234567..."));
+    bl_serial_escape("\x01\x02\x03", 3, out, 8);
+    CHECK(strlen(out) < 8 && !strchr(out, '\x01'));
+}
+
 int main(void)
 {
+    test_escape();
     test_gamepad();
     test_record_format();
     test_over_the_emulator();

@@ -1,6 +1,6 @@
 #define _XOPEN_SOURCE 600 /* posix_openpt, grantpt, unlockpt, ptsname */
 #define _DEFAULT_SOURCE   /* cfmakeraw */
-#include "emulator.h"
+#include "flybox_emulator.h"
 
 #include <errno.h>
 #include <fcntl.h>

@@ -113,7 +113,9 @@ bool flybox_open(flybox *f, const char *path, int baud, char *err, size_t errlen
         goto fail;
     }
     if (n < 44 || strncmp(reply, "Copyright (c), BG Systems", 25) != 0) {
-        snprintf(err, errlen, "flybox: %s: not a BG box (identify reply '%.30s')", path, reply);
+        char shown[64]; /* the device's bytes, escaped: one line, no control characters */
+        bl_serial_escape(reply, (size_t)n, shown, sizeof shown);
+        snprintf(err, errlen, "flybox: %s: not a BG box (identify reply '%s')", path, shown);
         goto fail;
     }
     f->major = reply[38] - '0', f->minor = reply[40] - '0', f->bug = reply[41] - '0', f->board = reply[42];
