@@ -50,7 +50,7 @@ function(bl_add_sample name)
 endfunction()
 
 add_subdirectory(common)
-# Samples are added as they are implemented (the folders of DESIGN.md section 1 exist from the start).
+# One folder a sample (docs/DESIGN.md section 1).
 add_subdirectory(01_reflection)
 add_subdirectory(02_fresnel_water)
 add_subdirectory(03_lightmap)

@@ -35,7 +35,8 @@ static const bl_pass_info passes[] = {
 #define SINGLE ((1u << PASS_SINGLE) | (1u << PASS_OBJECTS))
 static const bl_method_info methods[] = {
     [METHOD_MULTIPASS] = {"multipass", "the light map multiplied into the frame by a second pass", .passes = MULTI},
-    [METHOD_MULTIPASS_2X] = {"multipass_2x", "the same, doubled: (dst_color, src_color) = min(1, 2 base light)", .passes = MULTI},
+    [METHOD_MULTIPASS_2X] = {"multipass_2x", "the same, doubled: (dst_color, src_color) = min(1, 2 base light)", .passes = MULTI,
+                             .against = "singlepass_2x"},
     [METHOD_SINGLEPASS] = {"singlepass", "one shader multiplies base and light map, same geometry", .reference = true, .passes = SINGLE},
     [METHOD_SINGLEPASS_2X] = {"singlepass_2x", "one shader computes min(1, 2 base light): what multipass_2x must equal", .passes = SINGLE},
 };

@@ -135,6 +135,7 @@ int main(int argc, char **argv)
         .methods = methods, .method_count = 3,
         .options = options, .option_count = 5,
         .eye = {0.0f, 0.9f, 1.9f}, .look = {0.0f, -0.05f, 0.0f},
+        .time = 4.0, /* every slice has weight somewhere on the logo (at 0, slice 3 almost none) */
         .clear_color = {0.04f, 0.04f, 0.05f, 1.0f},
         .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
     };

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "hud.h"
+#include "files.h"
 #include "image.h"
 #include "texture.h"
 
@@ -27,9 +28,19 @@ static void fill(int k, bl_pixels *p)
 
 int main(int argc, char **argv)
 {
-    if (argc != 2) {
+    if (argc == 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
+        printf("usage: 06_make_slices DIR\n\nWrites the four default slices of 06_texture3d, DIR/slice_1.png to "
+               "slice_4.png\n(64x64, procedural, labelled 1 to 4); DIR is made if it is missing.\n");
+        return 0;
+    }
+    char err[512];
+    if (argc != 2 || argv[1][0] == '-') {
         fprintf(stderr, "usage: 06_make_slices DIR\n");
         return 2;
+    }
+    if (!bl_make_directory(argv[1], err, sizeof err)) { /* as --step makes its directory */
+        fprintf(stderr, "06_make_slices: %s\n", err);
+        return 1;
     }
     for (int k = 0; k < 4; k++) {
         bl_pixels p = bl_pixels_new(SIZE, SIZE);
@@ -48,7 +59,7 @@ int main(int argc, char **argv)
         bl_hud_rasterize(rgba, SIZE, SIZE, 20, 12, 5, (float[]){1, 1, 1, 1}, label);
         for (int i = 0; i < SIZE * SIZE; i++)
             memcpy(&img.pixels[i * 3], &rgba[i * 4], 3 * sizeof(float));
-        char path[4096], err[512];
+        char path[4096];
         snprintf(path, sizeof path, "%s/slice_%d.png", argv[1], k + 1);
         bool ok = bl_image_write(path, &img, err, sizeof err);
         bl_image_free(&img);

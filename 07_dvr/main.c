@@ -91,7 +91,7 @@ static const bl_option options[] = {
     BL_FLOAT("--target-ms", "T", "the frame time auto holds (default 16.7)", &state.target_ms, 0.01, 10000),
     BL_FLOAT("--min-factor", "F", "the smallest factor auto goes to (default 0.25)", &state.minimum, 0.01, 1),
     BL_CHOICE("--filter", "bilinear|bicubic", "the upscale's filter", &state.filter, filters),
-    BL_FLOATS("--cursor", "X,Y", "the cursor's place in output pixels (headless; a window's follows the mouse)",
+    BL_FLOATS("--cursor", "X,Y", "the cursor's place in output pixels (default the centre; in a window the mouse's)",
               state.cursor, 2, 0, 100000),
     BL_CHOICE("--cursor-method", "resized|native", "draw the cursor before the upscale (resized) or after it",
               &state.cursor_method, cursor_methods),
@@ -141,13 +141,17 @@ static void draw_reflected_room(void)
     bl_room_draw(&state.room, &state.lit, WATER_REFLECTED_PARTS, (float *)state.logo_model);
 }
 
+/* The cursor: the mouse's while it is over the window, else --cursor's, else the centre of the
+ * output (so the cursor passes always show what they do, the same in every backend). */
 static bool cursor_wanted(const bl_frame *f, float at[2])
 {
     if (f->has_cursor)
         memcpy(at, f->cursor, sizeof f->cursor);
-    else
+    else if (state.cursor[0] >= 0)
         memcpy(at, state.cursor, sizeof state.cursor);
-    return at[0] >= 0 && at[1] >= 0;
+    else
+        at[0] = 0.5f * (float)f->width, at[1] = 0.5f * (float)f->height;
+    return true;
 }
 
 static void draw_pass(int pass, const bl_frame *f)

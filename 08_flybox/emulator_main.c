@@ -21,6 +21,22 @@ int main(int argc, char **argv)
     int fault = FLYBOX_FAULT_NONE, every = 10;
     bool pace = false;
     for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            printf("usage: 08_flybox_emulator [--script FILE] [--pace] [--fault NAME] [--every N]\n\n"
+                   "The Flybox's box (an LV824-G, firmware 3.10) on a pseudo-terminal: prints the device's path,\n"
+                   "then answers T, s, r/R, o and O until SIGINT or SIGTERM.\n\n"
+                   "  --script FILE  raw records to send in turn, a line each: x y twist lever1 lever2 buttons\n"
+                   "                 (0..4095, buttons in hex); without it, a slow scripted motion\n"
+                   "  --pace         send at the wire's speed (19200 baud: 8.3 ms a record)\n"
+                   "  --fault NAME   one record in every N (--every, default 10) with a fault:\n"
+                   "                 noise     garbage and a newline before the record\n"
+                   "                 drop      a byte left out\n"
+                   "                 truncate  no final newline\n"
+                   "                 header    a wrong first character\n"
+                   "                 delay     the record 500 ms late\n"
+                   "                 silence   no answer at all\n");
+            return 0;
+        }
         if (!strcmp(argv[i], "--script") && i + 1 < argc)
             script = argv[++i];
         else if (!strcmp(argv[i], "--pace"))

@@ -1,5 +1,5 @@
 add_library(blcommon STATIC
-  app.c cli.c step.c bench.c files.c gl.c shader.c mesh.c texture.c camera.c hud.c target.c room.c
+  app.c render.c cli.c step.c bench.c files.c gl.c shader.c mesh.c texture.c camera.c hud.c target.c room.c
   image.c backend_glfw.c backend_osmesa.c backend_egl.c serial.c input.c
   # The Flybox protocol and its emulator: every sample can be flown with it (input.c).
   flybox.c flybox_emulator.c)

@@ -1,5 +1,5 @@
 /* The run loop: command line, backend, frames, outputs. */
-#include "app_internal.h"
+#include "render.h"
 
 #include <errno.h>
 #include <math.h>
@@ -24,113 +24,6 @@
 #define BL_VERSION "0.1.0"
 #endif
 
-double bl_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int format_slot(GLenum format)
-{
-    return format == GL_RGBA16F ? 1 : format == GL_RGBA32F ? 2 : 0;
-}
-
-bl_target *bl_app_target(bl_app *app, int method)
-{
-    GLenum format = app->sample->methods[method].target_format;
-    bl_target *t = &app->targets[format_slot(format)];
-    if (!t->fbo) {
-        char err[256];
-        if (!bl_target_create(t, app->cli.width, app->cli.height, format ? format : GL_RGBA8, err, sizeof err)) {
-            fprintf(stderr, "%s: %s\n", app->sample->name, err);
-            return NULL;
-        }
-    }
-    return t;
-}
-
-void bl_app_reset_state(GLuint fbo, int width, int height)
-{
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glViewport(0, 0, width, height);
-    glDisable(GL_SCISSOR_TEST);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glDepthRange(0.0, 1.0);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glFrontFace(GL_CCW);
-    glDisable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFunc(GL_ONE, GL_ZERO);
-    glBlendColor(0, 0, 0, 0);
-    glDisable(GL_STENCIL_TEST);
-    glStencilMask(0xFF);
-    glStencilFunc(GL_ALWAYS, 0, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glDisable(GL_CLIP_DISTANCE0);
-    glDisable(GL_CLIP_DISTANCE1);
-    glActiveTexture(GL_TEXTURE0);
-}
-
-void bl_app_clear(const bl_app *app, GLuint fbo)
-{
-    const float *c = app->sample->clear_color;
-    bl_app_reset_state(fbo, app->cli.width, app->cli.height);
-    glClearColor(c[0], c[1], c[2], c[3]);
-    glClearDepth(1.0);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-}
-
-static bool render(bl_app *app, bl_pass_timing *timing, double *pass_ms);
-
-bool bl_app_render(bl_app *app, bl_pass_timing *timing)
-{
-    return render(app, timing, NULL);
-}
-
-bool bl_app_render_timed(bl_app *app, double pass_ms[BL_MAX_PASSES])
-{
-    return render(app, NULL, pass_ms);
-}
-
-static bool render(bl_app *app, bl_pass_timing *timing, double *pass_ms)
-{
-    bl_target *t = bl_app_target(app, app->frame.method);
-    if (!t)
-        return false;
-    app->frame.target_fbo = app->frame.source_fbo = t->fbo;
-    app->frame.width = t->width, app->frame.height = t->height;
-    bl_app_clear(app, t->fbo);
-    int passes[BL_MAX_PASSES];
-    int n = bl_method_passes(app->sample, app->frame.method, passes);
-    if (app->stop >= 0 && app->stop < n)
-        n = app->stop + 1;
-    for (int i = 0; i < n; i++) {
-        bl_app_reset_state(t->fbo, t->width, t->height);
-        if (timing) {
-            glBeginQuery(GL_TIME_ELAPSED, timing->time_query[i]);
-            glBeginQuery(GL_SAMPLES_PASSED, timing->samples_query[i]);
-        }
-        double t0 = pass_ms ? bl_now() : 0;
-        app->sample->draw_pass(passes[i], &app->frame);
-        if (timing) {
-            glEndQuery(GL_SAMPLES_PASSED);
-            glEndQuery(GL_TIME_ELAPSED);
-        }
-        if (pass_ms) {
-            glFinish();
-            pass_ms[i] = 1000.0 * (bl_now() - t0);
-        }
-    }
-    return bl_gl_check(app->sample->name);
-}
-
 static void set_frame_time(bl_app *app, int index, double time, double dt)
 {
     app->frame.index = index;
@@ -140,9 +33,14 @@ static void set_frame_time(bl_app *app, int index, double time, double dt)
 
 static int print_lists(const bl_sample *s, const bl_cli *cli)
 {
+    int method_w = 0, pass_w = 0; /* columns as wide as the longest name */
+    for (int i = 0; i < s->method_count; i++)
+        method_w = (int)strlen(s->methods[i].name) > method_w ? (int)strlen(s->methods[i].name) : method_w;
+    for (int i = 0; i < s->pass_count; i++)
+        pass_w = (int)strlen(s->passes[i].name) > pass_w ? (int)strlen(s->passes[i].name) : pass_w;
     if (cli->list_methods)
         for (int i = 0; i < s->method_count; i++)
-            printf("%-14s %s%s\n", s->methods[i].name, s->methods[i].summary,
+            printf("%-*s  %s%s\n", method_w, s->methods[i].name, s->methods[i].summary,
                    s->methods[i].reference ? " [reference]" : "");
     if (cli->list_passes) {
         int methods = cli->method >= 0 ? 1 : s->method_count;
@@ -152,7 +50,7 @@ static int print_lists(const bl_sample *s, const bl_cli *cli)
             if (cli->list_methods || methods > 1 || cli->method >= 0)
                 printf("%s:\n", s->methods[method].name);
             for (int i = 0; i < n; i++)
-                printf("  %d %-14s %s\n", i + 1, s->passes[passes[i]].name, s->passes[passes[i]].summary);
+                printf("  %2d %-*s  %s\n", i + 1, pass_w, s->passes[passes[i]].name, s->passes[passes[i]].summary);
         }
     }
     return 0;
@@ -252,6 +150,8 @@ static const bl_backend *open_backend(bl_app *app)
     return NULL;
 }
 
+static int next_option(const bl_sample *s, int option);
+
 /* "(1-9, [ ] step, 0 all)": the keys that reach every pass of the method, as they are. */
 static void pass_keys_hint(int n, char *out, size_t size)
 {
@@ -275,10 +175,18 @@ static void draw_hud(bl_app *app, GLuint fbo, int width, int height, double fram
                  s->passes[passes[app->stop]].summary);
     else
         snprintf(pass, sizeof pass, "pass all %d %s", n, keys);
-    char text[768];
+    char option[256] = "";
+    if (app->option >= 0) {
+        char value[200];
+        bl_option_text(&s->options[app->option], value, sizeof value);
+        snprintf(option, sizeof option, "\noption %s (+/- step, O next)", value);
+    } else if (next_option(s, -1) >= 0) {
+        snprintf(option, sizeof option, "\noptions: O picks one, +/- steps it");
+    }
+    char text[1024];
     const char *own = s->hud_text ? s->hud_text() : app->frame.input.warning[0] ? app->frame.input.warning : NULL;
-    snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   %s\n%s%s%s", s->name, frame_ms,
-             paused ? "  [paused]" : "", s->methods[app->frame.method].name, pass, app->backend->describe(),
+    snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   %s%s\n%s%s%s", s->name, frame_ms,
+             paused ? "  [paused]" : "", s->methods[app->frame.method].name, pass, option, app->backend->describe(),
              own ? "\n" : "", own ? own : "");
     bl_app_reset_state(fbo, width, height);
     bl_hud_draw(width, height, 9, 9, 2, (float[]){0, 0, 0, 0.8f}, text);
@@ -344,6 +252,33 @@ int bl_pass_key(int stop, int n, int key)
     return stop;
 }
 
+/* O: the next option that + and - can step, after the last none. */
+static int next_option(const bl_sample *s, int option)
+{
+    for (int i = option + 1; i < s->option_count; i++)
+        if (bl_option_adjustable(&s->options[i]))
+            return i;
+    return -1;
+}
+
+/* + or -: the option stepped, and the sample made again with it (init sees every option: no
+ * sample needs code of its own for this). A value its init refuses is stepped back. */
+static bool change_option(bl_app *app, int dir)
+{
+    const bl_sample *s = app->sample;
+    const bl_option *o = &s->options[app->option];
+    s->cleanup();
+    bl_option_step(o, dir);
+    if (s->init(&app->frame))
+        return true;
+    s->cleanup();
+    bl_option_step(o, -dir);
+    if (s->init(&app->frame))
+        return true;
+    fprintf(stderr, "%s: cannot initialise again after changing %s\n", s->name, o->name);
+    return false;
+}
+
 /* Handles the window's keys; returns false to quit. */
 static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud)
 {
@@ -360,13 +295,18 @@ static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud
             n = bl_method_passes(s, app->frame.method, passes);
             if (app->stop >= n)
                 app->stop = -1;
-        } else if (k == ' ')
+        } else if (k == ' ') {
             *paused = !*paused;
-        else if (k == 'H')
+        } else if (k == 'H') {
             *hud = !*hud;
-        else if (s->key && s->key(k))
+        } else if (k == 'O') {
+            app->option = next_option(s, app->option);
+        } else if ((k == '+' || k == '-') && app->option >= 0) {
+            if (!change_option(app, k == '+' ? 1 : -1))
+                return false;
+        } else if (s->key && s->key(k)) {
             continue;
-        else if (k == BL_KEY_F12) {
+        } else if (k == BL_KEY_F12) {
             static int shot;
             char path[256];
             snprintf(path, sizeof path, "%s-screenshot-%d.png", s->name, ++shot);
@@ -565,6 +505,7 @@ int bl_run(const bl_sample *s, int argc, char **argv)
         return fail(1);
     }
     app.stop = app.cli.stop_pass;
+    app.option = -1;
     app.frame.method = app.cli.method >= 0 ? app.cli.method : 0;
     bl_camera_init(&app.camera, app.cli.has_eye ? app.cli.eye : s->eye, app.cli.has_look ? app.cli.look : s->look,
                    (float)app.cli.width / (float)app.cli.height);

@@ -1,6 +1,6 @@
 /* The sample descriptor and the run loop, in the manner of sokol_app: a sample fills a bl_sample
  * and hands it to bl_run, which owns the command line, the backend, timing, the step-through
- * dumps, the HUD and the bench (DESIGN.md sections 2 to 6). */
+ * dumps, the HUD and the bench (docs/DESIGN.md sections 2 to 7). */
 #ifndef BL_APP_H
 #define BL_APP_H
 
@@ -22,6 +22,7 @@ typedef struct bl_method_info {
     bool reference;        /* the accuracy reference the bench compares against */
     unsigned passes;       /* bit k: the method runs pass k; 0: every pass */
     GLenum target_format;  /* 0 (GL_RGBA8), GL_RGBA16F or GL_RGBA32F */
+    const char *against;   /* the method the bench compares it with: NULL for the reference */
 } bl_method_info;
 
 /* Options of one sample, parsed and range-checked like the common ones. */
@@ -123,6 +124,7 @@ typedef struct bl_sample {
      * its --frames are spread evenly over the loop (0, or NULL: frames keep their 1/60 s step). */
     double (*animation_period)(void);
     float eye[3], look[3]; /* default camera */
+    double time;           /* default --time: a moment that shows what the sample teaches (0 if unset) */
     bool has_light;
     float light[3];        /* default light position, if has_light */
     float clear_color[4];
@@ -136,11 +138,22 @@ typedef struct bl_sample {
     void (*cleanup)(void);
 } bl_sample;
 
+/* The passes method runs, in order: fills passes with indices into s->passes, returns their count. */
+static inline int bl_method_passes(const bl_sample *s, int method, int *passes)
+{
+    unsigned mask = method >= 0 ? s->methods[method].passes : 0;
+    int n = 0;
+    for (int k = 0; k < s->pass_count; k++)
+        if (!mask || (mask & (1u << k)))
+            passes[n++] = k;
+    return n;
+}
+
 /* A run-time error in one line, "<sample>: message" on stderr; the run loop then adds no line of
  * its own (a bad input gets exactly one line). */
 void bl_error(const char *format, ...) __attribute__((format(printf, 1, 2)));
 
-/* Runs the sample with the command line of DESIGN.md section 3; returns the exit status
+/* Runs the sample with the command line of docs/DESIGN.md section 3; returns the exit status
  * (0 ok, 1 run-time failure, 2 bad usage). */
 int bl_run(const bl_sample *sample, int argc, char **argv);
 

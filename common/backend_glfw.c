@@ -12,11 +12,19 @@ enum { FAULTS_MAX = 16 };
 typedef struct window_fault {
     int frame, width, height;
 } window_fault;
+/* BL_KEYS="N:KEYS,..." (the tests of the window's keys): before frame N the keys KEYS are pressed,
+ * one character each ('O', '+', ']', '1', ...), as if typed. */
+typedef struct typed_keys {
+    int frame;
+    char keys[16];
+} typed_keys;
 
 static struct {
     GLFWwindow *window;
     window_fault faults[FAULTS_MAX];
     int fault_count, frame;
+    typed_keys typed[FAULTS_MAX];
+    int typed_count;
     bool minimised;
     bl_input pending;
     bool dragging;
@@ -97,8 +105,27 @@ static bool parse_faults(const char *text, char *err, size_t errlen)
     return true;
 }
 
+static bool parse_typed_keys(const char *text, char *err, size_t errlen)
+{
+    for (const char *p = text; *p;) {
+        typed_keys t = {0};
+        int used = 0;
+        if (g.typed_count == FAULTS_MAX || sscanf(p, "%d:%15[^,]%n", &t.frame, t.keys, &used) != 2 || t.frame < 0 ||
+            (p[used] && p[used] != ',')) {
+            snprintf(err, errlen, "BL_KEYS: expected N:KEYS[,N:KEYS...] (at most %d), got '%s'", FAULTS_MAX, text);
+            return false;
+        }
+        g.typed[g.typed_count++] = t;
+        p += used + (p[used] == ',');
+    }
+    return true;
+}
+
 static void apply_faults(void)
 {
+    for (int i = 0; i < g.typed_count; i++)
+        for (const char *k = g.typed[i].keys; g.typed[i].frame == g.frame && *k; k++)
+            queue_key(*k);
     for (int i = 0; i < g.fault_count; i++) {
         const window_fault *f = &g.faults[i];
         if (f->frame != g.frame)
@@ -124,9 +151,9 @@ static void framebuffer_size(int *width, int *height)
 
 static bool glfw_open(int width, int height, const char *title, char *err, size_t errlen)
 {
-    const char *faults = getenv("BL_FAULT_WINDOW");
-    g.fault_count = 0, g.frame = 0, g.minimised = false;
-    if (faults && !parse_faults(faults, err, errlen))
+    const char *faults = getenv("BL_FAULT_WINDOW"), *typed = getenv("BL_KEYS");
+    g.fault_count = g.typed_count = 0, g.frame = 0, g.minimised = false;
+    if ((faults && !parse_faults(faults, err, errlen)) || (typed && !parse_typed_keys(typed, err, errlen)))
         return false;
     glfwSetErrorCallback(on_error);
     if (!glfwInit()) {

@@ -1,6 +1,6 @@
-/* --bench (DESIGN.md section 5): warm-up, timed frames each ended with glFinish, per-pass GPU time
+/* --bench (docs/DESIGN.md section 5): warm-up, timed frames each ended with glFinish, per-pass GPU time
  * (timer queries) and covered samples (occlusion queries), error against the reference method. */
-#include "app_internal.h"
+#include "render.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -51,6 +51,7 @@ static double calibrate_ms_per_sample(bl_app *app)
 
 typedef struct method_result {
     int method, frames;
+    int against;       /* the method it was compared with */
     int sweep;         /* the sweep's setting, or -1 */
     double min_ms, median_ms, p95_ms;
     double gpu_ms[BL_MAX_PASSES], wall_ms[BL_MAX_PASSES];
@@ -73,6 +74,17 @@ static int reference_method(const bl_sample *s)
         if (s->methods[i].reference)
             return i;
     return -1;
+}
+
+/* What method is compared with: its own "against" (03's multipass_2x against singlepass_2x, the
+ * same arithmetic in one pass), else the reference. */
+static int against_method(const bl_sample *s, int method)
+{
+    const char *name = s->methods[method].against;
+    for (int i = 0; name && i < s->method_count; i++)
+        if (!strcmp(s->methods[i].name, name))
+            return i;
+    return reference_method(s);
 }
 
 /* --pass NAME with --method all: each method stops after its pass of that name. */
@@ -201,7 +213,7 @@ static void json_number(bl_text *t, double v)
         bl_text_printf(t, "null"); /* PSNR of identical images: JSON has no infinity */
 }
 
-static void write_reports(bl_app *app, const method_result *res, int count, int reference, bool *ok)
+static void write_reports(bl_app *app, const method_result *res, int count, bool *ok)
 {
     const bl_sample *s = app->sample;
     const char *device = app->backend->describe();
@@ -226,7 +238,7 @@ static void write_reports(bl_app *app, const method_result *res, int count, int 
                                k ? ", " : "", s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k], r->samples[k]);
             bl_text_printf(&j, "],\n   \"error\": ");
             if (r->has_error) {
-                bl_text_printf(&j, "{\"against\": \"%s\", \"rmse\": ", s->methods[reference].name);
+                bl_text_printf(&j, "{\"against\": \"%s\", \"rmse\": ", s->methods[r->against].name);
                 json_number(&j, r->error.rmse);
                 bl_text_printf(&j, ", \"psnr\": ");
                 json_number(&j, r->error.psnr);
@@ -264,7 +276,7 @@ static void write_reports(bl_app *app, const method_result *res, int count, int 
                 else
                     bl_text_printf(&t, "%.4f,%llu,", r->gpu_ms[k], r->samples[k]);
                 if (r->has_error)
-                    bl_text_printf(&t, "%s,%.6g,%.6g,%.6g,%.6g\n", s->methods[reference].name, r->error.rmse,
+                    bl_text_printf(&t, "%s,%.6g,%.6g,%.6g,%.6g\n", s->methods[r->against].name, r->error.rmse,
                                    r->error.psnr, r->error.max_abs, r->error.pct_over_1lsb);
                 else
                     bl_text_printf(&t, ",,,,\n");
@@ -293,18 +305,35 @@ int bl_bench_run(bl_app *app)
     double per_sample = calibrate_ms_per_sample(app);
     if (reference >= 0 && !render_still(app, reference, &ref))
         return 1;
-    for (int i = 0; i < count; i++)
-        if (!time_method(app, first + i, ref.pixels ? &ref : NULL, &res[i])) {
+    const bl_sweep *sw = app->cli.method < 0 ? s->bench_sweep : NULL;
+    int rows = count + (sw ? (sw->count < BL_MAX_SWEEP ? sw->count : BL_MAX_SWEEP) : 0);
+    /* A run of more than a few seconds says how far it is (on stderr: stdout is the table). */
+    bool progress = !app->cli.bench_frames && rows * (app->cli.bench_warmup + app->cli.bench_seconds) > 5;
+    for (int i = 0; i < count; i++) {
+        int m = first + i, against = against_method(s, m);
+        bl_image other = {0};
+        if (progress)
+            fprintf(stderr, "%s: bench %d/%d: %s\n", s->name, i + 1, rows, s->methods[m].name);
+        res[i].against = against;
+        bool ok = against == reference || render_still(app, against, &other);
+        const bl_image *compare = against == reference ? (ref.pixels ? &ref : NULL) : &other;
+        ok = ok && time_method(app, m, compare, &res[i]);
+        bl_image_free(&other);
+        if (!ok) {
             bl_image_free(&ref);
             return 1;
         }
+    }
     for (int i = 0; i < count; i++)
         res[i].sweep = -1;
-    const bl_sweep *sw = app->cli.method < 0 ? s->bench_sweep : NULL;
     if (sw) {
         for (int v = 0; v < sw->count && v < BL_MAX_SWEEP; v++, count++) {
+            if (progress)
+                fprintf(stderr, "%s: bench %d/%d: %s %s %s\n", s->name, count + 1, rows, s->methods[sw->method].name,
+                        sw->name, sw->labels[v]);
             sw->apply(v);
             res[count].sweep = v;
+            res[count].against = reference;
             /* The reference with the same value: the option may change geometry, not only error. */
             bl_image_free(&ref);
             if ((reference >= 0 && !render_still(app, reference, &ref)) ||
@@ -331,6 +360,9 @@ int bl_bench_run(bl_app *app)
         char error[96] = "-";
         if (r->has_error && r->method == reference)
             snprintf(error, sizeof error, "(reference)");
+        else if (r->has_error && r->against != reference)
+            snprintf(error, sizeof error, "vs %s: psnr %.2f rmse %.5f max %.4f >1lsb %.3f%%",
+                     s->methods[r->against].name, r->error.psnr, r->error.rmse, r->error.max_abs, r->error.pct_over_1lsb);
         else if (r->has_error)
             snprintf(error, sizeof error, "psnr %.2f rmse %.5f max %.4f >1lsb %.3f%%", r->error.psnr,
                      r->error.rmse, r->error.max_abs, r->error.pct_over_1lsb);
@@ -360,6 +392,6 @@ int bl_bench_run(bl_app *app)
         s->bench_summary(rows, count);
     }
     bool ok = true;
-    write_reports(app, res, count, reference, &ok);
+    write_reports(app, res, count, &ok);
     return ok ? 0 : 1;
 }

@@ -129,16 +129,6 @@ static int find_method(const bl_sample *s, const char *name)
     return -2;
 }
 
-int bl_method_passes(const bl_sample *s, int method, int *passes)
-{
-    unsigned mask = method >= 0 ? s->methods[method].passes : 0;
-    int n = 0;
-    for (int k = 0; k < s->pass_count; k++)
-        if (!mask || (mask & (1u << k)))
-            passes[n++] = k;
-    return n;
-}
-
 static void list_names(char *buf, size_t size, const char *const *names, int count, const char *extra)
 {
     size_t used = 0;
@@ -239,7 +229,7 @@ static bl_cli_status parse_sample_option(const bl_option *o, const char *v, char
 bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cli, char *err, size_t errlen)
 {
     *cli = (bl_cli){.width = 1280, .height = 720, .method = 0, .stop_pass = -1, .flybox_rate = 19200, .deadzone = 0.1f,
-                    .bench_seconds = 5.0, .bench_warmup = 1.0};
+                    .bench_seconds = 5.0, .bench_warmup = 1.0, .time = s->time};
     bool seen_common[COMMON_COUNT] = {0}, seen_sample[BL_MAX_OPTIONS] = {0};
     const char *method_name = NULL, *pass_arg = NULL;
     bool bench_detail = false; /* an option that only --bench reads */
@@ -453,8 +443,8 @@ void bl_cli_print_help(const bl_sample *s, const char *program)
            "  --backend auto|glfw|osmesa|egl\n"
            "  --size WxH               output size, W and H in 1..%d (default 1280x720)\n"
            "  --frames N               frames to render, then exit (headless default 1)\n"
-           "  --time T                 animation time of the first frame, seconds (step 1/60 after)\n"
-           "  --eye X,Y,Z --look X,Y,Z camera position and target\n", BL_SIZE_MAX);
+           "  --time T                 animation time of the first frame, seconds (step 1/60 after; default %g)\n"
+           "  --eye X,Y,Z --look X,Y,Z camera position and target\n", BL_SIZE_MAX, s->time);
     if (s->has_light)
         printf("  --light X,Y,Z            light position\n");
     printf("  --method NAME            technique variant (--list-methods); 'all' with --bench\n"
@@ -481,4 +471,62 @@ void bl_cli_print_help(const bl_sample *s, const char *program)
     }
     printf("\nwindow keys: 1-9 pass, 0 all passes, M method, Space pause, H HUD, F12 screenshot, Esc quit;\n"
            "drag to orbit, scroll to zoom.\nexit status: 0 ok, 1 run-time failure, 2 bad usage.\n");
+}
+
+bool bl_option_adjustable(const bl_option *o)
+{
+    return o->type == BL_OPTION_INT || o->type == BL_OPTION_FLOAT || o->type == BL_OPTION_CHOICE ||
+           o->type == BL_OPTION_FLAG;
+}
+
+void bl_option_step(const bl_option *o, int dir)
+{
+    switch (o->type) {
+    case BL_OPTION_INT: {
+        int *v = o->value;
+        double next = (double)*v + dir;
+        *v = (int)(next < o->min ? o->min : next > o->max ? o->max : next);
+        break;
+    }
+    case BL_OPTION_FLOAT: {
+        float *v = o->value;
+        double step = fmax((o->max - o->min) / 1000, 0.1 * fabs((double)*v));
+        double next = (double)*v + dir * step;
+        *v = (float)(next < o->min ? o->min : next > o->max ? o->max : next);
+        break;
+    }
+    case BL_OPTION_CHOICE: {
+        int *v = o->value, n = 0;
+        while (o->choices[n])
+            n++;
+        *v = ((*v + dir) % n + n) % n;
+        break;
+    }
+    case BL_OPTION_FLAG:
+        *(bool *)o->value = !*(bool *)o->value;
+        break;
+    default:
+        break;
+    }
+}
+
+void bl_option_text(const bl_option *o, char *out, size_t size)
+{
+    switch (o->type) {
+    case BL_OPTION_INT:
+        snprintf(out, size, "%s %d in [%g, %g]", o->name, *(int *)o->value, o->min, o->max);
+        break;
+    case BL_OPTION_FLOAT:
+        snprintf(out, size, "%s %.4g in [%g, %g]", o->name, *(float *)o->value, o->min, o->max);
+        break;
+    case BL_OPTION_CHOICE:
+        snprintf(out, size, "%s %s", o->name, o->choices[*(int *)o->value]);
+        break;
+    case BL_OPTION_FLAG:
+        snprintf(out, size, "%s %s", o->name, *(bool *)o->value ? "on" : "off");
+        break;
+    default:
+        snprintf(out, size, "%s", o->name);
+        break;
+    }
 }

@@ -1,4 +1,4 @@
-/* The command line of every sample (DESIGN.md section 3), parsed without side effects so the
+/* The command line of every sample (docs/DESIGN.md section 3), parsed without side effects so the
  * parser can be tested and fuzzed on its own. */
 #ifndef BL_CLI_H
 #define BL_CLI_H
@@ -40,9 +40,14 @@ typedef struct bl_cli {
  * (without the program name) is in err. Checks only syntax and ranges, not files. */
 bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cli, char *err, size_t errlen);
 
-/* The method's passes in order: fills sample pass indices, returns their count. */
-int bl_method_passes(const bl_sample *s, int method, int *passes);
-
 void bl_cli_print_help(const bl_sample *s, const char *program);
+
+/* The window's live controls, from the option table alone: which options a key can step (INT,
+ * FLOAT, CHOICE, FLAG), one step up (dir 1) or down (-1) within the option's range (an INT by 1, a
+ * FLOAT by a thousandth of its range or a tenth of its value, whichever is more; a CHOICE to the
+ * next or previous, round; a FLAG toggled), and the option with its value as text for the HUD. */
+bool bl_option_adjustable(const bl_option *o);
+void bl_option_step(const bl_option *o, int dir);
+void bl_option_text(const bl_option *o, char *out, size_t size);
 
 #endif

@@ -1,5 +1,5 @@
 /* The BG Systems Flybox, an LV824 "BG box" with a stick (x, y, twist), two levers and buttons, on
- * RS-232 through common/serial.h. The protocol (../shared/FLYBOX-PROTOCOL.md): single-letter
+ * RS-232 through common/serial.h. The protocol (08_flybox/README.md, "On the wire"): single-letter
  * commands; data characters carry 0x21 so none is a control character; an input record is 'B',
  * two characters per digital bank (highest bank first), two per analog channel (12 bits), '\n'.
  *

@@ -106,3 +106,8 @@ void bl_hud_rasterize(float *rgba, int width, int height, int x, int y, int scal
                     memcpy(rgba + ((size_t)py * width + px) * 4, colour, 4 * sizeof(float));
     }
 }
+
+int bl_hud_text_width(const char *text)
+{
+    return stb_easy_font_width((char *)text);
+}

@@ -1,11 +1,11 @@
-/* --step DIR: every pass of the last frame as total, term and mask images (DESIGN.md section 4).
+/* --step DIR: every pass of the last frame as total, term and mask images (docs/DESIGN.md section 4).
  *
  * For pass k the depth and stencil buffers as they were before the pass are kept, the pass is drawn
  * into the frame (total_k), then drawn again alone into a spare target holding that same depth and
  * stencil, blending suppressed, twice: over transparent black and over opaque white. A pixel where
  * the two agree in any channel received a fragment (mask); the black one is the term. No sample
  * code takes part: blend calls and draws are observed through the GL loader. */
-#include "app_internal.h"
+#include "render.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -118,7 +118,14 @@ static bool write_contact_sheet(const bl_app *app, const char *dir, step_record 
     int tw = app->cli.width > 256 ? 256 : app->cli.width;
     int th = (int)((long)app->cli.height * tw / app->cli.width);
     th = th < 1 ? 1 : th;
-    int label_w = 200, op_w = 200, pad = 8, header = 34;
+    int label_w = 0, op_w = 200, pad = 8, header = 34;
+    for (int i = 0; i < n; i++) { /* wide enough for the longest "NN name" at scale 2 */
+        char label[128];
+        snprintf(label, sizeof label, "%02d %s", i + 1, s->passes[passes[i]].name);
+        int w = 2 * bl_hud_text_width(label) + 2 * pad;
+        label_w = w > label_w ? w : label_w;
+    }
+    label_w = label_w < 200 ? 200 : label_w;
     int row_h = (th > 54 ? th : 54) + pad;
     int width = label_w + tw + op_w + tw + 3 * pad, height = header + n * row_h + pad;
     bl_image sheet;

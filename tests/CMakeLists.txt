@@ -176,6 +176,9 @@ bl_bad_usage_test(08_flybox "1 --flybox /dev/no-such-flybox" "1 --flybox /dev/nu
 bl_bad_usage_test(99_full_scene "2 --dvr 0" "2 --dvr 2" "2 --dvr auto" "2 --tour=1" "1 --flybox /dev/null"
                   "2 --method reference --pass upscale" "2 --out x.gif --bench")
 
+# The window's keys typed under Xvfb (BL_KEYS): passes, the sample's options, methods.
+add_test(NAME faults.window.keys COMMAND Python3::Interpreter ${TOOLS}/window_keys.py ${CMAKE_BINARY_DIR}/bin)
+
 # Outputs and inputs under faults: a full disk for every writer, links, signals, a failed run's step
 # directory, standard output, streamed animations, byte-identical files, hostile images read.
 add_test(NAME cli.file_faults COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/file_faults.py

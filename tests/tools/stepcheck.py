@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The generic step-through check (DESIGN.md section 4), for any sample's --step directory.
+"""The generic step-through check (docs/DESIGN.md section 4), for any sample's --step directory.
 
 For every pass k: where its mask is set, total_k must equal blend(term_k, total_{k-1}) with the
 equation and factors steps.json lists, clamped as the framebuffer clamps, within --tolerance

@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""The window's keys, typed into a real window under Xvfb (BL_KEYS="N:KEYS" presses KEYS before
+frame N; Space first pauses time at --time, so the window's last frame can be compared with a
+headless one): each must give the frame the equivalent command line gives, within the backends'
+1/255.
+- ] steps from "all" to pass 1, 2, ...: three presses stop where --pass 3 stops; [ from all goes
+  to the last pass;
+- O picks the sample's first option that keys can step, + steps it (and the sample is made again
+  with it): 05's --bump-scale 0.4 becomes 0.44, as --bump-scale 0.44 renders it;
+- M goes to the next method.
+
+  window_keys.py BIN_DIR"""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from caselib import finish, report  # noqa: E402
+
+bin_dir = sys.argv[1]
+tmp = tempfile.mkdtemp(prefix="bl-keys-")
+SIZE = ["--size", "160x90"]
+
+
+def exe(sample):
+    return os.path.join(bin_dir, sample)
+
+
+def window(sample, keys, out, *args):
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    env["BL_KEYS"] = keys
+    cmd = [shutil.which("xvfb-run"), "-a", "-s", "-screen 0 1024x768x24", exe(sample), "--backend", "glfw",
+           "--frames", "5", *SIZE, *args, "--out", out]
+    return subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=120)
+
+
+def headless(sample, out, *args):
+    return subprocess.run([exe(sample), "--headless", *SIZE, *args, "--out", out], capture_output=True, text=True,
+                          timeout=120)
+
+
+def same(a, b):
+    # 1/255, and a pixel in a thousand may land on the next step (a float stepped from 0.4 is not
+    # bit for bit the one parsed from "0.44").
+    r = subprocess.run(["idiff", "-fail", "0.0040", "-failpercent", "0.1", "-hardfail", "0.02", a, b], capture_output=True, text=True)
+    return r.returncode == 0, (r.stdout.strip().splitlines() or ["?"])[-1]
+
+
+if not shutil.which("xvfb-run"):
+    report(False, "xvfb-run is missing (the quick start installs xvfb)")
+    finish()
+
+cases = [
+    ("01_reflection", "0: ,1:]]]", [], ["--pass", "3"], "] ] ]: pass 3"),
+    ("01_reflection", "0: ,1:[", [], ["--pass", "4"], "[: the last pass (4 of depth's)"),
+    ("05_bumpmap", "0: ,1:O,2:+", [], ["--bump-scale", "0.44"], "O +: --bump-scale 0.4 to 0.44"),
+    ("05_bumpmap", "0: ,1:O,2:-,3:-", [], ["--bump-scale", "0.324"], "O - -: --bump-scale 0.4 to 0.324"),
+    ("03_lightmap", "0: ,1:M", [], ["--method", "multipass_2x"], "M: the next method"),
+]
+for sample, keys, args, equivalent, label in cases:
+    win, cli = os.path.join(tmp, f"{sample}-{len(keys)}-w.png"), os.path.join(tmp, f"{sample}-{len(keys)}-h.png")
+    r = window(sample, keys, win, *args)
+    headless(sample, cli, *args, *equivalent)
+    ok, how = same(win, cli) if r.returncode == 0 else (False, r.stderr.strip())
+    report(ok, f"{sample} {label}: {how}")
+finish()
