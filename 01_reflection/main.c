@@ -193,9 +193,9 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "01_reflection",
         .summary = "planar mirrors: geometry reflected through a plane, masked by the depth buffer alone",
-        .passes = passes, .pass_count = 5,
-        .methods = methods, .method_count = 4,
-        .options = options, .option_count = 1,
+        .passes = passes, .pass_count = BL_COUNT(passes),
+        .methods = methods, .method_count = BL_COUNT(methods),
+        .options = options, .option_count = BL_COUNT(options),
         .eye = {2.6f, 1.9f, 3.4f}, .look = {-0.4f, 0.9f, -2.0f},
         .has_light = true, .light = {1.5f, 2.6f, 1.2f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},

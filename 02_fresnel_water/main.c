@@ -132,9 +132,9 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "02_fresnel_water",
         .summary = "water that reflects by Fresnel's law, per vertex, with the bowl seen refracted",
-        .passes = passes, .pass_count = 4,
-        .methods = methods, .method_count = 4,
-        .options = options, .option_count = 1,
+        .passes = passes, .pass_count = BL_COUNT(passes),
+        .methods = methods, .method_count = BL_COUNT(methods),
+        .options = options, .option_count = BL_COUNT(options),
         .bench_sweep = &grid_sweep,
         .eye = {2.45f, 1.4f, 2.45f}, .look = {0.2f, 0.75f, 0.2f},
         .has_light = true, .light = {1.5f, 2.6f, 1.2f},

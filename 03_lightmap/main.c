@@ -150,9 +150,9 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "03_lightmap",
         .summary = "light maps on a second, simpler geometry, multiplied into the frame (dst_color, zero)",
-        .passes = passes, .pass_count = 4,
-        .methods = methods, .method_count = 4,
-        .options = options, .option_count = 2,
+        .passes = passes, .pass_count = BL_COUNT(passes),
+        .methods = methods, .method_count = BL_COUNT(methods),
+        .options = options, .option_count = BL_COUNT(options),
         .eye = {2.8f, 1.7f, 3.2f}, .look = {-0.8f, 1.1f, -2.2f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
         .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,

@@ -27,11 +27,20 @@ void lobes_portion_colour(int portion, double t, float gain, float out[3]);
 float lobes_texel(int surface, int count, const float p[3], const float n[3]);
 
 /* --- GL --- */
+typedef enum {
+    LOBES_ADD,          /* min(1, vertex light + lobe * colour): GL_ADD, clamped */
+    LOBES_LOBE_ONLY,    /* lobe * colour (modulate_first's first multiply) */
+    LOBES_VERTEX_ONLY,  /* vertex light (modulate_first's second multiply) */
+    LOBES_SINGLE,       /* base texture * min(1, vertex light + lobe * colour) in one pass */
+    LOBES_FLOAT,        /* base texture * (vertex light + lobe * colour), no clamp, float lobes */
+    LOBES_MODES
+} lobes_mode;
+
 typedef struct lobes {
     bl_mesh_data data[LOBE_PORTIONS];
     bl_mesh mesh[LOBE_PORTIONS];     /* dynamic: the vertex light lives in the colours */
     const bl_room *room;
-    GLuint program[5], texture8, texture_float; /* a program per lobes_mode */
+    GLuint program[LOBES_MODES], texture8, texture_float; /* a program per lobes_mode */
 } lobes;
 
 /* count lobes per surface; textures of size x size per surface, 8-bit (clamps) and float. */
@@ -40,13 +49,6 @@ void lobes_cleanup(lobes *l);
 /* Per frame, on the CPU: every vertex's local light from the light's position. */
 void lobes_update(lobes *l, const float light[3]);
 
-typedef enum {
-    LOBES_ADD,          /* min(1, vertex light + lobe * colour): GL_ADD, clamped */
-    LOBES_LOBE_ONLY,    /* lobe * colour (modulate_first's first multiply) */
-    LOBES_VERTEX_ONLY,  /* vertex light (modulate_first's second multiply) */
-    LOBES_SINGLE,       /* base texture * min(1, vertex light + lobe * colour) in one pass */
-    LOBES_FLOAT,        /* base texture * (vertex light + lobe * colour), no clamp, float lobes */
-} lobes_mode;
 
 /* Draws the portions in the mask (bit k: portion k; LOBES_ALL) with their colours at time t; the
  * caller sets the blend (03's lightmap_begin_multiply for the multiply passes). */

@@ -188,9 +188,9 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "05_bumpmap",
         .summary = "emboss bump mapping: L.N + height - shifted height (reverse subtract), then 2x texture",
-        .passes = passes, .pass_count = 5,
-        .methods = methods, .method_count = 5,
-        .options = options, .option_count = 4,
+        .passes = passes, .pass_count = BL_COUNT(passes),
+        .methods = methods, .method_count = BL_COUNT(methods),
+        .options = options, .option_count = BL_COUNT(options),
         .eye = {0.0f, 1.55f, 2.35f}, .look = {0.0f, 0.45f, -0.1f},
         .has_light = true, .light = {2.0f, 2.0f, 1.5f},
         .clear_color = {0.04f, 0.04f, 0.05f, 1.0f},

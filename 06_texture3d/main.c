@@ -131,9 +131,9 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "06_texture3d",
         .summary = "four slices as one 3D texture, blended by an animated texgen plane in one pass",
-        .passes = passes, .pass_count = 6,
-        .methods = methods, .method_count = 3,
-        .options = options, .option_count = 5,
+        .passes = passes, .pass_count = BL_COUNT(passes),
+        .methods = methods, .method_count = BL_COUNT(methods),
+        .options = options, .option_count = BL_COUNT(options),
         .eye = {0.0f, 0.9f, 1.9f}, .look = {0.0f, -0.05f, 0.0f},
         .time = 4.0, /* every slice has weight somewhere on the logo (at 0, slice 3 almost none) */
         .clear_color = {0.04f, 0.04f, 0.05f, 1.0f},

@@ -35,8 +35,10 @@ float dvr_controller_update(dvr_controller *c, float frame_ms);
 /* --- GL --- */
 typedef enum { DVR_BILINEAR, DVR_BICUBIC } dvr_filter;
 
+/* dvr.glsl's modes, a program each. */
+enum { DVR_PROGRAM_BILINEAR, DVR_PROGRAM_BICUBIC, DVR_PROGRAM_FLAT, DVR_PROGRAM_LOAD, DVR_PROGRAMS };
 typedef struct dvr {
-    GLuint program[4];       /* bilinear upscale, bicubic upscale, flat colour, textured load */
+    GLuint program[DVR_PROGRAMS]; /* bilinear upscale, bicubic upscale, flat colour, textured load */
     GLuint white;            /* the load passes' texture */
     GLuint copy_fbo, copy_texture;
     int copy_width, copy_height;

@@ -280,9 +280,9 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "07_dvr",
         .summary = "dynamic video resize: a smaller viewport for every channel, scaled up, a software cursor",
-        .passes = passes, .pass_count = 8,
-        .methods = methods, .method_count = 2,
-        .options = options, .option_count = 7,
+        .passes = passes, .pass_count = BL_COUNT(passes),
+        .methods = methods, .method_count = BL_COUNT(methods),
+        .options = options, .option_count = BL_COUNT(options),
         .bench_sweep = &sweep, .bench_summary = bench_summary, .key = key, .hud_text = hud_text,
         .eye = {2.45f, 1.4f, 2.45f}, .look = {0.2f, 0.75f, 0.2f},
         .has_light = true, .light = {1.5f, 2.6f, 1.2f},

@@ -149,9 +149,9 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "08_flybox",
         .summary = "fly the room with a BG Systems Flybox over RS-232, its emulator, a gamepad or keys",
-        .passes = passes, .pass_count = 1,
-        .methods = methods, .method_count = 1,
-        .options = options, .option_count = 1,
+        .passes = passes, .pass_count = BL_COUNT(passes),
+        .methods = methods, .method_count = BL_COUNT(methods),
+        .options = options, .option_count = BL_COUNT(options),
         .own_input = true, .key = key, .hud_text = hud_text,
         .eye = {2.6f, 1.6f, 3.2f}, .look = {0, 1, 0},
         .has_light = true, .light = {0.5f, 2.7f, 0.5f},

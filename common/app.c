@@ -356,6 +356,8 @@ static int run_frames(bl_app *app)
             bool was_paused = paused;
             if (!handle_keys(app, &in, &paused, &hud))
                 break;
+            if (i == 0) /* the first frame is exactly at --time, as headless (a pause there holds it) */
+                start = last = bl_now();
             if (paused && !was_paused)
                 paused_at = bl_now();
             if (!paused && was_paused)
@@ -370,8 +372,6 @@ static int run_frames(bl_app *app)
                 app->frame.cursor[0] = (float)(in.mouse_x * c->width / in.window_width);
                 app->frame.cursor[1] = (float)(in.mouse_y * c->height / in.window_height);
             }
-            if (i == 0) /* the first frame is exactly at --time, as headless */
-                start = last = bl_now();
             double now = paused ? paused_at : bl_now();
             /* The first frame's step is the headless one too, so frame 0 is the same frame anywhere. */
             set_frame_time(app, i, i == 0 ? c->time : c->time + (now - start - paused_total),

@@ -1,8 +1,51 @@
 #include "shader.h"
 
+#include <ctype.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* Which file and source each program came from, for the messages of debug builds (the sources are
+ * embedded strings: they live as long as the process). */
+typedef struct program_source {
+    GLuint program;
+    const char *file, *source, *defines;
+} program_source;
+#ifndef NDEBUG
+static program_source sources[256];
+static int source_count;
+#endif
+
+static void remember(GLuint program, const char *file, const char *source, const char *defines)
+{
+#ifdef NDEBUG
+    (void)program, (void)file, (void)source, (void)defines;
+#else
+    /* The defines (a mode, sometimes a whole included source) live on the caller's stack: a copy. */
+    char *copy = defines ? strdup(defines) : NULL;
+    for (int i = 0; i < source_count; i++)
+        if (sources[i].program == program) { /* an id given again after a glDeleteProgram */
+            free((void *)sources[i].defines);
+            sources[i] = (program_source){program, file, source, copy};
+            return;
+        }
+    if (source_count < (int)(sizeof sources / sizeof sources[0]))
+        sources[source_count++] = (program_source){program, file, source, copy};
+    else
+        free(copy);
+#endif
+}
+
+#ifndef NDEBUG
+static const program_source *source_of(GLuint program)
+{
+    for (int i = 0; i < source_count; i++)
+        if (sources[i].program == program)
+            return &sources[i];
+    return NULL;
+}
+#endif
 
 /* Rewrites driver logs ("0:12(5): error: ...", "0(12) : error ...") as "file:12: ...". */
 static void print_log(const char *file, const char *stage, const char *log)
@@ -80,12 +123,53 @@ GLuint bl_program(const char *file, const char *source, const char *defines)
         glDeleteProgram(program);
         return 0;
     }
+    remember(program, file, source, defines);
     return program;
 }
 
-void bl_uniform_int(GLuint p, const char *name, int v) { glUniform1i(glGetUniformLocation(p, name), v); }
-void bl_uniform_float(GLuint p, const char *name, float v) { glUniform1f(glGetUniformLocation(p, name), v); }
-void bl_uniform_vec2(GLuint p, const char *name, const float *v) { glUniform2f(glGetUniformLocation(p, name), v[0], v[1]); }
-void bl_uniform_vec3(GLuint p, const char *name, const float *v) { glUniform3fv(glGetUniformLocation(p, name), 1, v); }
-void bl_uniform_vec4(GLuint p, const char *name, const float *v) { glUniform4fv(glGetUniformLocation(p, name), 1, v); }
-void bl_uniform_mat4(GLuint p, const char *name, const float *m) { glUniformMatrix4fv(glGetUniformLocation(p, name), 1, GL_FALSE, m); }
+/* Debug builds: a uniform set by name that the program's source does not declare is a typo that
+ * would otherwise do nothing; said once per name. (A declared uniform that a mode's program does not
+ * use also has no location: that is no mistake, and says nothing.) */
+#ifndef NDEBUG
+static bool declares(const char *source, const char *name)
+{
+    size_t n = strcspn(name, "["); /* "u_surface_origin[0]": an element of the array u_surface_origin */
+    char word[128];
+    snprintf(word, sizeof word, "%.*s", (int)n, name);
+    for (const char *p = source; source && (p = strstr(p, word)); p += n) {
+        bool starts = p == source || !(isalnum((unsigned char)p[-1]) || p[-1] == '_');
+        bool ends = !(isalnum((unsigned char)p[n]) || p[n] == '_');
+        if (starts && ends)
+            return true;
+    }
+    return false;
+}
+#endif
+
+static GLint location(GLuint program, const char *name)
+{
+    GLint at = glGetUniformLocation(program, name);
+#ifndef NDEBUG
+    if (at < 0) {
+        static char warned[32][64];
+        static int count;
+        const program_source *ps = source_of(program);
+        bool known = ps && (declares(ps->source, name) || declares(ps->defines, name));
+        for (int i = 0; i < count && !known; i++)
+            known = !strcmp(warned[i], name);
+        if (!known && ps) {
+            fprintf(stderr, "%s: no uniform '%s' in this program (a typo?)\n", ps->file, name);
+            if (count < 32)
+                snprintf(warned[count++], sizeof warned[0], "%s", name);
+        }
+    }
+#endif
+    return at;
+}
+
+void bl_uniform_int(GLuint p, const char *name, int v) { glUniform1i(location(p, name), v); }
+void bl_uniform_float(GLuint p, const char *name, float v) { glUniform1f(location(p, name), v); }
+void bl_uniform_vec2(GLuint p, const char *name, const float *v) { glUniform2f(location(p, name), v[0], v[1]); }
+void bl_uniform_vec3(GLuint p, const char *name, const float *v) { glUniform3fv(location(p, name), 1, v); }
+void bl_uniform_vec4(GLuint p, const char *name, const float *v) { glUniform4fv(location(p, name), 1, v); }
+void bl_uniform_mat4(GLuint p, const char *name, const float *m) { glUniformMatrix4fv(location(p, name), 1, GL_FALSE, m); }

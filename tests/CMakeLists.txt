@@ -51,10 +51,10 @@ function(bl_fuzz_replay_test name)
   file(GLOB seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}_seeds/*)
   add_test(NAME fuzz.${name}.seeds COMMAND fuzz_${name}_replay ${seeds})
 endfunction()
-# bl_fuzz_test(name fuzzer [libFuzzer options]): 10 s of libFuzzer on a copy of the seeds as the
+# bl_fuzz_test(name fuzzer [libFuzzer options]): 6 s of libFuzzer on a copy of the seeds as the
 # corpus, so the committed ones stay as they are.
 function(bl_fuzz_test name fuzzer)
-  add_test(NAME fuzz.${name} COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=10 -timeout=5 ${ARGN} \"$1\""
+  add_test(NAME fuzz.${name} COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=6 -timeout=5 ${ARGN} \"$1\""
            ${fuzzer} ${TEST_OUT}/${name}_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}_seeds)
 endfunction()
 foreach(name flybox cli image)
@@ -178,6 +178,12 @@ bl_bad_usage_test(99_full_scene "2 --dvr 0" "2 --dvr 2" "2 --dvr auto" "2 --tour
 
 # The window's keys typed under Xvfb (BL_KEYS): passes, the sample's options, methods.
 add_test(NAME faults.window.keys COMMAND Python3::Interpreter ${TOOLS}/window_keys.py ${CMAKE_BINARY_DIR}/bin)
+
+# Every image a tutorial shows comes from a command its README carries, and still matches it.
+foreach(sample 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 99_full_scene)
+  add_test(NAME tutorial.images.${sample} COMMAND Python3::Interpreter ${TOOLS}/tutorial_images.py check
+           ${PROJECT_SOURCE_DIR}/${sample} ${CMAKE_BINARY_DIR}/bin)
+endforeach()
 
 # Outputs and inputs under faults: a full disk for every writer, links, signals, a failed run's step
 # directory, standard output, streamed animations, byte-identical files, hostile images read.

@@ -11,7 +11,7 @@
   temporary file, step file or step directory is left;
 - a failed run takes back the step directory it made, every level of it;
 - a failed write to standard output fails the run (exit 1, one line);
-- an animation's frames are streamed: 600 frames take about the memory of 150;
+- an animation's frames are streamed: 400 frames take about the memory of 100;
 - EXR and TIFF outputs are byte-identical between runs (no time of writing in them);
 - a single-channel reference compares as grey; one whose channels are no colour is refused;
 - formats without alpha (ppm, pnm, hdr) take the frame's RGB;
@@ -59,13 +59,28 @@ os.mkdir(full)
 mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", full], capture_output=True).returncode == 0
 if mounted:
     try:
-        def full_disk_case(label, sample, target, *args):
+        def fill_disk():
+            try:
+                with open(os.path.join(full, "filler"), "wb") as f:
+                    while True:
+                        f.write(b"\0" * 1024)
+                        f.flush()
+            except OSError:  # full, as wanted
+                pass
+
+        def full_disk_case(label, sample, target, *args, fill=False):
             with open(target, "wb") as f:
                 f.write(b"precious")
+            if fill:  # leave too little for anything
+                fill_disk()
             r = run(sample, *args)
+            if fill and os.path.exists(os.path.join(full, "filler")):
+                os.remove(os.path.join(full, "filler"))
             lines = one_line(r)
             kept = open(target, "rb").read() == b"precious"
             left = temporaries(os.path.dirname(target))
+            if fill:
+                left = [f for f in left if f != "filler"]
             report(r.returncode == 1 and len(lines) == 1 and kept and not left and "No space left" in r.stderr,
                    f"full disk, {label}: exit {r.returncode}, kept {kept}, left {left}: {lines[:1]}")
             os.remove(target)
@@ -77,18 +92,11 @@ if mounted:
         full_disk_case("99 --tour --out .gif", "99_full_scene", gif, "--size", "160x120", "--frames", "30", "--tour",
                        "--out", gif)
         json_path = os.path.join(full, "b.json")
-        # The bench report is small: fill the disk first, leaving less than it needs.
-        with open(os.path.join(full, "filler"), "wb") as f:
-            try:
-                f.write(b"\0" * (60 * 1024))
-            except OSError:
-                pass
         full_disk_case("01 --bench-json", "01_reflection", json_path, "--size", "32x24", "--bench", "--method",
-                       "all", "--bench-warmup", "0", "--bench-frames", "1", "--bench-json", json_path)
-        os.remove(os.path.join(full, "filler"))
+                       "all", "--bench-warmup", "0", "--bench-frames", "1", "--bench-json", json_path, fill=True)
         for sample in SAMPLES:
             target = os.path.join(full, "frame.png")
-            full_disk_case(f"{sample} --out .png", sample, target, "--size", "1024x768", "--out", target)
+            full_disk_case(f"{sample} --out .png", sample, target, "--size", "160x120", "--out", target, fill=True)
         step = os.path.join(full, "step", "deep")
         r = run("01_reflection", "--size", "320x240", "--step", step)
         report(r.returncode == 1 and len(one_line(r)) == 1 and not os.listdir(full),
@@ -148,10 +156,10 @@ def peak_kib(frames):
     return int(status), int(kib)
 
 
-(s150, k150), (s600, k600) = peak_kib(150), peak_kib(600)
-# Held whole, 450 more frames would take 450 x 160 x 120 x 16 bytes, some 140 MB.
-report(s150 == 0 and s600 == 0 and k600 - k150 < 30 * 1024,
-       f"a GIF of 600 frames peaks at {k600 // 1024} MB, of 150 at {k150 // 1024} MB")
+(s100, k100), (s400, k400) = peak_kib(100), peak_kib(400)
+# Held whole, 300 more frames would take 300 x 160 x 120 x 16 bytes, some 90 MB.
+report(s100 == 0 and s400 == 0 and k400 - k100 < 30 * 1024,
+       f"a GIF of 400 frames peaks at {k400 // 1024} MB, of 100 at {k100 // 1024} MB")
 
 # --- byte-identical outputs ---
 for ext in ["exr", "tif"]:

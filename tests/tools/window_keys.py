@@ -45,7 +45,7 @@ def same(a, b):
     # 1/255, and a pixel in a thousand may land on the next step (a float stepped from 0.4 is not
     # bit for bit the one parsed from "0.44").
     r = subprocess.run(["idiff", "-fail", "0.0040", "-failpercent", "0.1", "-hardfail", "0.02", a, b], capture_output=True, text=True)
-    return r.returncode == 0, (r.stdout.strip().splitlines() or ["?"])[-1]
+    return r.returncode in (0, 1), (r.stdout.strip().splitlines() or ["?"])[-1]  # 1: a warning, within -fail
 
 
 if not shutil.which("xvfb-run"):

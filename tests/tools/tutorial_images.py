@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""The tutorials' images and the commands that make them (NN_sample/images/commands.txt, a line
+"OUTPUT: COMMAND" each, run in that images folder with the build's bin/ on PATH; OUTPUT a file, or
+a folder ending in / for --step).
+
+  tutorial_images.py generate SAMPLE_DIR BIN_DIR   run every command in the images folder, then
+                                                   remove what the README does not show
+  tutorial_images.py check SAMPLE_DIR BIN_DIR      the test: every image the README shows comes
+      from a line of commands.txt whose command the README carries word for word, and that command,
+      run afresh in a scratch copy of the folder, makes the same image (PNG: within 1/255 on all
+      but a thousandth of the pixels; GIF: as many frames; SVG: written)"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+KEEP = {"commands.txt", "bench.json"}  # the manifest, and data a command reads
+
+
+def manifest(images):
+    entries = []
+    for line in open(os.path.join(images, "commands.txt")):
+        line = line.strip()
+        if line and not line.startswith("#"):
+            output, command = line.split(": ", 1)
+            entries.append((output, command))
+    return entries
+
+
+def shown(readme_text):
+    return sorted(set(re.findall(r"\]\(images/([^)\s]+)\)", readme_text)))
+
+
+def made_by(entries, image):
+    for output, command in entries:
+        if image == output or (output.endswith("/") and image.startswith(output)):
+            return output, command
+    return None
+
+
+def run(command, cwd, bin_dir):
+    env = dict(os.environ, PATH=os.path.abspath(bin_dir) + os.pathsep + os.environ["PATH"])
+    env = {k: v for k, v in env.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    return subprocess.run(["sh", "-c", command], cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
+
+
+def generate(sample_dir, bin_dir):
+    images = os.path.join(sample_dir, "images")
+    entries = manifest(images)
+    for output, command in entries:
+        if output.endswith("/"):
+            shutil.rmtree(os.path.join(images, output), ignore_errors=True)
+        r = run(command, images, bin_dir)
+        if r.returncode != 0:
+            sys.exit(f"{sample_dir}: {command}: exit {r.returncode}: {r.stderr.strip()}")
+    wanted = set(shown(open(os.path.join(sample_dir, "README.md")).read()))
+    for root, dirs, files in os.walk(images, topdown=False):
+        for f in files:
+            rel = os.path.relpath(os.path.join(root, f), images)
+            if rel not in wanted and rel not in KEEP:
+                os.remove(os.path.join(root, f))
+        if root != images and not os.listdir(root):
+            os.rmdir(root)
+    print(images)
+
+
+def same_image(made, committed):
+    if committed.endswith(".png"):
+        r = subprocess.run(["idiff", "-fail", "0.004", "-failpercent", "0.1", "-hardfail", "0.1", made, committed],
+                           capture_output=True, text=True)
+        return r.returncode == 0, (r.stdout.strip().splitlines() or ["?"])[-1]
+    if committed.endswith(".gif"):
+        count = [subprocess.run(["oiiotool", "--info", f], capture_output=True, text=True).stdout for f in (made, committed)]
+        n = [re.search(r"\((\d+) subimages\)", c) for c in count]
+        return bool(n[0] and n[1] and n[0].group(1) == n[1].group(1)), f"{n[0].group(1) if n[0] else '?'} frames"
+    return os.path.getsize(made) > 0, "written"
+
+
+def check(sample_dir, bin_dir):
+    images = os.path.join(sample_dir, "images")
+    readme = open(os.path.join(sample_dir, "README.md")).read()
+    entries = manifest(images)
+    failed = passed = 0
+
+    def report(ok, text):
+        nonlocal failed, passed
+        failed, passed = failed + (not ok), passed + ok
+        print(f"{'ok' if ok else 'FAIL'}: {text}")
+
+    needed = {}
+    for image in shown(readme):
+        entry = made_by(entries, image)
+        report(entry is not None, f"{image}: made by a line of commands.txt")
+        if entry:
+            needed.setdefault(entry, []).append(image)
+    # A scratch copy of the sample's folder (the commands may read ../slices or ../../scripts).
+    scratch = tempfile.mkdtemp(prefix="bl-tutorial-")
+    top = os.path.dirname(os.path.abspath(sample_dir))
+    copy = os.path.join(scratch, os.path.basename(os.path.abspath(sample_dir)))
+    os.makedirs(os.path.join(copy, "images"))
+    for name in os.listdir(sample_dir):
+        if name != "images":
+            os.symlink(os.path.join(os.path.abspath(sample_dir), name), os.path.join(copy, name))
+    os.symlink(os.path.join(top, "scripts"), os.path.join(scratch, "scripts"))
+    for name in KEEP:
+        if os.path.exists(os.path.join(images, name)):
+            shutil.copy(os.path.join(images, name), os.path.join(copy, "images", name))
+    for (output, command), wanted in needed.items():
+        report(command in readme, f"the README carries the command of {output}")
+        r = run(command, os.path.join(copy, "images"), bin_dir)
+        if r.returncode != 0:
+            report(False, f"{output}: {command}: exit {r.returncode}: {r.stderr.strip()}")
+            continue
+        for image in wanted:
+            made = os.path.join(copy, "images", image)
+            ok, how = same_image(made, os.path.join(images, image)) if os.path.exists(made) else (False, "not made")
+            report(ok, f"{image} matches its command: {how}")
+    shutil.rmtree(scratch, ignore_errors=True)
+    print(f"{passed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    mode, sample_dir, bin_dir = sys.argv[1:4]
+    if mode == "generate":
+        generate(sample_dir, bin_dir)
+    else:
+        sys.exit(check(sample_dir, bin_dir))
