@@ -1,4 +1,5 @@
 #include "lightmap.h"
+#include "texture.h"
 
 #include <cglm/cglm.h>
 #include <math.h>
@@ -344,6 +345,23 @@ GLuint lightmap_program(int mode)
     return program;
 }
 
+bool lightmap_programs_init(GLuint program[LIGHTMAP_MODES])
+{
+    for (int mode = 0; mode < LIGHTMAP_MODES; mode++)
+        if (!(program[mode] = lightmap_program(mode)))
+            return false;
+    return true;
+}
+
+void lightmap_programs_cleanup(GLuint program[LIGHTMAP_MODES])
+{
+    for (int mode = 0; mode < LIGHTMAP_MODES; mode++) {
+        if (program[mode])
+            glDeleteProgram(program[mode]);
+        program[mode] = 0;
+    }
+}
+
 static const int room_surface_parts[] = {BL_ROOM_FLOOR, BL_ROOM_CEILING, BL_ROOM_SIDE_WALLS, BL_ROOM_BACK_WALL,
                                          BL_ROOM_OPENING};
 enum { ROOM_SURFACE_PARTS = sizeof room_surface_parts / sizeof room_surface_parts[0] };
@@ -414,4 +432,32 @@ void lightmap_end_multiply(void)
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
+}
+
+static float room_light(int surface, const float p[3], const float n[3], void *spots)
+{
+    (void)surface;
+    return lightmap_irradiance(0.12f, spots, LIGHTMAP_ROOM_SPOTS, p, n);
+}
+
+GLuint lightmap_room_texture(int size)
+{
+    lightmap_spot spots[LIGHTMAP_ROOM_SPOTS];
+    lightmap_room_spots(spots);
+    float *values = lightmap_bake(size, room_light, spots);
+    GLuint texture = values ? bl_texture_array_gray(size, size, LIGHTMAP_SURFACES, values, GL_R8) : 0;
+    free(values);
+    return texture;
+}
+
+GLuint lightmap_use(GLuint program, const float view_projection[16], GLuint lightmaps)
+{
+    glUseProgram(program);
+    bl_uniform_mat4(program, "u_view_projection", view_projection);
+    bl_uniform_int(program, "u_texture", 0);
+    bl_uniform_int(program, "u_lightmap", 1);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, lightmaps);
+    glActiveTexture(GL_TEXTURE0);
+    return program;
 }

@@ -51,6 +51,11 @@ typedef float (*lightmap_texel_fn)(int surface, const float p[3], const float n[
 float *lightmap_bake(int size, lightmap_texel_fn texel, void *user);
 
 /* --- GL --- */
+/* The room's light maps as a texture array (R8, size x size a surface): its three spots over an
+ * ambient of 0.12, baked; 0 when out of memory. */
+GLuint lightmap_room_texture(int size);
+/* Binds program (lightmap_program's) for a view: the base texture on unit 0, the light maps on 1. */
+GLuint lightmap_use(GLuint program, const float view_projection[16], GLuint lightmaps);
 /* The simple set, built from the outline of the detailed one: for each surface, a fan from its
  * centre to the base vertices that lie on its border, at their exact positions, and no others.
  * Far fewer triangles than the base; and because both sets trace the same border through the
@@ -70,6 +75,9 @@ bl_mesh_data lightmap_room_outline(const bl_room *room, unsigned parts);
  * is printed). */
 enum { LIGHTMAP_BASE, LIGHTMAP_LIGHT, LIGHTMAP_SINGLE, LIGHTMAP_SINGLE_2X, LIGHTMAP_MODES };
 GLuint lightmap_program(int mode);
+/* Every mode's program, in program[mode]; false if one fails. */
+bool lightmap_programs_init(GLuint program[LIGHTMAP_MODES]);
+void lightmap_programs_cleanup(GLuint program[LIGHTMAP_MODES]);
 /* surface.glsl, to put before a shader of one's own (bl_program's defines) that calls
  * lightmap_coord(); then lightmap_set_surfaces() on the program. */
 const char *lightmap_surface_source(void);

@@ -60,31 +60,21 @@ static const bl_option options[] = {
     BL_CHOICE("--lightmap-set", "outline|quads", "the light-map geometry: the base's outline (the fix) or one quad per surface", &state.set, sets),
 };
 
-/* The baked light: a little ambient and three spots from the ceiling (picture, left wall, floor). */
-static float light_at(int surface, const float p[3], const float n[3], void *user)
-{
-    (void)surface, (void)user;
-    return lightmap_irradiance(0.12f, state.spots, SPOTS, p, n);
-}
-
 static bool init(const bl_frame *f)
 {
     (void)f;
     bl_room_config config = bl_room_default_config();
     if (!bl_room_init(&state.room, &config) || !bl_lit_init(&state.lit))
         return false;
-    for (int mode = 0; mode < LIGHTMAP_MODES; mode++)
-        if (!(state.program[mode] = lightmap_program(mode)))
-            return false;
+    if (!lightmap_programs_init(state.program))
+        return false;
+    /* The baked light: a little ambient and three spots from the ceiling (picture, left wall, floor). */
     lightmap_room_spots(state.spots);
-    float *values = lightmap_bake(LIGHTMAP_SIZE, light_at, NULL);
+    state.lightmaps = lightmap_room_texture(LIGHTMAP_SIZE);
     bl_mesh_data surfaces = state.set ? lightmap_quads_mesh() : lightmap_room_outline(&state.room, LIGHTMAP_ROOM_ALL);
-    bool ok = values && surfaces.vertex_count;
-    if (ok) {
-        state.lightmaps = bl_texture_array_gray(LIGHTMAP_SIZE, LIGHTMAP_SIZE, LIGHTMAP_SURFACES, values, GL_R8);
+    bool ok = state.lightmaps && surfaces.vertex_count;
+    if (ok)
         state.surfaces = bl_mesh_upload(&surfaces, false);
-    }
-    free(values);
     bl_mesh_data_free(&surfaces);
     return ok;
 }
@@ -97,14 +87,7 @@ static void update(const bl_frame *f)
 
 static GLuint use_program(int mode, const bl_frame *f)
 {
-    GLuint p = state.program[mode];
-    glUseProgram(p);
-    bl_uniform_mat4(p, "u_view_projection", (float *)f->camera->view_projection);
-    bl_uniform_int(p, "u_texture", 0);
-    bl_uniform_int(p, "u_lightmap", 1);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D_ARRAY, state.lightmaps);
-    return p;
+    return lightmap_use(state.program[mode], (float *)f->camera->view_projection, state.lightmaps);
 }
 
 static void draw_pass(int pass, const bl_frame *f)
@@ -138,9 +121,7 @@ static void cleanup(void)
 {
     bl_mesh_destroy(&state.surfaces);
     glDeleteTextures(1, &state.lightmaps);
-    for (int mode = 0; mode < LIGHTMAP_MODES; mode++)
-        if (state.program[mode])
-            glDeleteProgram(state.program[mode]);
+    lightmap_programs_cleanup(state.program);
     bl_lit_cleanup(&state.lit);
     bl_room_cleanup(&state.room);
 }

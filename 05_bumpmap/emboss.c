@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "shader.h"
+#include "texture.h"
 #include "bump_shaders.h"
 
 float emboss_wind_down(float lz)
@@ -101,6 +102,17 @@ bool emboss_surface_init(emboss_surface *s, const bl_mesh_data *mesh, GLuint tex
         return false;
     s->mesh = bl_mesh_upload(&s->data, false);
     s->shifted = bl_mesh_upload(&s->shifted_data, true);
+    return true;
+}
+
+bool emboss_height_textures(int size, GLuint *heights8, GLuint *heights_float)
+{
+    float *h = emboss_heights(size);
+    if (!h)
+        return false;
+    *heights8 = bl_texture_gray(size, size, h, GL_R8, GL_REPEAT);
+    *heights_float = bl_texture_gray(size, size, h, GL_R32F, GL_REPEAT);
+    free(h);
     return true;
 }
 

@@ -48,6 +48,8 @@ typedef struct emboss_surface {
 } emboss_surface;
 
 bool emboss_surface_init(emboss_surface *s, const bl_mesh_data *mesh, GLuint texture);
+/* emboss_heights(size) as textures (repeating): R8 for the emboss passes, R32F for Blinn's reference. */
+bool emboss_height_textures(int size, GLuint *heights8, GLuint *heights_float);
 void emboss_surface_update(emboss_surface *s, const float light[3], float texel, float texels);
 void emboss_surface_cleanup(emboss_surface *s);
 

@@ -48,7 +48,8 @@ static struct {
     float speed;          /* --speed: r per second */
     int n;                /* slices loaded */
     texgen_programs programs;
-    GLuint volume8, volume_float, slice[TEXGEN_MAX_SLICES];
+    texgen_volume volume;
+    GLuint slice[TEXGEN_MAX_SLICES];
     bl_mesh logo;
     float shader_plane[4];
 } state = {.plane = {0.2f, 0.6f, 0.0f, 0.0f}, .speed = 0.1f};
@@ -64,20 +65,15 @@ static const bl_option options[] = {
 static bool init(const bl_frame *f)
 {
     (void)f;
-    int w, h;
     char err[1024];
-    float *volume = texgen_load_slices(state.slices.path, state.slices.count, &w, &h, &state.n, err, sizeof err);
-    if (!volume || !texgen_check_size(w, h, state.n, err, sizeof err)) {
-        free(volume);
+    texgen_volume *v = &state.volume;
+    if (!texgen_volume_load(v, state.slices.path, state.slices.count, state.wrap == 0, true, err, sizeof err)) {
         bl_error("%s", err);
         return false;
     }
-    bool repeat = state.wrap == 0;
-    state.volume8 = texgen_texture_3d(volume, w, h, state.n, GL_RGBA8, repeat);
-    state.volume_float = texgen_texture_3d(volume, w, h, state.n, GL_RGBA32F, repeat);
-    for (int k = 0; k < state.n; k++)
-        state.slice[k] = texgen_texture_slice(volume, w, h, k);
-    free(volume);
+    state.n = v->slices;
+    for (int k = 0; k < state.n; k++) /* the multipass method's 2D slices */
+        state.slice[k] = texgen_texture_slice(v->data, v->width, v->height, k);
     if (!texgen_programs_init(&state.programs))
         return false;
     bl_mesh_data logo = bl_mesh_torus_knot(2, 3, 0.75f, 0.2f, 240, 20);
@@ -106,7 +102,7 @@ static void draw_pass(int pass, const bl_frame *f)
         return; /* fewer slices than passes */
     const texgen_view view = {.view_projection = (float *)f->camera->view_projection, .plane = state.shader_plane,
                               .slice = k, .slices = state.n, .repeat = state.wrap == 0, .shaded = true};
-    texgen_use(&state.programs, mode, &view, mode == TEXGEN_DRAW_REFERENCE ? state.volume_float : state.volume8,
+    texgen_use(&state.programs, mode, &view, mode == TEXGEN_DRAW_REFERENCE ? state.volume.texture_float : state.volume.texture8,
                mode == TEXGEN_DRAW_SLICE ? state.slice[k] : 0);
     if (mode == TEXGEN_DRAW_SLICE && k > 0) { /* every slice after the first adds onto the same pixels */
         glEnable(GL_BLEND);
@@ -122,8 +118,7 @@ static void cleanup(void)
     bl_mesh_destroy(&state.logo);
     texgen_programs_cleanup(&state.programs);
     glDeleteTextures(TEXGEN_MAX_SLICES, state.slice);
-    glDeleteTextures(1, &state.volume8);
-    glDeleteTextures(1, &state.volume_float);
+    texgen_volume_cleanup(&state.volume);
 }
 
 int main(int argc, char **argv)

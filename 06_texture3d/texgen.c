@@ -164,6 +164,32 @@ bool texgen_check_size(int width, int height, int depth, char *err, size_t errle
     return false;
 }
 
+bool texgen_volume_load(texgen_volume *v, const char *const *paths, int count, bool repeat, bool keep, char *err,
+                        size_t errlen)
+{
+    *v = (texgen_volume){0};
+    float *data = texgen_load_slices(paths, count, &v->width, &v->height, &v->slices, err, errlen);
+    if (!data || !texgen_check_size(v->width, v->height, v->slices, err, errlen)) {
+        free(data);
+        return false;
+    }
+    v->texture8 = texgen_texture_3d(data, v->width, v->height, v->slices, GL_RGBA8, repeat);
+    v->texture_float = texgen_texture_3d(data, v->width, v->height, v->slices, GL_RGBA32F, repeat);
+    if (keep)
+        v->data = data;
+    else
+        free(data);
+    return true;
+}
+
+void texgen_volume_cleanup(texgen_volume *v)
+{
+    GLuint t[] = {v->texture8, v->texture_float};
+    glDeleteTextures(2, t);
+    free(v->data);
+    *v = (texgen_volume){0};
+}
+
 bool texgen_programs_init(texgen_programs *p)
 {
     *p = (texgen_programs){0};

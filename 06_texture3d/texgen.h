@@ -58,6 +58,19 @@ GLuint texgen_texture_3d(const float *volume, int width, int height, int depth, 
 /* Slice k of the volume as a 2D texture (RGBA8, linear, repeating), for the multipass method. */
 GLuint texgen_texture_slice(const float *volume, int width, int height, int k);
 
+/* The slices as 3D textures, RGBA8 (the technique's) and RGBA32F (the reference's): read and checked
+ * by texgen_load_slices (count 0: the shipped four), checked against this GL's 3D texture size,
+ * r repeating or clamped. False with a one-line reason in err. keep: the RGBA float volume is left
+ * in v->data for the caller (to free), else freed. */
+typedef struct texgen_volume {
+    GLuint texture8, texture_float;
+    int width, height, slices;
+    float *data;
+} texgen_volume;
+bool texgen_volume_load(texgen_volume *v, const char *const *paths, int count, bool repeat, bool keep, char *err,
+                        size_t errlen);
+void texgen_volume_cleanup(texgen_volume *v);
+
 /* The programs of texture3d.glsl, one per mode: built once, used by every sample that draws the
  * slices. */
 typedef enum {

@@ -1,32 +1,21 @@
 /* 99_full_scene: the whole bumplogo room, one frame composed of the technique modules of 01-08.
  *
- *   1-3   02's water: the reflected room (its own channel), the Fresnel-dimmed surface (which
- *         clears the depth the reflection left), the bowl's inside at its apparent depth
- *   4-6   01's mirrors: the room through the floor and through the wall mirror, then the two mirror
- *         surfaces blended over them; each reflection is masked by depth alone
- *   7     the room itself: walls and ceiling with their bare textures, the frame, pedestal, bowl lit
- *   8     03: the walls' spotlight light maps multiplied in, (dst_color, zero); the mirror's
- *         aperture is a hole in the light-map geometry: a mirror shows its light, it is not lit
- *   9     04: the ceiling's lobes added to the moving lamp's vertex light, multiplied in
- *   10-13 05: the logo embossed (Lz, + height, - shifted height, x 2 texture), the texture being
- *         06's 3D texture of slices with r from the moving texgen plane
+ *   1-3   02: the water's reflected channel, the Fresnel-dimmed surface, the refracted bowl
+ *   4-6   01: the room through the floor and the wall mirror (masked by depth), their surfaces
+ *   7     the room: walls and ceiling bare, frame, pedestal, bowl lit
+ *   8-9   03's light maps (the mirror's aperture a hole in them) and 04's lobes, multiplied in
+ *   10-13 05's emboss of the logo, its texture 06's slices with r from the moving texgen plane
  *   14    07: the resized viewport that every pass above drew into, scaled up
  *
- * Every copy of the logo (in the water, in both mirrors) carries the same slices at the same r, lit
- * one level simpler: 2 T max(0, L.N), the emboss without its bumps. Why this order: the water's
- * pass clears the depth buffer (02), so it goes first, and the mirrors after it mask themselves
- * against its refraction; everything the light maps and lobes multiply must be drawn (7) before
- * they are (8, 9); the logo comes last because its four passes test LEQUAL against its own first.
- *
- * The reference composes each module's reference (01's stencil and clip plane, 02's exact Fresnel
- * per pixel, 03's and 04's single float pass, 05's Blinn bump with 06's r per fragment, no DVR);
- * each ref_* method swaps one module alone, which makes the bench's error budget. */
+ * Every copy of the logo (the water, both mirrors) carries the same slices at the same r, lit one
+ * level simpler than the emboss. The water clears the depth buffer, so it goes first; what the
+ * light maps multiply is drawn before them; the logo's passes test LEQUAL against its first.
+ * `reference` composes each module's reference, each ref_* method one of them alone: the bench's
+ * error budget (README). */
 #include <cglm/cglm.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "app.h"
 #include "dvr.h"
@@ -35,7 +24,6 @@
 #include "lobes.h"
 #include "mirror.h"
 #include "room.h"
-#include "shader.h"
 #include "texgen.h"
 #include "texture.h"
 #include "water.h"
@@ -108,16 +96,14 @@ static struct {
     emboss_surface logo;
     emboss_programs bump;
     texgen_programs slice_programs;
-    GLuint heights8, heights_float, volume8, volume_float;
-    int slice_count;
+    GLuint heights8, heights_float;
+    texgen_volume volume;
     dvr dvr_gl;
     bl_camera camera;
     float lamp[3], key[3], plane[4]; /* 04's lamp for the room; a key light over the eye for the logo */
     double time;
     int vw, vh;
     char hud[320];
-    double vertex_ms;        /* the CPU's per-vertex work, summed over frames */
-    long vertex_frames;
 } state = {.dvr = 1.0f};
 
 static const bl_option options[] = {
@@ -126,29 +112,16 @@ static const bl_option options[] = {
     TEXGEN_SLICES_OPTION(&state.slices),
 };
 
-static float spot_light(int surface, const float p[3], const float n[3], void *spots)
-{
-    (void)surface;
-    return lightmap_irradiance(0.12f, spots, LIGHTMAP_ROOM_SPOTS, p, n);
-}
-
 /* 03: light maps for the walls, on the walls' outline (which leaves the mirror's aperture out). */
 static bool init_lightmaps(void)
 {
-    lightmap_spot spots[LIGHTMAP_ROOM_SPOTS];
-    lightmap_room_spots(spots);
-    float *maps = lightmap_bake(128, spot_light, spots);
+    state.lightmaps = lightmap_room_texture(128);
     bl_mesh_data walls = lightmap_room_outline(&state.room, (1u << BL_ROOM_SIDE_WALLS) | (1u << BL_ROOM_BACK_WALL));
-    bool ok = maps && walls.vertex_count;
-    if (ok) {
-        state.lightmaps = bl_texture_array_gray(128, 128, LIGHTMAP_SURFACES, maps, GL_R8);
+    bool ok = state.lightmaps && walls.vertex_count;
+    if (ok)
         state.wall_set = bl_mesh_upload(&walls, false);
-    }
-    free(maps);
     bl_mesh_data_free(&walls);
-    for (int m = 0; ok && m < LIGHTMAP_MODES; m++)
-        ok = (state.lightmap_program[m] = lightmap_program(m)) != 0;
-    return ok;
+    return ok && lightmap_programs_init(state.lightmap_program);
 }
 
 /* 05 and 06: the logo, embossed, textured by the slices (--slices, checked as 06 checks them). */
@@ -163,25 +136,14 @@ static bool init_logo(void)
     bl_mesh_transform(&logo, (float *)place); /* r comes from these coordinates, in every copy */
     bool ok = logo.vertex_count && emboss_surface_init(&state.logo, &logo, 0);
     bl_mesh_data_free(&logo);
-    float *h = emboss_heights(128);
-    if (!ok || !h || !emboss_programs_init(&state.bump, true) || !texgen_programs_init(&state.slice_programs)) {
-        free(h);
+    if (!ok || !emboss_height_textures(128, &state.heights8, &state.heights_float) ||
+        !emboss_programs_init(&state.bump, true) || !texgen_programs_init(&state.slice_programs))
         return false;
-    }
-    state.heights8 = bl_texture_gray(128, 128, h, GL_R8, GL_REPEAT);
-    state.heights_float = bl_texture_gray(128, 128, h, GL_R32F, GL_REPEAT);
-    free(h);
-    int w, hh;
     char err[1024];
-    float *volume = texgen_load_slices(state.slices.path, state.slices.count, &w, &hh, &state.slice_count, err, sizeof err);
-    if (!volume || !texgen_check_size(w, hh, state.slice_count, err, sizeof err)) {
-        free(volume);
+    if (!texgen_volume_load(&state.volume, state.slices.path, state.slices.count, true, false, err, sizeof err)) {
         bl_error("%s", err);
         return false;
     }
-    state.volume8 = texgen_texture_3d(volume, w, hh, state.slice_count, GL_RGBA8, true);
-    state.volume_float = texgen_texture_3d(volume, w, hh, state.slice_count, GL_RGBA32F, true);
-    free(volume);
     return true;
 }
 
@@ -233,18 +195,14 @@ static void update(const bl_frame *f)
     glm_vec3_copy(state.camera.eye, state.main.eye);
     memcpy(state.main.viewport, (int[]){0, 0, state.vw, state.vh}, sizeof state.main.viewport);
     water_reflection_channel(&state.water, &state.main, &state.reflected);
-    /* The CPU's per-vertex work of the frame: Fresnel alphas, lamp light, emboss shifts. */
-    struct timespec t0, t1;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    /* The CPU's per-vertex work of the frame (the bench times update()): Fresnel alphas, lamp light,
+     * emboss shifts. */
     water_update_alpha(&state.water, state.main.eye, WATER_VERTEX_EXACT);
     lobes_update(&state.lobes, state.lamp);
     /* The emboss has no ambient term: lit from behind, the logo would be black. It takes a key
      * light above and behind the eye, so the side we see is the side that is lit. */
     glm_vec3_copy((vec3){state.main.eye[0] * 1.3f, state.main.eye[1] + 1.0f, state.main.eye[2] * 1.3f}, state.key);
     emboss_surface_update(&state.logo, state.key, 1.0f / 128, 1);
-    clock_gettime(CLOCK_MONOTONIC, &t1);
-    state.vertex_ms += 1e3 * (double)(t1.tv_sec - t0.tv_sec) + 1e-6 * (double)(t1.tv_nsec - t0.tv_nsec);
-    state.vertex_frames++;
     double base[4] = {0.2, 0.6, 0, 0}, plane[4];
     texgen_animate(base, f->time, 0.1, true, plane);
     texgen_shader_plane(plane, true, true, state.plane);
@@ -256,7 +214,7 @@ static void draw_reflected_logo(const float *view_projection, const float *mirro
 {
     const texgen_view v = {.view_projection = view_projection, .mirror = mirror, .clip_plane = clip,
                            .plane = state.plane, .light = state.key, .repeat = true};
-    texgen_use(&state.slice_programs, TEXGEN_DRAW_LIT, &v, state.volume8, 0);
+    texgen_use(&state.slice_programs, TEXGEN_DRAW_LIT, &v, state.volume.texture8, 0);
     bl_mesh_draw(&state.logo.mesh);
 }
 
@@ -310,15 +268,7 @@ static void draw_mirror(int m)
 /* 03's program in one of its modes, the walls' light maps on unit 1. */
 static GLuint use_lightmap_program(int mode)
 {
-    GLuint p = state.lightmap_program[mode];
-    glUseProgram(p);
-    bl_uniform_mat4(p, "u_view_projection", (float *)state.main.view_projection);
-    bl_uniform_int(p, "u_texture", 0);
-    bl_uniform_int(p, "u_lightmap", 1);
-    glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D_ARRAY, state.lightmaps);
-    glActiveTexture(GL_TEXTURE0);
-    return p;
+    return lightmap_use(state.lightmap_program[mode], (float *)state.main.view_projection, state.lightmaps);
 }
 
 /* The room pass: walls and ceiling bare for the multiply passes to light, or lit in one pass where
@@ -343,17 +293,15 @@ static void draw_logo(int pass)
     const emboss_view view = {.view_projection = (float *)state.main.view_projection, .light = state.key,
                               .plane = state.plane, .bump_scale = 0.4f, .texel = 1.0f / 128, .shift_texels = 1};
     if (pass == PASS_LOGO_PER_PIXEL) { /* one pass: replace, depth LESS with writes */
-        emboss_use(&state.bump, EMBOSS_DRAW_BLINN, &view, state.volume_float, state.heights_float, 0);
+        emboss_use(&state.bump, EMBOSS_DRAW_BLINN, &view, state.volume.texture_float, state.heights_float, 0);
         bl_mesh_draw(&state.logo.mesh);
         return;
     }
-    static const emboss_pass steps[] = {[PASS_LOGO_LZ - PASS_LOGO_LZ] = EMBOSS_LZ, [PASS_LOGO_BUMP - PASS_LOGO_LZ] = EMBOSS_BUMP,
-                                        [PASS_LOGO_SHIFTED - PASS_LOGO_LZ] = EMBOSS_BUMP_SHIFTED,
-                                        [PASS_LOGO_TEXTURE - PASS_LOGO_LZ] = EMBOSS_TEXTURE};
+    static const emboss_pass steps[] = {EMBOSS_LZ, EMBOSS_BUMP, EMBOSS_BUMP_SHIFTED, EMBOSS_TEXTURE}; /* PASS_LOGO_LZ.. */
     emboss_pass step = steps[pass - PASS_LOGO_LZ];
     if (step == EMBOSS_TEXTURE) { /* 06's texgen instead of a 2D texture: r per vertex from the plane */
         const texgen_view v = {.view_projection = (float *)state.main.view_projection, .plane = state.plane, .repeat = true};
-        texgen_use(&state.slice_programs, TEXGEN_DRAW_3D, &v, state.volume8, 0);
+        texgen_use(&state.slice_programs, TEXGEN_DRAW_3D, &v, state.volume.texture8, 0);
     } else {
         emboss_use(&state.bump, emboss_pass_mode(step), &view, 0, state.heights8, 0);
     }
@@ -415,29 +363,6 @@ static void draw_pass(int pass, const bl_frame *f)
 static const char *hud_text(void) { return state.hud; }
 static double animation_period(void) { return state.tour ? TOUR_SECONDS : 0; }
 
-/* The error budget: what each module's approximation costs in accuracy, and saves in time. */
-static void bench_summary(const bl_bench_row *rows, int count)
-{
-    printf("\nCPU per-vertex work (Fresnel alphas, lamp light, emboss shifts, their uploads): %.3f ms a frame "
-           "(goal: under 0.5)\n", state.vertex_frames ? state.vertex_ms / (double)state.vertex_frames : 0.0);
-    const bl_bench_row *full = NULL;
-    for (int i = 0; i < count; i++)
-        if (rows[i].method == METHOD_FULL && rows[i].sweep < 0)
-            full = &rows[i];
-    if (!full || !full->has_error || count < 3)
-        return;
-    printf("\nError budget (each module alone swapped for its reference; errors against the reference):\n");
-    printf("%-14s %10s %10s %10s %10s %12s\n", "method", "median ms", "vs full", "PSNR dB", "RMSE", "RMSE removed");
-    for (int i = 0; i < count; i++) {
-        const bl_bench_row *r = &rows[i];
-        if (r->sweep >= 0 || r->method == METHOD_REFERENCE || !r->has_error)
-            continue;
-        printf("%-14s %10.3f %+9.1f%% %10.2f %10.5f %11.0f%%\n", methods[r->method].name, r->median_ms,
-               100.0 * (r->median_ms / full->median_ms - 1), r->psnr, r->rmse,
-               full->rmse > 0 ? 100.0 * (1 - r->rmse / full->rmse) : 0.0);
-    }
-}
-
 static void cleanup(void)
 {
     emboss_surface_cleanup(&state.logo);
@@ -446,10 +371,9 @@ static void cleanup(void)
     lobes_cleanup(&state.lobes);
     dvr_cleanup(&state.dvr_gl);
     water_cleanup(&state.water);
-    for (int m = 0; m < LIGHTMAP_MODES; m++)
-        if (state.lightmap_program[m])
-            glDeleteProgram(state.lightmap_program[m]);
-    GLuint t[] = {state.lightmaps, state.heights8, state.heights_float, state.volume8, state.volume_float};
+    lightmap_programs_cleanup(state.lightmap_program);
+    texgen_volume_cleanup(&state.volume);
+    GLuint t[] = {state.lightmaps, state.heights8, state.heights_float};
     glDeleteTextures(BL_COUNT(t), t);
     bl_mesh_destroy(&state.wall_set);
     bl_lit_cleanup(&state.lit);
@@ -464,7 +388,7 @@ int main(int argc, char **argv)
         .passes = passes, .pass_count = BL_COUNT(passes),
         .methods = methods, .method_count = BL_COUNT(methods),
         .options = options, .option_count = BL_COUNT(options),
-        .own_input = false, .hud_text = hud_text, .bench_summary = bench_summary,
+        .hud_text = hud_text, .budget_baseline = "full",
         .animation_period = animation_period,
         .eye = {2.6f, 1.7f, 3.0f}, .look = {0, 0.9f, 0},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},

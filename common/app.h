@@ -114,6 +114,10 @@ typedef struct bl_sample {
     int option_count;
     const bl_sweep *bench_sweep; /* or NULL */
     void (*bench_summary)(const bl_bench_row *rows, int count); /* or NULL: printed after the table */
+    /* The method an error budget is read from, or NULL: with --method all the bench then prints (and
+     * writes to the JSON as "error_budget") every other method but the reference against it, its time
+     * and how much of the baseline's error it removes (99: each module swapped for its reference). */
+    const char *budget_baseline;
     /* Window keys the run loop does not use ('+', '-', letters); true if the sample used it. */
     bool (*key)(int key);
     /* True: the sample steers with frame.input itself (the run loop's orbit keeps off). */

@@ -60,6 +60,7 @@ typedef struct method_result {
     bool has_error;
     bl_metrics error;
     double fill_bound_ms;
+    double update_ms;  /* the sample's update(): its CPU work a frame (per-vertex Fresnel, emboss shifts, ...) */
 } method_result;
 
 static int compare_double(const void *a, const void *b)
@@ -137,7 +138,8 @@ static bool time_method(bl_app *app, int method, const bl_image *reference, meth
     double start = bl_now();
     while (n < 1 || (c->bench_frames ? n < c->bench_frames : bl_now() - start < c->bench_seconds)) {
         double t0 = bl_now();
-        app->sample->update(&app->frame);
+        app->sample->update(&app->frame); /* the CPU's per-frame work, timed on its own too */
+        r->update_ms += 1000.0 * (bl_now() - t0);
         if (!bl_app_render(app, &timing)) {
             free(ms);
             return false;
@@ -163,6 +165,7 @@ static bool time_method(bl_app *app, int method, const bl_image *reference, meth
     }
     for (int k = 0; k < r->pass_count; k++)
         r->gpu_ms[k] /= n;
+    r->update_ms /= n;
     /* Wall time per pass, from a few more frames with glFinish after every pass (apart from the
      * timed ones, which this would slow): what the passes cost where timer queries say nothing. */
     enum { WALL_FRAMES = 5 };
@@ -194,6 +197,21 @@ static bool time_method(bl_app *app, int method, const bl_image *reference, meth
         bl_image_free(&img);
     }
     return bl_gl_check(app->sample->name);
+}
+
+/* The error budget's baseline row (a method row), or -1. */
+static int budget_row(const bl_sample *s, const method_result *res, int count)
+{
+    for (int i = 0; s->budget_baseline && i < count; i++)
+        if (res[i].sweep < 0 && !strcmp(s->methods[res[i].method].name, s->budget_baseline) && res[i].has_error)
+            return i;
+    return -1;
+}
+
+/* What of the baseline's error a row removes: 1 - rmse / baseline rmse. */
+static double removed(const method_result *row, const method_result *base)
+{
+    return base->error.rmse > 0 ? 1 - row->error.rmse / base->error.rmse : 0;
 }
 
 /* "vertex_fresnel" or, for a sweep row, "vertex_fresnel --grid 16". */
@@ -231,8 +249,8 @@ static void write_reports(bl_app *app, const method_result *res, int count, bool
                 bl_text_printf(&j, "\"sweep\": {\"name\": \"%s\", \"label\": \"%s\", \"value\": %.9g}, ",
                                s->bench_sweep->name, s->bench_sweep->labels[r->sweep], s->bench_sweep->values[r->sweep]);
             bl_text_printf(&j, "\"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"median\": %.4f, \"p95\": %.4f}, "
-                               "\"fill_bound_ms\": %.4f,\n   \"passes\": [",
-                           r->frames, r->min_ms, r->median_ms, r->p95_ms, r->fill_bound_ms);
+                               "\"fill_bound_ms\": %.4f, \"update_ms\": %.4f,\n   \"passes\": [",
+                           r->frames, r->min_ms, r->median_ms, r->p95_ms, r->fill_bound_ms, r->update_ms);
             for (int k = 0; k < r->pass_count; k++)
                 bl_text_printf(&j, "%s{\"name\": \"%s\", \"gpu_ms\": %.4f, \"wall_ms\": %.4f, \"samples\": %llu}",
                                k ? ", " : "", s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k], r->samples[k]);
@@ -252,7 +270,23 @@ static void write_reports(bl_app *app, const method_result *res, int count, bool
             }
             bl_text_printf(&j, "}%s\n", i + 1 < count ? "," : "");
         }
-        bl_text_printf(&j, " ]}\n");
+        bl_text_printf(&j, " ]");
+        int base = budget_row(s, res, count), reference = reference_method(s);
+        if (base >= 0) {
+            bl_text_printf(&j, ",\n \"error_budget\": {\"baseline\": \"%s\", \"rows\": [", s->budget_baseline);
+            for (int i = 0, n = 0; i < count; i++) {
+                const method_result *r = &res[i];
+                if (r->sweep >= 0 || r->method == reference || !r->has_error)
+                    continue;
+                bl_text_printf(&j, "%s\n  {\"method\": \"%s\", \"median_ms\": %.4f, \"vs_baseline\": %.4f, \"psnr\": ",
+                               n++ ? "," : "", s->methods[r->method].name, r->median_ms,
+                               r->median_ms / res[base].median_ms - 1);
+                json_number(&j, r->error.psnr);
+                bl_text_printf(&j, ", \"rmse\": %.6g, \"rmse_removed\": %.4f}", r->error.rmse, removed(r, &res[base]));
+            }
+            bl_text_printf(&j, "]}");
+        }
+        bl_text_printf(&j, "}\n");
         if (!j.data || !bl_write_file(app->cli.bench_json, j.data, j.length, err, sizeof err)) {
             fprintf(stderr, "%s: %s\n", s->name, err);
             *ok = false;
@@ -375,8 +409,22 @@ int bl_bench_run(bl_app *app)
         for (int k = 0; k < r->pass_count; k++)
             printf("    %-18s gpu %8.3f ms  wall %8.3f ms  %10llu samples\n", s->passes[passes[k]].name,
                    r->gpu_ms[k], r->wall_ms[k], r->samples[k]);
+        printf("    update (the CPU's per-frame work) %.3f ms a frame\n", r->update_ms);
         printf("    fill-rate bound %.3f ms (%.3f ns a sample): the median frame is %.2fx it\n", r->fill_bound_ms,
                1e6 * per_sample, r->fill_bound_ms > 0 ? r->median_ms / r->fill_bound_ms : 0.0);
+    }
+    int base = budget_row(s, res, count);
+    if (base >= 0) {
+        printf("\nError budget (against %s; errors against %s):\n", s->budget_baseline, s->methods[reference].name);
+        printf("%-16s %10s %10s %10s %10s %14s\n", "method", "median ms", "vs base", "PSNR dB", "RMSE", "RMSE removed");
+        for (int i = 0; i < count; i++) {
+            const method_result *r = &res[i];
+            if (r->sweep >= 0 || r->method == reference || !r->has_error)
+                continue;
+            printf("%-16s %10.3f %+9.1f%% %10.2f %10.5f %13.0f%%\n", s->methods[r->method].name, r->median_ms,
+                   100.0 * (r->median_ms / res[base].median_ms - 1), r->error.psnr, r->error.rmse,
+                   100.0 * removed(r, &res[base]));
+        }
     }
     if (s->bench_summary) {
         bl_bench_row rows[BL_MAX_METHODS + BL_MAX_SWEEP];

@@ -37,19 +37,15 @@ for r in runs:
         m = r["methods"][0]
         lines += [f"The full scene's frame: {m['frame_ms']['median']:.1f} ms against a fill-rate bound of "
                   f"{m['fill_bound_ms']:.1f} ms ({m['frame_ms']['median'] / m['fill_bound_ms']:.2f}x).", ""]
-        # The error budget: each ref_* method is the full scene with one module swapped for its reference.
-        full = m
-        lines += ["The error budget (each `ref_*` method: the full scene with one module swapped for its reference; "
-                  "errors against `reference`):", "",
-                  "| method | swapped | median ms | vs full | PSNR dB | RMSE | of full's RMSE removed |",
-                  "|---|---|---|---|---|---|---|"]
-        for b in r["methods"]:
-            if not b["method"].startswith("ref_") or not b["error"] or not full["error"]:
-                continue
-            removed = 1 - b["error"]["rmse"] / full["error"]["rmse"] if full["error"]["rmse"] else 0
-            lines.append(f"| {b['method']} | {b['method'][4:]} | {b['frame_ms']['median']:.2f} | "
-                         f"{100 * (b['frame_ms']['median'] / full['frame_ms']['median'] - 1):+.1f} % | "
-                         f"{b['error']['psnr']:.2f} | {b['error']['rmse']:.5f} | {100 * removed:.0f} % |")
+    if r.get("error_budget"):  # the bench's own: each row one module swapped for its reference
+        b = r["error_budget"]
+        lines += [f"The error budget (each row the full scene with one module swapped for its reference; errors "
+                  f"against the reference; time against `{b['baseline']}`):", "",
+                  "| method | median ms | vs baseline | PSNR dB | RMSE | of the baseline's RMSE removed |",
+                  "|---|---|---|---|---|---|"]
+        lines += [f"| {x['method']} | {x['median_ms']:.2f} | {100 * x['vs_baseline']:+.1f} % | "
+                  f"{x['psnr'] if x['psnr'] is None else round(x['psnr'], 2)} | {x['rmse']:.5f} | "
+                  f"{100 * x['rmse_removed']:.0f} % |" for x in b["rows"]]
         lines.append("")
 # The benches beside the samples' own: start-up and the Flybox's poll (scripts/report.sh).
 startup, poll = os.path.join(d, "startup.md"), os.path.join(d, "flybox_poll.txt")
