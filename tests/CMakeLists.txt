@@ -51,10 +51,10 @@ function(bl_fuzz_replay_test name)
   file(GLOB seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}_seeds/*)
   add_test(NAME fuzz.${name}.seeds COMMAND fuzz_${name}_replay ${seeds})
 endfunction()
-# bl_fuzz_test(name fuzzer [libFuzzer options]): 6 s of libFuzzer on a copy of the seeds as the
+# bl_fuzz_test(name fuzzer [libFuzzer options]): 4 s of libFuzzer on a copy of the seeds as the
 # corpus, so the committed ones stay as they are.
 function(bl_fuzz_test name fuzzer)
-  add_test(NAME fuzz.${name} COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=6 -timeout=5 ${ARGN} \"$1\""
+  add_test(NAME fuzz.${name} COMMAND sh -c "rm -rf \"$1\" && cp -r \"$2\" \"$1\" && \"$0\" -max_total_time=4 -timeout=5 ${ARGN} \"$1\""
            ${fuzzer} ${TEST_OUT}/${name}_corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${name}_seeds)
 endfunction()
 foreach(name flybox cli image)

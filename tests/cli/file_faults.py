@@ -11,7 +11,7 @@
   temporary file, step file or step directory is left;
 - a failed run takes back the step directory it made, every level of it;
 - a failed write to standard output fails the run (exit 1, one line);
-- an animation's frames are streamed: 400 frames take about the memory of 100;
+- an animation's frames are streamed: 300 frames take about the memory of 50;
 - EXR and TIFF outputs are byte-identical between runs (no time of writing in them);
 - a single-channel reference compares as grey; one whose channels are no colour is refused;
 - formats without alpha (ppm, pnm, hdr) take the frame's RGB;
@@ -122,7 +122,7 @@ for sig in (signal.SIGINT, signal.SIGTERM):
         os.makedirs(os.path.join(tmp, "sig"), exist_ok=True)
         p = subprocess.Popen([exe("01_reflection"), "--headless", "--size", "96x54", *args], stdout=subprocess.DEVNULL,
                              stderr=subprocess.DEVNULL)
-        time.sleep(1.5)
+        time.sleep(0.7)
         p.send_signal(sig)
         status = p.wait(timeout=30)
         left = os.listdir(os.path.join(tmp, "sig"))
@@ -152,14 +152,18 @@ def peak_kib(frames):
     code = (f"import resource, subprocess, sys; r = subprocess.run([{exe('01_reflection')!r}, '--headless', '--size', "
             f"'160x120', '--frames', '{frames}', '--out', {out!r}], capture_output=True); "
             f"print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)")
-    status, kib = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300).stdout.split()
+    # Under AddressSanitizer freed blocks wait in a quarantine (256 MB by default), which would look
+    # like frames held: without it the measure is the program's own.
+    env = dict(os.environ, ASAN_OPTIONS=os.environ.get("ASAN_OPTIONS", "") + ":quarantine_size_mb=0")
+    status, kib = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300,
+                                 env=env).stdout.split()
     return int(status), int(kib)
 
 
-(s100, k100), (s400, k400) = peak_kib(100), peak_kib(400)
-# Held whole, 300 more frames would take 300 x 160 x 120 x 16 bytes, some 90 MB.
-report(s100 == 0 and s400 == 0 and k400 - k100 < 30 * 1024,
-       f"a GIF of 400 frames peaks at {k400 // 1024} MB, of 100 at {k100 // 1024} MB")
+(s50, k50), (s300, k300) = peak_kib(50), peak_kib(300)
+# Held whole, 250 more frames would take 250 x 160 x 120 x 16 bytes, some 77 MB.
+report(s50 == 0 and s300 == 0 and k300 - k50 < 25 * 1024,
+       f"a GIF of 300 frames peaks at {k300 // 1024} MB, of 50 at {k50 // 1024} MB")
 
 # --- byte-identical outputs ---
 for ext in ["exr", "tif"]:
