@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The tutorials' images and the commands that make them (NN_sample/images/commands.txt, a line
 "OUTPUT: COMMAND" each, run in that images folder with the build's bin/ on PATH; OUTPUT a file, or
-a folder ending in / for --step).
+a folder ending in / for --step; an OUTPUT marked "~" is made and checked for its size only: an
+image of z-fighting, whose pattern follows the last bit of every vertex and so the compiler's float
+code).
 
   tutorial_images.py generate SAMPLE_DIR BIN_DIR   run every command in the images folder, then
                                                    remove what the README does not show
@@ -35,7 +37,8 @@ def shown(readme_text):
 
 def made_by(entries, image):
     for output, command in entries:
-        if image == output or (output.endswith("/") and image.startswith(output)):
+        name = output.lstrip("~")
+        if image == name or (name.endswith("/") and image.startswith(name)):
             return output, command
     return None
 
@@ -51,7 +54,7 @@ def generate(sample_dir, bin_dir):
     entries = manifest(images)
     for output, command in entries:
         if output.endswith("/"):
-            shutil.rmtree(os.path.join(images, output), ignore_errors=True)
+            shutil.rmtree(os.path.join(images, output.lstrip("~")), ignore_errors=True)
         r = run(command, images, bin_dir)
         if r.returncode != 0:
             sys.exit(f"{sample_dir}: {command}: exit {r.returncode}: {r.stderr.strip()}")
@@ -70,7 +73,9 @@ def same_image(made, committed):
     if committed.endswith(".png"):
         r = subprocess.run(["idiff", "-fail", "0.004", "-failpercent", "0.1", "-hardfail", "0.1", made, committed],
                            capture_output=True, text=True)
-        return r.returncode == 0, (r.stdout.strip().splitlines() or ["?"])[-1]
+        # 0 passes, 1 is idiff's warning (differences under -fail, over its 1e-6 warn level: a
+        # sanitizer build's float code, say), 2 and more fail.
+        return r.returncode in (0, 1), (r.stdout.strip().splitlines() or ["?"])[-1]
     if committed.endswith(".gif"):
         count = [subprocess.run(["oiiotool", "--info", f], capture_output=True, text=True).stdout for f in (made, committed)]
         n = [re.search(r"\((\d+) subimages\)", c) for c in count]
@@ -115,7 +120,12 @@ def check(sample_dir, bin_dir):
             continue
         for image in wanted:
             made = os.path.join(copy, "images", image)
-            ok, how = same_image(made, os.path.join(images, image)) if os.path.exists(made) else (False, "not made")
+            if output.startswith("~") and os.path.exists(made):  # z-fighting: only its size
+                size = [subprocess.run(["oiiotool", "--info", f], capture_output=True, text=True).stdout.split(":")[-1]
+                        .split(",")[0] for f in (made, os.path.join(images, image))]
+                ok, how = size[0] == size[1], f"made, {size[0].strip()} (z-fighting: its pixels are not compared)"
+            else:
+                ok, how = same_image(made, os.path.join(images, image)) if os.path.exists(made) else (False, "not made")
             report(ok, f"{image} matches its command: {how}")
     shutil.rmtree(scratch, ignore_errors=True)
     print(f"{passed} passed, {failed} failed")
