@@ -40,6 +40,9 @@ def main():
             return 0
         print(f"FAIL: no golden {a.golden} (regenerate on purpose with BL_UPDATE_GOLDENS=1)")
         return 1
+    if not update and open(a.out, "rb").read() == open(a.golden, "rb").read():
+        print(f"{a.out}: the same bytes as {a.golden}")  # the same pixels: no need for idiff's 0.4 s
+        return 0
     cmd = ["idiff", "-fail", a.fail, "-failpercent", a.failpercent, "-hardfail", a.hardfail,
            "-abs", a.golden, a.out]
     diff = subprocess.run(cmd, capture_output=True, text=True)

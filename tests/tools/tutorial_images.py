@@ -70,6 +70,8 @@ def generate(sample_dir, bin_dir):
 
 
 def same_image(made, committed):
+    if open(made, "rb").read() == open(committed, "rb").read():
+        return True, "the same bytes"
     if committed.endswith(".png"):
         r = subprocess.run(["idiff", "-fail", "0.004", "-failpercent", "0.1", "-hardfail", "0.1", made, committed],
                            capture_output=True, text=True)
