@@ -238,7 +238,7 @@ static bool is_float_format(const std::string &path)
 // The largest side a format holds where OpenImageIO finds out only when writing.
 static int max_side(const std::string &format)
 {
-    return format == "ico" ? 256 : format == "gif" || format == "jpeg" || format == "targa" ? 65535 :
+    return format == "gif" || format == "jpeg" || format == "targa" ? 65535 :
            format == "webp" ? 16383 : 1 << 30;
 }
 
