@@ -16,6 +16,8 @@
 #include <string.h>
 
 #include "app.h"
+#include "files.h"
+#include "fresnel.h"
 #include "room.h"
 #include "water.h"
 
@@ -125,6 +127,21 @@ static void cleanup(void)
     bl_room_cleanup(&state.room);
 }
 
+/* The bench JSON carries the curves the tutorial's plot draws, from the same functions the water uses. */
+static void bench_json(bl_text *json)
+{
+    const float n = FRESNEL_WATER;
+    bl_text_printf(json, ",\n \"fresnel\": {\"n\": %.4f, \"r0\": %.6f, \"brewster_deg\": %.4f, \"curves\": [", n,
+                   fresnel_r0(n), atan(n) * 180 / GLM_PI);
+    for (int k = 0; k <= 180; k++) { /* every half degree of incidence */
+        float degrees = 0.5f * (float)k, cos_i = cosf(glm_rad(degrees));
+        bl_text_printf(json, "%s\n  {\"deg\": %.1f, \"exact\": %.6f, \"s\": %.6f, \"p\": %.6f, \"schlick\": %.6f}",
+                       k ? "," : "", degrees, fresnel_exact(cos_i, n), fresnel_s(cos_i, n), fresnel_p(cos_i, n),
+                       fresnel_schlick(cos_i, n));
+    }
+    bl_text_printf(json, "]}");
+}
+
 int main(int argc, char **argv)
 {
     static const bl_sweep grid_sweep = {"--grid", METHOD_VERTEX_FRESNEL, 6, {"2", "4", "8", "16", "32", "64"},
@@ -135,7 +152,7 @@ int main(int argc, char **argv)
         .passes = passes, .pass_count = BL_COUNT(passes),
         .methods = methods, .method_count = BL_COUNT(methods),
         .options = options, .option_count = BL_COUNT(options),
-        .bench_sweep = &grid_sweep,
+        .bench_sweep = &grid_sweep, .bench_json = bench_json,
         .eye = {2.45f, 1.4f, 2.45f}, .look = {0.2f, 0.75f, 0.2f},
         .has_light = true, .light = {1.5f, 2.6f, 1.2f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},

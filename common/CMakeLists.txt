@@ -7,9 +7,9 @@ bl_embed_shaders(blcommon common_shaders.h shaders/lit.glsl shaders/hud.glsl sha
 target_include_directories(blcommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${STB_INCLUDE_DIR} ${GLCOREARB_INCLUDE_DIR})
 find_package(Threads REQUIRED)
 target_compile_definitions(blcommon PRIVATE BL_VERSION="${PROJECT_VERSION}")
-# Neither OSMesa nor OpenImageIO is linked: both are loaded with dlopen when first needed.
+# Neither OSMesa nor the image modules are linked: each is loaded with dlopen when first needed.
 target_link_libraries(blcommon PUBLIC PkgConfig::CGLM m Threads::Threads PRIVATE PkgConfig::GLFW PkgConfig::EGL ${CMAKE_DL_LIBS})
-add_dependencies(blcommon bl_oiio)
+add_dependencies(blcommon bl_oiio bl_anim)
 if(BL_SANITIZE)
   # Keeps dlopen()ed drivers loaded to the end, so LeakSanitizer can tell whose leak it sees (see the
   # file). An interface source: compiled into each executable, exported for the drivers to bind to.
@@ -22,3 +22,9 @@ add_library(bl_oiio MODULE image_oiio.cpp)
 target_include_directories(bl_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bl_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(bl_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# The animation module (GIF and WebP), beside it.
+add_library(bl_anim MODULE animation.c)
+target_include_directories(bl_anim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bl_anim PRIVATE PkgConfig::MAGICK PkgConfig::GIF PkgConfig::WEBPMUX m)
+set_target_properties(bl_anim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

@@ -56,12 +56,6 @@ static int print_lists(const bl_sample *s, const bl_cli *cli)
     return 0;
 }
 
-static bool is_animation(const char *path)
-{
-    size_t n = path ? strlen(path) : 0;
-    return n > 4 && !strcasecmp(path + n - 4, ".gif");
-}
-
 /* No output may be an input or another output: --out r.png --compare r.png would replace the
  * reference it compares with, equal --bench-json and --bench-csv paths would lose one report. */
 static bool paths_distinct(const bl_app *app, char *err, size_t errlen)
@@ -106,7 +100,7 @@ static int check_paths(const bl_app *app)
     char err[512];
     /* The step directory first, so --out may name a file inside it. */
     if ((c->step_dir && !bl_make_directory(c->step_dir, err, sizeof err)) ||
-        (c->out && !bl_image_check_output(c->out, c->width, c->height, is_animation(c->out), err, sizeof err)) ||
+        (c->out && !bl_image_check_output(c->out, c->width, c->height, err, sizeof err)) ||
         (c->bench_json && !bl_check_output_file(c->bench_json, err, sizeof err)) ||
         (c->bench_csv && !bl_check_output_file(c->bench_csv, err, sizeof err)) || !paths_distinct(app, err, sizeof err)) {
         fprintf(stderr, "%s: %s\n", app->sample->name, err);
@@ -318,13 +312,13 @@ static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud
 }
 
 /* --out x.gif: each frame goes into the encoder as it is rendered (memory stays one frame). */
-static bool add_animation_frame(bl_app *app, int frames)
+static bool add_animation_frame(bl_app *app)
 {
     char err[512];
     bl_image img;
     bl_target *t = bl_app_target(app, app->frame.method);
     if (!app->animation &&
-        !(app->animation = bl_animation_begin(app->cli.out, t->width, t->height, 30, frames, err, sizeof err))) {
+        !(app->animation = bl_animation_begin(app->cli.out, t->width, t->height, 30, err, sizeof err))) {
         fprintf(stderr, "%s: %s\n", app->sample->name, err);
         return false;
     }
@@ -345,7 +339,7 @@ static int run_frames(bl_app *app)
     bool window = app->backend->has_window;
     int frames = c->frames ? c->frames : window ? 0 : 1;
     /* An animated output of a looping animation spans the loop: its frames spread evenly over it. */
-    double period = !window && is_animation(c->out) && app->sample->animation_period ? app->sample->animation_period() : 0;
+    double period = !window && bl_image_is_animation(c->out) && app->sample->animation_period ? app->sample->animation_period() : 0;
     double step = period > 0 ? period / frames : 1.0 / 60.0;
     bool paused = false, hud = window || c->hud;
     double start = bl_now(), paused_at = 0, paused_total = 0, last = start, frame_ms = 0;
@@ -404,7 +398,7 @@ static int run_frames(bl_app *app)
         }
         frame_ms = 1000.0 * (bl_now() - t0);
         last = bl_now();
-        if (is_animation(c->out) && !window && !add_animation_frame(app, frames))
+        if (bl_image_is_animation(c->out) && !window && !add_animation_frame(app))
             return 1;
     }
     return 0;

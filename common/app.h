@@ -104,6 +104,8 @@ typedef struct bl_frame {
                             * (a post-process): the same as target_fbo, except in --step */
 } bl_frame;
 
+struct bl_text; /* files.h */
+
 typedef struct bl_sample {
     const char *name, *summary;
     const bl_pass_info *passes;
@@ -118,6 +120,9 @@ typedef struct bl_sample {
      * writes to the JSON as "error_budget") every other method but the reference against it, its time
      * and how much of the baseline's error it removes (99: each module swapped for its reference). */
     const char *budget_baseline;
+    /* Top-level keys of the sample's own for the bench JSON, each written as ",\n \"key\": value"
+     * (02: its Fresnel curves, for the plot), or NULL. */
+    void (*bench_json)(struct bl_text *json);
     /* Window keys the run loop does not use ('+', '-', letters); true if the sample used it. */
     bool (*key)(int key);
     /* True: the sample steers with frame.input itself (the run loop's orbit keeps off). */

@@ -53,7 +53,7 @@ typedef struct method_result {
     int method, frames;
     int against;       /* the method it was compared with */
     int sweep;         /* the sweep's setting, or -1 */
-    double min_ms, median_ms, p95_ms;
+    double min_ms, p5_ms, median_ms, p95_ms;
     double gpu_ms[BL_MAX_PASSES], wall_ms[BL_MAX_PASSES];
     unsigned long long samples[BL_MAX_PASSES];
     int pass_count;
@@ -183,6 +183,7 @@ static bool time_method(bl_app *app, int method, const bl_image *reference, meth
     r->frames = n;
     r->min_ms = ms[0];
     r->median_ms = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+    r->p5_ms = ms[(int)ceil(0.05 * n) - 1];
     r->p95_ms = ms[(int)ceil(0.95 * n) - 1];
     free(ms);
     glDeleteQueries(BL_MAX_PASSES, timing.time_query);
@@ -248,9 +249,9 @@ static void write_reports(bl_app *app, const method_result *res, int count, bool
             if (r->sweep >= 0)
                 bl_text_printf(&j, "\"sweep\": {\"name\": \"%s\", \"label\": \"%s\", \"value\": %.9g}, ",
                                s->bench_sweep->name, s->bench_sweep->labels[r->sweep], s->bench_sweep->values[r->sweep]);
-            bl_text_printf(&j, "\"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"median\": %.4f, \"p95\": %.4f}, "
+            bl_text_printf(&j, "\"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"p5\": %.4f, \"median\": %.4f, \"p95\": %.4f}, "
                                "\"fill_bound_ms\": %.4f, \"update_ms\": %.4f,\n   \"passes\": [",
-                           r->frames, r->min_ms, r->median_ms, r->p95_ms, r->fill_bound_ms, r->update_ms);
+                           r->frames, r->min_ms, r->p5_ms, r->median_ms, r->p95_ms, r->fill_bound_ms, r->update_ms);
             for (int k = 0; k < r->pass_count; k++)
                 bl_text_printf(&j, "%s{\"name\": \"%s\", \"gpu_ms\": %.4f, \"wall_ms\": %.4f, \"samples\": %llu}",
                                k ? ", " : "", s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k], r->samples[k]);
@@ -286,6 +287,8 @@ static void write_reports(bl_app *app, const method_result *res, int count, bool
             }
             bl_text_printf(&j, "]}");
         }
+        if (s->bench_json)
+            s->bench_json(&j);
         bl_text_printf(&j, "}\n");
         if (!j.data || !bl_write_file(app->cli.bench_json, j.data, j.length, err, sizeof err)) {
             fprintf(stderr, "%s: %s\n", s->name, err);

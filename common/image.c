@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "files.h"
+#include "animation.h"
 #include "image_oiio.h"
 
 #if defined(__GNUC__)
@@ -44,50 +45,75 @@ void bl_image_free(bl_image *img)
     *img = (bl_image){0};
 }
 
-/* ---- the OpenImageIO module, loaded on first use ---- */
+/* ---- the modules, each loaded on first use ---- */
 
-static struct {
+/* A module in lib/ beside the executables' bin/ (env overrides the path): its functions looked up
+ * by name into table, all or none. */
+typedef struct bl_module {
+    const char *file, *env, *what;
     bool tried;
     void *lib;
     char error[600];
-#define X(ret, name, params) ret(*name) params;
-    BL_OIIO_FUNCTIONS(X)
-#undef X
-} oiio;
+} bl_module;
 
-/* The module sits in lib/ beside the executables' bin/ (BL_OIIO_MODULE overrides the path). */
-static bool load_oiio(char *err, size_t errlen)
+static bool load_module(bl_module *m, bool (*look_up)(void *lib), char *err, size_t errlen)
 {
-    if (!oiio.tried) {
-        oiio.tried = true;
+    if (!m->tried) {
+        m->tried = true;
         char path[PATH_MAX + 64] = "";
-        const char *env = getenv("BL_OIIO_MODULE");
-        if (env && *env) {
+        const char *env = getenv(m->env);
+        if (env && *env)
             snprintf(path, sizeof path, "%s", env);
-        } else if (!bl_install_path("lib/libbl_oiio.so", path, sizeof path)) {
+        else if (!bl_install_path(m->file, path, sizeof path))
             path[0] = '\0';
-        }
-        oiio.lib = path[0] ? dlopen(path, RTLD_NOW | RTLD_LOCAL) : NULL;
-        if (!oiio.lib) {
+        m->lib = path[0] ? dlopen(path, RTLD_NOW | RTLD_LOCAL) : NULL;
+        if (!m->lib) {
             const char *why = dlerror();
-            snprintf(oiio.error, sizeof oiio.error, "cannot load the OpenImageIO module %.300s: %.200s", path, why ? why : "?");
-        } else {
-#define X(ret, name, params) *(void **)&oiio.name = dlsym(oiio.lib, #name);
-            BL_OIIO_FUNCTIONS(X)
-#undef X
-            bool all = true;
-#define X(ret, name, params) all = all && oiio.name;
-            BL_OIIO_FUNCTIONS(X)
-#undef X
-            if (!all) {
-                snprintf(oiio.error, sizeof oiio.error, "%.400s: not the OpenImageIO module", path);
-                oiio.lib = NULL;
-            }
+            snprintf(m->error, sizeof m->error, "cannot load the %s module %.300s: %.200s", m->what, path, why ? why : "?");
+        } else if (!look_up(m->lib)) {
+            snprintf(m->error, sizeof m->error, "%.400s: not the %s module", path, m->what);
+            m->lib = NULL;
         }
     }
-    if (!oiio.lib)
-        snprintf(err, errlen, "%s", oiio.error);
-    return oiio.lib != NULL;
+    if (!m->lib)
+        snprintf(err, errlen, "%s", m->error);
+    return m->lib != NULL;
+}
+
+/* Each function by name, as dlsym's manual does it; all or none. */
+#define BL_POINTER(ret, name, params) ret(*name) params;
+#define BL_LOOK_UP(ret, name, params) *(void **)&table.name = dlsym(lib, #name), all = all && table.name;
+
+static struct { BL_OIIO_FUNCTIONS(BL_POINTER) } oiio;
+static bool look_up_oiio(void *lib)
+{
+    bool all = true;
+#define table oiio
+    BL_OIIO_FUNCTIONS(BL_LOOK_UP)
+#undef table
+    return all;
+}
+
+static struct { BL_ANIM_FUNCTIONS(BL_POINTER) } anim;
+static bool look_up_anim(void *lib)
+{
+    bool all = true;
+#define table anim
+    BL_ANIM_FUNCTIONS(BL_LOOK_UP)
+#undef table
+    return all;
+}
+
+static bool load_oiio(char *err, size_t errlen)
+{
+    static bl_module module = {"lib/libbl_oiio.so", "BL_OIIO_MODULE", "OpenImageIO", false, NULL, ""};
+    return load_module(&module, look_up_oiio, err, errlen);
+}
+
+static bool load_anim(char *err, size_t errlen)
+{
+    static bl_module module = {"lib/libbl_anim.so", "BL_ANIM_MODULE", "animation", false, NULL, ""};
+    return load_module(&module, look_up_anim, err, errlen);
 }
 
 /* ---- PNG ---- */
@@ -415,24 +441,35 @@ bool bl_image_write(const char *path, const bl_image *img, char *err, size_t err
     return false;
 }
 
+bool bl_image_is_animation(const char *path)
+{
+    size_t n = path ? strlen(path) : 0;
+    return n > 4 && (!strcasecmp(path + n - 4, ".gif") || (n > 5 && !strcasecmp(path + n - 5, ".webp")));
+}
+
+static bl_anim_format animation_format(const char *path)
+{
+    size_t n = strlen(path);
+    return n > 5 && !strcasecmp(path + n - 5, ".webp") ? BL_ANIM_WEBP : BL_ANIM_GIF;
+}
+
 struct bl_animation {
     bl_output file;
-    bl_oiio_animation *encoder;
+    bl_anim *encoder;
 };
 
-bl_animation *bl_animation_begin(const char *path, int width, int height, int fps, int frames, char *err,
-                                 size_t errlen)
+bl_animation *bl_animation_begin(const char *path, int width, int height, int fps, char *err, size_t errlen)
 {
     bl_animation *a = calloc(1, sizeof *a);
     if (!a) {
         snprintf(err, errlen, "%s: out of memory", path);
         return NULL;
     }
-    if (!load_oiio(err, errlen) || !bl_output_open(&a->file, path, err, errlen)) {
+    if (!load_anim(err, errlen) || !bl_output_open(&a->file, path, err, errlen)) {
         free(a);
         return NULL;
     }
-    if (!(a->encoder = oiio.bl_oiio_animation_begin(path, fileno(a->file.file), width, height, fps, frames, err, errlen))) {
+    if (!(a->encoder = anim.bl_anim_begin(path, fileno(a->file.file), animation_format(path), width, height, fps, err, errlen))) {
         bl_output_abandon(&a->file);
         free(a);
         return NULL;
@@ -442,33 +479,38 @@ bl_animation *bl_animation_begin(const char *path, int width, int height, int fp
 
 bool bl_animation_add(bl_animation *a, const bl_image *frame, char *err, size_t errlen)
 {
-    return oiio.bl_oiio_animation_add(a->encoder, frame, err, errlen);
+    return anim.bl_anim_add(a->encoder, frame, err, errlen);
 }
 
 bool bl_animation_end(bl_animation *a, bool keep, char *err, size_t errlen)
 {
     if (!a)
         return false;
-    char ignored[256];
-    bool ok = oiio.bl_oiio_animation_end(a->encoder, keep ? err : ignored, keep ? errlen : sizeof ignored) && keep;
+    bool ok = anim.bl_anim_end(a->encoder, keep, err, errlen) && keep;
     ok = ok ? bl_output_commit(&a->file, err, errlen) : (bl_output_abandon(&a->file), false);
     free(a);
     return ok;
 }
 
-bool bl_image_check_output(const char *path, int width, int height, bool animation, char *err, size_t errlen)
+bool bl_image_check_output(const char *path, int width, int height, char *err, size_t errlen)
 {
     if (!bl_check_output_file(path, err, errlen))
         return false;
-    if (is_png(path) && !animation)
+    if (is_png(path))
         return true;
+    if (bl_image_is_animation(path)) {
+        bool webp = animation_format(path) == BL_ANIM_WEBP;
+        int side = webp ? 16383 : 65535; /* WebP's and GIF's largest sides */
+        if (width > side || height > side) {
+            snprintf(err, errlen, "%s: %s animations are at most %d pixels a side, the frame is %dx%d", path,
+                     webp ? "WebP" : "GIF", side, width, height);
+            return false;
+        }
+        return load_anim(err, errlen);
+    }
     bl_oiio_format format;
     if (!load_oiio(err, errlen) || !oiio.bl_oiio_output_format(path, width, height, &format, err, errlen))
         return false;
-    if (animation && !format.animation) {
-        snprintf(err, errlen, "%s: this format holds no animation (try .gif)", path);
-        return false;
-    }
     /* Formats whose writers open their own file may fail silently (a full disk leaves holes that
      * even read back): refused before anything is rendered. */
     if (!format.through_fd) {

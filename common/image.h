@@ -39,17 +39,18 @@ bool bl_image_read_sized(const char *path, int width, int height, bl_image *img,
  * target is as it was, and err has one line. */
 bool bl_image_write(const char *path, const bl_image *img, char *err, size_t errlen);
 
-/* An animation (a GIF: each frame a subimage) at fps frames a second, each frame encoded into the
- * temporary file as it comes; end with keep false abandons it (nothing is left). */
+/* An animation, told by the extension: .gif (a palette a frame, from ImageMagick's quantiser,
+ * dithered) or .webp (lossy, libwebp). Each frame goes into the encoder as it comes (a GIF's into the
+ * temporary file, so memory stays one frame); end with keep false abandons it (nothing is left). */
+bool bl_image_is_animation(const char *path);
 typedef struct bl_animation bl_animation;
-bl_animation *bl_animation_begin(const char *path, int width, int height, int fps, int frames, char *err,
-                                 size_t errlen);
+bl_animation *bl_animation_begin(const char *path, int width, int height, int fps, char *err, size_t errlen);
 bool bl_animation_add(bl_animation *a, const bl_image *frame, char *err, size_t errlen);
 bool bl_animation_end(bl_animation *a, bool keep, char *err, size_t errlen);
 
 /* Checks, before any rendering, that path names a writable file of a format that takes a frame of
- * width x height (an animation, if animation). */
-bool bl_image_check_output(const char *path, int width, int height, bool animation, char *err, size_t errlen);
+ * width x height (an animation where the extension says so). */
+bool bl_image_check_output(const char *path, int width, int height, char *err, size_t errlen);
 
 typedef struct bl_metrics {
     double rmse, psnr, max_abs, pct_over_1lsb; /* over RGB in [0,1]; psnr is INFINITY if equal */

@@ -261,7 +261,6 @@ extern "C" bool bl_oiio_output_format(const char *path, int width, int height, b
     }
     out->through_fd = o->supports("ioproxy");
     out->alpha = o->supports("alpha");
-    out->animation = o->supports("appendsubimage") && out->through_fd;
     out->floats = is_float_format(p);
     return true;
 }
@@ -300,72 +299,6 @@ extern "C" bool bl_oiio_write(const char *name, int fd, const bl_image *img, cha
     quiet.restore();
     if (!ok)
         set_error(err, errlen, n + ": cannot write: " + why);
-    return ok;
-}
-
-struct bl_oiio_animation {
-    std::string name;
-    std::unique_ptr<ImageOutput> out;
-    checked_fd proxy;
-    ImageSpec spec;
-    int written = 0;
-    explicit bl_oiio_animation(int fd) : proxy(fd) {}
-};
-
-// An animation: each frame a subimage (GIF frames are subimages in OpenImageIO), encoded as it
-// comes, into image.c's file.
-extern "C" bl_oiio_animation *bl_oiio_animation_begin(const char *name, int fd, int width, int height, int fps,
-                                                      int frames, char *err, size_t errlen)
-{
-    (void)frames;
-    auto a = new (std::nothrow) bl_oiio_animation(fd);
-    if (!a) {
-        set_error(err, errlen, std::string(name) + ": out of memory");
-        return nullptr;
-    }
-    a->name = name;
-    a->out = ImageOutput::create(a->name);
-    if (!a->out || !a->out->supports("appendsubimage") || !a->out->supports("ioproxy")) {
-        set_error(err, errlen, a->name + ": this format holds no animation (try .gif)");
-        delete a;
-        return nullptr;
-    }
-    a->spec = ImageSpec(width, height, 3, TypeDesc::UINT8);
-    const int rate[2] = {fps, 1};
-    a->spec.attribute("FramesPerSecond", TypeDesc::TypeRational, rate);
-    a->out->set_ioproxy(&a->proxy);
-    return a;
-}
-
-extern "C" bool bl_oiio_animation_add(bl_oiio_animation *a, const bl_image *frame, char *err, size_t errlen)
-{
-    quiet_stderr quiet;
-    bool ok = a->out->open(a->name, a->spec, a->written ? ImageOutput::AppendSubimage : ImageOutput::Create) &&
-              // RGB of the RGBA frames: stride past the alpha.
-              a->out->write_image(TypeDesc::FLOAT, frame->pixels, (stride_t)(frame->channels * sizeof(float)));
-    std::string why = ok ? "" : a->out->geterror();
-    if (ok && a->proxy.failed())
-        ok = false, why = std::strerror(a->proxy.failed());
-    quiet.restore();
-    a->written++;
-    if (!ok)
-        set_error(err, errlen, a->name + ": cannot write: " + why);
-    return ok;
-}
-
-extern "C" bool bl_oiio_animation_end(bl_oiio_animation *a, char *err, size_t errlen)
-{
-    if (!a)
-        return false;
-    quiet_stderr quiet;
-    bool ok = a->out->close();
-    std::string why = ok ? "" : a->out->geterror();
-    if (ok && a->proxy.failed())
-        ok = false, why = std::strerror(a->proxy.failed());
-    quiet.restore();
-    if (!ok && err)
-        set_error(err, errlen, a->name + ": cannot write: " + why);
-    delete a;
     return ok;
 }
 

@@ -14,11 +14,8 @@ extern "C" {
 typedef struct bl_oiio_format {
     bool through_fd;  /* written through a file descriptor of ours (OpenImageIO's I/O proxy) */
     bool alpha;       /* holds an alpha channel (else the frame's RGB is written) */
-    bool animation;   /* holds many frames (subimages appended one by one) */
     bool floats;      /* holds float values (else 8 bits) */
 } bl_oiio_format;
-
-typedef struct bl_oiio_animation bl_oiio_animation;
 
 #define BL_OIIO_FUNCTIONS(X)                                                                                   \
     X(bool, bl_oiio_read, (const char *name, const char *format, const void *data, size_t size, bl_image *img, \
@@ -26,10 +23,6 @@ typedef struct bl_oiio_animation bl_oiio_animation;
     X(bool, bl_oiio_output_format, (const char *path, int width, int height, bl_oiio_format *out, char *err,   \
                                     size_t errlen))                                                            \
     X(bool, bl_oiio_write, (const char *name, int fd, const bl_image *img, char *err, size_t errlen))           \
-    X(bl_oiio_animation *, bl_oiio_animation_begin, (const char *name, int fd, int width, int height, int fps, \
-                                                     int frames, char *err, size_t errlen))                   \
-    X(bool, bl_oiio_animation_add, (bl_oiio_animation *a, const bl_image *frame, char *err, size_t errlen))    \
-    X(bool, bl_oiio_animation_end, (bl_oiio_animation *a, char *err, size_t errlen))                           \
     X(bool, bl_oiio_compare, (const bl_image *a, const bl_image *b, bl_metrics *m, char *err, size_t errlen))
 
 #define X(ret, name, params) ret name params;

@@ -11,7 +11,8 @@ what=${1:-demo}
 case $what in demo|test) ;; *) echo "usage: scripts/quickstart.sh demo|test" >&2; exit 2 ;; esac
 
 packages="g++ pkg-config libglfw3-dev libegl-dev libgl-dev libosmesa6 libgl1-mesa-dri libegl-mesa0 \
-libglx-mesa0 libopenimageio-dev openimageio-tools libcglm-dev libstb-dev xvfb xauth"
+libglx-mesa0 libopenimageio-dev openimageio-tools libcglm-dev libstb-dev libmagickcore-6.q16-dev libgif-dev \
+libwebp-dev python3-matplotlib python3-pil xvfb xauth"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"

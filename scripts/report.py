@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""REPORT.md from the bench JSON files of scripts/report.sh:  report.py DIR REPORT.md"""
+"""REPORT.md from the bench JSON files of scripts/report.sh:  report.py DIR REPORT.md
+(the plots it shows are scripts/plot.py's, drawn by report.sh from the same files)"""
 import json
 import math
 import os
-import subprocess
 import sys
 
 d, report = sys.argv[1], sys.argv[2]
@@ -12,8 +12,7 @@ lines = ["# bumplogo suite report", "",
          f"Machine: {runs[0]['device']}, {runs[0]['size'][0]}x{runs[0]['size'][1]}. Written by `scripts/report.sh` "
          "(every sample's `--bench --method all`); errors are against each sample's reference method at the same "
          "frame, over RGB clamped to [0, 1]. Timings on a shared 2-core machine move by 10-20 % between runs: "
-         "compare methods within one sample's table.", "", "![speed against error](report/speed_error.png)", ""]
-points = []
+         "compare methods within one sample's table.", "", "![speed against error](report/speed_error.svg)", ""]
 for r in runs:
     lines += [f"## {r['sample']}", "", "| method | median ms | p95 ms | fill bound ms | PSNR dB | RMSE | max abs |",
               "|---|---|---|---|---|---|---|"]
@@ -25,14 +24,14 @@ for r in runs:
         ref = any(x.get("reference") for x in [m]) or (e and e.get("rmse") == 0)
         lines.append(f"| {name} | {m['frame_ms']['median']:.2f} | {m['frame_ms']['p95']:.2f} | {m.get('fill_bound_ms', 0):.2f} | "
                      f"{psnr_text} | {e.get('rmse', 0):.5f} | {e.get('max_abs', 0):.4f} |")
-        if "sweep" not in m and psnr is not None:
-            points.append((r["sample"], m["method"], m["frame_ms"]["median"], psnr))
     lines.append("")
     if r["sample"] == "07_dvr":
         lines += ["The DVR curve (frame ms against F, bilinear):", "", "| F | ms |", "|---|---|"]
         lines += [f"| {m['sweep']['value']:g} | {m['frame_ms']['median']:.2f} |" for m in r["methods"]
                   if "sweep" in m and "bilinear" in m["sweep"]["label"]]
-        lines.append("")
+        lines += ["", "![the DVR curve](report/dvr.svg)", ""]
+    if r["sample"] == "02_fresnel_water":
+        lines += ["![Fresnel, Schlick and the per-vertex error](report/fresnel.svg)", ""]
     if r["sample"] == "99_full_scene":
         m = r["methods"][0]
         lines += [f"The full scene's frame: {m['frame_ms']['median']:.1f} ms against a fill-rate bound of "
@@ -46,7 +45,7 @@ for r in runs:
         lines += [f"| {x['method']} | {x['median_ms']:.2f} | {100 * x['vs_baseline']:+.1f} % | "
                   f"{x['psnr'] if x['psnr'] is None else round(x['psnr'], 2)} | {x['rmse']:.5f} | "
                   f"{100 * x['rmse_removed']:.0f} % |" for x in b["rows"]]
-        lines.append("")
+        lines += ["", "![the error budget](report/budget.svg)", ""]
 # The benches beside the samples' own: start-up and the Flybox's poll (scripts/report.sh).
 startup, poll = os.path.join(d, "startup.md"), os.path.join(d, "flybox_poll.txt")
 if os.path.exists(startup):
@@ -57,8 +56,4 @@ if os.path.exists(poll):
               "speed: " + open(poll).read().strip().replace("flybox paced poll: ", ""), ""]
 open(report, "w").write("\n".join(lines) + "\n")
 
-# The plot, drawn by the project's own code (tools/report_plot.c).
-plot = os.path.join(os.path.dirname(report) or ".", "report", "speed_error.png")
-data = "".join(f"{s} {m} {ms:.4f} {p:.3f}\n" for s, m, ms, p in points)
-subprocess.run([sys.argv[3] if len(sys.argv) > 3 else "build/bin/report_plot", plot], input=data, text=True, check=True)
 print(report)

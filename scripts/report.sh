@@ -1,8 +1,9 @@
 #!/bin/sh
 # The suite's report (not part of the test run: it takes a few minutes and times things):
 # every sample's bench with --method all at 1280x720, then REPORT.md at the repository root with
-# a table per technique and a speed-against-error plot (report/speed_error.png, drawn by
-# tools/report_plot.c with the HUD's font).
+# a table per technique and the plots (scripts/plot.py, matplotlib, from the same bench JSON:
+# report/*.svg and *.png). The tutorials' plots read copies of their samples' JSON (images/bench.json),
+# refreshed here; scripts/tutorial-images.sh redraws them.
 #   scripts/report.sh [build-dir] [seconds per method]
 set -eu
 cd "$(dirname "$0")/.."
@@ -20,4 +21,10 @@ done
 # The benches that are not a sample's --bench: start-up times, the Flybox's poll against the wire.
 python3 tests/bench/startup.py "$bin" > "$out/startup.md"
 "$bin/bench_flybox_poll" > "$out/flybox_poll.txt"
-python3 scripts/report.py "$out" REPORT.md "$bin/report_plot"
+python3 scripts/report.py "$out" REPORT.md
+for s in 02_fresnel_water 07_dvr 99_full_scene; do cp "$out/$s.json" "$s/images/bench.json"; done
+plot=scripts/plot.py # Debian's python3 (its shebang), where python3-matplotlib is
+$plot speed_error "$out"/0*.json "$out"/99_full_scene.json -o "$out/speed_error.svg" -o "$out/speed_error.png"
+$plot fresnel "$out/02_fresnel_water.json" -o "$out/fresnel.svg" -o "$out/fresnel.png"
+$plot dvr "$out/07_dvr.json" -o "$out/dvr.svg" -o "$out/dvr.png"
+$plot budget "$out/99_full_scene.json" -o "$out/budget.svg" -o "$out/budget.png"

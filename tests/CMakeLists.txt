@@ -1,3 +1,8 @@
+# Debian's python3, where Debian's python3-matplotlib and python3-pil are (a python3 earlier on the
+# PATH, pyenv's say, has neither).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(TOOLS ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 set(TEST_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
@@ -187,6 +192,8 @@ endforeach()
 
 # Outputs and inputs under faults: a full disk for every writer, links, signals, a failed run's step
 # directory, standard output, streamed animations, byte-identical files, hostile images read.
+# The plots (scripts/plot.py, matplotlib) from the committed bench JSON.
+add_test(NAME plots.scripts COMMAND Python3::Interpreter ${TOOLS}/plot_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.file_faults COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/file_faults.py
          ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(cli.file_faults PROPERTIES SKIP_RETURN_CODE 77)

@@ -87,7 +87,9 @@ if mounted:
 
         for ext in ["png", "exr", "tif", "jpg", "bmp", "tga", "jp2", "webp", "ppm", "hdr", "dpx"]:
             target = os.path.join(full, f"x.{ext}")
-            full_disk_case(f"01 --out .{ext}", "01_reflection", target, "--size", "640x480", "--out", target)
+            # A lossy WebP of the frame fits in the 64 KiB: the disk is filled first.
+            full_disk_case(f"01 --out .{ext}", "01_reflection", target, "--size", "640x480", "--out", target,
+                           fill=ext == "webp")
         gif = os.path.join(full, "x.gif")
         full_disk_case("99 --tour --out .gif", "99_full_scene", gif, "--size", "160x120", "--frames", "30", "--tour",
                        "--out", gif)

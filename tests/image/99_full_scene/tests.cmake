@@ -8,10 +8,10 @@ bl_step_test(99_full_scene.full 99_full_scene --expect-passes 14 --expect-blend 
              --expect-blend lightmap=add:dst_color:zero --expect-blend lobes=add:dst_color:zero
              --expect-blend logo_bump_shifted=reverse_subtract:one:one --expect-blend logo_texture=add:dst_color:src_color
              -- --size 128x72 --time 10 --dvr 0.5)
-# The tour as an animated GIF: every frame a subimage.
-add_test(NAME image.99_full_scene.gif
-  COMMAND sh -c "rm -f '${TEST_OUT}/tour.gif' && \"$0\" --headless --size 96x54 --frames 6 --tour --out '${TEST_OUT}/tour.gif' && oiiotool --info '${TEST_OUT}/tour.gif' | grep -q '(6 subimages)'"
-          $<TARGET_FILE:99_full_scene>)
+# The tour as an animated GIF and WebP, as Pillow decodes them: frames, timing, loop, and the GIF's
+# palette within 32 dB of the stills (issue 19).
+add_test(NAME image.99_full_scene.animation COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../animation_quality.py
+         $<TARGET_FILE_DIR:99_full_scene>)
 # The room's truths: the slices in every copy of the logo, the mirror outside the light map, the
 # HUD in output space at any --dvr, an animated tour spanning its loop.
 add_test(NAME image.99_full_scene.cases COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../full_scene_cases.py

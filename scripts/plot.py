@@ -1,0 +1,223 @@
+#!/usr/bin/python3
+"""The suite's plots, drawn with matplotlib from bench JSON and nothing else.
+
+  scripts/plot.py speed_error BENCH.json... -o OUT.svg [-o OUT.png]
+      every sample's methods: median frame time (bars from p5 to p95) against PSNR, a panel and a
+      legend per sample (scripts/report.sh: report/*.json)
+  scripts/plot.py fresnel 02_fresnel_water.json -o OUT.svg
+      exact Fresnel against Schlick, their difference, and the per-vertex error against --grid
+  scripts/plot.py dvr 07_dvr.json -o OUT.svg
+      07's curve: frame time and PSNR against the resize factor F, for each filter
+  scripts/plot.py budget 99_full_scene.json -o OUT.svg
+      99's error budget: what of the full scene's error each module's reference removes
+
+The format is the extension's (.svg or .png); both are written the same on every run (no date in
+them). Bench JSON is what `SAMPLE --headless --bench --method all --bench-json FILE` writes."""
+import argparse
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+plt.rcParams.update({"svg.hashsalt": "bumplogo", "font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
+                     "figure.dpi": 100})
+MARKERS = "osD^v<>pPX*h"
+
+
+def fail(message):
+    sys.exit(f"plot.py: {message}")
+
+
+def load(path, sample=None):
+    try:
+        with open(path) as f:
+            run = json.load(f)
+    except (OSError, ValueError) as e:
+        fail(f"{path}: {e}")
+    if not isinstance(run, dict) or "methods" not in run or "sample" not in run:
+        fail(f"{path}: not a bench JSON (no \"sample\" and \"methods\")")
+    if sample and run["sample"] != sample:
+        fail(f"{path}: the bench of {run['sample']}, not of {sample}")
+    return run
+
+
+def psnr_of(m):
+    """(PSNR, identical): None for no error measured (the reference itself)."""
+    e = m.get("error")
+    if not e or e.get("against") == m["method"]:  # the reference against itself says nothing
+        return None, False
+    return (math.inf, True) if e.get("psnr") is None else (e["psnr"], False)
+
+
+def spread(m):
+    """The median and its p5-p95 bar (older JSON without p5: from the minimum)."""
+    t = m["frame_ms"]
+    low = t.get("p5", t["min"])
+    return t["median"], (t["median"] - low, t["p95"] - t["median"])
+
+
+def machine(run):
+    return f"{run['device']}, {run['size'][0]}x{run['size'][1]}"
+
+
+def speed_error(runs):
+    cols = min(4, len(runs))
+    rows = math.ceil(len(runs) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 3.3 * rows), squeeze=False)
+    for ax, run in zip(axes.flat, runs):
+        points = [m for m in run["methods"] if "sweep" not in m and psnr_of(m)[0] is not None]
+        finite = [psnr_of(m)[0] for m in points if math.isfinite(psnr_of(m)[0])]
+        # Identical to the reference (PSNR infinite): drawn at the right edge and said so in the legend.
+        edge = (max(finite) if finite else 40) + 4
+        for k, m in enumerate(points):
+            psnr, identical = psnr_of(m)
+            median, bar = spread(m)
+            ax.errorbar([edge if identical else psnr], [median], yerr=[[bar[0]], [bar[1]]], fmt=MARKERS[k % len(MARKERS)],
+                        capsize=3, markersize=6, label=m["method"] + (" (= reference)" if identical else ""))
+        ax.set_title(run["sample"])
+        ax.set_xlabel("PSNR against the reference (dB)")
+        ax.set_ylabel("frame (ms), p5-p95")
+        ax.set_ylim(bottom=0)
+        if points:
+            ax.legend(fontsize=7, loc="best", framealpha=0.8)
+    for ax in list(axes.flat)[len(runs):]:
+        ax.set_visible(False)
+    fig.suptitle(f"Speed against error ({machine(runs[0])}): down is faster, right is more accurate")
+    fig.tight_layout()
+    return fig
+
+
+def fresnel(run):
+    table = run.get("fresnel")
+    if not table:
+        fail(f"{run['sample']}: this bench JSON has no \"fresnel\" curves (02_fresnel_water's bench writes them)")
+    c = table["curves"]
+    deg = [p["deg"] for p in c]
+    fig, (a, b, g) = plt.subplots(1, 3, figsize=(13, 3.8))
+    a.plot(deg, [p["exact"] for p in c], label="exact (Rs + Rp) / 2", color="C0", linewidth=2)
+    a.plot(deg, [p["schlick"] for p in c], label="Schlick", color="C3", linestyle="--")
+    a.plot(deg, [p["s"] for p in c], label="Rs", color="C0", linewidth=0.8, alpha=0.6, linestyle=":")
+    a.plot(deg, [p["p"] for p in c], label="Rp", color="C0", linewidth=0.8, alpha=0.6, linestyle="-.")
+    a.axvline(table["brewster_deg"], color="grey", linewidth=0.8)
+    a.annotate(f"Brewster {table['brewster_deg']:.1f}°", (table["brewster_deg"], 0.6), xytext=(-70, 0),
+               textcoords="offset points", arrowprops={"arrowstyle": "->", "color": "grey"})
+    a.set(xlim=(0, 90), ylim=(0, 1), xlabel="angle of incidence (degrees from the normal)", ylabel="reflectance F",
+          title=f"Water, n = {table['n']:g}: R0 = {table['r0']:.4f}")
+    a.legend(fontsize=8, loc="upper left")
+    diff = [p["schlick"] - p["exact"] for p in c]
+    worst = max(range(len(diff)), key=lambda i: abs(diff[i]))
+    b.plot(deg, diff, color="C3")
+    b.axhline(0, color="black", linewidth=0.6)
+    b.annotate(f"{diff[worst]:+.3f} at {deg[worst]:g}°", (deg[worst], diff[worst]), xytext=(-110, -10),
+               textcoords="offset points", arrowprops={"arrowstyle": "->"})
+    b.set(xlim=(0, 90), xlabel="angle of incidence (degrees)", ylabel="Schlick - exact", title="Schlick's error")
+    grid = [m for m in run["methods"] if "sweep" in m and psnr_of(m)[0] is not None]
+    if grid:
+        g.plot([m["sweep"]["value"] for m in grid], [psnr_of(m)[0] for m in grid], "o-", color="C0",
+               label=f"{grid[0]['method']} against {grid[0]['sweep']['name']}")
+        g.set_xscale("log", base=2)
+    for k, m in enumerate(x for x in run["methods"] if "sweep" not in x and psnr_of(x)[0] is not None):
+        psnr = psnr_of(m)[0]
+        if math.isfinite(psnr):
+            g.axhline(psnr, color=f"C{k + 1}", linestyle="--", linewidth=1, label=m["method"])
+    g.set(xlabel="water grid (vertices a side)", ylabel="PSNR against the reference (dB)",
+          title="The per-vertex error")
+    g.legend(fontsize=8, loc="lower right")
+    fig.suptitle(f"02_fresnel_water ({machine(run)})")
+    fig.tight_layout()
+    return fig
+
+
+def dvr(run):
+    series = {}
+    for m in run["methods"]:
+        if "sweep" in m:
+            factor, filt = m["sweep"]["label"].split()
+            series.setdefault(filt, []).append((float(factor), m))
+    if not series:
+        fail(f"{run['sample']}: this bench JSON has no --dvr sweep (07_dvr --bench --method all writes it)")
+    fig, (t, e) = plt.subplots(1, 2, figsize=(10, 3.8))
+    for k, (filt, rows) in enumerate(sorted(series.items())):
+        rows.sort(key=lambda r: r[0])
+        f = [r[0] for r in rows]
+        medians = [spread(r[1]) for r in rows]
+        t.errorbar(f, [x[0] for x in medians], yerr=[[x[1][0] for x in medians], [x[1][1] for x in medians]],
+                   fmt=MARKERS[k] + "-", capsize=3, label=filt)
+        e.plot(f, [psnr_of(r[1])[0] if math.isfinite(psnr_of(r[1])[0]) else None for r in rows], MARKERS[k] + "-",
+               label=filt)
+    full = [r for rows in series.values() for r in rows if r[0] == 1.0]
+    if full:
+        t.axhline(full[0][1]["frame_ms"]["median"], color="grey", linewidth=0.8)
+        t.axhline(0.4 * full[0][1]["frame_ms"]["median"], color="grey", linewidth=0.8, linestyle=":")
+        t.annotate("0.4 of F = 1", (1.0, 0.4 * full[0][1]["frame_ms"]["median"]), xytext=(-60, -12),
+                   textcoords="offset points", color="grey")
+    t.set(xlabel="resize factor F", ylabel="frame (ms), p5-p95", title="Frame time", ylim=(0, None))
+    e.set(xlabel="resize factor F", ylabel="PSNR against the reference (dB)", title="Error")
+    t.legend(fontsize=8)
+    e.legend(fontsize=8)
+    fig.suptitle(f"07_dvr ({machine(run)})")
+    fig.tight_layout()
+    return fig
+
+
+def budget(run):
+    b = run.get("error_budget")
+    if not b:
+        fail(f"{run['sample']}: this bench JSON has no \"error_budget\" (99_full_scene --bench --method all writes it)")
+    rows = [r for r in b["rows"] if r["method"] != b["baseline"]]
+    base = next((r for r in b["rows"] if r["method"] == b["baseline"]), None)
+    fig, (e, t) = plt.subplots(1, 2, figsize=(10, 0.45 * len(rows) + 1.8), sharey=True)
+    names = [r["method"] for r in rows]
+    y = range(len(rows))
+    e.barh(y, [100 * r["rmse_removed"] for r in rows], color="C0")
+    for k, r in enumerate(rows):
+        psnr = "identical" if r["psnr"] is None else f"{r['psnr']:.2f} dB"
+        e.annotate(f"{100 * r['rmse_removed']:.0f} % ({psnr})", (max(0, 100 * r["rmse_removed"]), k), xytext=(4, 0),
+                   textcoords="offset points", va="center", fontsize=8)
+    e.set_yticks(list(y), names)
+    e.invert_yaxis()
+    e.set(xlabel=f"of {b['baseline']}'s RMSE removed (%)", xlim=(0, 100),
+          title=f"{b['baseline']}: {base['psnr']:.2f} dB" if base and base["psnr"] is not None else b["baseline"])
+    t.barh(y, [100 * r["vs_baseline"] for r in rows], color="C1")
+    t.axvline(0, color="black", linewidth=0.6)
+    t.set(xlabel=f"frame time against {b['baseline']} (%)", title="What it costs")
+    fig.suptitle(f"{run['sample']}: the error budget, each module swapped for its reference ({machine(run)})")
+    fig.tight_layout()
+    return fig
+
+
+def main():
+    kinds = {"speed_error": speed_error, "fresnel": fresnel, "dvr": dvr, "budget": budget}
+    parser = argparse.ArgumentParser(description="The suite's plots from bench JSON.")
+    parser.add_argument("kind", choices=sorted(kinds))
+    parser.add_argument("bench", nargs="+", help="bench JSON files")
+    parser.add_argument("-o", "--out", action="append", required=True, help="OUT.svg or OUT.png (repeatable)")
+    args = parser.parse_args()
+    for out in args.out:
+        if os.path.splitext(out)[1].lower() not in (".svg", ".png"):
+            fail(f"{out}: the plot is written as .svg or .png")
+    if args.kind != "speed_error" and len(args.bench) != 1:
+        fail(f"{args.kind} reads one bench JSON, not {len(args.bench)}")
+    sample = {"fresnel": "02_fresnel_water", "dvr": "07_dvr", "budget": None}.get(args.kind)
+    runs = [load(p, sample) for p in args.bench]
+    fig = kinds[args.kind](runs if args.kind == "speed_error" else runs[0])
+    for out in args.out:
+        # Into a temporary name first: a failed run leaves no half-written plot.
+        tmp = f"{out}.tmp{os.getpid()}{os.path.splitext(out)[1]}"
+        try:
+            fig.savefig(tmp, metadata={"Date": None} if out.lower().endswith(".svg") else {"Software": None},
+                        bbox_inches="tight")
+            os.replace(tmp, out)
+        except OSError as e:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+            fail(f"{out}: {e.strerror or e}")
+        print(out)
+
+
+main()

@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""scripts/plot.py on the committed bench JSON (report/, the tutorials' images/bench.json): every
+kind writes a valid SVG and PNG (parsed by an XML parser and decoded by Pillow, of a plot's size),
+the same bytes twice (dvr); bad input is one line on stderr, a non-zero exit and no file.
+
+  plot_test.py REPO_ROOT"""
+import glob
+import os
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+
+from PIL import Image
+
+root = sys.argv[1]
+plot = os.path.join(root, "scripts", "plot.py")
+tmp = tempfile.mkdtemp(prefix="bl-plot-")
+failed = 0
+
+
+def report(ok, text):
+    global failed
+    failed += not ok
+    print(f"{'ok' if ok else 'FAIL'}: {text}")
+
+
+def run(*args):
+    return subprocess.run([plot, *args], capture_output=True, text=True, timeout=120)
+
+
+report_dir = os.path.join(root, "report")
+cases = {
+    "speed_error": sorted(glob.glob(os.path.join(report_dir, "0*.json"))) + [os.path.join(report_dir, "99_full_scene.json")],
+    "fresnel": [os.path.join(root, "02_fresnel_water", "images", "bench.json")],
+    "dvr": [os.path.join(root, "07_dvr", "images", "bench.json")],
+    "budget": [os.path.join(root, "99_full_scene", "images", "bench.json")],
+}
+for kind, inputs in cases.items():
+    svg, png = os.path.join(tmp, f"{kind}.svg"), os.path.join(tmp, f"{kind}.png")
+    r = run(kind, *inputs, "-o", svg, "-o", png)
+    report(r.returncode == 0, f"{kind} from {len(inputs)} bench JSON: exit {r.returncode} {r.stderr.strip()[-200:]}")
+    if r.returncode:
+        continue
+    try:
+        tag = ET.parse(svg).getroot().tag
+        report(tag.endswith("svg"), f"{kind}.svg parses, root <{tag.split('}')[-1]}>")
+    except ET.ParseError as e:
+        report(False, f"{kind}.svg: {e}")
+    with Image.open(png) as image:
+        image.verify()
+    with Image.open(png) as image:
+        image.load()
+        report(image.format == "PNG" and image.width >= 400 and image.height >= 200 and len(image.getcolors(1 << 16) or range(999)) > 8,
+               f"{kind}.png decodes: {image.width}x{image.height}, not blank")
+    if kind == "dvr":  # no date or random id in the file (one kind: each run costs a second)
+        again = os.path.join(tmp, f"{kind}-again.svg")
+        run(kind, *inputs, "-o", again)
+        report(open(svg, "rb").read() == open(again, "rb").read(), f"{kind}.svg: the same bytes twice")
+
+# Bad input: one line, non-zero, nothing written.
+not_json = os.path.join(tmp, "not.json")
+open(not_json, "w").write("{ not json")
+out = os.path.join(tmp, "bad.svg")
+for label, args in [("not JSON", ["dvr", not_json]),
+                    ("another sample's bench", ["fresnel", cases["dvr"][0]]),
+                    ("no budget in it", ["budget", cases["dvr"][0]]),
+                    ("a missing file", ["dvr", os.path.join(tmp, "missing.json")]),
+                    ("an unknown format", ["dvr", cases["dvr"][0], "-o", os.path.join(tmp, "x.bmp")])]:
+    if "-o" not in args:
+        args = args + ["-o", out]
+    r = run(*args)
+    lines = r.stderr.strip().splitlines()
+    report(r.returncode != 0 and len(lines) == 1 and not os.path.exists(out) and not glob.glob(os.path.join(tmp, "*.tmp*")),
+           f"{label}: exit {r.returncode}, {lines[-1:] if lines else 'nothing'}")
+
+print(f"{'FAILED' if failed else 'passed'}: {failed} failed")
+sys.exit(1 if failed else 0)
