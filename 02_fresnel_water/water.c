@@ -104,6 +104,9 @@ bool water_set_grid(water *w, int grid)
     bl_mesh_data_free(&w->surface_data);
     w->surface_data = m;
     w->surface = bl_mesh_upload(&m, true);
+    float min[3], max[3];
+    bl_mesh_data_box(&m, min, max);
+    bl_box_hull(min, max, w->surface_hull);
     w->config.grid = grid;
     return true;
 }
@@ -152,9 +155,20 @@ static void set_viewport(const water_channel *ch)
     glViewport(ch->viewport[0], ch->viewport[1], ch->viewport[2], ch->viewport[3]);
 }
 
+bool water_screen_rect(const water *w, const water_channel *c, int rect[4])
+{
+    /* The surface lies in the mirror plane, which the reflected channel's matrix leaves in place:
+     * either channel puts it at the same pixels. */
+    return bl_screen_rect((const float *)c->view_projection, (const float(*)[3])w->surface_hull, c->viewport, rect);
+}
+
 void water_begin_reflection(const water *w, const water_channel *reflected, const bl_lit *lit, const float light[3])
 {
     set_viewport(reflected);
+    int rect[4] = {0, 0, 0, 0}; /* nowhere on the screen: an empty scissor */
+    water_screen_rect(w, reflected, rect);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(rect[0], rect[1], rect[2], rect[3]);
     bl_lit_begin(lit, (const float *)reflected->view_projection, light);
     float clip[4];
     mirror_clip_plane(&w->plane, clip); /* what lies under the water would rise above it */
@@ -165,6 +179,7 @@ void water_begin_reflection(const water *w, const water_channel *reflected, cons
 
 void water_end_reflection(void)
 {
+    glDisable(GL_SCISSOR_TEST);
     mirror_end_reversed_winding();
     glDisable(GL_CLIP_DISTANCE0);
 }

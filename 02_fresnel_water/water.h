@@ -39,6 +39,7 @@ typedef struct water {
     water_config config;
     mirror_plane plane;       /* the surface, normal up */
     bl_mesh_data surface_data; /* colour alpha = 1 - F, rewritten every frame */
+    bl_hull surface_hull;      /* its box: where on the screen the reflection can show */
     bl_mesh surface, bowl_inner, bowl_outer, rim;
     GLuint program, inner_texture, outer_texture, rim_texture;
 } water;
@@ -57,8 +58,12 @@ void water_update_alpha(water *w, const float eye[3], water_fresnel fresnel);
  * mirror matrix, the eye mirrored), on the same viewport. */
 void water_reflection_channel(const water *w, const water_channel *main, water_channel *reflected);
 
+/* The pixels of channel c's viewport the water's surface can cover (false: none): the reflection is
+ * seen there only, so pass 1 draws there only (the scissor), and what cannot land there is culled. */
+bool water_screen_rect(const water *w, const water_channel *c, int rect[4]);
+
 /* Pass 1: between begin and end, draw the scene through lit (its program is bound): winding
- * reversed, everything below the water clipped away. */
+ * reversed, everything below the water clipped away, the scissor on the surface's rectangle. */
 void water_begin_reflection(const water *w, const water_channel *reflected, const bl_lit *lit, const float light[3]);
 void water_end_reflection(void);
 /* Pass 2: the reflection's depth is spent (cleared), then the black surface whose alpha 1 - F

@@ -208,10 +208,19 @@ static void update(const bl_frame *f)
     texgen_shader_plane(plane, true, true, state.plane);
 }
 
+/* Only what a reflection can show: a hull through view_projection (after mirror, if any) that can
+ * land in the reflector's rectangle (the scissor's). */
+static bool can_show(const bl_hull hull, const float *view_projection, const float *mirror, const int rect[4])
+{
+    return bl_hull_can_land(view_projection, mirror, hull, (int[]){0, 0, state.vw, state.vh}, rect);
+}
+
 /* A copy of the logo seen in a reflection: its own slices at its own r, lit by the key light, through
  * the reflection's matrix and clip plane (NULL: none). The lit program is bound again after it. */
-static void draw_reflected_logo(const float *view_projection, const float *mirror, const float *clip)
+static void draw_reflected_logo(const float *view_projection, const float *mirror, const float *clip, const int rect[4])
 {
+    if (!can_show(state.room.hull[BL_ROOM_LOGO], view_projection, mirror, rect))
+        return;
     const texgen_view v = {.view_projection = view_projection, .mirror = mirror, .clip_plane = clip,
                            .plane = state.plane, .light = state.key, .repeat = true};
     texgen_use(&state.slice_programs, TEXGEN_DRAW_LIT, &v, state.volume.texture8, 0);
@@ -219,21 +228,25 @@ static void draw_reflected_logo(const float *view_projection, const float *mirro
 }
 
 /* The room's parts through the lit shader, the other mirror silver (one level of reflection, as in
- * 01); the logo as draw_reflected_logo draws it. */
-static void draw_room_parts(unsigned parts)
+ * 01); the logo as draw_reflected_logo draws it. In a reflection (rect), only the parts it can show. */
+static void draw_room_parts(unsigned parts, const float *view_projection, const float *mirror, const int *rect)
 {
     for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
-        if (parts & (1u << part) & ~(1u << BL_ROOM_LOGO))
+        if (parts & (1u << part) & ~(1u << BL_ROOM_LOGO) &&
+            (!rect || can_show(state.room.hull[part], view_projection, mirror, rect)))
             bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part], NULL,
                         part == BL_ROOM_OPENING ? (float[]){0.55f, 0.58f, 0.62f, 1} : NULL, 1.0f);
 }
 
 static void draw_water_reflection(void)
 {
-    float clip[4];
+    float clip[4], *view_projection = (float *)state.reflected.view_projection;
+    int rect[4];
     mirror_clip_plane(&state.water.plane, clip);
-    draw_room_parts(WATER_REFLECTED_PARTS);
-    draw_reflected_logo((float *)state.reflected.view_projection, NULL, clip);
+    if (!water_screen_rect(&state.water, &state.reflected, rect))
+        return;
+    draw_room_parts(WATER_REFLECTED_PARTS, view_projection, NULL, rect);
+    draw_reflected_logo(view_projection, NULL, clip, rect);
 }
 
 /* 01's reflection through mirror m: masked by depth alone, or (exact) by the stencil marked with
@@ -241,15 +254,19 @@ static void draw_water_reflection(void)
 static void draw_mirror(int m)
 {
     const mirror_plane *plane = &state.mirror[m];
-    if (!mirror_faces(plane, state.main.eye))
+    int part = m == FLOOR_MIRROR ? BL_ROOM_FLOOR : BL_ROOM_OPENING, rect[4];
+    float reflect[16], clip[4], *view_projection = (float *)state.main.view_projection;
+    /* Drawn only where the mirror can be seen: the scissor on its rectangle, culled to it. */
+    if (!mirror_faces(plane, state.main.eye) ||
+        !bl_screen_rect(view_projection, state.room.hull[part], (int[]){0, 0, state.vw, state.vh}, rect))
         return;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(rect[0], rect[1], rect[2], rect[3]);
     bool exact = state.exact & EXACT_MIRRORS;
-    float reflect[16], clip[4];
     mirror_matrix(plane, reflect);
     mirror_clip_plane(plane, clip);
-    bl_lit_begin(&state.lit, (float *)state.main.view_projection, state.lamp);
+    bl_lit_begin(&state.lit, view_projection, state.lamp);
     if (exact) {
-        int part = m == FLOOR_MIRROR ? BL_ROOM_FLOOR : BL_ROOM_OPENING;
         mirror_stencil_mark_aperture(1 + m);
         bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part], NULL, NULL, 1.0f);
         mirror_stencil_end_aperture();
@@ -259,9 +276,9 @@ static void draw_mirror(int m)
     }
     bl_lit_set_mirror(&state.lit, reflect);
     mirror_begin_reversed_winding();
-    draw_room_parts(state.reflected_parts[m]);
+    draw_room_parts(state.reflected_parts[m], view_projection, reflect, rect);
     water_draw_bowl(&state.water, &state.lit, state.main.eye);
-    draw_reflected_logo((float *)state.main.view_projection, reflect, exact ? clip : NULL);
+    draw_reflected_logo(view_projection, reflect, exact ? clip : NULL, rect);
     mirror_end_reversed_winding();
 }
 
@@ -284,7 +301,7 @@ static void draw_room(void)
     if (lit_ceiling)
         lobes_draw(&state.lobes, (float *)state.main.view_projection, LOBES_FLOAT, state.time, 1.0f, LOBES_CEILING);
     bl_lit_begin(&state.lit, (float *)state.main.view_projection, state.lamp);
-    draw_room_parts((1u << BL_ROOM_FRAME) | (1u << BL_ROOM_PEDESTAL));
+    draw_room_parts((1u << BL_ROOM_FRAME) | (1u << BL_ROOM_PEDESTAL), NULL, NULL, NULL);
     water_draw_bowl(&state.water, &state.lit, state.main.eye);
 }
 

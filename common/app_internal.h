@@ -9,9 +9,11 @@
 #include "cli.h"
 #include "target.h"
 #include "image.h"
+#include "mesh.h"
 
 typedef struct bl_pass_timing {
     GLuint time_query[BL_MAX_PASSES], samples_query[BL_MAX_PASSES];
+    bl_geometry_count geometry[BL_MAX_PASSES]; /* what each pass submitted */
 } bl_pass_timing;
 
 typedef struct bl_app {

@@ -8,24 +8,71 @@
 #include <string.h>
 
 #include "files.h"
+#include "room.h"
 #include "image.h"
 #include "shader.h"
 #include "texture.h"
 #include "common_shaders.h"
 
-/* The time one covered sample costs: from full-screen textured passes drawn at the bench's size,
- * each ended with glFinish. The fill-rate bound of a frame is then its covered samples (occlusion
- * queries) times this: what the frame would cost if filling pixels were all it did. */
-static double calibrate_ms_per_sample(bl_app *app)
+/* What the bench explains a frame by, measured at the bench's size in the same run:
+ * - the time one covered sample costs, from full-screen textured passes each ended with glFinish:
+ *   the fill-rate bound of a frame is its covered samples (occlusion queries) times this;
+ * - the time one vertex and one triangle cost beyond that, from closed meshes (a knot, as the
+ *   room's logo is, half its triangles facing away and culled) drawn through the room's lit program:
+ *   one of 32768 triangles collapsed to a point (every vertex shaded, no triangle with an area)
+ *   gives a vertex's cost; then the same knot and one of 512 triangles over the same third of the
+ *   target (near enough the same samples, counted and charged at a sample's cost), whose difference
+ *   less the vertices' gives a submitted triangle's. The geometry bound of a pass is what it submits
+ *   times these.
+ * Frame = fill + geometry + what neither explains (draw calls, state, clears, waits). */
+typedef struct calibration {
+    double ms_per_sample, fullscreen_pass_ms, ms_per_vertex, ms_per_triangle;
+    double ms_per_lit_sample; /* the same full-screen pass through the room's lit program */
+} calibration;
+
+/* Draws mesh (or, without one, the full-screen triangle) repeatedly; milliseconds a draw, the best
+ * of three runs (a shared machine's noise only ever adds). */
+static double time_draws_once(const bl_mesh *mesh, GLuint samples_query, unsigned long long *samples)
+{
+    enum { DRAWS = 8 };
+    if (mesh)
+        bl_mesh_draw(mesh);
+    else
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    glFinish(); /* once to warm up */
+    if (samples)
+        glBeginQuery(GL_SAMPLES_PASSED, samples_query);
+    double t0 = bl_now();
+    for (int i = 0; i < DRAWS; i++)
+        if (mesh)
+            bl_mesh_draw(mesh);
+        else
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+    glFinish();
+    double ms = 1000.0 * (bl_now() - t0) / DRAWS;
+    if (samples) {
+        glEndQuery(GL_SAMPLES_PASSED);
+        GLuint64 n = 0;
+        glGetQueryObjectui64v(samples_query, GL_QUERY_RESULT, &n);
+        *samples = n / DRAWS;
+    }
+    return ms;
+}
+
+static double time_draws(const bl_mesh *mesh, GLuint samples_query, unsigned long long *samples)
+{
+    double best = INFINITY;
+    for (int run = 0; run < 3; run++)
+        best = fmin(best, time_draws_once(mesh, samples_query, samples));
+    return best;
+}
+
+static void calibrate_fill(bl_app *app, GLuint tex, calibration *c)
 {
     bl_target *t = bl_app_target(app, 0);
-    GLuint program = bl_program("common/shaders/fill.glsl", shader_fill, NULL);
+    GLuint program = bl_program("common/shaders/fill.glsl", shader_fill, NULL), vao;
     if (!t || !program)
-        return 0;
-    bl_pixels noise = bl_pixels_new(64, 64);
-    bl_fill_noise(&noise, (float[]){0.5f, 0.5f, 0.5f, 1}, 0.3f, 4, 3);
-    GLuint tex = bl_texture_from_pixels(&noise, GL_REPEAT), vao;
-    bl_pixels_free(&noise);
+        return;
     glGenVertexArrays(1, &vao);
     bl_app_reset_state(t->fbo, t->width, t->height);
     glDisable(GL_DEPTH_TEST);
@@ -33,20 +80,74 @@ static double calibrate_ms_per_sample(bl_app *app)
     bl_uniform_int(program, "u_texture", 0);
     glBindTexture(GL_TEXTURE_2D, tex);
     glBindVertexArray(vao);
-    glDrawArrays(GL_TRIANGLES, 0, 3); /* once to warm up */
-    glFinish();
-    enum { PASSES = 8 };
-    double t0 = bl_now();
-    for (int i = 0; i < PASSES; i++)
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-    glFinish();
-    double ms = 1000.0 * (bl_now() - t0) / PASSES;
+    c->fullscreen_pass_ms = time_draws(NULL, 0, NULL);
+    c->ms_per_sample = c->fullscreen_pass_ms / ((double)t->width * t->height);
     glBindVertexArray(0);
     glDeleteVertexArrays(1, &vao);
-    glDeleteTextures(1, &tex);
     glDeleteProgram(program);
-    glEnable(GL_DEPTH_TEST);
-    return ms / ((double)t->width * t->height);
+}
+
+static bl_mesh knot(int segments, int sides)
+{
+    bl_mesh_data d = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, segments, sides);
+    bl_mesh m = bl_mesh_upload(&d, false);
+    bl_mesh_data_free(&d);
+    return m;
+}
+
+static void calibrate_geometry(bl_app *app, GLuint tex, calibration *c)
+{
+    bl_target *t = bl_app_target(app, 0);
+    bl_lit lit;
+    if (!t || !bl_lit_init(&lit))
+        return;
+    bl_mesh fine = knot(256, 32), coarse = knot(32, 4); /* 16384 and 256 triangles */
+    bl_mesh_data d = bl_mesh_grid((float[]){-1, -1, 0}, (float[]){2, 0, 0}, (float[]){0, 2, 0}, 1, 1, (float[]){8, 8});
+    bl_mesh screen = bl_mesh_upload(&d, false);
+    bl_mesh_data_free(&d);
+    GLuint query;
+    glGenQueries(1, &query);
+    bl_app_reset_state(t->fbo, t->width, t->height);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glDepthFunc(GL_LEQUAL); /* every repeat draws again */
+    mat4 view_projection, point = GLM_MAT4_ZERO_INIT, identity = GLM_MAT4_IDENTITY_INIT;
+    bl_lit_begin(&lit, (float *)identity, (float[]){0, 0, 3});
+    bl_lit_draw(&lit, &screen, tex, NULL, NULL, 1.0f);
+    c->ms_per_lit_sample = time_draws(&screen, 0, NULL) / ((double)t->width * t->height);
+    glm_scale_make(view_projection, (vec3){0.8f / ((float)t->width / (float)t->height), 0.8f, 0.4f});
+    point[3][3] = 1; /* every vertex at the origin: shaded, and no triangle with an area */
+    bl_lit_begin(&lit, (float *)view_projection, (float[]){0, 0, 3});
+    bl_lit_draw(&lit, &fine, tex, (float *)point, NULL, 1.0f);
+    double collapsed = time_draws(&fine, 0, NULL);
+    unsigned long long fine_samples = 0, coarse_samples = 0;
+    bl_lit_draw(&lit, &fine, tex, NULL, NULL, 1.0f);
+    double fine_ms = time_draws(&fine, query, &fine_samples), coarse_ms = time_draws(&coarse, query, &coarse_samples);
+    int more_triangles = (fine.index_count - coarse.index_count) / 3;
+    if (fine.vertex_count && more_triangles > 0) {
+        c->ms_per_vertex = collapsed / fine.vertex_count;
+        double beyond = fine_ms - coarse_ms - (fine.vertex_count - coarse.vertex_count) * c->ms_per_vertex -
+                        ((double)fine_samples - (double)coarse_samples) * c->ms_per_sample;
+        c->ms_per_triangle = beyond > 0 ? beyond / more_triangles : 0;
+    }
+    glDeleteQueries(1, &query);
+    bl_mesh_destroy(&fine);
+    bl_mesh_destroy(&coarse);
+    bl_mesh_destroy(&screen);
+    bl_lit_cleanup(&lit);
+    glDepthFunc(GL_LESS);
+}
+
+static calibration calibrate(bl_app *app)
+{
+    calibration c = {0};
+    bl_pixels noise = bl_pixels_new(64, 64);
+    bl_fill_noise(&noise, (float[]){0.5f, 0.5f, 0.5f, 1}, 0.3f, 4, 3);
+    GLuint tex = bl_texture_from_pixels(&noise, GL_REPEAT);
+    bl_pixels_free(&noise);
+    calibrate_fill(app, tex, &c);
+    calibrate_geometry(app, tex, &c);
+    glDeleteTextures(1, &tex);
+    return c;
 }
 
 typedef struct method_result {
@@ -59,7 +160,8 @@ typedef struct method_result {
     int pass_count;
     bool has_error;
     bl_metrics error;
-    double fill_bound_ms;
+    double fill_bound_ms, geometry_bound_ms;
+    bl_geometry_count geometry[BL_MAX_PASSES]; /* what each pass submits a frame */
     double update_ms;  /* the sample's update(): its CPU work a frame (per-vertex Fresnel, emboss shifts, ...) */
 } method_result;
 
@@ -161,6 +263,7 @@ static bool time_method(bl_app *app, int method, const bl_image *reference, meth
             glGetQueryObjectui64v(timing.samples_query[k], GL_QUERY_RESULT, &samples);
             r->gpu_ms[k] += 1e-6 * (double)ns;
             r->samples[k] = samples;
+            r->geometry[k] = timing.geometry[k];
         }
     }
     for (int k = 0; k < r->pass_count; k++)
@@ -224,6 +327,17 @@ static const char *label(const bl_sample *s, const method_result *r, char *buf, 
     return buf;
 }
 
+/* The frame's samples at the lit program's cost: the fill bound of shaders like the scene's own. */
+static double lit_bound_ms(const method_result *r, const calibration *c)
+{
+    return c->ms_per_sample > 0 ? r->fill_bound_ms / c->ms_per_sample * c->ms_per_lit_sample : 0;
+}
+
+static double pass_geometry_ms(const method_result *r, int k, const calibration *c)
+{
+    return (double)r->geometry[k].vertices * c->ms_per_vertex + (double)r->geometry[k].triangles * c->ms_per_triangle;
+}
+
 static void json_number(bl_text *t, double v)
 {
     if (isfinite(v))
@@ -232,7 +346,7 @@ static void json_number(bl_text *t, double v)
         bl_text_printf(t, "null"); /* PSNR of identical images: JSON has no infinity */
 }
 
-static void write_reports(bl_app *app, const method_result *res, int count, bool *ok)
+static void write_reports(bl_app *app, const method_result *res, int count, const calibration *cal, bool *ok)
 {
     const bl_sample *s = app->sample;
     const char *device = app->backend->describe();
@@ -240,8 +354,12 @@ static void write_reports(bl_app *app, const method_result *res, int count, bool
     int passes[BL_MAX_PASSES];
     if (app->cli.bench_json) {
         bl_text j = {0};
-        bl_text_printf(&j, "{\"sample\": \"%s\", \"device\": \"%s\", \"size\": [%d, %d], \"frames\": %d,\n \"methods\": [\n",
-                       s->name, device, app->cli.width, app->cli.height, res[0].frames);
+        bl_text_printf(&j, "{\"sample\": \"%s\", \"device\": \"%s\", \"size\": [%d, %d], \"frames\": %d,\n"
+                           " \"fullscreen_pass_ms\": %.4f, \"calibration\": {\"ns_per_sample\": %.4f, \"ns_per_vertex\": %.3f, "
+                           "\"ns_per_triangle\": %.3f, \"ns_per_lit_sample\": %.4f},\n \"methods\": [\n",
+                       s->name, device, app->cli.width, app->cli.height, res[0].frames, cal->fullscreen_pass_ms,
+                       1e6 * cal->ms_per_sample, 1e6 * cal->ms_per_vertex, 1e6 * cal->ms_per_triangle,
+                       1e6 * cal->ms_per_lit_sample);
         for (int i = 0; i < count; i++) {
             const method_result *r = &res[i];
             bl_method_passes(s, r->method, passes);
@@ -250,11 +368,16 @@ static void write_reports(bl_app *app, const method_result *res, int count, bool
                 bl_text_printf(&j, "\"sweep\": {\"name\": \"%s\", \"label\": \"%s\", \"value\": %.9g}, ",
                                s->bench_sweep->name, s->bench_sweep->labels[r->sweep], s->bench_sweep->values[r->sweep]);
             bl_text_printf(&j, "\"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"p5\": %.4f, \"median\": %.4f, \"p95\": %.4f}, "
-                               "\"fill_bound_ms\": %.4f, \"update_ms\": %.4f,\n   \"passes\": [",
-                           r->frames, r->min_ms, r->p5_ms, r->median_ms, r->p95_ms, r->fill_bound_ms, r->update_ms);
+                               "\"fill_bound_ms\": %.4f, \"geometry_bound_ms\": %.4f, \"fullscreen_passes\": %.3f, "
+                               "\"lit_bound_ms\": %.4f, \"update_ms\": %.4f,\n   \"passes\": [",
+                           r->frames, r->min_ms, r->p5_ms, r->median_ms, r->p95_ms, r->fill_bound_ms, r->geometry_bound_ms,
+                           cal->fullscreen_pass_ms > 0 ? r->median_ms / cal->fullscreen_pass_ms : 0.0, lit_bound_ms(r, cal), r->update_ms);
             for (int k = 0; k < r->pass_count; k++)
-                bl_text_printf(&j, "%s{\"name\": \"%s\", \"gpu_ms\": %.4f, \"wall_ms\": %.4f, \"samples\": %llu}",
-                               k ? ", " : "", s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k], r->samples[k]);
+                bl_text_printf(&j, "%s\n    {\"name\": \"%s\", \"gpu_ms\": %.4f, \"wall_ms\": %.4f, \"samples\": %llu, "
+                                   "\"vertices\": %llu, \"triangles\": %llu, \"fill_ms\": %.4f, \"geometry_ms\": %.4f}",
+                               k ? "," : "", s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k], r->samples[k],
+                               r->geometry[k].vertices, r->geometry[k].triangles,
+                               (double)r->samples[k] * cal->ms_per_sample, pass_geometry_ms(r, k, cal));
             bl_text_printf(&j, "],\n   \"error\": ");
             if (r->has_error) {
                 bl_text_printf(&j, "{\"against\": \"%s\", \"rmse\": ", s->methods[r->against].name);
@@ -339,7 +462,7 @@ int bl_bench_run(bl_app *app)
     app->frame.index = 0;
     app->frame.time = app->cli.time;
     app->frame.dt = 0;
-    double per_sample = calibrate_ms_per_sample(app);
+    calibration cal = calibrate(app);
     if (reference >= 0 && !render_still(app, reference, &ref))
         return 1;
     const bl_sweep *sw = app->cli.method < 0 ? s->bench_sweep : NULL;
@@ -386,7 +509,9 @@ int bl_bench_run(bl_app *app)
         double samples = 0;
         for (int k = 0; k < res[i].pass_count; k++)
             samples += (double)res[i].samples[k];
-        res[i].fill_bound_ms = samples * per_sample;
+        res[i].fill_bound_ms = samples * cal.ms_per_sample;
+        for (int k = 0; k < res[i].pass_count; k++)
+            res[i].geometry_bound_ms += pass_geometry_ms(&res[i], k, &cal);
     }
 
     printf("%s  %dx%d  %s\n", s->name, app->cli.width, app->cli.height, app->backend->describe());
@@ -410,11 +535,22 @@ int bl_bench_run(bl_app *app)
         int passes[BL_MAX_PASSES];
         bl_method_passes(s, r->method, passes);
         for (int k = 0; k < r->pass_count; k++)
-            printf("    %-18s gpu %8.3f ms  wall %8.3f ms  %10llu samples\n", s->passes[passes[k]].name,
-                   r->gpu_ms[k], r->wall_ms[k], r->samples[k]);
+            printf("    %-18s gpu %7.3f ms  wall %7.3f ms = fill %6.3f + geometry %6.3f + other %6.3f  %8llu samples "
+                   "%6llu vertices %6llu triangles\n", s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k],
+                   (double)r->samples[k] * cal.ms_per_sample, pass_geometry_ms(r, k, &cal),
+                   r->wall_ms[k] - (double)r->samples[k] * cal.ms_per_sample - pass_geometry_ms(r, k, &cal), r->samples[k],
+                   r->geometry[k].vertices, r->geometry[k].triangles);
         printf("    update (the CPU's per-frame work) %.3f ms a frame\n", r->update_ms);
         printf("    fill-rate bound %.3f ms (%.3f ns a sample): the median frame is %.2fx it\n", r->fill_bound_ms,
-               1e6 * per_sample, r->fill_bound_ms > 0 ? r->median_ms / r->fill_bound_ms : 0.0);
+               1e6 * cal.ms_per_sample, r->fill_bound_ms > 0 ? r->median_ms / r->fill_bound_ms : 0.0);
+        printf("    geometry bound %.3f ms (%.1f ns a vertex, %.1f ns a triangle); fill + geometry %.3f ms, the rest %.3f ms\n",
+               r->geometry_bound_ms, 1e6 * cal.ms_per_vertex, 1e6 * cal.ms_per_triangle,
+               r->fill_bound_ms + r->geometry_bound_ms, r->median_ms - r->fill_bound_ms - r->geometry_bound_ms);
+        printf("    the median frame is %.2f full-screen passes (one: %.3f ms); its samples through the room's lit "
+               "program (%.3f ns a sample) take %.3f ms: the frame is %.2fx that\n",
+               cal.fullscreen_pass_ms > 0 ? r->median_ms / cal.fullscreen_pass_ms : 0.0, cal.fullscreen_pass_ms,
+               1e6 * cal.ms_per_lit_sample, lit_bound_ms(r, &cal),
+               lit_bound_ms(r, &cal) > 0 ? r->median_ms / lit_bound_ms(r, &cal) : 0.0);
     }
     int base = budget_row(s, res, count);
     if (base >= 0) {
@@ -443,6 +579,6 @@ int bl_bench_run(bl_app *app)
         s->bench_summary(rows, count);
     }
     bool ok = true;
-    write_reports(app, res, count, &ok);
+    write_reports(app, res, count, &cal, &ok);
     return ok ? 0 : 1;
 }

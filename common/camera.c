@@ -43,3 +43,77 @@ void bl_camera_orbit(bl_camera *c, float yaw, float pitch, float zoom)
     c->eye[2] = c->look[2] + r * cosf(el) * cosf(az);
     bl_camera_update(c);
 }
+
+void bl_box_hull(const float min[3], const float max[3], bl_hull out)
+{
+    for (int k = 0; k < 8; k++)
+        for (int axis = 0; axis < 3; axis++)
+            out[k][axis] = (k >> axis) & 1 ? max[axis] : min[axis];
+}
+
+void bl_hull_transform(const bl_hull in, const float matrix[16], bl_hull out)
+{
+    for (int k = 0; k < 8; k++) {
+        vec4 p = {in[k][0], in[k][1], in[k][2], 1}, q;
+        glm_mat4_mulv((vec4 *)matrix, p, q);
+        glm_vec3_copy(q, out[k]);
+    }
+}
+
+bool bl_screen_rect(const float view_projection[16], const bl_hull hull, const int viewport[4], int rect[4])
+{
+    vec4 clip[8];
+    for (int k = 0; k < 8; k++)
+        glm_mat4_mulv((vec4 *)view_projection, (vec4){hull[k][0], hull[k][1], hull[k][2], 1}, clip[k]);
+    /* The hull's points in front of the near plane (z >= -w) and where its edges cross it: their
+     * projections bound the projection of everything of it in front. */
+    float lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    int points = 0;
+    for (int i = 0; i < 8; i++)
+        for (int bit = 0; bit <= 3; bit++) {
+            int j = bit < 3 ? i ^ (1 << bit) : i; /* bit 3: the corner itself */
+            if (j < i)
+                continue;
+            float di = clip[i][2] + clip[i][3], dj = clip[j][2] + clip[j][3];
+            vec4 p;
+            if (bit == 3 && di >= 0)
+                glm_vec4_copy(clip[i], p);
+            else if (bit < 3 && (di < 0) != (dj < 0))
+                glm_vec4_lerp(clip[i], clip[j], di / (di - dj), p);
+            else
+                continue;
+            if (p[3] <= 0)
+                continue; /* on the eye itself: an orthographic hull's edge, nothing to bound */
+            for (int axis = 0; axis < 2; axis++) {
+                float ndc = p[axis] / p[3];
+                lo[axis] = fminf(lo[axis], ndc), hi[axis] = fmaxf(hi[axis], ndc);
+            }
+            points++;
+        }
+    if (!points || lo[0] > 1 || lo[1] > 1 || hi[0] < -1 || hi[1] < -1)
+        return false;
+    int edge[2][2];
+    for (int axis = 0; axis < 2; axis++) {
+        float origin = (float)viewport[axis], size = (float)viewport[axis + 2];
+        float a = origin + size * 0.5f * (fmaxf(lo[axis], -1) + 1), b = origin + size * 0.5f * (fminf(hi[axis], 1) + 1);
+        edge[axis][0] = (int)fmaxf(origin, floorf(a) - 1);
+        edge[axis][1] = (int)fminf(origin + size, ceilf(b) + 1);
+    }
+    rect[0] = edge[0][0], rect[1] = edge[1][0], rect[2] = edge[0][1] - edge[0][0], rect[3] = edge[1][1] - edge[1][0];
+    return rect[2] > 0 && rect[3] > 0;
+}
+
+bool bl_rects_overlap(const int a[4], const int b[4])
+{
+    return a[0] < b[0] + b[2] && b[0] < a[0] + a[2] && a[1] < b[1] + b[3] && b[1] < a[1] + a[3];
+}
+
+bool bl_hull_can_land(const float view_projection[16], const float *model, const bl_hull hull, const int viewport[4],
+                      const int rect[4])
+{
+    bl_hull moved;
+    if (model)
+        bl_hull_transform(hull, model, moved);
+    int at[4];
+    return bl_screen_rect(view_projection, model ? (const float(*)[3])moved : hull, viewport, at) && bl_rects_overlap(at, rect);
+}

@@ -1,7 +1,8 @@
 /* Image files. PNG, the format of every frame, step and golden image, is written here with
- * stb_image_write (fast, values as they are: alpha never premultiplied). Everything else (reading,
- * EXR and the other formats, the error metrics) goes through OpenImageIO, whose module is loaded
- * with dlopen the first time it is needed (see image_oiio.cpp for why). */
+ * stb_image_write and read with stb_image (fast, values as they are: alpha never premultiplied), so
+ * a sample that reads PNG slices starts without OpenImageIO. Everything else (EXR, JPEG and the
+ * other formats, the error metrics) goes through OpenImageIO, whose module is loaded with dlopen the
+ * first time it is needed (see image_oiio.cpp for why); animations through their own module. */
 #include "image.h"
 
 #include <dlfcn.h>
@@ -28,6 +29,14 @@
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STBI_WRITE_NO_STDIO
 #include <stb/stb_image_write.h>
+/* PNG only, from memory, with no float conversion of its own (stb_image's applies a gamma). */
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#define STBI_NO_STDIO
+#define STBI_NO_LINEAR
+#define STBI_NO_HDR
+#define STBI_FAILURE_USERMSG
+#include <stb/stb_image.h>
 #if defined(__GNUC__)
 #pragma GCC diagnostic pop
 #endif
@@ -383,6 +392,26 @@ static unsigned char *read_whole(const char *path, size_t *size, char *err, size
     return data;
 }
 
+/* PNG, already checked: every bit depth as 16 bits (stb_image widens 8-bit values by 257, so k / 255
+ * exactly), the file's channels as they are: grey, grey + alpha, RGB or RGBA. */
+static bool read_png(const char *path, const unsigned char *data, size_t n, bl_image *img, char *err, size_t errlen)
+{
+    int w = 0, h = 0, channels = 0;
+    stbi_us *v = n <= INT_MAX ? stbi_load_16_from_memory(data, (int)n, &w, &h, &channels, 0) : NULL;
+    if (!v) {
+        snprintf(err, errlen, "%s: corrupt image: %s", path, n <= INT_MAX ? stbi_failure_reason() : "too large");
+        return false;
+    }
+    bool ok = channels >= 1 && channels <= 4 && bl_image_alloc(img, w, h, channels);
+    if (ok)
+        for (size_t i = 0, count = (size_t)w * (size_t)h * (size_t)channels; i < count; i++)
+            img->pixels[i] = (float)(v[i] / 65535.0);
+    else
+        snprintf(err, errlen, "%s: out of memory", path);
+    stbi_image_free(v);
+    return ok;
+}
+
 /* ---- the API ---- */
 
 bool bl_image_read_sized(const char *path, int width, int height, bl_image *img, char *err, size_t errlen)
@@ -401,6 +430,8 @@ bool bl_image_read_sized(const char *path, int width, int height, bl_image *img,
     else if (width > 0 && (size[0] != width || size[1] != height))
         snprintf(err, errlen, "%s is %lldx%lld, the frame is %dx%d", path, (long long)size[0], (long long)size[1], width,
                  height);
+    else if (!strcmp(format, "png"))
+        ok = read_png(path, data, n, img, err, errlen);
     else
         ok = load_oiio(err, errlen) && oiio.bl_oiio_read(path, format, data, n, img, err, errlen);
     free(data);

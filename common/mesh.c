@@ -387,8 +387,17 @@ void bl_mesh_update_vertices(bl_mesh *mesh, const bl_mesh_data *data)
                     data->vertices);
 }
 
+static bl_geometry_count submitted;
+
+bl_geometry_count bl_mesh_submitted(void)
+{
+    return submitted;
+}
+
 void bl_mesh_draw(const bl_mesh *mesh)
 {
+    submitted.vertices += (unsigned long long)mesh->vertex_count;
+    submitted.triangles += (unsigned long long)mesh->index_count / 3;
     glBindVertexArray(mesh->vao);
     glDrawElements(GL_TRIANGLES, mesh->index_count, GL_UNSIGNED_INT, NULL);
     glBindVertexArray(0);
@@ -402,4 +411,16 @@ void bl_mesh_destroy(bl_mesh *mesh)
         glDeleteBuffers(1, &mesh->ibo);
     }
     *mesh = (bl_mesh){0};
+}
+
+void bl_mesh_data_box(const bl_mesh_data *m, float min[3], float max[3])
+{
+    for (int axis = 0; axis < 3; axis++)
+        min[axis] = max[axis] = m->vertex_count ? m->vertices[0].position[axis] : 0;
+    for (int i = 1; i < m->vertex_count; i++)
+        for (int axis = 0; axis < 3; axis++) {
+            float v = m->vertices[i].position[axis];
+            min[axis] = v < min[axis] ? v : min[axis];
+            max[axis] = v > max[axis] ? v : max[axis];
+        }
 }

@@ -51,6 +51,8 @@ bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, in
 bool bl_mesh_append(bl_mesh_data *dst, const bl_mesh_data *src);
 bl_mesh_data bl_mesh_copy(const bl_mesh_data *src);
 void bl_mesh_data_free(bl_mesh_data *m);
+/* The axis-aligned box around its vertices (an empty mesh: a point at the origin). */
+void bl_mesh_data_box(const bl_mesh_data *m, float min[3], float max[3]);
 /* Affine transform of positions, normals (inverse transpose) and tangents; winding untouched. */
 void bl_mesh_transform(bl_mesh_data *m, const float matrix[16]);
 /* Swaps two indices of every triangle: what is front becomes back. */
@@ -65,6 +67,12 @@ void bl_mesh_compute_tangents(bl_mesh_data *m);
 bl_mesh bl_mesh_upload(const bl_mesh_data *data, bool dynamic);
 void bl_mesh_update_vertices(bl_mesh *mesh, const bl_mesh_data *data);
 void bl_mesh_draw(const bl_mesh *mesh);
+/* What every bl_mesh_draw has submitted so far (the bench's geometry bound reads it per pass):
+ * vertices counted once a draw, as a vertex cache shades them, and triangles. */
+typedef struct bl_geometry_count {
+    unsigned long long vertices, triangles;
+} bl_geometry_count;
+bl_geometry_count bl_mesh_submitted(void);
 void bl_mesh_destroy(bl_mesh *mesh);
 
 #endif

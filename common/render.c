@@ -100,10 +100,13 @@ static bool render(bl_app *app, bl_pass_timing *timing, double *pass_ms)
             glBeginQuery(GL_SAMPLES_PASSED, timing->samples_query[i]);
         }
         double t0 = pass_ms ? bl_now() : 0;
+        bl_geometry_count before = bl_mesh_submitted();
         app->sample->draw_pass(passes[i], &app->frame);
         if (timing) {
             glEndQuery(GL_SAMPLES_PASSED);
             glEndQuery(GL_TIME_ELAPSED);
+            bl_geometry_count after = bl_mesh_submitted();
+            timing->geometry[i] = (bl_geometry_count){after.vertices - before.vertices, after.triangles - before.triangles};
         }
         if (pass_ms) {
             glFinish();

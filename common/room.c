@@ -152,6 +152,13 @@ bool bl_room_init(bl_room *room, const bl_room_config *config)
     box(&room->data[BL_ROOM_PEDESTAL], -0.45f, 0, -0.45f, 0.45f, 0.5f, 0.45f, BL_BOX_NEG_Y);
     room->data[BL_ROOM_LOGO] = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, 240, 16);
     room->logo_centre[0] = 0, room->logo_centre[1] = config->logo_height, room->logo_centre[2] = 0;
+    for (int part = 0; part < BL_ROOM_PART_COUNT; part++) {
+        float min[3], max[3];
+        bl_mesh_data_box(&room->data[part], min, max);
+        if (part == BL_ROOM_LOGO)
+            glm_vec3_add(min, room->logo_centre, min), glm_vec3_add(max, room->logo_centre, max);
+        bl_box_hull(min, max, room->hull[part]);
+    }
 
     void (*fills[BL_ROOM_PART_COUNT])(bl_pixels *) = {
         fill_floor, fill_ceiling, fill_wall, fill_wall, fill_opening, fill_frame, fill_pedestal, fill_logo};

@@ -5,6 +5,7 @@
 #define BL_ROOM_H
 
 #include <stdbool.h>
+#include "camera.h"
 #include "gl.h"
 #include "mesh.h"
 
@@ -36,6 +37,7 @@ typedef struct bl_room {
     bl_mesh mesh[BL_ROOM_PART_COUNT];
     GLuint texture[BL_ROOM_PART_COUNT];
     float logo_centre[3];
+    bl_hull hull[BL_ROOM_PART_COUNT]; /* each part's box, the logo's where it rests (at logo_centre) */
 } bl_room;
 
 bl_room_config bl_room_default_config(void);

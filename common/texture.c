@@ -39,6 +39,52 @@ static void mix(const float a[4], const float b[4], float t, float out[4])
         out[k] = a[k] + (b[k] - a[k]) * t;
 }
 
+/* The mipmap levels below level 0, each the 2x2 box average of the one above (an odd side's last
+ * texel counts twice), uploaded as floats for GL to convert as it converts level 0. Made here rather
+ * than by glGenerateMipmap: llvmpipe generates mipmaps by drawing, which compiles a shader for each
+ * texture format on first use and made a quarter of a second of 99's start-up. */
+static void upload_mipmaps(GLenum target, GLenum format, GLenum source, int width, int height, int layers,
+                           const float *level0)
+{
+    int channels = source == GL_RED ? 1 : 4;
+    const float *above = level0;
+    float *owned = NULL;
+    for (int level = 1; width > 1 || height > 1; level++) {
+        int w = width > 1 ? width / 2 : 1, h = height > 1 ? height / 2 : 1;
+        float *below = malloc((size_t)w * (size_t)h * (size_t)layers * (size_t)channels * sizeof *below);
+        if (!below)
+            break; /* the texture keeps the levels it has (GL_TEXTURE_MAX_LEVEL below) */
+        for (int l = 0; l < layers; l++)
+            for (int y = 0; y < h; y++)
+                for (int x = 0; x < w; x++)
+                    for (int c = 0; c < channels; c++) {
+                        int x0 = 2 * x < width ? 2 * x : width - 1, x1 = 2 * x + 1 < width ? 2 * x + 1 : width - 1;
+                        int y0 = 2 * y < height ? 2 * y : height - 1, y1 = 2 * y + 1 < height ? 2 * y + 1 : height - 1;
+#define AT(xx, yy) above[((((size_t)l * (size_t)height) + (size_t)(yy)) * (size_t)width + (size_t)(xx)) * (size_t)channels + (size_t)c]
+                        below[(((size_t)l * (size_t)h + (size_t)y) * (size_t)w + (size_t)x) * (size_t)channels + (size_t)c] =
+                            0.25f * (AT(x0, y0) + AT(x1, y0) + AT(x0, y1) + AT(x1, y1));
+#undef AT
+                    }
+        if (target == GL_TEXTURE_2D_ARRAY)
+            glTexImage3D(target, level, (GLint)format, w, h, layers, 0, source, GL_FLOAT, below);
+        else
+            glTexImage2D(target, level, (GLint)format, w, h, 0, source, GL_FLOAT, below);
+        free(owned);
+        above = owned = below, width = w, height = h;
+        glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, level);
+    }
+    free(owned);
+}
+
+/* Level 0 as floats: the bytes of an RGBA8 image as k / 255. */
+static float *floats_of_bytes(const unsigned char *bytes, size_t count)
+{
+    float *f = malloc(count * sizeof *f);
+    for (size_t i = 0; f && i < count; i++)
+        f[i] = bytes[i] / 255.0f;
+    return f;
+}
+
 /* A mipmapped, linearly filtered 2D texture of the given texels. */
 static GLuint texture_2d(int width, int height, const void *texels, GLenum format, GLenum source, GLenum type,
                          GLenum wrap)
@@ -48,7 +94,11 @@ static GLuint texture_2d(int width, int height, const void *texels, GLenum forma
     glBindTexture(GL_TEXTURE_2D, tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, (GLint)format, width, height, 0, source, type, texels);
-    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    float *bytes_as_floats = type == GL_UNSIGNED_BYTE ? floats_of_bytes(texels, (size_t)width * (size_t)height * 4) : NULL;
+    if (type != GL_UNSIGNED_BYTE || bytes_as_floats)
+        upload_mipmaps(GL_TEXTURE_2D, format, source, width, height, 1, bytes_as_floats ? bytes_as_floats : texels);
+    free(bytes_as_floats);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, (GLint)wrap);
@@ -82,7 +132,8 @@ GLuint bl_texture_array_gray(int width, int height, int layers, const float *val
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     /* Floats go in as they are; GL converts to the internal format (clamping and rounding for R8). */
     glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, (GLint)format, width, height, layers, 0, GL_RED, GL_FLOAT, values);
-    glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
+    upload_mipmaps(GL_TEXTURE_2D_ARRAY, format, GL_RED, width, height, layers, values);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
