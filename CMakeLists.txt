@@ -20,14 +20,15 @@ if(BL_SANITIZE)
 endif()
 
 find_package(PkgConfig REQUIRED)
-# bl_require(PREFIX pkg-config-module debian-package): found by pkg-config, or one clear line.
-function(bl_require prefix module package)
+# bl_require(PREFIX pkg-config-module debian-package): found by pkg-config, or one clear line. A
+# macro: PREFIX_CFLAGS and PREFIX_LINK_LIBRARIES stay visible (the fuzz targets' commands use them).
+macro(bl_require prefix module package)
   pkg_check_modules(${prefix} QUIET IMPORTED_TARGET GLOBAL ${module})
   if(NOT ${prefix}_FOUND)
     message(FATAL_ERROR "bumplogo needs ${module} (pkg-config finds none): install the Debian package "
                         "${package}, or run scripts/quickstart.sh, which installs what is missing")
   endif()
-endfunction()
+endmacro()
 bl_require(GLFW glfw3 libglfw3-dev)
 bl_require(OIIO OpenImageIO libopenimageio-dev)
 bl_require(CGLM cglm libcglm-dev)

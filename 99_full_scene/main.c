@@ -245,8 +245,8 @@ static void draw_water_reflection(void)
     mirror_clip_plane(&state.water.plane, clip);
     if (!water_screen_rect(&state.water, &state.reflected, rect))
         return;
+    draw_reflected_logo(view_projection, NULL, clip, rect); /* nearest first: less behind it is shaded */
     draw_room_parts(WATER_REFLECTED_PARTS, view_projection, NULL, rect);
-    draw_reflected_logo(view_projection, NULL, clip, rect);
 }
 
 /* 01's reflection through mirror m: masked by depth alone, or (exact) by the stencil marked with
@@ -276,9 +276,9 @@ static void draw_mirror(int m)
     }
     bl_lit_set_mirror(&state.lit, reflect);
     mirror_begin_reversed_winding();
-    draw_room_parts(state.reflected_parts[m], view_projection, reflect, rect);
+    draw_reflected_logo(view_projection, reflect, exact ? clip : NULL, rect); /* nearest first, as in the room */
     water_draw_bowl(&state.water, &state.lit, state.main.eye);
-    draw_reflected_logo(view_projection, reflect, exact ? clip : NULL, rect);
+    draw_room_parts(state.reflected_parts[m], view_projection, reflect, rect);
     mirror_end_reversed_winding();
 }
 
@@ -294,15 +294,15 @@ static void draw_room(void)
 {
     const unsigned walls = (1u << BL_ROOM_SIDE_WALLS) | (1u << BL_ROOM_BACK_WALL), ceiling = 1u << BL_ROOM_CEILING;
     bool lit_walls = state.exact & EXACT_LIGHTMAP, lit_ceiling = state.exact & EXACT_LOBES;
+    bl_lit_begin(&state.lit, (float *)state.main.view_projection, state.lamp); /* nearest first: less is shaded */
+    draw_room_parts((1u << BL_ROOM_FRAME) | (1u << BL_ROOM_PEDESTAL), NULL, NULL, NULL);
+    water_draw_bowl(&state.water, &state.lit, state.main.eye);
     lightmap_draw_room_surfaces(&state.room, use_lightmap_program(LIGHTMAP_BASE),
                                 (lit_walls ? 0 : walls) | (lit_ceiling ? 0 : ceiling));
     if (lit_walls)
         lightmap_draw_room_surfaces(&state.room, use_lightmap_program(LIGHTMAP_SINGLE), walls);
     if (lit_ceiling)
         lobes_draw(&state.lobes, (float *)state.main.view_projection, LOBES_FLOAT, state.time, 1.0f, LOBES_CEILING);
-    bl_lit_begin(&state.lit, (float *)state.main.view_projection, state.lamp);
-    draw_room_parts((1u << BL_ROOM_FRAME) | (1u << BL_ROOM_PEDESTAL), NULL, NULL, NULL);
-    water_draw_bowl(&state.water, &state.lit, state.main.eye);
 }
 
 static void draw_logo(int pass)

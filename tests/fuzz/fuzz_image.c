@@ -73,6 +73,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         for (size_t i = 0; i < (size_t)ref.width * ref.height * 4; i++)
             frame.pixels[i] = (float)(i % 7) * 0.25f - 0.25f;
         bl_metrics m;
+        if (!bl_image_compare(&frame, &ref, &m, err, sizeof err))
+            fprintf(stderr, "fuzz_image: %s\n", err);
         check(bl_image_compare(&frame, &ref, &m, err, sizeof err), "comparing two images of one size failed");
         check_metrics(&m);
         check(bl_image_compare(&ref, &ref, &m, err, sizeof err), "comparing an image with itself failed");
