@@ -188,8 +188,15 @@ void water_draw_surface(const water *w, const water_channel *main, water_fresnel
 {
     /* The reflection lies under the water plane, where it would hide the bowl's refraction and
      * lose to the floor around the bowl; the rest of the scene, drawn last, covers it outside the
-     * water because this clear lets every nearer surface win. */
-    glClear(GL_DEPTH_BUFFER_BIT);
+     * water because this clear lets every nearer surface win. Only where pass 1 drew (its scissor):
+     * elsewhere the depth buffer is as the frame's clear left it, pass 1 being the frame's first. */
+    int rect[4];
+    if (water_screen_rect(w, main, rect)) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(rect[0], rect[1], rect[2], rect[3]);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+    }
     set_viewport(main);
     glDepthMask(GL_FALSE); /* the refraction lies under the surface and must pass the depth test */
     glEnable(GL_BLEND);
