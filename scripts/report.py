@@ -14,15 +14,16 @@ lines = ["# bumplogo suite report", "",
          "frame, over RGB clamped to [0, 1]. Timings on a shared 2-core machine move by 10-20 % between runs: "
          "compare methods within one sample's table.", "", "![speed against error](report/speed_error.svg)", ""]
 for r in runs:
-    lines += [f"## {r['sample']}", "", "| method | median ms | p95 ms | fill bound ms | PSNR dB | RMSE | max abs |",
-              "|---|---|---|---|---|---|---|"]
+    lines += [f"## {r['sample']}", "", "| method | median ms | p95 ms | full-screen passes | fill bound ms | geometry bound ms | "
+              "PSNR dB | RMSE | max abs |", "|---|---|---|---|---|---|---|---|---|"]
     for m in r["methods"]:
         name = m["method"] + (f" {m['sweep']['name']} {m['sweep']['label']}" if "sweep" in m else "")
         e = m["error"] or {}
         psnr = e.get("psnr")
         psnr_text = "inf" if psnr is None and e else "—" if not e else f"{psnr:.1f}"
         ref = any(x.get("reference") for x in [m]) or (e and e.get("rmse") == 0)
-        lines.append(f"| {name} | {m['frame_ms']['median']:.2f} | {m['frame_ms']['p95']:.2f} | {m.get('fill_bound_ms', 0):.2f} | "
+        lines.append(f"| {name} | {m['frame_ms']['median']:.2f} | {m['frame_ms']['p95']:.2f} | {m.get('fullscreen_passes', 0):.2f} | "
+                     f"{m.get('fill_bound_ms', 0):.2f} | {m.get('geometry_bound_ms', 0):.2f} | "
                      f"{psnr_text} | {e.get('rmse', 0):.5f} | {e.get('max_abs', 0):.4f} |")
     lines.append("")
     if r["sample"] == "07_dvr":
@@ -33,9 +34,34 @@ for r in runs:
     if r["sample"] == "02_fresnel_water":
         lines += ["![Fresnel, Schlick and the per-vertex error](report/fresnel.svg)", ""]
     if r["sample"] == "99_full_scene":
-        m = r["methods"][0]
-        lines += [f"The full scene's frame: {m['frame_ms']['median']:.1f} ms against a fill-rate bound of "
-                  f"{m['fill_bound_ms']:.1f} ms ({m['frame_ms']['median'] / m['fill_bound_ms']:.2f}x).", ""]
+        m, c = r["methods"][0], r.get("calibration", {})
+        lines += [f"The full scene's frame, pass by pass (`{m['method']}`): {m['frame_ms']['median']:.1f} ms, "
+                  f"{m.get('fullscreen_passes', 0):.2f} full-screen passes of {r.get('fullscreen_pass_ms', 0):.2f} ms (goal 4.0), "
+                  f"{m['frame_ms']['median'] / m['fill_bound_ms']:.2f}x its fill bound of {m['fill_bound_ms']:.1f} ms "
+                  f"(goal 1.3); its geometry bound {m.get('geometry_bound_ms', 0):.1f} ms "
+                  f"({c.get('ns_per_vertex', 0):.1f} ns a vertex, {c.get('ns_per_triangle', 0):.1f} ns a triangle). "
+                  f"Its samples through the room's lit program ({c.get('ns_per_lit_sample', 0):.2f} ns a sample against "
+                  f"{c.get('ns_per_sample', 0):.2f} for a textured pass) take {m.get('lit_bound_ms', 0):.1f} ms, already "
+                  f"{m.get('lit_bound_ms', 0) / m['fill_bound_ms']:.2f}x the fill bound: on llvmpipe the 1.3x goal is out of "
+                  f"reach for shading like the room's, whatever else is cut (99's README).", "",
+                  "| pass | wall ms | = fill | + geometry | + the rest | samples | vertices | triangles | before: wall ms | samples |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+        # report/before/: the same bench before this round's work (kept on purpose, not rewritten here).
+        before_path = os.path.join(d, "before", "99_full_scene.json")
+        before = {p["name"]: p for p in json.load(open(before_path))["methods"][0]["passes"]} if os.path.exists(before_path) else {}
+        lines += [f"| {p['name']} | {p['wall_ms']:.2f} | {p.get('fill_ms', 0):.2f} | {p.get('geometry_ms', 0):.2f} | "
+                  f"{p['wall_ms'] - p.get('fill_ms', 0) - p.get('geometry_ms', 0):+.2f} | {p['samples']} | "
+                  f"{p.get('vertices', 0)} | {p.get('triangles', 0)} | "
+                  f"{before[p['name']]['wall_ms'] if p['name'] in before else float('nan'):.2f} | "
+                  f"{before[p['name']]['samples'] if p['name'] in before else '—'} |" for p in m["passes"]]
+        if before:
+            b = json.load(open(before_path))["methods"][0]
+            lines += ["", f"Before (`report/before/99_full_scene.json`, the bench of the suite before the scissors, the "
+                      f"culling and the nearest-first order, on this machine): {b['frame_ms']['median']:.1f} ms, "
+                      f"{b['frame_ms']['median'] / b['fill_bound_ms']:.2f}x its fill bound of {b['fill_bound_ms']:.1f} ms."]
+        lines += ["", "(Wall times come from frames with a glFinish after every pass; llvmpipe runs vertex work on "
+                  "the calling thread while its rasteriser threads fill, so fill and geometry overlap and the rest can "
+                  "be negative.)", ""]
     if r.get("error_budget"):  # the bench's own: each row one module swapped for its reference
         b = r["error_budget"]
         lines += [f"The error budget (each row the full scene with one module swapped for its reference; errors "
