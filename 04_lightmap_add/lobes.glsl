@@ -39,7 +39,7 @@ void main()
     vec3 lobe = texture(u_lobes, vec3(v_lobe, v_layer)).r * u_lobe_colour;
     vec3 c;
     if (u_mode == 0)
-        c = min(vec3(1.0), v_light + lobe);        // GL_ADD: clamped
+        c = v_light + lobe; // GL_ADD: the 8-bit target clamps it to 1 before the multiply blend, as GL_ADD's stage did
     else if (u_mode == 1)
         c = min(vec3(1.0), lobe);
     else if (u_mode == 2)

@@ -93,6 +93,22 @@ static bool parse_size(const char *s, int *w, int *h)
     return true;
 }
 
+/* "X,Y": two integers of at most 9 digits. */
+static bool parse_pixel(const char *s, int out[2])
+{
+    const char *comma = strchr(s, ',');
+    char first[16];
+    if (!comma || comma == s || (size_t)(comma - s) >= sizeof first)
+        return false;
+    memcpy(first, s, (size_t)(comma - s));
+    first[comma - s] = '\0';
+    long a, b;
+    if (!parse_long(first, &a) || !parse_long(comma + 1, &b) || a < 0 || b < 0 || a > BL_SIZE_MAX || b > BL_SIZE_MAX)
+        return false;
+    out[0] = (int)a, out[1] = (int)b;
+    return true;
+}
+
 static bool parse_vec3(const char *s, float out[3])
 {
     char buf[128];
@@ -148,7 +164,7 @@ static const struct { const char *name; bool value; } common_options[] = {
     {"--bench-warmup", true}, {"--bench-json", true}, {"--bench-csv", true},
     {"--compare", true}, {"--hud", false}, {"--verbose", false}, {"-v", false},
     {"--list-methods", false}, {"--list-passes", false}, {"--help", false}, {"-h", false},
-    {"--version", false}, {"--flybox", true}, {"--flybox-rate", true}, {"--deadzone", true}, {"--gamepad", false},
+    {"--version", false}, {"--pixel", true}, {"--flybox", true}, {"--flybox-rate", true}, {"--deadzone", true}, {"--gamepad", false},
 };
 enum { COMMON_COUNT = sizeof common_options / sizeof common_options[0] };
 
@@ -333,6 +349,10 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
             if (!parse_vec3(value, dst))
                 return fail(err, errlen, "%s: expected X,Y,Z with each in [-%g, %g], got '%s'", name, BL_COORD_LIMIT, BL_COORD_LIMIT, value);
             *(light ? &cli->has_light : !strcmp(name, "--eye") ? &cli->has_eye : &cli->has_look) = true;
+        } else if (!strcmp(name, "--pixel")) {
+            if (!parse_pixel(value, cli->pixel))
+                return fail(err, errlen, "--pixel: expected X,Y, whole pixels from the top left, got '%s'", value);
+            cli->has_pixel = true;
         } else if (!strcmp(name, "--method")) {
             method_name = value;
         } else if (!strcmp(name, "--pass")) {
@@ -427,8 +447,11 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
         return fail(err, errlen, "--eye and --look must differ (the view direction would be undefined)");
     if (bench_detail && !cli->bench)
         return fail(err, errlen, "--bench-frames, --bench-seconds, --bench-warmup, --bench-json and --bench-csv need --bench");
-    if (cli->bench && (cli->out || cli->step_dir || cli->compare))
-        return fail(err, errlen, "--bench cannot be combined with --out, --step or --compare");
+    if (cli->bench && (cli->out || cli->step_dir || cli->compare || cli->has_pixel))
+        return fail(err, errlen, "--bench cannot be combined with --out, --step, --pixel or --compare");
+    if (cli->has_pixel && (cli->pixel[0] >= cli->width || cli->pixel[1] >= cli->height))
+        return fail(err, errlen, "--pixel: %d,%d is outside the %dx%d frame (x in 0..%d, y in 0..%d from the top left)",
+                    cli->pixel[0], cli->pixel[1], cli->width, cli->height, cli->width - 1, cli->height - 1);
     if (cli->bench && cli->frames)
         return fail(err, errlen, "--bench times its own frames: --bench-frames N (or --bench-seconds S), not --frames");
     if (bench_frames_given && bench_seconds_given)
@@ -451,6 +474,8 @@ void bl_cli_print_help(const bl_sample *s, const char *program)
            "  --pass N|NAME            stop after that pass (--list-passes; keys 1-9 in a window)\n"
            "  --out FILE               write the last frame (png 8-bit, exr float, ...)\n"
            "  --step DIR               write every pass of the last frame: term, total, mask, steps.json\n"
+           "  --pixel X,Y              print what every pass of the last frame did to that pixel (from the\n"
+           "                           top left): term, blend with its numbers, total; with --step, pixel.json\n"
            "  --bench                  benchmark: a warm-up (--bench-warmup S, default 1), then timed frames:\n"
            "                           --bench-frames N of them, or for --bench-seconds S (default 5), not both;\n"
            "                           --bench-json FILE, --bench-csv FILE\n"

@@ -27,6 +27,8 @@ typedef struct bl_cli {
     const char *stop_pass_name; /* --pass NAME with --method all: resolved per method by the bench */
     int stop_pass_number;  /* --pass N (1-based), 0 if a name or none */
     const char *out, *step_dir, *compare, *bench_json, *bench_csv;
+    bool has_pixel;        /* --pixel X,Y: the last frame's history at that output pixel */
+    int pixel[2];          /* x, y from the top left */
     int bench_frames;      /* 0: by time */
     double bench_seconds, bench_warmup;
     bool list_methods, list_passes, help, version;

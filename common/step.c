@@ -21,6 +21,9 @@ typedef struct step_record {
     bl_blend_state blend;
     int blend_states;
     bl_image term_img, total_img;
+    bool touched;            /* at --pixel: the pass wrote a fragment there */
+    float before[4], at[4];  /* at --pixel: the total before the pass, and the term */
+    float raw[4];            /* at --pixel: the term as the shader wrote it, before an 8-bit target clamps it */
 } step_record;
 
 /* dir/name into out; false if it does not fit. */
@@ -31,10 +34,12 @@ static bool join_path(char *out, size_t size, const char *dir, const char *name)
 }
 
 /* dir/name written, and taken back if the run fails later (the step's files come whole, with their
- * steps.json, or not at all). */
+ * steps.json, or not at all). No directory (--pixel alone): nothing written. */
 static bool write_step_file(const char *dir, const char *name, const bl_image *img, const bl_text *text, char *err,
                             size_t errlen)
 {
+    if (!dir)
+        return true;
     char path[4200];
     if (!join_path(path, sizeof path, dir, name)) {
         snprintf(err, errlen, "directory name too long");
@@ -43,6 +48,130 @@ static bool write_step_file(const char *dir, const char *name, const bl_image *i
     bool ok = img ? bl_image_write(path, img, err, errlen) : bl_write_file(path, text->data, text->length, err, errlen);
     if (ok)
         bl_cleanup_add(path, false);
+    return ok;
+}
+
+/* ---- --pixel: one pixel's history, from the same capture ---- */
+
+/* A blend factor's value for channel c (3: alpha), as GL defines it. */
+static float blend_factor(GLenum f, int c, const float src[4], const float dst[4], const float k[4])
+{
+    switch (f) {
+    case GL_ZERO: return 0;
+    case GL_ONE: return 1;
+    case GL_SRC_COLOR: return src[c];
+    case GL_ONE_MINUS_SRC_COLOR: return 1 - src[c];
+    case GL_DST_COLOR: return dst[c];
+    case GL_ONE_MINUS_DST_COLOR: return 1 - dst[c];
+    case GL_SRC_ALPHA: return src[3];
+    case GL_ONE_MINUS_SRC_ALPHA: return 1 - src[3];
+    case GL_DST_ALPHA: return dst[3];
+    case GL_ONE_MINUS_DST_ALPHA: return 1 - dst[3];
+    case GL_CONSTANT_COLOR: return k[c];
+    case GL_ONE_MINUS_CONSTANT_COLOR: return 1 - k[c];
+    case GL_CONSTANT_ALPHA: return k[3];
+    case GL_ONE_MINUS_CONSTANT_ALPHA: return 1 - k[3];
+    case GL_SRC_ALPHA_SATURATE: return c < 3 ? fminf(src[3], 1 - dst[3]) : 1;
+    default: return NAN;
+    }
+}
+
+/* What the blend makes of term over before, channel by channel, unclamped; its arithmetic written
+ * out into text ("0.412 x dst_color(0.530) + 0.530 x zero = 0.218", reverse_subtract as dst - src).
+ * An 8-bit target's inputs are in [0, 1] already (read back from it); its constant is clamped. */
+static void blend_history(const bl_blend_state *b, const float term[4], const float before[4], bool fixed_point,
+                          float out[4], char *text, size_t size)
+{
+    float k[4];
+    for (int c = 0; c < 4; c++)
+        k[c] = fixed_point ? fminf(fmaxf(b->constant[c], 0), 1) : b->constant[c];
+    size_t used = 0;
+    for (int c = 0; c < 4; c++) {
+        GLenum eq = c < 3 ? b->equation : b->equation_alpha, sf = c < 3 ? b->src : b->src_alpha,
+               df = c < 3 ? b->dst : b->dst_alpha;
+        float s = blend_factor(sf, c, term, before, k), d = blend_factor(df, c, term, before, k);
+        char sname[48], dname[48];
+        snprintf(sname, sizeof sname, sf == GL_ZERO || sf == GL_ONE ? "%s" : "%s(%.3f)", bl_gl_enum_name(sf), s);
+        snprintf(dname, sizeof dname, df == GL_ZERO || df == GL_ONE ? "%s" : "%s(%.3f)", bl_gl_enum_name(df), d);
+        const char *channel = "RGBA" + c;
+        int n;
+        if (eq == GL_FUNC_SUBTRACT) {
+            out[c] = term[c] * s - before[c] * d;
+            n = snprintf(text + used, size - used, "%s%.1s %.3f x %s - %.3f x %s = %.3f", c ? ", " : "", channel,
+                         term[c], sname, before[c], dname, out[c]);
+        } else if (eq == GL_FUNC_REVERSE_SUBTRACT) {
+            out[c] = before[c] * d - term[c] * s;
+            n = snprintf(text + used, size - used, "%s%.1s %.3f x %s - %.3f x %s = %.3f", c ? ", " : "", channel,
+                         before[c], dname, term[c], sname, out[c]);
+        } else if (eq == GL_MIN || eq == GL_MAX) {
+            out[c] = eq == GL_MIN ? fminf(term[c], before[c]) : fmaxf(term[c], before[c]);
+            n = snprintf(text + used, size - used, "%s%.1s %s(%.3f, %.3f) = %.3f", c ? ", " : "", channel,
+                         bl_gl_enum_name(eq), term[c], before[c], out[c]);
+        } else {
+            out[c] = term[c] * s + before[c] * d;
+            n = snprintf(text + used, size - used, "%s%.1s %.3f x %s + %.3f x %s = %.3f", c ? ", " : "", channel,
+                         term[c], sname, before[c], dname, out[c]);
+        }
+        used += n > 0 && (size_t)n < size - used ? (size_t)n : 0;
+    }
+}
+
+/* The history at --pixel, printed and (with a step directory) into pixel.json: for each pass the
+ * term, the blend with its numbers, the total before and after, and whether the framebuffer clamped. */
+static bool write_pixel_history(const bl_app *app, const char *dir, const step_record *rec, int n, bool fixed_point,
+                                char *err, size_t errlen)
+{
+    const bl_sample *s = app->sample;
+    int passes[BL_MAX_PASSES];
+    bl_method_passes(s, app->frame.method, passes);
+    const int *px = app->cli.pixel;
+    bl_text j = {0};
+    bl_text_printf(&j, "{\"pixel\": [%d, %d], \"format\": \"%s\", \"passes\": [", px[0], px[1], fixed_point ? "rgba8" : "float");
+    printf("%s: pixel %d,%d (from the top left) of %s, %s\n", s->name, px[0], px[1], s->methods[app->frame.method].name,
+           fixed_point ? "8-bit target: every value in [0, 1]" : "float target: values unclamped");
+    for (int i = 0; i < n; i++) {
+        const step_record *r = &rec[i];
+        const float *after = bl_image_at(&r->total_img, px[0], px[1]);
+        float computed[4] = {after[0], after[1], after[2], after[3]};
+        char blend[640] = "";
+        bool clamped = false;
+        if (r->touched && r->blend.enabled)
+            blend_history(&r->blend, r->at, r->before, fixed_point, computed, blend, sizeof blend);
+        for (int c = 0; r->touched && fixed_point && c < 4; c++) /* the fragment, or the blend's result */
+            clamped = clamped || r->raw[c] < -1e-6f || r->raw[c] > 1 + 1e-6f ||
+                      (r->blend.enabled && (computed[c] < -1e-6f || computed[c] > 1 + 1e-6f));
+        char raw[96] = "";
+        bool raw_outside = false;
+        for (int c = 0; c < 4; c++)
+            raw_outside = raw_outside || r->raw[c] < -1e-6f || r->raw[c] > 1 + 1e-6f;
+        if (fixed_point && r->touched && raw_outside)
+            snprintf(raw, sizeof raw, " (the shader's %.3f %.3f %.3f %.3f, clamped)", r->raw[0], r->raw[1], r->raw[2], r->raw[3]);
+        const char *name = s->passes[passes[i]].name;
+        if (!r->touched)
+            printf("  %2d %-18s left the pixel alone   total %.3f %.3f %.3f %.3f\n", i + 1, name, after[0], after[1],
+                   after[2], after[3]);
+        else
+            printf("  %2d %-18s term %.3f %.3f %.3f %.3f%s   %s%s%s   before %.3f %.3f %.3f %.3f -> after %.3f %.3f %.3f %.3f%s%s\n",
+                   i + 1, name, r->at[0], r->at[1], r->at[2], r->at[3], raw, r->blend.enabled ? bl_gl_enum_name(r->blend.equation) : "replace",
+                   r->blend.enabled ? ": " : "", blend, r->before[0], r->before[1], r->before[2], r->before[3], after[0],
+                   after[1], after[2], after[3], clamped ? "   CLAMPED" : "",
+                   r->blend_states > 1 ? "   (the pass draws with more than one blend state: the first shown)" : "");
+        bl_text_printf(&j, "%s\n  {\"name\": \"%s\", \"touched\": %s, \"term\": [%.6f, %.6f, %.6f, %.6f], "
+                           "\"before\": [%.6f, %.6f, %.6f, %.6f], \"after\": [%.6f, %.6f, %.6f, %.6f], "
+                           "\"computed\": [%.6f, %.6f, %.6f, %.6f], \"term_unclamped\": [%.6f, %.6f, %.6f, %.6f], "
+                           "\"clamped\": %s, \"blend_states\": %d}",
+                       i ? "," : "", name, r->touched ? "true" : "false", r->at[0], r->at[1], r->at[2], r->at[3],
+                       r->before[0], r->before[1], r->before[2], r->before[3], after[0], after[1], after[2], after[3],
+                       computed[0], computed[1], computed[2], computed[3], r->raw[0], r->raw[1], r->raw[2], r->raw[3],
+                       clamped ? "true" : "false", r->blend_states);
+    }
+    bl_text_printf(&j, "\n ]}\n");
+    bool ok = j.data != NULL;
+    if (ok && dir)
+        ok = write_step_file(dir, "pixel.json", NULL, &j, err, errlen);
+    else if (!ok)
+        snprintf(err, errlen, "out of memory");
+    bl_text_free(&j);
     return ok;
 }
 
@@ -189,6 +318,16 @@ int bl_step_write(bl_app *app, const char *dir)
 
     app->frame.target_fbo = frame->fbo;
     bl_app_clear(app, frame->fbo);
+    const bool pixel = app->cli.has_pixel, fixed_point = !bl_target_is_float(frame);
+    const int px = app->cli.pixel[0], py = app->cli.pixel[1];
+    bl_image cleared = {0};
+    /* The term once more into a float target, where nothing clamps it: what the shader wrote. */
+    bl_target raw_term = {0};
+    if (pixel && (!bl_target_read(frame, &cleared) ||
+                  !bl_target_create(&raw_term, frame->width, frame->height, GL_RGBA32F, err, sizeof err))) {
+        fprintf(stderr, "%s: --pixel: %s\n", s->name, cleared.pixels ? err : "cannot read the frame back");
+        status = 1;
+    }
     for (int i = 0; i < n && !status; i++) {
         const char *name = s->passes[passes[i]].name;
         snprintf(rec[i].total, sizeof rec[i].total, "%02d_%s_total.%s", i + 1, name, ext);
@@ -217,7 +356,16 @@ int bl_step_write(bl_app *app, const char *dir)
                 bool written = a[0] == b[0] || a[1] == b[1] || a[2] == b[2] || a[3] == b[3];
                 mask.pixels[p] = written ? 1.0f : 0.0f;
             }
-            ok = write_step_file(dir, rec[i].total, &rec[i].total_img, NULL, err, sizeof err) &&
+            bl_image raw = {0};
+            if (pixel && (ok = draw_term(app, passes[i], &saved, &raw_term, 0.0f, &raw))) {
+                const bl_image *before = i ? &rec[i - 1].total_img : &cleared;
+                memcpy(rec[i].before, bl_image_at(before, px, py), sizeof rec[i].before);
+                memcpy(rec[i].at, bl_image_at(&rec[i].term_img, px, py), sizeof rec[i].at);
+                memcpy(rec[i].raw, bl_image_at(&raw, px, py), sizeof rec[i].raw);
+                rec[i].touched = *bl_image_at(&mask, px, py) > 0;
+            }
+            bl_image_free(&raw);
+            ok = ok && write_step_file(dir, rec[i].total, &rec[i].total_img, NULL, err, sizeof err) &&
                  write_step_file(dir, rec[i].term, &rec[i].term_img, NULL, err, sizeof err) &&
                  write_step_file(dir, rec[i].mask, &mask, NULL, err, sizeof err);
         } else {
@@ -249,7 +397,8 @@ int bl_step_write(bl_app *app, const char *dir)
         }
         bl_text_printf(&j, " ]}\n");
         if (!j.data || !write_step_file(dir, "steps.json", NULL, &j, err, sizeof err) ||
-            !write_contact_sheet(app, dir, rec, n, err, sizeof err)) {
+            (dir && !write_contact_sheet(app, dir, rec, n, err, sizeof err)) ||
+            (pixel && !write_pixel_history(app, dir, rec, n, fixed_point, err, sizeof err))) {
             fprintf(stderr, "%s: --step: %s\n", s->name, err);
             status = 1;
         }
@@ -259,9 +408,11 @@ int bl_step_write(bl_app *app, const char *dir)
         bl_image_free(&rec[i].term_img);
         bl_image_free(&rec[i].total_img);
     }
+    bl_image_free(&cleared);
+    bl_target_destroy(&raw_term);
     bl_target_destroy(&saved);
     bl_target_destroy(&term);
-    if (!status)
+    if (!status && dir)
         printf("%s/steps.json\n", dir);
     return status;
 }

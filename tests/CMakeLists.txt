@@ -192,6 +192,21 @@ endforeach()
 
 # Outputs and inputs under faults: a full disk for every writer, links, signals, a failed run's step
 # directory, standard output, streamed animations, byte-identical files, hostile images read.
+# --pixel X,Y: each pass's arithmetic at five pixels of every sample recomputed independently (and
+# the clamps of 05's large bump scale and 04's saturated lobes shown).
+function(bl_pixel_test name sample)
+  add_test(NAME pixel.${name} COMMAND Python3::Interpreter ${TOOLS}/pixel_test.py $<TARGET_FILE:${sample}>
+           ${TEST_OUT}/pixel-${name} ${ARGN})
+endfunction()
+foreach(sample 01_reflection 02_fresnel_water 03_lightmap 06_texture3d 08_flybox)
+  bl_pixel_test(${sample} ${sample} -- --size 128x72)
+endforeach()
+bl_pixel_test(04_lightmap_add.saturated 04_lightmap_add --clamp lobes -- --size 128x72 --time 1 --lobe-gain 4)
+bl_pixel_test(05_bumpmap.clamped 05_bumpmap --clamp bump_shifted -- --size 128x72 --time 1 --bump-scale 1.5)
+bl_pixel_test(07_dvr 07_dvr -- --size 128x72 --dvr 0.5)
+bl_pixel_test(99_full_scene 99_full_scene -- --size 128x72 --time 10)
+bl_pixel_test(99_full_scene.reference 99_full_scene -- --size 128x72 --time 10 --method reference)
+
 # The plots (scripts/plot.py, matplotlib) from the committed bench JSON.
 add_test(NAME plots.scripts COMMAND Python3::Interpreter ${TOOLS}/plot_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.file_faults COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/file_faults.py

@@ -94,6 +94,15 @@ def main():
         (2, ["--time", "infinity"]),
         (2, ["--bench", "--bench-frames", "3", "--bench-seconds", "1"]),
         (2, ["--bench", "--frames", "3"]),
+        # --pixel: whole pixels inside the frame, from the top left.
+        (2, ["--size", "64x32", "--pixel", "64,0"]),
+        (2, ["--size", "64x32", "--pixel", "0,32"]),
+        (2, ["--pixel", "-1,5"]),
+        (2, ["--pixel", "1.5,2"]),
+        (2, ["--pixel", "3"]),
+        (2, ["--pixel", "3,4,5"]),
+        (2, ["--pixel", ""]),
+        (2, ["--bench", "--pixel", "1,1"]),
         *extra,
     ]
     failures = 0

@@ -1,0 +1,139 @@
+#!/usr/bin/python3
+"""--pixel X,Y checked against arithmetic of its own: for several pixels of one sample's frame,
+pixel.json's every touched pass is recomputed here from its term, the total before it and the pass's
+blend state in steps.json (GL's blend equations and factors, written again in Python), and must give
+the total after it within the target's rounding; an untouched pass leaves the total as it was; the
+first pass starts from the clear colour; the printed history has a line per pass. With --clamp PASS,
+a pixel where PASS's unclamped blend leaves [0, 1] (found from the step images, not from --pixel)
+must say so: "clamped" in pixel.json, CLAMPED on its line; so must one where PASS's term saturates
+at 1 (an 8-bit target clamping what the shader wrote, as 04's GL_ADD sum).
+
+  pixel_test.py EXE DIR [--clamp PASS] -- sample arguments (--size WxH first)..."""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+from PIL import Image
+
+argv = sys.argv[1:]
+cut = argv.index("--")
+exe, out_dir, opts, args = argv[0], argv[1], argv[2:cut], argv[cut + 1:]
+clamp_pass = opts[opts.index("--clamp") + 1] if "--clamp" in opts else None
+width, height = map(int, args[args.index("--size") + 1].split("x"))
+failed = 0
+
+
+def report(ok, text):
+    global failed
+    failed += not ok
+    print(f"{'ok' if ok else 'FAIL'}: {text}")
+
+
+def factor(name, c, src, dst, k):
+    a = 3
+    return {"zero": 0, "one": 1, "src_color": src[c], "one_minus_src_color": 1 - src[c], "dst_color": dst[c],
+            "one_minus_dst_color": 1 - dst[c], "src_alpha": src[a], "one_minus_src_alpha": 1 - src[a],
+            "dst_alpha": dst[a], "one_minus_dst_alpha": 1 - dst[a], "constant_color": k[c],
+            "one_minus_constant_color": 1 - k[c], "constant_alpha": k[a], "one_minus_constant_alpha": 1 - k[a],
+            "src_alpha_saturate": min(src[a], 1 - dst[a]) if c < 3 else 1}[name]
+
+
+def blend(b, term, before, fixed):
+    k = [min(max(v, 0), 1) for v in b["constant"]] if fixed else b["constant"]
+    out = []
+    for c in range(4):
+        eq, sf, df = (b["equation"], b["src"], b["dst"]) if c < 3 else (b["equation_alpha"], b["src_alpha"], b["dst_alpha"])
+        s, d = term[c] * factor(sf, c, term, before, k), before[c] * factor(df, c, term, before, k)
+        out.append({"add": s + d, "subtract": s - d, "reverse_subtract": d - s, "min": min(term[c], before[c]),
+                    "max": max(term[c], before[c])}[eq])
+    return out
+
+
+def run(pixel, step_dir):
+    shutil.rmtree(step_dir, ignore_errors=True)
+    r = subprocess.run([exe, "--headless", *args, "--pixel", f"{pixel[0]},{pixel[1]}", "--step", step_dir],
+                       capture_output=True, text=True, timeout=120)
+    return r
+
+
+def check_pixel(pixel):
+    step_dir = os.path.join(out_dir, f"pixel-{pixel[0]}-{pixel[1]}")
+    r = run(pixel, step_dir)
+    if r.returncode != 0:
+        report(False, f"--pixel {pixel}: exit {r.returncode} {r.stderr.strip()}")
+        return None
+    steps = json.load(open(os.path.join(step_dir, "steps.json")))
+    hist = json.load(open(os.path.join(step_dir, "pixel.json")))
+    fixed = steps["format"] == "rgba8"
+    tolerance = 1.5 / 255 if fixed else 2e-3  # the 8-bit target's rounding; half floats' in a float one
+    lines = [l for l in r.stdout.splitlines() if l.startswith("  ")]
+    report(hist["pixel"] == list(pixel) and len(hist["passes"]) == len(steps["passes"]) == len(lines),
+           f"pixel {pixel}: {len(hist['passes'])} passes in pixel.json, {len(lines)} lines printed")
+    previous = [min(max(v, 0), 1) for v in steps["clear"]] if fixed else steps["clear"]
+    bad = []
+    for p, s in zip(hist["passes"], steps["passes"]):
+        close = all(abs(a - b) <= tolerance for a, b in zip(p["before"], previous))
+        if not close:
+            bad.append(f"{p['name']}: before {p['before']} is not the total after the pass before, {previous}")
+        if not p["touched"]:
+            if any(abs(a - b) > 1e-6 for a, b in zip(p["after"], p["before"])):
+                bad.append(f"{p['name']}: untouched, yet the total moved")
+        elif s["blend"].get("mixed"):
+            pass  # more than one blend state: the arithmetic of one cannot be checked
+        else:
+            want = blend(s["blend"], p["term"], p["before"], fixed) if s["blend"]["enabled"] else p["term"]
+            shown = [min(max(v, 0), 1) for v in want] if fixed else want
+            if any(abs(a - b) > tolerance for a, b in zip(shown, p["after"])):
+                bad.append(f"{p['name']}: {s['blend']['equation'] if s['blend']['enabled'] else 'replace'} of "
+                           f"{p['term']} over {p['before']} gives {shown}, the total is {p['after']}")
+            outside = lambda values: any(v < -1e-6 or v > 1 + 1e-6 for v in values)
+            clamps = fixed and (outside(p["term_unclamped"]) or (s["blend"]["enabled"] and outside(want)))
+            if clamps != p["clamped"]:
+                bad.append(f"{p['name']}: clamped {p['clamped']}, the arithmetic says {clamps}")
+        previous = p["after"]
+    touched = sum(p["touched"] for p in hist["passes"])
+    report(not bad, f"pixel {pixel}: {touched} passes touched it, each one's arithmetic gives its total"
+           + ("" if not bad else ": " + "; ".join(bad)))
+    return hist, r.stdout
+
+
+# Pixels over the frame: its centre and the middles of its quarters.
+pixels = [(width // 2, height // 2), (width // 4, height // 4), (3 * width // 4, height // 4),
+          (width // 4, 3 * height // 4), (3 * width // 4, 3 * height // 4)]
+for px in pixels:
+    check_pixel(px)
+
+if clamp_pass:
+    # Where does clamp_pass's blend leave [0, 1]? From the step images, with this file's own arithmetic.
+    step_dir = os.path.join(out_dir, "clamp-scan")
+    r = run(pixels[0], step_dir)
+    steps = json.load(open(os.path.join(step_dir, "steps.json")))
+    names = [p["name"] for p in steps["passes"]]
+    k = names.index(clamp_pass)
+    term = Image.open(os.path.join(step_dir, steps["passes"][k]["term"])).convert("RGBA").load()
+    before = Image.open(os.path.join(step_dir, steps["passes"][k - 1]["total"])).convert("RGBA").load()
+    mask = Image.open(os.path.join(step_dir, steps["passes"][k]["mask"])).convert("L").load()
+    found = None
+    for y in range(0, height, 2):
+        for x in range(0, width, 2):
+            if mask[x, y]:
+                t, b = [v / 255 for v in term[x, y]], [v / 255 for v in before[x, y]]
+                if any(v > 1 + 2 / 255 or v < -2 / 255 for v in blend(steps["passes"][k]["blend"], t, b, True)[:3]) or \
+                        max(term[x, y][:3]) == 255:
+                    found = (x, y)
+                    break
+        if found:
+            break
+    report(found is not None, f"{clamp_pass} leaves [0, 1] somewhere in the frame ({found})")
+    if found:
+        result = check_pixel(found)
+        if result:
+            hist, text = result
+            p = next(p for p in hist["passes"] if p["name"] == clamp_pass)
+            line = next(l for l in text.splitlines() if f" {clamp_pass} " in l)
+            report(p["clamped"] and "CLAMPED" in line, f"pixel {found}: {clamp_pass} shows the clamp: {line.strip()[:160]}")
+
+print(f"{'FAILED' if failed else 'passed'}: {failed} failed")
+sys.exit(1 if failed else 0)
