@@ -185,6 +185,17 @@ static void draw_hud(bl_app *app, GLuint fbo, int width, int height, double fram
     bl_app_reset_state(fbo, width, height);
     bl_hud_draw(width, height, 9, 9, 2, (float[]){0, 0, 0, 0.8f}, text);
     bl_hud_draw(width, height, 8, 8, 2, (float[]){1, 1, 0.6f, 1}, text);
+    if (app->picked && app->pick_text.data) { /* the Ctrl+click's pixel: marked, its history below the HUD */
+        float mx = (float)app->pick_at[0], my = (float)app->pick_at[1];
+        bl_hud_draw(width, height, mx - 5, my - 7, 2, (float[]){0, 0, 0, 1}, "+");
+        bl_hud_draw(width, height, mx - 6, my - 8, 2, (float[]){1, 0.3f, 0.3f, 1}, "+");
+        char head[96];
+        snprintf(head, sizeof head, "pixel history (Ctrl+click another, Esc clears):\n");
+        bl_hud_draw(width, height, 9, (float)height * 0.55f + 1, 1, (float[]){0, 0, 0, 0.8f}, head);
+        bl_hud_draw(width, height, 8, (float)height * 0.55f, 1, (float[]){0.6f, 1, 1, 1}, head);
+        bl_hud_draw(width, height, 9, (float)height * 0.55f + 13, 1, (float[]){0, 0, 0, 0.8f}, app->pick_text.data);
+        bl_hud_draw(width, height, 8, (float)height * 0.55f + 12, 1, (float[]){0.6f, 1, 1, 1}, app->pick_text.data);
+    }
 }
 
 static int write_output(bl_app *app, const char *path)
@@ -280,6 +291,10 @@ static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud
     for (int i = 0; i < in->key_count; i++) {
         int k = in->keys[i];
         int passes[BL_MAX_PASSES], n = bl_method_passes(s, app->frame.method, passes);
+        if (k == BL_KEY_ESCAPE && app->picked) {
+            app->picked = false; /* Esc first clears the marked pixel */
+            continue;
+        }
         if (k == BL_KEY_ESCAPE)
             return false;
         if ((k >= '0' && k <= '9') || k == '[' || k == ']')
@@ -386,6 +401,12 @@ static int run_frames(bl_app *app)
         app->sample->update(&app->frame);
         if (!bl_app_render(app, NULL))
             return 1;
+        if (window && in.pick && in.window_width > 0 && in.window_height > 0) { /* Ctrl+click: the pixel's history */
+            int x = (int)(in.pick_x * c->width / in.window_width), y = (int)(in.pick_y * c->height / in.window_height);
+            x = x < 0 ? 0 : x >= c->width ? c->width - 1 : x, y = y < 0 ? 0 : y >= c->height ? c->height - 1 : y;
+            app->picked = bl_step_pixel(app, x, y, &app->pick_text) == 0;
+            app->pick_at[0] = in.pick_x, app->pick_at[1] = in.pick_y;
+        }
         if (hud && !window) /* headless --hud: into the image itself */
             draw_hud(app, app->frame.target_fbo, c->width, c->height, frame_ms, paused);
         if (window) {
@@ -534,6 +555,7 @@ int bl_run(const bl_sample *s, int argc, char **argv)
     if (app.animation) /* a run that ended before writing it */
         bl_animation_end(app.animation, false, err, sizeof err);
     bl_image_free(&reference);
+    bl_text_free(&app.pick_text);
     bl_hud_cleanup();
     for (int i = 0; i < 3; i++)
         bl_target_destroy(&app.targets[i]);

@@ -9,6 +9,7 @@
 #include "cli.h"
 #include "target.h"
 #include "image.h"
+#include "files.h"
 #include "mesh.h"
 
 typedef struct bl_pass_timing {
@@ -26,6 +27,9 @@ typedef struct bl_app {
     int stop;             /* last pass to draw, as an index into the method's pass list; -1 all */
     int option;           /* the sample's option the window's + and - step (O picks it); -1 none */
     bl_animation *animation; /* --out x.gif: the frames so far, encoded */
+    bool picked;             /* a Ctrl+click's pixel is marked, its history in pick_text (Esc clears) */
+    double pick_at[2];       /* where, in window pixels */
+    bl_text pick_text;
 } bl_app;
 
 /* The pass to stop after (-1: all of the method's n) once key is pressed: '1'-'9' that pass, '0'
@@ -34,6 +38,9 @@ int bl_pass_key(int stop, int n, int key);
 
 /* --step DIR (step.c) and --bench (bench.c), called by the run loop; both return an exit status. */
 int bl_step_write(bl_app *app, const char *dir);
+/* The window's Ctrl+click: --pixel's history of output pixel x, y for the frame just drawn, printed
+ * and, a line per pass that touched it, into hud (replaced). */
+int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud);
 int bl_bench_run(bl_app *app);
 
 #endif

@@ -15,6 +15,8 @@ typedef struct bl_input {
     double mouse_x, mouse_y;     /* window pixels, origin top left */
     double drag_dx, drag_dy;     /* motion with the left button held, since the last poll */
     double scroll;
+    bool pick;                   /* a Ctrl+click since the last poll, at pick_x, pick_y (window pixels, top left) */
+    double pick_x, pick_y;
     bool close_requested;
     int window_width, window_height; /* framebuffer pixels; 0 when minimised */
 } bl_input;

@@ -25,6 +25,7 @@ static struct {
     int fault_count, frame;
     typed_keys typed[FAULTS_MAX];
     int typed_count;
+    int click_frame, click_x, click_y; /* BL_CLICK="N:X,Y": a Ctrl+click at window pixel X,Y before frame N */
     bool minimised;
     bl_input pending;
     bool dragging;
@@ -77,9 +78,13 @@ static void on_cursor(GLFWwindow *w, double x, double y)
 
 static void on_button(GLFWwindow *w, int button, int action, int mods)
 {
-    (void)w, (void)mods;
-    if (button == GLFW_MOUSE_BUTTON_LEFT)
+    (void)w;
+    if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS && (mods & GLFW_MOD_CONTROL)) {
+        g.pending.pick = true; /* Ctrl+click: a pixel's history, not a drag */
+        glfwGetCursorPos(g.window, &g.pending.pick_x, &g.pending.pick_y);
+    } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
         g.dragging = action == GLFW_PRESS;
+    }
 }
 
 static void on_scroll(GLFWwindow *w, double dx, double dy)
@@ -123,6 +128,10 @@ static bool parse_typed_keys(const char *text, char *err, size_t errlen)
 
 static void apply_faults(void)
 {
+    if (g.click_frame == g.frame && g.click_x >= 0) {
+        g.pending.pick = true; /* where the cursor would be */
+        g.pending.pick_x = g.click_x, g.pending.pick_y = g.click_y;
+    }
     for (int i = 0; i < g.typed_count; i++)
         for (const char *k = g.typed[i].keys; g.typed[i].frame == g.frame && *k; k++)
             queue_key(*k);
@@ -151,10 +160,16 @@ static void framebuffer_size(int *width, int *height)
 
 static bool glfw_open(int width, int height, const char *title, char *err, size_t errlen)
 {
-    const char *faults = getenv("BL_FAULT_WINDOW"), *typed = getenv("BL_KEYS");
-    g.fault_count = g.typed_count = 0, g.frame = 0, g.minimised = false;
+    const char *faults = getenv("BL_FAULT_WINDOW"), *typed = getenv("BL_KEYS"), *click = getenv("BL_CLICK");
+    g.fault_count = g.typed_count = 0, g.frame = 0, g.minimised = false, g.click_frame = -1, g.click_x = -1;
     if ((faults && !parse_faults(faults, err, errlen)) || (typed && !parse_typed_keys(typed, err, errlen)))
         return false;
+    int used = 0;
+    if (click && (sscanf(click, "%d:%d,%d%n", &g.click_frame, &g.click_x, &g.click_y, &used) != 3 || click[used] ||
+                  g.click_frame < 0 || g.click_x < 0 || g.click_y < 0)) {
+        snprintf(err, errlen, "BL_CLICK: expected N:X,Y, got '%s'", click);
+        return false;
+    }
     glfwSetErrorCallback(on_error);
     if (!glfwInit()) {
         snprintf(err, errlen, "glfw: cannot open a window: %s", g.error[0] ? g.error : "glfwInit failed");

@@ -116,6 +116,8 @@ static void blend_history(const bl_blend_state *b, const float term[4], const fl
     }
 }
 
+static bl_text *hud_history; /* bl_step_pixel's: the HUD's short form of the history */
+
 /* The history at --pixel, printed and (with a step directory) into pixel.json: for each pass the
  * term, the blend with its numbers, the total before and after, and whether the framebuffer clamped. */
 static bool write_pixel_history(const bl_app *app, const char *dir, const step_record *rec, int n, bool fixed_point,
@@ -147,6 +149,12 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
         if (fixed_point && r->touched && raw_outside)
             snprintf(raw, sizeof raw, " (the shader's %.3f %.3f %.3f %.3f, clamped)", r->raw[0], r->raw[1], r->raw[2], r->raw[3]);
         const char *name = s->passes[passes[i]].name;
+        if (hud_history && r->touched) { /* the red channel's arithmetic: the HUD is narrow */
+            const char *cut = strstr(blend, ", G ");
+            bl_text_printf(hud_history, "%2d %s: %s%.*s -> %.3f %.3f %.3f%s\n", i + 1, name,
+                           r->blend.enabled ? "" : "replace", cut ? (int)(cut - blend) : (int)strlen(blend), blend,
+                           after[0], after[1], after[2], clamped ? " CLAMPED" : "");
+        }
         if (!r->touched)
             printf("  %2d %-18s left the pixel alone   total %.3f %.3f %.3f %.3f\n", i + 1, name, after[0], after[1],
                    after[2], after[3]);
@@ -414,5 +422,19 @@ int bl_step_write(bl_app *app, const char *dir)
     bl_target_destroy(&term);
     if (!status && dir)
         printf("%s/steps.json\n", dir);
+    return status;
+}
+
+int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud)
+{
+    bl_cli saved = app->cli;
+    app->cli.has_pixel = true, app->cli.pixel[0] = x, app->cli.pixel[1] = y;
+    hud->length = 0;
+    if (hud->data)
+        hud->data[0] = '\0';
+    hud_history = hud;
+    int status = bl_step_write(app, NULL);
+    hud_history = NULL;
+    app->cli = saved;
     return status;
 }

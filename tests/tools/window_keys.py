@@ -7,10 +7,12 @@ headless one): each must give the frame the equivalent command line gives, withi
   to the last pass;
 - O picks the sample's first option that keys can step, + steps it (and the sample is made again
   with it): 05's --bump-scale 0.4 becomes 0.44, as --bump-scale 0.44 renders it;
-- M goes to the next method.
+- M goes to the next method;
+- Ctrl+click prints the pixel's history (and shows it in the HUD), as --pixel does.
 
   window_keys.py BIN_DIR"""
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -59,6 +61,22 @@ cases = [
     ("05_bumpmap", "0: ,1:O,2:-,3:-", [], ["--bump-scale", "0.324"], "O - -: --bump-scale 0.4 to 0.324"),
     ("03_lightmap", "0: ,1:M", [], ["--method", "multipass_2x"], "M: the next method"),
 ]
+# Ctrl+click (BL_CLICK="N:X,Y" clicks at window pixel X,Y before frame N): the pixel's history, as
+# --pixel prints it headless for the same frame: the same passes touch it, with the same operations.
+env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+env.update(BL_KEYS="0: ", BL_CLICK="2:40,60")
+r = subprocess.run([shutil.which("xvfb-run"), "-a", "-s", "-screen 0 1024x768x24", exe("03_lightmap"), "--backend", "glfw",
+                    "--frames", "4", *SIZE], capture_output=True, text=True, env=env, timeout=120)
+h = subprocess.run([exe("03_lightmap"), "--headless", *SIZE, "--pixel", "40,60"], capture_output=True, text=True, timeout=60)
+
+
+def shape(text):  # each pass line's number, name and operations, without the values (backends differ by 1/255)
+    return [re.sub(r"-?\d+\.\d+", "#", l).split() for l in text.splitlines() if l.startswith("  ")]
+
+
+report(r.returncode == 0 and "pixel 40,60" in r.stdout and shape(r.stdout) and shape(r.stdout) == shape(h.stdout),
+       f"Ctrl+click at 40,60: the history --pixel 40,60 prints ({len(shape(r.stdout))} passes) {r.stderr.strip()[:200]}")
+
 for sample, keys, args, equivalent, label in cases:
     win, cli = os.path.join(tmp, f"{sample}-{len(keys)}-w.png"), os.path.join(tmp, f"{sample}-{len(keys)}-h.png")
     r = window(sample, keys, win, *args)
