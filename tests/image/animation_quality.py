@@ -15,16 +15,12 @@ import tempfile
 import numpy
 from PIL import Image
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from caselib import finish, report  # noqa: E402
+
 bin_dir = sys.argv[1]
 tmp = tempfile.mkdtemp(prefix="bl-animation-")
 SIZE, FRAMES, TOUR_SECONDS = "240x135", 3, 48.0
-failed = 0
-
-
-def report(ok, text):
-    global failed
-    failed += not ok
-    print(f"{'ok' if ok else 'FAIL'}: {text}")
 
 
 def run(*args):
@@ -75,5 +71,4 @@ for ext, goal_off in [("gif", 1.0), ("webp", None)]:
     total = sum(d or 0 for d in durations)
     report(abs(total - 1000 * FRAMES / 30) <= 1, f"tour.{ext}: frame durations {durations} ms (30 fps: {1000 * FRAMES / 30:.0f} in all)")
 
-print(f"{'FAILED' if failed else 'passed'}: {failed} failed")
-sys.exit(1 if failed else 0)
+finish()

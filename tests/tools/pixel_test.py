@@ -17,18 +17,14 @@ import sys
 
 from PIL import Image
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from caselib import finish, report  # noqa: E402
+
 argv = sys.argv[1:]
 cut = argv.index("--")
 exe, out_dir, opts, args = argv[0], argv[1], argv[2:cut], argv[cut + 1:]
 clamp_pass = opts[opts.index("--clamp") + 1] if "--clamp" in opts else None
 width, height = map(int, args[args.index("--size") + 1].split("x"))
-failed = 0
-
-
-def report(ok, text):
-    global failed
-    failed += not ok
-    print(f"{'ok' if ok else 'FAIL'}: {text}")
 
 
 def factor(name, c, src, dst, k):
@@ -135,5 +131,4 @@ if clamp_pass:
             line = next(l for l in text.splitlines() if f" {clamp_pass} " in l)
             report(p["clamped"] and "CLAMPED" in line, f"pixel {found}: {clamp_pass} shows the clamp: {line.strip()[:160]}")
 
-print(f"{'FAILED' if failed else 'passed'}: {failed} failed")
-sys.exit(1 if failed else 0)
+finish()

@@ -13,16 +13,12 @@ import xml.etree.ElementTree as ET
 
 from PIL import Image
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from caselib import finish, report  # noqa: E402
+
 root = sys.argv[1]
 plot = os.path.join(root, "scripts", "plot.py")
 tmp = tempfile.mkdtemp(prefix="bl-plot-")
-failed = 0
-
-
-def report(ok, text):
-    global failed
-    failed += not ok
-    print(f"{'ok' if ok else 'FAIL'}: {text}")
 
 
 def run(*args):
@@ -74,5 +70,4 @@ for label, args in [("not JSON", ["dvr", not_json]),
     report(r.returncode != 0 and len(lines) == 1 and not os.path.exists(out) and not glob.glob(os.path.join(tmp, "*.tmp*")),
            f"{label}: exit {r.returncode}, {lines[-1:] if lines else 'nothing'}")
 
-print(f"{'FAILED' if failed else 'passed'}: {failed} failed")
-sys.exit(1 if failed else 0)
+finish()
