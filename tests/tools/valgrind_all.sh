@@ -9,8 +9,9 @@ bin=${1:-build}/bin
 failed=0
 for s in 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 08_flybox 99_full_scene; do
   log=$(mktemp)
-  # 06 and 99 read images through OpenImageIO, whose thread pool times itself with RDTSCP: valgrind
-  # (3.19, Debian 12) cannot decode that instruction and stops the program, which is no finding.
+  # A run that loads OpenImageIO (EXR or JPEG slices, say) meets its thread pool timing itself with
+  # RDTSCP: valgrind (3.19, Debian 12) cannot decode that instruction and stops the program, which
+  # is no finding. PNG is read without it, so every sample's default frame runs.
   if valgrind --error-exitcode=9 --leak-check=full --errors-for-leak-kinds=definite --show-leak-kinds=definite \
        --suppressions=tests/valgrind.supp "$bin/$s" --headless --size 64x36 --out "$log.png" >"$log" 2>&1; then
     echo "ok: $s"
