@@ -111,3 +111,12 @@ void mirror_begin_surfaces(void)
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
 }
+
+bool mirror_begin_scissor(const float view_projection[16], const bl_hull aperture, const int viewport[4], int rect[4])
+{
+    if (!bl_screen_rect(view_projection, aperture, viewport, rect))
+        return false;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(rect[0], rect[1], rect[2], rect[3]);
+    return true;
+}

@@ -4,6 +4,7 @@
 #define MIRROR_H
 
 #include <stdbool.h>
+#include "camera.h"
 #include "mesh.h"
 
 /* The plane n.x + d = 0 with |n| = 1; the mirror's reflecting side is where n.x + d > 0. */
@@ -45,6 +46,10 @@ void mirror_stencil_only(int ref);  /* draws that follow land only where the ste
  * depth; end restores both writes. */
 void mirror_stencil_mark_aperture(int ref);
 void mirror_stencil_end_aperture(void);
+
+/* Drawing only where the mirror can be seen: the scissor on the screen rectangle (rect) of its
+ * aperture's hull; false, and no scissor, when none of the aperture is on the viewport. */
+bool mirror_begin_scissor(const float view_projection[16], const bl_hull aperture, const int viewport[4], int rect[4]);
 
 /* The mirrors' own surfaces over their reflections: blended by their alpha (the glass's sheen, the
  * floor's polish), the frame's alpha kept as it is. */

@@ -102,7 +102,6 @@ static struct {
     bl_camera camera;
     float lamp[3], key[3], plane[4]; /* 04's lamp for the room; a key light over the eye for the logo */
     double time;
-    int vw, vh;
     char hud[320];
 } state = {.dvr = 1.0f};
 
@@ -163,8 +162,7 @@ static bool init(const bl_frame *f)
     return true;
 }
 
-/* The tour: one loop round the room in TOUR_SECONDS, rising and falling twice, looking at the logo
- * and the bowl. */
+/* The tour: one loop round the room in TOUR_SECONDS, rising and falling twice, facing logo and bowl. */
 static void tour(double t, bl_camera *c)
 {
     float a = 0.8f + (float)(2 * GLM_PI * t / TOUR_SECONDS), bob = (float)(4 * GLM_PI * t / TOUR_SECONDS);
@@ -186,17 +184,15 @@ static void update(const bl_frame *f)
         bl_camera_update(&state.camera);
     }
     float factor = state.exact & EXACT_SIZE ? 1.0f : state.dvr;
-    dvr_viewport(factor, f->width, f->height, &state.vw, &state.vh);
-    snprintf(state.hud, sizeof state.hud, "DVR F %.2f (%dx%d)%s%s", factor, state.vw, state.vh,
+    int *viewport = state.main.viewport; /* 07: x, y at 0; the resized width and height */
+    dvr_viewport(factor, f->width, f->height, &viewport[2], &viewport[3]);
+    snprintf(state.hud, sizeof state.hud, "DVR F %.2f (%dx%d)%s%s", factor, viewport[2], viewport[3],
              f->input.warning[0] ? "  " : "", f->input.warning);
-
     lobes_light_position(f->time, state.lamp); /* 04's lamp lights everything */
     glm_mat4_copy(state.camera.view_projection, state.main.view_projection);
     glm_vec3_copy(state.camera.eye, state.main.eye);
-    memcpy(state.main.viewport, (int[]){0, 0, state.vw, state.vh}, sizeof state.main.viewport);
     water_reflection_channel(&state.water, &state.main, &state.reflected);
-    /* The CPU's per-vertex work of the frame (the bench times update()): Fresnel alphas, lamp light,
-     * emboss shifts. */
+    /* The CPU's per-vertex work (the bench times update()): Fresnel alphas, lamp light, emboss shifts. */
     water_update_alpha(&state.water, state.main.eye, WATER_VERTEX_EXACT);
     lobes_update(&state.lobes, state.lamp);
     /* The emboss has no ambient term: lit from behind, the logo would be black. It takes a key
@@ -208,45 +204,40 @@ static void update(const bl_frame *f)
     texgen_shader_plane(plane, true, true, state.plane);
 }
 
-/* Only what a reflection can show: a hull through view_projection (after mirror, if any) that can
- * land in the reflector's rectangle (the scissor's). */
-static bool can_show(const bl_hull hull, const float *view_projection, const float *mirror, const int rect[4])
-{
-    return bl_hull_can_land(view_projection, mirror, hull, (int[]){0, 0, state.vw, state.vh}, rect);
-}
-
-/* A copy of the logo seen in a reflection: its own slices at its own r, lit by the key light, through
- * the reflection's matrix and clip plane (NULL: none). The lit program is bound again after it. */
-static void draw_reflected_logo(const float *view_projection, const float *mirror, const float *clip, const int rect[4])
-{
-    if (!can_show(state.room.hull[BL_ROOM_LOGO], view_projection, mirror, rect))
-        return;
-    const texgen_view v = {.view_projection = view_projection, .mirror = mirror, .clip_plane = clip,
-                           .plane = state.plane, .light = state.key, .repeat = true};
-    texgen_use(&state.slice_programs, TEXGEN_DRAW_LIT, &v, state.volume.texture8, 0);
-    bl_mesh_draw(&state.logo.mesh);
-}
-
 /* The room's parts through the lit shader, the other mirror silver (one level of reflection, as in
- * 01); the logo as draw_reflected_logo draws it. In a reflection (rect), only the parts it can show. */
-static void draw_room_parts(unsigned parts, const float *view_projection, const float *mirror, const int *rect)
+ * 01); the logo as draw_reflected draws it. */
+static void draw_room_parts(unsigned parts)
 {
     for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
-        if (parts & (1u << part) & ~(1u << BL_ROOM_LOGO) &&
-            (!rect || can_show(state.room.hull[part], view_projection, mirror, rect)))
+        if (parts & (1u << part) & ~(1u << BL_ROOM_LOGO))
             bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part], NULL,
                         part == BL_ROOM_OPENING ? (float[]){0.55f, 0.58f, 0.62f, 1} : NULL, 1.0f);
 }
 
+/* A reflection of parts (and the bowl) through its matrix and clip plane (NULL: none), only what the
+ * reflector's rectangle can show, nearest first; the logo with its own slices at its own r. */
+static void draw_reflected(unsigned parts, const float *view_projection, const float *mirror, const float *clip,
+                           const int rect[4], bool bowl)
+{
+    unsigned seen = bl_room_parts_seen(&state.room, parts, view_projection, mirror, state.main.viewport, rect);
+    if (seen & (1u << BL_ROOM_LOGO)) {
+        const texgen_view v = {.view_projection = view_projection, .mirror = mirror, .clip_plane = clip,
+                               .plane = state.plane, .light = state.key, .repeat = true};
+        texgen_use(&state.slice_programs, TEXGEN_DRAW_LIT, &v, state.volume.texture8, 0);
+        bl_mesh_draw(&state.logo.mesh);
+    }
+    if (bowl)
+        water_draw_bowl(&state.water, &state.lit, state.main.eye);
+    draw_room_parts(seen); /* the lit program bound again: its view, mirror and clip plane as they were */
+}
+
 static void draw_water_reflection(void)
 {
-    float clip[4], *view_projection = (float *)state.reflected.view_projection;
+    float clip[4];
     int rect[4];
     mirror_clip_plane(&state.water.plane, clip);
-    if (!water_screen_rect(&state.water, &state.reflected, rect))
-        return;
-    draw_reflected_logo(view_projection, NULL, clip, rect); /* nearest first: less behind it is shaded */
-    draw_room_parts(WATER_REFLECTED_PARTS, view_projection, NULL, rect);
+    if (water_screen_rect(&state.water, &state.reflected, rect))
+        draw_reflected(WATER_REFLECTED_PARTS, (float *)state.reflected.view_projection, NULL, clip, rect, false);
 }
 
 /* 01's reflection through mirror m: masked by depth alone, or (exact) by the stencil marked with
@@ -258,10 +249,8 @@ static void draw_mirror(int m)
     float reflect[16], clip[4], *view_projection = (float *)state.main.view_projection;
     /* Drawn only where the mirror can be seen: the scissor on its rectangle, culled to it. */
     if (!mirror_faces(plane, state.main.eye) ||
-        !bl_screen_rect(view_projection, state.room.hull[part], (int[]){0, 0, state.vw, state.vh}, rect))
+        !mirror_begin_scissor(view_projection, state.room.hull[part], state.main.viewport, rect))
         return;
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(rect[0], rect[1], rect[2], rect[3]);
     bool exact = state.exact & EXACT_MIRRORS;
     mirror_matrix(plane, reflect);
     mirror_clip_plane(plane, clip);
@@ -276,9 +265,7 @@ static void draw_mirror(int m)
     }
     bl_lit_set_mirror(&state.lit, reflect);
     mirror_begin_reversed_winding();
-    draw_reflected_logo(view_projection, reflect, exact ? clip : NULL, rect); /* nearest first, as in the room */
-    water_draw_bowl(&state.water, &state.lit, state.main.eye);
-    draw_room_parts(state.reflected_parts[m], view_projection, reflect, rect);
+    draw_reflected(state.reflected_parts[m], view_projection, reflect, exact ? clip : NULL, rect, true);
     mirror_end_reversed_winding();
 }
 
@@ -295,7 +282,7 @@ static void draw_room(void)
     const unsigned walls = (1u << BL_ROOM_SIDE_WALLS) | (1u << BL_ROOM_BACK_WALL), ceiling = 1u << BL_ROOM_CEILING;
     bool lit_walls = state.exact & EXACT_LIGHTMAP, lit_ceiling = state.exact & EXACT_LOBES;
     bl_lit_begin(&state.lit, (float *)state.main.view_projection, state.lamp); /* nearest first: less is shaded */
-    draw_room_parts((1u << BL_ROOM_FRAME) | (1u << BL_ROOM_PEDESTAL), NULL, NULL, NULL);
+    draw_room_parts((1u << BL_ROOM_FRAME) | (1u << BL_ROOM_PEDESTAL));
     water_draw_bowl(&state.water, &state.lit, state.main.eye);
     lightmap_draw_room_surfaces(&state.room, use_lightmap_program(LIGHTMAP_BASE),
                                 (lit_walls ? 0 : walls) | (lit_ceiling ? 0 : ceiling));
@@ -330,22 +317,20 @@ static void draw_logo(int pass)
 
 static void draw_pass(int pass, const bl_frame *f)
 {
-    water *w = &state.water;
     bool exact_water = state.exact & EXACT_WATER;
     const water_view view = {&state.main, &state.reflected, &state.lit, state.lamp,
                              exact_water ? WATER_PIXEL_EXACT : WATER_VERTEX_EXACT, exact_water};
-    glViewport(0, 0, state.vw, state.vh); /* 07: every channel on the resized viewport */
+    const int *viewport = state.main.viewport; /* 07: every channel on the resized viewport */
+    glViewport(0, 0, viewport[2], viewport[3]);
     switch (pass) {
     case PASS_WATER_REFLECTION:
     case PASS_WATER:
     case PASS_REFRACTION:
-        water_draw_pass(w, (water_pass)(pass - PASS_WATER_REFLECTION), &view, draw_water_reflection);
+        water_draw_pass(&state.water, (water_pass)(pass - PASS_WATER_REFLECTION), &view, draw_water_reflection);
         break;
     case PASS_REFLECT_FLOOR:
-        draw_mirror(FLOOR_MIRROR);
-        break;
     case PASS_REFLECT_WALL:
-        draw_mirror(WALL_MIRROR);
+        draw_mirror(pass == PASS_REFLECT_FLOOR ? FLOOR_MIRROR : WALL_MIRROR);
         break;
     case PASS_MIRRORS:
         mirror_begin_surfaces();
@@ -369,7 +354,7 @@ static void draw_pass(int pass, const bl_frame *f)
         lightmap_end_multiply();
         break;
     case PASS_UPSCALE:
-        dvr_upscale(&state.dvr_gl, f->source_fbo, f->target_fbo, state.vw, state.vh, f->width, f->height, DVR_BILINEAR);
+        dvr_upscale(&state.dvr_gl, f->source_fbo, f->target_fbo, viewport[2], viewport[3], f->width, f->height, DVR_BILINEAR);
         break;
     default:
         draw_logo(pass);

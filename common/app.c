@@ -544,7 +544,7 @@ int bl_run(const bl_sample *s, int argc, char **argv)
             status = bl_bench_run(&app);
         else if ((status = run_frames(&app)) == 0) {
             if (app.cli.step_dir || app.cli.has_pixel) /* --pixel: --step's capture, no files without a DIR */
-                status = bl_step_write(&app, app.cli.step_dir);
+                status = bl_step_write(&app, app.cli.step_dir, NULL);
             if (!status && app.cli.out && (status = write_output(&app, app.cli.out)) == 0)
                 printf("%s\n", app.cli.out);
             if (!status && reference.pixels)

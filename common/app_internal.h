@@ -37,7 +37,8 @@ typedef struct bl_app {
 int bl_pass_key(int stop, int n, int key);
 
 /* --step DIR (step.c) and --bench (bench.c), called by the run loop; both return an exit status. */
-int bl_step_write(bl_app *app, const char *dir);
+/* --step DIR and --pixel (dir NULL: no files); hud, if not NULL, gets --pixel's history in short. */
+int bl_step_write(bl_app *app, const char *dir, bl_text *hud);
 /* The window's Ctrl+click: --pixel's history of output pixel x, y for the frame just drawn, printed
  * and, a line per pass that touched it, into hud (replaced). */
 int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud);

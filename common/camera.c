@@ -65,21 +65,20 @@ bool bl_screen_rect(const float view_projection[16], const bl_hull hull, const i
     vec4 clip[8];
     for (int k = 0; k < 8; k++)
         glm_mat4_mulv((vec4 *)view_projection, (vec4){hull[k][0], hull[k][1], hull[k][2], 1}, clip[k]);
-    /* The hull's points in front of the near plane (z >= -w) and where its edges cross it: their
+    /* The hull's corners in front of the near plane (z >= -w) and where its edges cross it: their
      * projections bound the projection of everything of it in front. */
-    float lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    float lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY}, d[8];
     int points = 0;
     for (int i = 0; i < 8; i++)
-        for (int bit = 0; bit <= 3; bit++) {
-            int j = bit < 3 ? i ^ (1 << bit) : i; /* bit 3: the corner itself */
-            if (j < i)
-                continue;
-            float di = clip[i][2] + clip[i][3], dj = clip[j][2] + clip[j][3];
+        d[i] = clip[i][2] + clip[i][3];
+    for (int i = 0; i < 8; i++)
+        for (int edge = -1; edge < 3; edge++) { /* -1: corner i itself; 0-2: its edge along that axis */
+            int j = edge < 0 ? i : i ^ (1 << edge);
             vec4 p;
-            if (bit == 3 && di >= 0)
+            if (edge < 0 && d[i] >= 0)
                 glm_vec4_copy(clip[i], p);
-            else if (bit < 3 && (di < 0) != (dj < 0))
-                glm_vec4_lerp(clip[i], clip[j], di / (di - dj), p);
+            else if (edge >= 0 && j > i && (d[i] < 0) != (d[j] < 0))
+                glm_vec4_lerp(clip[i], clip[j], d[i] / (d[i] - d[j]), p);
             else
                 continue;
             if (p[3] <= 0)

@@ -76,34 +76,17 @@ static bool parse_double(const char *s, double *out)
     return true;
 }
 
-static bool parse_size(const char *s, int *w, int *h)
+/* "AsepB": two integers in [lo, hi] around the separator, as --size's WxH and --pixel's X,Y. */
+static bool parse_pair(const char *s, char separator, long lo, long hi, int out[2])
 {
-    const char *x = strchr(s, 'x');
-    if (!x || x == s)
-        return false;
+    const char *at = strchr(s, separator);
     char first[32];
-    if ((size_t)(x - s) >= sizeof first)
+    if (!at || at == s || (size_t)(at - s) >= sizeof first)
         return false;
-    memcpy(first, s, (size_t)(x - s));
-    first[x - s] = '\0';
+    memcpy(first, s, (size_t)(at - s));
+    first[at - s] = '\0';
     long a, b;
-    if (!parse_long(first, &a) || !parse_long(x + 1, &b) || a < 1 || b < 1 || a > BL_SIZE_MAX || b > BL_SIZE_MAX)
-        return false;
-    *w = (int)a, *h = (int)b;
-    return true;
-}
-
-/* "X,Y": two integers of at most 9 digits. */
-static bool parse_pixel(const char *s, int out[2])
-{
-    const char *comma = strchr(s, ',');
-    char first[16];
-    if (!comma || comma == s || (size_t)(comma - s) >= sizeof first)
-        return false;
-    memcpy(first, s, (size_t)(comma - s));
-    first[comma - s] = '\0';
-    long a, b;
-    if (!parse_long(first, &a) || !parse_long(comma + 1, &b) || a < 0 || b < 0 || a > BL_SIZE_MAX || b > BL_SIZE_MAX)
+    if (!parse_long(first, &a) || !parse_long(at + 1, &b) || a < lo || b < lo || a > hi || b > hi)
         return false;
     out[0] = (int)a, out[1] = (int)b;
     return true;
@@ -317,8 +300,10 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
                 return fail(err, errlen, "--backend: expected one of auto, glfw, osmesa, egl, got '%s'", value);
             cli->backend = (bl_backend_choice)found;
         } else if (!strcmp(name, "--size")) {
-            if (!parse_size(value, &cli->width, &cli->height))
+            int size[2];
+            if (!parse_pair(value, 'x', 1, BL_SIZE_MAX, size))
                 return fail(err, errlen, "--size: expected WxH with W and H in 1..%d, got '%s'", BL_SIZE_MAX, value);
+            cli->width = size[0], cli->height = size[1];
         } else if (!strcmp(name, "--flybox")) {
             if (!*value)
                 return fail(err, errlen, "--flybox: expected a serial device or 'sim'");
@@ -350,7 +335,7 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
                 return fail(err, errlen, "%s: expected X,Y,Z with each in [-%g, %g], got '%s'", name, BL_COORD_LIMIT, BL_COORD_LIMIT, value);
             *(light ? &cli->has_light : !strcmp(name, "--eye") ? &cli->has_eye : &cli->has_look) = true;
         } else if (!strcmp(name, "--pixel")) {
-            if (!parse_pixel(value, cli->pixel))
+            if (!parse_pair(value, ',', 0, BL_SIZE_MAX, cli->pixel))
                 return fail(err, errlen, "--pixel: expected X,Y, whole pixels from the top left, got '%s'", value);
             cli->has_pixel = true;
         } else if (!strcmp(name, "--method")) {

@@ -244,3 +244,13 @@ void bl_room_draw(const bl_room *room, const bl_lit *lit, unsigned parts, const 
             bl_lit_draw(lit, &room->mesh[part], room->texture[part],
                         part == BL_ROOM_LOGO ? (logo_model ? logo_model : (float *)at_rest) : NULL, NULL, 1.0f);
 }
+
+unsigned bl_room_parts_seen(const bl_room *room, unsigned parts, const float view_projection[16], const float *mirror,
+                            const int viewport[4], const int rect[4])
+{
+    unsigned seen = 0;
+    for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
+        if (parts & (1u << part) && bl_hull_can_land(view_projection, mirror, room->hull[part], viewport, rect))
+            seen |= 1u << part;
+    return seen;
+}

@@ -63,5 +63,9 @@ void bl_lit_draw(const bl_lit *lit, const bl_mesh *mesh, GLuint texture, const f
 /* Draws the room's parts whose bits are set in parts (bl_lit_begin first), each with its texture;
  * the logo with logo_model, or where it stands on the pedestal when that is NULL. */
 void bl_room_draw(const bl_room *room, const bl_lit *lit, unsigned parts, const float logo_model[16]);
+/* Of parts, those whose box, moved by mirror (NULL: none) and seen through view_projection, can
+ * land in rect of the viewport: what a reflector's rectangle can show (the rest is culled). */
+unsigned bl_room_parts_seen(const bl_room *room, unsigned parts, const float view_projection[16], const float *mirror,
+                            const int viewport[4], const int rect[4]);
 
 #endif

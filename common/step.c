@@ -116,12 +116,10 @@ static void blend_history(const bl_blend_state *b, const float term[4], const fl
     }
 }
 
-static bl_text *hud_history; /* bl_step_pixel's: the HUD's short form of the history */
-
 /* The history at --pixel, printed and (with a step directory) into pixel.json: for each pass the
  * term, the blend with its numbers, the total before and after, and whether the framebuffer clamped. */
 static bool write_pixel_history(const bl_app *app, const char *dir, const step_record *rec, int n, bool fixed_point,
-                                char *err, size_t errlen)
+                                bl_text *hud_history, char *err, size_t errlen)
 {
     const bl_sample *s = app->sample;
     int passes[BL_MAX_PASSES];
@@ -304,7 +302,7 @@ static void json_blend(bl_text *j, const bl_blend_state *b, int states)
                    states > 1 ? ", \"mixed\": true" : "");
 }
 
-int bl_step_write(bl_app *app, const char *dir)
+int bl_step_write(bl_app *app, const char *dir, bl_text *hud)
 {
     const bl_sample *s = app->sample;
     char err[512];
@@ -329,10 +327,11 @@ int bl_step_write(bl_app *app, const char *dir)
     const bool pixel = app->cli.has_pixel, fixed_point = !bl_target_is_float(frame);
     const int px = app->cli.pixel[0], py = app->cli.pixel[1];
     bl_image cleared = {0};
-    /* The term once more into a float target, where nothing clamps it: what the shader wrote. */
+    /* An 8-bit frame's term once more into a float target, where nothing clamps it: what the shader
+     * wrote (a float frame's term is that already). */
     bl_target raw_term = {0};
     if (pixel && (!bl_target_read(frame, &cleared) ||
-                  !bl_target_create(&raw_term, frame->width, frame->height, GL_RGBA32F, err, sizeof err))) {
+                  (fixed_point && !bl_target_create(&raw_term, frame->width, frame->height, GL_RGBA32F, err, sizeof err)))) {
         fprintf(stderr, "%s: --pixel: %s\n", s->name, cleared.pixels ? err : "cannot read the frame back");
         status = 1;
     }
@@ -365,11 +364,11 @@ int bl_step_write(bl_app *app, const char *dir)
                 mask.pixels[p] = written ? 1.0f : 0.0f;
             }
             bl_image raw = {0};
-            if (pixel && (ok = draw_term(app, passes[i], &saved, &raw_term, 0.0f, &raw))) {
+            if (pixel && (!fixed_point || (ok = draw_term(app, passes[i], &saved, &raw_term, 0.0f, &raw)))) {
                 const bl_image *before = i ? &rec[i - 1].total_img : &cleared;
                 memcpy(rec[i].before, bl_image_at(before, px, py), sizeof rec[i].before);
                 memcpy(rec[i].at, bl_image_at(&rec[i].term_img, px, py), sizeof rec[i].at);
-                memcpy(rec[i].raw, bl_image_at(&raw, px, py), sizeof rec[i].raw);
+                memcpy(rec[i].raw, bl_image_at(fixed_point ? &raw : &rec[i].term_img, px, py), sizeof rec[i].raw);
                 rec[i].touched = *bl_image_at(&mask, px, py) > 0;
             }
             bl_image_free(&raw);
@@ -406,7 +405,7 @@ int bl_step_write(bl_app *app, const char *dir)
         bl_text_printf(&j, " ]}\n");
         if (!j.data || !write_step_file(dir, "steps.json", NULL, &j, err, sizeof err) ||
             (dir && !write_contact_sheet(app, dir, rec, n, err, sizeof err)) ||
-            (pixel && !write_pixel_history(app, dir, rec, n, fixed_point, err, sizeof err))) {
+            (pixel && !write_pixel_history(app, dir, rec, n, fixed_point, hud, err, sizeof err))) {
             fprintf(stderr, "%s: --step: %s\n", s->name, err);
             status = 1;
         }
@@ -432,9 +431,7 @@ int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud)
     hud->length = 0;
     if (hud->data)
         hud->data[0] = '\0';
-    hud_history = hud;
-    int status = bl_step_write(app, NULL);
-    hud_history = NULL;
+    int status = bl_step_write(app, NULL, hud);
     app->cli = saved;
     return status;
 }
