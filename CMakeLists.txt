@@ -19,26 +19,45 @@ if(BL_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(PkgConfig REQUIRED)
-# bl_require(PREFIX pkg-config-module debian-package): found by pkg-config, or one clear line. A
-# macro: PREFIX_CFLAGS and PREFIX_LINK_LIBRARIES stay visible (the fuzz targets' commands use them).
-macro(bl_require prefix module package)
-  pkg_check_modules(${prefix} QUIET IMPORTED_TARGET GLOBAL ${module})
-  if(NOT ${prefix}_FOUND)
-    message(FATAL_ERROR "bumplogo needs ${module} (pkg-config finds none): install the Debian package "
-                        "${package}, or run scripts/quickstart.sh, which installs what is missing")
-  endif()
-endmacro()
-bl_require(GLFW glfw3 libglfw3-dev)
-bl_require(OIIO OpenImageIO libopenimageio-dev)
-bl_require(CGLM cglm libcglm-dev)
-bl_require(EGL egl libegl-dev)
-# The animation module's: ImageMagick's quantiser, giflib, libwebp's animation encoder.
-bl_require(MAGICK MagickCore libmagickcore-6.q16-dev)
-bl_require(GIF libgif libgif-dev)
-bl_require(WEBPMUX libwebpmux libwebp-dev)
-find_path(STB_INCLUDE_DIR stb/stb_easy_font.h REQUIRED)
-find_path(GLCOREARB_INCLUDE_DIR GL/glcorearb.h REQUIRED)
+if(EMSCRIPTEN)
+  # The web build (scripts/quickstart.sh web): the same sources through Emscripten to WebGL 2. Of
+  # the host's headers it takes only the header-only ones it needs, copied, so that no other host
+  # header can shadow Emscripten's own libc.
+  set(BL_WEB ON)
+  set(host_include ${CMAKE_BINARY_DIR}/host-include)
+  foreach(dir GL/glcorearb.h stb cglm)
+    if(NOT EXISTS /usr/include/${dir})
+      message(FATAL_ERROR "the web build needs /usr/include/${dir}: install libgl-dev, libstb-dev and libcglm-dev, "
+                          "or run scripts/quickstart.sh web, which installs what is missing")
+    endif()
+    get_filename_component(parent ${host_include}/${dir} DIRECTORY)
+    file(COPY /usr/include/${dir} DESTINATION ${parent})
+  endforeach()
+  set(STB_INCLUDE_DIR ${host_include})
+  set(GLCOREARB_INCLUDE_DIR ${host_include})
+  include(cmake/web.cmake)
+else()
+  find_package(PkgConfig REQUIRED)
+  # bl_require(PREFIX pkg-config-module debian-package): found by pkg-config, or one clear line. A
+  # macro: PREFIX_CFLAGS and PREFIX_LINK_LIBRARIES stay visible (the fuzz targets' commands use them).
+  macro(bl_require prefix module package)
+    pkg_check_modules(${prefix} QUIET IMPORTED_TARGET GLOBAL ${module})
+    if(NOT ${prefix}_FOUND)
+      message(FATAL_ERROR "bumplogo needs ${module} (pkg-config finds none): install the Debian package "
+                          "${package}, or run scripts/quickstart.sh, which installs what is missing")
+    endif()
+  endmacro()
+  bl_require(GLFW glfw3 libglfw3-dev)
+  bl_require(OIIO OpenImageIO libopenimageio-dev)
+  bl_require(CGLM cglm libcglm-dev)
+  bl_require(EGL egl libegl-dev)
+  # The animation module's: ImageMagick's quantiser, giflib, libwebp's animation encoder.
+  bl_require(MAGICK MagickCore libmagickcore-6.q16-dev)
+  bl_require(GIF libgif libgif-dev)
+  bl_require(WEBPMUX libwebpmux libwebp-dev)
+  find_path(STB_INCLUDE_DIR stb/stb_easy_font.h REQUIRED)
+  find_path(GLCOREARB_INCLUDE_DIR GL/glcorearb.h REQUIRED)
+endif()
 
 # bl_embed_shaders(target header.h file.glsl ...): the GLSL sources as C strings in header.h.
 function(bl_embed_shaders target header)
@@ -60,6 +79,9 @@ endfunction()
 function(bl_add_sample name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE blcommon)
+  if(BL_WEB)
+    bl_web_page(${name}) # cmake/web.cmake: its link flags and its page
+  endif()
 endfunction()
 
 add_subdirectory(common)
@@ -73,8 +95,11 @@ add_subdirectory(06_texture3d)
 add_subdirectory(07_dvr)
 add_subdirectory(08_flybox)
 add_subdirectory(99_full_scene)
+if(BL_WEB)
+  bl_web_index()
+endif()
 
 include(CTest)
-if(BUILD_TESTING)
+if(BUILD_TESTING AND NOT BL_WEB)
   add_subdirectory(tests)
 endif()

@@ -38,7 +38,7 @@ static const bl_pass_info passes[] = {
 static const bl_method_info methods[] = {
     [METHOD_DEPTH] = {"depth", "mirror matrix at draw time, culling reversed, masked by depth alone", .passes = REFLECTION_PASSES},
     [METHOD_PREMIRRORED] = {"premirrored", "reflected geometry built once as data: no matrix, no cull change", .passes = REFLECTION_PASSES},
-    [METHOD_STENCIL] = {"stencil", "the textbook way: apertures masked in the stencil buffer"},
+    [METHOD_STENCIL] = {.name = "stencil", .summary = "the textbook way: apertures masked in the stencil buffer"},
     [METHOD_REFERENCE] = {"reference", "stencil mask plus a clip plane at each mirror: nothing leaks", .reference = true},
 };
 

@@ -32,9 +32,9 @@ static const bl_pass_info passes[] = {
 };
 
 static const bl_method_info methods[] = {
-    [METHOD_VERTEX_FRESNEL] = {"vertex_fresnel", "exact Fresnel per vertex on the CPU, every frame"},
-    [METHOD_VERTEX_SCHLICK] = {"vertex_schlick", "Schlick's approximation per vertex on the CPU"},
-    [METHOD_PIXEL_SCHLICK] = {"pixel_schlick", "the modern way: Schlick per pixel in the shader"},
+    [METHOD_VERTEX_FRESNEL] = {.name = "vertex_fresnel", .summary = "exact Fresnel per vertex on the CPU, every frame"},
+    [METHOD_VERTEX_SCHLICK] = {.name = "vertex_schlick", .summary = "Schlick's approximation per vertex on the CPU"},
+    [METHOD_PIXEL_SCHLICK] = {.name = "pixel_schlick", .summary = "the modern way: Schlick per pixel in the shader"},
     [METHOD_REFERENCE] = {"reference", "exact Fresnel per pixel, F * reflection + (1 - F) * refraction, float",
                           .reference = true, .target_format = GL_RGBA32F},
 };

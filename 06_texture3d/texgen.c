@@ -2,6 +2,7 @@
 
 #include "files.h"
 #include "shader.h"
+#include "texture.h"
 #include "texture3d_shaders.h"
 
 #include <math.h>
@@ -129,7 +130,7 @@ GLuint texgen_texture_3d(const float *volume, int width, int height, int depth, 
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_3D, tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage3D(GL_TEXTURE_3D, 0, (GLint)format, width, height, depth, 0, GL_RGBA, GL_FLOAT, volume);
+    bl_tex_image_floats(GL_TEXTURE_3D, 0, format, width, height, depth, GL_RGBA, volume);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_REPEAT);
@@ -144,8 +145,8 @@ GLuint texgen_texture_slice(const float *volume, int width, int height, int k)
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_2D, tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_FLOAT,
-                 volume + (size_t)k * (size_t)width * (size_t)height * 4);
+    bl_tex_image_floats(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 1, GL_RGBA,
+                        volume + (size_t)k * (size_t)width * (size_t)height * 4);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);

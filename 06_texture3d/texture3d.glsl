@@ -16,6 +16,7 @@ uniform vec3 u_light;        // mode 3's light
 uniform sampler3D u_volume;
 uniform sampler2D u_slice_texture;
 
+BL_CLIP_VARYING // the clip distance, where the GLSL has no gl_ClipDistance (shader.c)
 #ifdef VERTEX_SHADER
 in vec3 a_position;
 in vec3 a_normal;
@@ -50,7 +51,7 @@ void main()
     v_r = dot(u_plane.xyz, a_position) + u_plane.w;
     v_weight = mode == 1 ? slice_weight(v_r, u_slice, u_slices, u_repeat) : 1.0;
     v_normal = a_normal;
-    gl_ClipDistance[0] = dot(u_clip_plane, vec4(a_position, 1.0));
+    BL_CLIP_DISTANCE(dot(u_clip_plane, vec4(a_position, 1.0)));
     gl_Position = u_view_projection * (u_mirror * vec4(a_position, 1.0));
 }
 #endif
@@ -65,6 +66,7 @@ in vec3 v_normal;
 out vec4 frag_color;
 void main()
 {
+    BL_CLIP_FRAGMENT();
     vec4 c;
     if (mode == 3) {
         vec3 l = u_light - v_object;

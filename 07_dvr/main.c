@@ -39,7 +39,7 @@ static const bl_pass_info passes[] = {
 };
 
 static const bl_method_info methods[] = {
-    [METHOD_DVR] = {"dvr", "the resized viewport, scaled up (as --dvr and --filter say)"},
+    [METHOD_DVR] = {.name = "dvr", .summary = "the resized viewport, scaled up (as --dvr and --filter say)"},
     [METHOD_REFERENCE] = {"reference", "no resize: every pass at the full size", .reference = true, .passes = 0x3fu},
 };
 

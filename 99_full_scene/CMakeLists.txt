@@ -11,3 +11,8 @@ bl_embed_shaders(99_full_scene lobes_shaders.h ../04_lightmap_add/lobes.glsl)
 bl_embed_shaders(99_full_scene dvr_shaders.h ../07_dvr/dvr.glsl)
 bl_embed_shaders(99_full_scene bump_shaders.h ../05_bumpmap/bump.glsl)
 bl_embed_shaders(99_full_scene texture3d_shaders.h ../06_texture3d/texture3d.glsl)
+if(BL_WEB) # 06's slices, for its module
+  foreach(k 1 2 3 4)
+    bl_web_data(99_full_scene ${modules}/06_texture3d/slices/slice_${k}.png /share/06_texture3d/slice_${k}.png)
+  endforeach()
+endif()

@@ -115,6 +115,13 @@ static const bl_backend *open_backend(bl_app *app)
     char err[512] = "";
     const bl_backend *order[3];
     int n = 0;
+#ifdef __EMSCRIPTEN__
+    if (c->backend != BL_BACKEND_AUTO) { /* the page has the canvas alone */
+        fprintf(stderr, "%s: --backend: a web page has only its canvas's WebGL 2 (drop the option)\n", app->sample->name);
+        return NULL;
+    }
+    order[n++] = &bl_backend_web;
+#else
     switch (c->backend) {
     case BL_BACKEND_GLFW: order[n++] = &bl_backend_glfw; break;
     case BL_BACKEND_OSMESA: order[n++] = &bl_backend_osmesa; break;
@@ -126,6 +133,7 @@ static const bl_backend *open_backend(bl_app *app)
         order[n++] = &bl_backend_egl;
         break;
     }
+#endif
     for (int i = 0; i < n; i++) {
         if (order[i]->open(c->width, c->height, app->sample->name, err, sizeof err)) {
             char loader_err[256];
@@ -164,9 +172,17 @@ static void draw_hud(bl_app *app, GLuint fbo, int width, int height, double fram
     bool one = app->stop >= 0 && app->stop < n;
     char pass[256], keys[64];
     pass_keys_hint(n, keys, sizeof keys);
-    if (one)
-        snprintf(pass, sizeof pass, "pass %d/%d %s %s\n  %s", app->stop + 1, n, s->passes[passes[app->stop]].name, keys,
-                 s->passes[passes[app->stop]].summary);
+    if (one) {
+        char blend[160] = "";
+        if (app->capture_blend && app->shown_blend_states > 0) { /* in a window: what the pass's blend does */
+            bl_step_operation_text(&app->shown_blend, blend, sizeof blend);
+            for (char *c = blend; *c; c++)
+                *c = *c == '\n' ? ' ' : *c;
+        }
+        snprintf(pass, sizeof pass, "pass %d/%d %s %s\n  %s\n  %s (T)%s%s", app->stop + 1, n,
+                 s->passes[passes[app->stop]].name, keys, s->passes[passes[app->stop]].summary,
+                 app->show_term ? "its term alone" : "the total so far", blend[0] ? ", blend: " : "", blend);
+    }
     else
         snprintf(pass, sizeof pass, "pass all %d %s", n, keys);
     char option[256] = "";
@@ -266,22 +282,80 @@ static int next_option(const bl_sample *s, int option)
     return -1;
 }
 
-/* + or -: the option stepped, and the sample made again with it (init sees every option: no
- * sample needs code of its own for this). A value its init refuses is stepped back. */
-static bool change_option(bl_app *app, int dir)
+/* The sample made again after its option o changed (init sees every option: no sample needs code
+ * of its own for this); a value its init refuses is taken back (undo). */
+static bool remake(bl_app *app, const bl_option *o, void (*undo)(const bl_option *o, const void *ctx), const void *ctx)
 {
     const bl_sample *s = app->sample;
-    const bl_option *o = &s->options[app->option];
-    s->cleanup();
-    bl_option_step(o, dir);
     if (s->init(&app->frame))
         return true;
     s->cleanup();
-    bl_option_step(o, -dir);
+    undo(o, ctx);
     if (s->init(&app->frame))
         return true;
     fprintf(stderr, "%s: cannot initialise again after changing %s\n", s->name, o->name);
     return false;
+}
+
+static void step_back(const bl_option *o, const void *dir) { bl_option_step(o, -*(const int *)dir); }
+
+/* + or -: the option stepped. */
+static bool change_option(bl_app *app, int dir)
+{
+    const bl_option *o = &app->sample->options[app->option];
+    app->sample->cleanup();
+    bl_option_step(o, dir);
+    return remake(app, o, step_back, &dir);
+}
+
+typedef union option_value {
+    int i;
+    float f[16];
+    bool b;
+} option_value;
+
+static size_t option_size(const bl_option *o)
+{
+    switch (o->type) {
+    case BL_OPTION_INT: case BL_OPTION_CHOICE: return sizeof(int);
+    case BL_OPTION_FLOAT: return sizeof(float);
+    case BL_OPTION_FLOATS: return sizeof(float) * (size_t)(o->count < 16 ? o->count : 16);
+    case BL_OPTION_FLAG: return sizeof(bool);
+    default: return 0; /* files and custom values: the command line's only */
+    }
+}
+
+static void restore(const bl_option *o, const void *saved) { memcpy(o->value, saved, option_size(o)); }
+
+bool bl_app_set_option(bl_app *app, const char *text)
+{
+    const bl_sample *s = app->sample;
+    const char *space = strchr(text, ' ');
+    const char *value = space ? space + 1 : "";
+    size_t name_len = space ? (size_t)(space - text) : strlen(text);
+    const bl_option *o = NULL;
+    for (int i = 0; i < s->option_count && !o; i++)
+        if (strlen(s->options[i].name) == name_len && !strncmp(s->options[i].name, text, name_len))
+            o = &s->options[i];
+    char err[400];
+    option_value saved;
+    if (!o || !option_size(o)) {
+        fprintf(stderr, "%s: %.*s: not an option the page can change (give it in the query)\n", s->name, (int)name_len, text);
+        return true;
+    }
+    memcpy(&saved, o->value, option_size(o));
+    if (o->type == BL_OPTION_FLAG) {
+        *(bool *)o->value = strcmp(value, "0") && strcmp(value, "off");
+    } else if (bl_option_parse(o, value, err, sizeof err) != BL_CLI_RUN) {
+        fprintf(stderr, "%s: %s\n", s->name, err); /* the value stays as it was */
+        return true;
+    }
+    option_value changed;
+    memcpy(&changed, o->value, option_size(o));
+    memcpy(o->value, &saved, option_size(o));
+    s->cleanup(); /* with the value it was made with */
+    memcpy(o->value, &changed, option_size(o));
+    return remake(app, o, restore, &saved);
 }
 
 /* Handles the window's keys; returns false to quit. */
@@ -295,7 +369,7 @@ static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud
             app->picked = false; /* Esc first clears the marked pixel */
             continue;
         }
-        if (k == BL_KEY_ESCAPE)
+        if (k == BL_KEY_ESCAPE && !app->backend->run_loop) /* a page is not quit by a key */
             return false;
         if ((k >= '0' && k <= '9') || k == '[' || k == ']')
             app->stop = bl_pass_key(app->stop, n, k);
@@ -308,6 +382,8 @@ static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud
             *paused = !*paused;
         } else if (k == 'H') {
             *hud = !*hud;
+        } else if (k == 'T') {
+            app->show_term = !app->show_term;
         } else if (k == 'O') {
             app->option = next_option(s, app->option);
         } else if ((k == '+' || k == '-') && app->option >= 0) {
@@ -348,81 +424,123 @@ static bool add_animation_frame(bl_app *app)
     return ok;
 }
 
-static int run_frames(bl_app *app)
+/* The frame loop's state: the loop is a function a frame, so that a browser can call it from its
+ * own loop (the web backend's run_loop) as well as the native while loop below. */
+static struct frame_loop {
+    bool window, paused, hud;
+    int frames, index, status;
+    double step, start, paused_at, paused_total, last, frame_ms;
+} loop;
+
+static void begin_frames(bl_app *app)
 {
     const bl_cli *c = &app->cli;
-    bool window = app->backend->has_window;
-    int frames = c->frames ? c->frames : window ? 0 : 1;
+    /* --headless on a backend with a window (the web page's dump): the frames of a headless run. */
+    loop = (struct frame_loop){.window = app->backend->has_window && !c->headless};
+    loop.frames = c->frames ? c->frames : loop.window ? 0 : 1;
     /* An animated output of a looping animation spans the loop: its frames spread evenly over it. */
-    double period = !window && bl_image_is_animation(c->out) && app->sample->animation_period ? app->sample->animation_period() : 0;
-    double step = period > 0 ? period / frames : 1.0 / 60.0;
-    bool paused = false, hud = window || c->hud;
-    double start = bl_now(), paused_at = 0, paused_total = 0, last = start, frame_ms = 0;
-    for (int i = 0; frames == 0 || i < frames; i++) {
-        bl_input in = {0};
-        if (window) {
-            app->backend->poll(&in);
-            bool was_paused = paused;
-            if (!handle_keys(app, &in, &paused, &hud))
-                break;
-            if (i == 0) /* the first frame is exactly at --time, as headless (a pause there holds it) */
-                start = last = bl_now();
-            if (paused && !was_paused)
-                paused_at = bl_now();
-            if (!paused && was_paused)
-                paused_total += bl_now() - paused_at;
-            if (in.drag_dx != 0 || in.drag_dy != 0 || in.scroll != 0)
-                bl_camera_orbit(&app->camera, (float)in.drag_dx * 0.005f, (float)in.drag_dy * 0.005f,
-                                powf(0.9f, (float)in.scroll));
-            /* The mouse in output pixels: the window shows the frame scaled to its size. */
-            app->frame.has_cursor = in.window_width > 0 && in.window_height > 0 && in.mouse_x >= 0 &&
-                                    in.mouse_y >= 0 && in.mouse_x < in.window_width && in.mouse_y < in.window_height;
-            if (app->frame.has_cursor) {
-                app->frame.cursor[0] = (float)(in.mouse_x * c->width / in.window_width);
-                app->frame.cursor[1] = (float)(in.mouse_y * c->height / in.window_height);
-            }
-            double now = paused ? paused_at : bl_now();
-            /* The first frame's step is the headless one too, so frame 0 is the same frame anywhere. */
-            set_frame_time(app, i, i == 0 ? c->time : c->time + (now - start - paused_total),
-                           i == 0 ? 1.0 / 60.0 : paused ? 0.0 : now - last);
-        } else {
-            set_frame_time(app, i, c->time + i * step, step);
-        }
-        double t0 = bl_now();
-        app->frame.frame_ms = frame_ms;
-        if (c->flybox || c->gamepad) {
-            bl_input_poll(&app->frame.input);
-            const bl_input_state *d = &app->frame.input;
-            /* The stick orbits; lever 1 pushed forward flies in, lever 2 out; both at rest: still. */
-            if (!app->sample->own_input && d->connected)
-                bl_camera_orbit(&app->camera, -0.03f * d->x, 0.02f * d->y,
-                                1.0f - 0.02f * (bl_lever_throttle(d->lever1) - bl_lever_throttle(d->lever2)));
-        }
-        app->sample->update(&app->frame);
-        if (!bl_app_render(app, NULL))
-            return 1;
-        if (window && in.pick && in.window_width > 0 && in.window_height > 0) { /* Ctrl+click: the pixel's history */
-            int x = (int)(in.pick_x * c->width / in.window_width), y = (int)(in.pick_y * c->height / in.window_height);
-            x = x < 0 ? 0 : x >= c->width ? c->width - 1 : x, y = y < 0 ? 0 : y >= c->height ? c->height - 1 : y;
-            app->picked = bl_step_pixel(app, x, y, &app->pick_text) == 0;
-            app->pick_at[0] = in.pick_x, app->pick_at[1] = in.pick_y;
-        }
-        if (hud && !window) /* headless --hud: into the image itself */
-            draw_hud(app, app->frame.target_fbo, c->width, c->height, frame_ms, paused);
-        if (window) {
-            app->backend->present(app->frame.target_fbo, c->width, c->height);
-            if (hud)
-                draw_hud(app, 0, in.window_width, in.window_height, frame_ms, paused);
-            app->backend->swap();
-            if (!bl_gl_check(app->sample->name)) /* presenting too: a resized or minimised window */
-                return 1;
-        }
-        frame_ms = 1000.0 * (bl_now() - t0);
-        last = bl_now();
-        if (bl_image_is_animation(c->out) && !window && !add_animation_frame(app))
-            return 1;
+    double period = !loop.window && bl_image_is_animation(c->out) && app->sample->animation_period ? app->sample->animation_period() : 0;
+    loop.step = period > 0 ? period / loop.frames : 1.0 / 60.0;
+    /* A window shows the HUD unless H hides it; a page (its backend runs the loop) has the HUD's
+     * facts beside the canvas, and draws it only with --hud. */
+    loop.hud = (loop.window && !app->backend->run_loop) || c->hud;
+    loop.start = loop.last = bl_now();
+}
+
+/* The page's method selector and option fields (web.c), through the same input as the keys. */
+static bool apply_page_input(bl_app *app, const bl_input *in)
+{
+    const bl_sample *s = app->sample;
+    if (in->set_method > 0 && in->set_method <= s->method_count) {
+        app->frame.method = in->set_method - 1;
+        int passes[BL_MAX_PASSES];
+        if (app->stop >= bl_method_passes(s, app->frame.method, passes))
+            app->stop = -1;
     }
-    return 0;
+    return !in->set_option[0] || bl_app_set_option(app, in->set_option);
+}
+
+/* One frame; false when the loop is over (loop.status says how it ended). */
+static bool frame_once(void *ctx)
+{
+    bl_app *app = ctx;
+    const bl_cli *c = &app->cli;
+    if (loop.frames && loop.index >= loop.frames)
+        return false;
+    int i = loop.index++;
+    bl_input in = {0};
+    if (loop.window) {
+        app->backend->poll(&in);
+        bool was_paused = loop.paused;
+        if (!handle_keys(app, &in, &loop.paused, &loop.hud) || !apply_page_input(app, &in))
+            return false;
+        if (i == 0) /* the first frame is exactly at --time, as headless (a pause there holds it) */
+            loop.start = loop.last = bl_now();
+        if (loop.paused && !was_paused)
+            loop.paused_at = bl_now();
+        if (!loop.paused && was_paused)
+            loop.paused_total += bl_now() - loop.paused_at;
+        if (in.drag_dx != 0 || in.drag_dy != 0 || in.scroll != 0)
+            bl_camera_orbit(&app->camera, (float)in.drag_dx * 0.005f, (float)in.drag_dy * 0.005f,
+                            powf(0.9f, (float)in.scroll));
+        /* The mouse in output pixels: the window shows the frame scaled to its size. */
+        app->frame.has_cursor = in.window_width > 0 && in.window_height > 0 && in.mouse_x >= 0 &&
+                                in.mouse_y >= 0 && in.mouse_x < in.window_width && in.mouse_y < in.window_height;
+        if (app->frame.has_cursor) {
+            app->frame.cursor[0] = (float)(in.mouse_x * c->width / in.window_width);
+            app->frame.cursor[1] = (float)(in.mouse_y * c->height / in.window_height);
+        }
+        double now = loop.paused ? loop.paused_at : bl_now();
+        /* The first frame's step is the headless one too, so frame 0 is the same frame anywhere. */
+        set_frame_time(app, i, i == 0 ? c->time : c->time + (now - loop.start - loop.paused_total),
+                       i == 0 ? 1.0 / 60.0 : loop.paused ? 0.0 : now - loop.last);
+    } else {
+        set_frame_time(app, i, c->time + i * loop.step, loop.step);
+    }
+    double t0 = bl_now();
+    app->frame.frame_ms = loop.frame_ms;
+    if (c->flybox || c->gamepad) {
+        bl_input_poll(&app->frame.input);
+        const bl_input_state *d = &app->frame.input;
+        /* The stick orbits; lever 1 pushed forward flies in, lever 2 out; both at rest: still. */
+        if (!app->sample->own_input && d->connected)
+            bl_camera_orbit(&app->camera, -0.03f * d->x, 0.02f * d->y,
+                            1.0f - 0.02f * (bl_lever_throttle(d->lever1) - bl_lever_throttle(d->lever2)));
+    }
+    app->sample->update(&app->frame);
+    app->capture_blend = loop.window; /* the blend of the pass shown, for the HUD and the page */
+    if (!bl_app_render(app, NULL)) {
+        loop.status = 1;
+        return false;
+    }
+    if (loop.window && in.pick && in.window_width > 0 && in.window_height > 0) { /* Ctrl+click: the pixel's history */
+        int x = (int)(in.pick_x * c->width / in.window_width), y = (int)(in.pick_y * c->height / in.window_height);
+        x = x < 0 ? 0 : x >= c->width ? c->width - 1 : x, y = y < 0 ? 0 : y >= c->height ? c->height - 1 : y;
+        app->picked = bl_step_pixel(app, x, y, &app->pick_text, &app->pick_full) == 0;
+        app->pick_at[0] = in.pick_x, app->pick_at[1] = in.pick_y;
+        app->pick_pixel[0] = x, app->pick_pixel[1] = y;
+    }
+    if (loop.hud && !loop.window) /* headless --hud: into the image itself */
+        draw_hud(app, app->frame.target_fbo, c->width, c->height, loop.frame_ms, loop.paused);
+    if (loop.window) {
+        /* T: the pass shown alone (its term, as --step writes it) instead of the total so far. */
+        const bl_target *shown = app->show_term && app->stop >= 0 ? bl_step_term(app) : NULL;
+        app->backend->present(shown ? shown->fbo : app->frame.target_fbo, c->width, c->height);
+        if (loop.hud)
+            draw_hud(app, 0, in.window_width, in.window_height, loop.frame_ms, loop.paused);
+        app->backend->swap();
+        if (!bl_gl_check(app->sample->name)) { /* presenting too: a resized or minimised window */
+            loop.status = 1;
+            return false;
+        }
+    }
+    loop.frame_ms = 1000.0 * (bl_now() - t0);
+    loop.last = bl_now();
+    if (bl_image_is_animation(c->out) && !loop.window && !add_animation_frame(app)) {
+        loop.status = 1;
+        return false;
+    }
+    return true;
 }
 
 /* glibc serves blocks over its mmap threshold (128 KiB until a big block is freed) with fresh
@@ -474,92 +592,147 @@ static int finish(void)
     return 0;
 }
 
+/* The run's state: static, as the browser's frame loop outlives bl_run's call. */
+static struct {
+    bl_app app;
+    bl_image reference;
+    bool initialised; /* the sample's init succeeded: its cleanup is due */
+} run;
+
+/* After the frames (or instead of them, when setting up failed): the outputs, then everything
+ * taken down. Returns the run's exit status. */
+static int end_run(int status, bool outputs)
+{
+    bl_app *app = &run.app;
+    const bl_sample *s = app->sample;
+    char err[512];
+    if (status == 0 && outputs) {
+        if (app->cli.step_dir || app->cli.has_pixel) /* --pixel: --step's capture, no files without a DIR */
+            status = bl_step_write(app, app->cli.step_dir, NULL, NULL);
+        if (!status && app->cli.out && (status = write_output(app, app->cli.out)) == 0)
+            printf("%s\n", app->cli.out);
+        if (!status && run.reference.pixels)
+            status = compare_output(app, &run.reference);
+    }
+    if (run.initialised)
+        s->cleanup();
+    if (app->animation) /* a run that ended before writing it */
+        bl_animation_end(app->animation, false, err, sizeof err);
+    bl_image_free(&run.reference);
+    bl_text_free(&app->pick_text);
+    bl_text_free(&app->pick_full);
+    bl_step_term_free(app);
+    bl_hud_cleanup();
+    for (int i = 0; i < 3; i++)
+        bl_target_destroy(&app->targets[i]);
+    app->backend->close();
+    bl_input_close();
+    return status ? fail(status) : finish();
+}
+
+static bool frame_loop_frame(void *ctx) { return frame_once(ctx); }
+
+/* The browser's loop ended (a dump's frames are done, or an error): the outputs, then the page
+ * hears how it ended. */
+static void frame_loop_done(void *ctx)
+{
+    (void)ctx;
+    int status = end_run(loop.status, true);
+#ifdef __EMSCRIPTEN__
+    bl_web_finished(status);
+#else
+    (void)status;
+#endif
+}
+
 int bl_run(const bl_sample *s, int argc, char **argv)
 {
     errors.sample = s->name;
     keep_frame_memory();
-    bl_app app = {.sample = s};
+    run.app = (bl_app){.sample = s};
+    run.reference = (bl_image){0};
+    run.initialised = false;
+    bl_app *app = &run.app;
     char err[512];
-    bl_cli_status st = bl_cli_parse(s, argc, argv, &app.cli, err, sizeof err);
+    bl_cli_status st = bl_cli_parse(s, argc, argv, &app->cli, err, sizeof err);
     if (st == BL_CLI_USAGE_ERROR) {
         fprintf(stderr, "%s: %s\n", s->name, err);
         return 2;
     }
-    if (app.cli.help) {
+    if (app->cli.help) {
         bl_cli_print_help(s, s->name);
         return finish();
     }
-    if (app.cli.version) {
+    if (app->cli.version) {
         printf("%s %s\n", s->name, BL_VERSION);
         return finish();
     }
-    if (app.cli.list_methods || app.cli.list_passes) {
-        print_lists(s, &app.cli);
+    if (app->cli.list_methods || app->cli.list_passes) {
+        print_lists(s, &app->cli);
         return finish();
     }
     bl_cleanup_on_signals(); /* from here on, files may be made: a signal takes them back */
-    int status = check_paths(&app);
+    int status = check_paths(app);
     if (status)
         return fail(status);
-    bl_image reference = {0};
     /* The reference's size from its header, before it is decoded. */
-    if (app.cli.compare &&
-        !bl_image_read_sized(app.cli.compare, app.cli.width, app.cli.height, &reference, err, sizeof err)) {
+    if (app->cli.compare &&
+        !bl_image_read_sized(app->cli.compare, app->cli.width, app->cli.height, &run.reference, err, sizeof err)) {
         fprintf(stderr, "%s: --compare: %s\n", s->name, err);
         return fail(1);
     }
-    if ((app.cli.flybox || app.cli.gamepad) && !bl_input_open(&app.cli, err, sizeof err)) {
+    if ((app->cli.flybox || app->cli.gamepad) && !bl_input_open(&app->cli, err, sizeof err)) {
         fprintf(stderr, "%s: %s\n", s->name, err);
-        bl_image_free(&reference);
+        bl_image_free(&run.reference);
         return fail(1);
     }
-    app.backend = open_backend(&app);
-    if (!app.backend) {
-        bl_image_free(&reference);
+    app->backend = open_backend(app);
+    if (!app->backend) {
+        bl_image_free(&run.reference);
         bl_input_close();
         return fail(1);
     }
-    app.stop = app.cli.stop_pass;
-    app.option = -1;
-    app.frame.method = app.cli.method >= 0 ? app.cli.method : 0;
-    bl_camera_init(&app.camera, app.cli.has_eye ? app.cli.eye : s->eye, app.cli.has_look ? app.cli.look : s->look,
-                   (float)app.cli.width / (float)app.cli.height);
-    app.frame.camera = &app.camera;
-    memcpy(app.frame.light, app.cli.has_light ? app.cli.light : s->light, sizeof app.frame.light);
-    app.frame.light_given = app.cli.has_light;
-    app.frame.in_window = app.backend->has_window;
-    app.frame.width = app.cli.width, app.frame.height = app.cli.height;
-    set_frame_time(&app, 0, app.cli.time, 1.0 / 60.0);
+    app->stop = app->cli.stop_pass;
+    app->option = -1;
+    app->frame.method = app->cli.method >= 0 ? app->cli.method : 0;
+    bl_camera_init(&app->camera, app->cli.has_eye ? app->cli.eye : s->eye, app->cli.has_look ? app->cli.look : s->look,
+                   (float)app->cli.width / (float)app->cli.height);
+    app->frame.camera = &app->camera;
+    memcpy(app->frame.light, app->cli.has_light ? app->cli.light : s->light, sizeof app->frame.light);
+    app->frame.light_given = app->cli.has_light;
+    app->frame.in_window = app->backend->has_window && !app->cli.headless;
+    app->frame.width = app->cli.width, app->frame.height = app->cli.height;
+    set_frame_time(app, 0, app->cli.time, 1.0 / 60.0);
 
-    status = 1;
-    if (!bl_app_target(&app, app.frame.method) || !bl_hud_init()) {
+    if (!bl_app_target(app, app->frame.method) || !bl_hud_init()) {
         fprintf(stderr, "%s: cannot set up rendering\n", s->name);
-    } else if (!s->init(&app.frame)) {
+        return end_run(1, false);
+    }
+    if (!s->init(&app->frame)) {
         if (!errors.reported)
             fprintf(stderr, "%s: initialisation failed\n", s->name);
-    } else if (!bl_gl_check(s->name)) {
-        fprintf(stderr, "%s: GL error during initialisation\n", s->name);
-    } else {
-        if (app.cli.bench)
-            status = bl_bench_run(&app);
-        else if ((status = run_frames(&app)) == 0) {
-            if (app.cli.step_dir || app.cli.has_pixel) /* --pixel: --step's capture, no files without a DIR */
-                status = bl_step_write(&app, app.cli.step_dir, NULL);
-            if (!status && app.cli.out && (status = write_output(&app, app.cli.out)) == 0)
-                printf("%s\n", app.cli.out);
-            if (!status && reference.pixels)
-                status = compare_output(&app, &reference);
-        }
-        s->cleanup();
+        return end_run(1, false);
     }
-    if (app.animation) /* a run that ended before writing it */
-        bl_animation_end(app.animation, false, err, sizeof err);
-    bl_image_free(&reference);
-    bl_text_free(&app.pick_text);
-    bl_hud_cleanup();
-    for (int i = 0; i < 3; i++)
-        bl_target_destroy(&app.targets[i]);
-    app.backend->close();
-    bl_input_close();
-    return status ? fail(status) : finish();
+    run.initialised = true;
+    if (!bl_gl_check(s->name)) {
+        fprintf(stderr, "%s: GL error during initialisation\n", s->name);
+        return end_run(1, false);
+    }
+#ifdef __EMSCRIPTEN__
+    if (app->cli.bench) { /* WebGL 2 counts no samples and times nothing reliably */
+        fprintf(stderr, "%s: --bench: a web page has no sample counts or timer queries; the bench runs native only\n", s->name);
+        return end_run(2, false);
+    }
+#endif
+    if (app->cli.bench)
+        return end_run(bl_bench_run(app), false);
+    begin_frames(app);
+#ifdef __EMSCRIPTEN__
+    bl_web_started(app);
+#endif
+    if (app->backend->run_loop) /* the browser's: this call does not return */
+        app->backend->run_loop(frame_loop_frame, frame_loop_done, app);
+    while (frame_once(app))
+        ;
+    return end_run(loop.status, true);
 }

@@ -30,6 +30,13 @@ typedef struct bl_app {
     bool picked;             /* a Ctrl+click's pixel is marked, its history in pick_text (Esc clears) */
     double pick_at[2];       /* where, in window pixels */
     bl_text pick_text;
+    bl_text pick_full;       /* the whole history, as printed (the web page shows it) */
+    int pick_pixel[2];       /* the marked pixel, in output pixels */
+    bool show_term;          /* T: the pass shown alone (its term), not the total so far */
+    bl_target term_targets[2]; /* for it: the frame before the pass, the pass alone */
+    bool capture_blend;      /* record the blend of the last pass drawn (in a window: HUD, page) */
+    bl_blend_state shown_blend;
+    int shown_blend_states;  /* 0: the pass drew nothing; more than 1: mixed */
 } bl_app;
 
 /* The pass to stop after (-1: all of the method's n) once key is pressed: '1'-'9' that pass, '0'
@@ -37,11 +44,28 @@ typedef struct bl_app {
 int bl_pass_key(int stop, int n, int key);
 
 /* --step DIR (step.c) and --bench (bench.c), called by the run loop; both return an exit status. */
-/* --step DIR and --pixel (dir NULL: no files); hud, if not NULL, gets --pixel's history in short. */
-int bl_step_write(bl_app *app, const char *dir, bl_text *hud);
+/* --step DIR and --pixel (dir NULL: no files); hud, if not NULL, gets --pixel's history in short, full
+ * (if not NULL) every line of it as printed. */
+int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full);
 /* The window's Ctrl+click: --pixel's history of output pixel x, y for the frame just drawn, printed
  * and, a line per pass that touched it, into hud (replaced). */
-int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud);
+int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud, bl_text *full);
 int bl_bench_run(bl_app *app);
+/* The term of the pass the window stops at, drawn alone over black on the frame before it (--step's
+ * term image), in a target of its own: NULL if it cannot be made. */
+const bl_target *bl_step_term(bl_app *app);
+void bl_step_term_free(bl_app *app);
+/* The blend written out as the contact sheet shows it: "add\nterm * one\n+ total * one". */
+const char *bl_step_operation_text(const bl_blend_state *b, char *buf, size_t size);
+/* The page's option field: "--name value", parsed and checked as on the command line, then the
+ * sample made again; a bad value is said in one line and changes nothing. False: the sample could
+ * not be made again at all. */
+bool bl_app_set_option(bl_app *app, const char *text);
+
+#ifdef __EMSCRIPTEN__
+/* web.c: the page's side of a run. */
+void bl_web_started(bl_app *app);
+void bl_web_finished(int status);
+#endif
 
 #endif

@@ -18,6 +18,8 @@ typedef struct bl_input {
     bool pick;                   /* a Ctrl+click since the last poll, at pick_x, pick_y (window pixels, top left) */
     double pick_x, pick_y;
     bool close_requested;
+    int set_method;              /* the page's method selector: 1 + the method picked (0: none) */
+    char set_option[160];        /* the page's options: "--name value" to apply ("" none) */
     int window_width, window_height; /* framebuffer pixels; 0 when minimised */
 } bl_input;
 
@@ -34,9 +36,13 @@ typedef struct bl_backend {
     void (*swap)(void);
     void (*close)(void);
     const char *(*describe)(void); /* what it opened, for -v */
+    /* The browser owns the frame loop: run_loop calls frame(ctx) once a display frame until it
+     * returns false, then done(ctx), and never returns. NULL: the run loop loops itself. */
+    void (*run_loop)(bool (*frame)(void *ctx), void (*done)(void *ctx), void *ctx);
 } bl_backend;
 
 extern const bl_backend bl_backend_glfw, bl_backend_osmesa, bl_backend_egl;
+extern const bl_backend bl_backend_web; /* the Emscripten build's only backend */
 
 /* True when a display server is reachable (DISPLAY or WAYLAND_DISPLAY set). */
 bool bl_display_available(void);

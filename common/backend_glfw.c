@@ -251,4 +251,4 @@ bool bl_display_available(void)
 }
 
 const bl_backend bl_backend_glfw = {"glfw", true, glfw_open, glfw_getproc, glfw_poll,
-                                    glfw_present, glfw_swap, glfw_close, glfw_describe};
+                                    glfw_present, glfw_swap, glfw_close, glfw_describe, NULL};

@@ -151,7 +151,7 @@ static const struct { const char *name; bool value; } common_options[] = {
 };
 enum { COMMON_COUNT = sizeof common_options / sizeof common_options[0] };
 
-static bl_cli_status parse_sample_option(const bl_option *o, const char *v, char *err, size_t errlen)
+bl_cli_status bl_option_parse(const bl_option *o, const char *v, char *err, size_t errlen)
 {
     long iv;
     double dv;
@@ -278,10 +278,10 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
             const bl_option *o = &s->options[sample];
             if (o->type == BL_OPTION_PATHS)
                 ((bl_paths *)o->value)->count = 0;
-            bl_cli_status st = parse_sample_option(o, value, err, errlen);
+            bl_cli_status st = bl_option_parse(o, value, err, errlen);
             /* A list of files: the arguments that follow, up to the next option. */
             while (st == BL_CLI_RUN && o->type == BL_OPTION_PATHS && !eq && i + 1 < argc && argv[i + 1][0] != '-')
-                st = parse_sample_option(o, argv[++i], err, errlen);
+                st = bl_option_parse(o, argv[++i], err, errlen);
             if (st != BL_CLI_RUN)
                 return st;
             continue;

@@ -49,6 +49,8 @@ void bl_cli_print_help(const bl_sample *s, const char *program);
  * FLOAT by a thousandth of its range or a tenth of its value, whichever is more; a CHOICE to the
  * next or previous, round; a FLAG toggled), and the option with its value as text for the HUD. */
 bool bl_option_adjustable(const bl_option *o);
+/* One value of a sample's option, parsed and checked as on the command line (a flag: set). */
+bl_cli_status bl_option_parse(const bl_option *o, const char *value, char *err, size_t errlen);
 void bl_option_step(const bl_option *o, int dir);
 void bl_option_text(const bl_option *o, char *out, size_t size);
 

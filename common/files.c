@@ -324,6 +324,10 @@ void bl_text_free(bl_text *t)
 
 bool bl_install_path(const char *relative, char *out, size_t size)
 {
+#ifdef __EMSCRIPTEN__
+    int at = snprintf(out, size, "/%s", relative); /* the page's files, preloaded at the same paths */
+    return at > 0 && (size_t)at < size;
+#endif
     char exe[4096];
     ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
     if (n <= 0)

@@ -58,15 +58,15 @@ static void send_all(flybox_emulator *e, const char *data, size_t n)
     }
 }
 
-/* The built-in motion: the stick on a slow circle, the twist and levers swinging. */
-static void scripted(const flybox_emulator *e, flybox_raw *r)
+void flybox_emulator_motion(double t, flybox_raw *r)
 {
-    double t = now() - e->start;
     double v[FLYBOX_ANALOG] = {cos(0.7 * t), sin(0.7 * t), 0.6 * sin(0.3 * t), 0.5 + 0.5 * sin(0.2 * t), -0.8};
     for (int c = 0; c < FLYBOX_ANALOG; c++)
         r->analog[c] = (uint16_t)lround((v[c] + 1) * 0.5 * 4095);
     r->buttons = (uint16_t)(((int)t % 4 == 0) ? 0x01 : 0);
 }
+
+static void scripted(const flybox_emulator *e, flybox_raw *r) { flybox_emulator_motion(now() - e->start, r); }
 
 static void send_record(flybox_emulator *e, bool checksum)
 {

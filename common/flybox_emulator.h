@@ -27,6 +27,8 @@ typedef struct flybox_emulator flybox_emulator;
 /* Starts it; its device's path in path. script: NULL for the built-in motion, or a file of lines
  * "x y twist lever1 lever2 buttons" (raw values, buttons in hex) played in a loop. */
 flybox_emulator *flybox_emulator_start(const char *script, char *path, size_t path_size, char *err, size_t errlen);
+/* The built-in motion at t seconds: the stick on a slow circle, the twist and levers swinging. */
+void flybox_emulator_motion(double t, flybox_raw *raw);
 /* From now on report these values (the built-in motion stops). */
 void flybox_emulator_set(flybox_emulator *e, const flybox_raw *raw);
 /* The next count records carry the fault. */

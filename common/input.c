@@ -7,8 +7,17 @@
 #include <time.h>
 
 #include "cli.h"
+#ifdef __EMSCRIPTEN__
+/* The page reads the browser's gamepads (html5.h), laid out here as GLFW lays them out: GLFW's
+ * own values, as Emscripten's GLFW (3.2) has no gamepads. */
+#include <emscripten/html5.h>
+enum { GLFW_GAMEPAD_AXIS_LEFT_X, GLFW_GAMEPAD_AXIS_LEFT_Y, GLFW_GAMEPAD_AXIS_RIGHT_X, GLFW_GAMEPAD_AXIS_RIGHT_Y,
+       GLFW_GAMEPAD_AXIS_LEFT_TRIGGER, GLFW_GAMEPAD_AXIS_RIGHT_TRIGGER };
+enum { GLFW_RELEASE, GLFW_PRESS, GLFW_GAMEPAD_BUTTON_LAST = 14 };
+#else
 #define GLFW_INCLUDE_NONE /* gl.h has the GL declarations */
 #include <GLFW/glfw3.h>
+#endif
 #include "flybox_emulator.h"
 #include "flybox.h"
 
@@ -41,7 +50,6 @@ static struct {
     double poll_ms;
     unsigned long polls, dropped;
 } in;
-static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
 
 static double now_s(void)
 {
@@ -49,6 +57,9 @@ static double now_s(void)
     clock_gettime(CLOCK_MONOTONIC, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
+
+#ifndef __EMSCRIPTEN__
+static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
 
 static void sleep_s(double seconds)
 {
@@ -158,6 +169,8 @@ bool bl_input_open(const bl_cli *cli, char *err, size_t errlen)
     return true;
 }
 
+#endif
+
 /* A gamepad as a Flybox record: the left stick is x and y (up positive: GLFW's y grows downwards),
  * the right stick's x the twist, the triggers (-1 released, 1 pressed) the levers, each through the
  * Flybox's 12-bit scale so that the dead zone acts the same; a value out of [-1, 1] is clamped and
@@ -176,6 +189,63 @@ void bl_gamepad_record(const float axes[6], const unsigned char buttons[15], fly
         raw->buttons |= (uint16_t)((buttons[b] == GLFW_PRESS) << b);
 }
 
+#ifdef __EMSCRIPTEN__
+/* The page: no serial port and no threads. --flybox sim is the emulator's motion in-process, each
+ * record through the protocol's own encoding and parser; gamepads are the browser's. */
+bool bl_input_open(const bl_cli *cli, char *err, size_t errlen)
+{
+    bl_input_close();
+    in.deadzone = cli->deadzone, in.gamepad = cli->gamepad;
+    if (cli->flybox && strcmp(cli->flybox, "sim")) {
+        snprintf(err, errlen, "--flybox %s: a web page has no serial port (the page offers --flybox sim and --gamepad)",
+                 cli->flybox);
+        return false;
+    }
+    if (cli->flybox) {
+        in.device = "sim";
+        in.last_at = now_s();
+    }
+    return true;
+}
+
+void bl_input_poll(bl_input_state *s)
+{
+    *s = (bl_input_state){.active = in.device || in.gamepad, .lever1 = BL_LEVER_REST, .lever2 = BL_LEVER_REST, .polls = s->polls};
+    flybox_raw raw;
+    if (in.gamepad) {
+        EmscriptenGamepadEvent g;
+        if (emscripten_sample_gamepad_data() != EMSCRIPTEN_RESULT_SUCCESS ||
+            emscripten_get_gamepad_status(0, &g) != EMSCRIPTEN_RESULT_SUCCESS || !g.connected) {
+            snprintf(s->warning, sizeof s->warning, "no gamepad (press a button on it: browsers show one only then)");
+            return;
+        }
+        /* The browser's standard layout in GLFW's order: triggers are buttons 6 and 7 there. */
+        float axes[6] = {(float)g.axis[0], (float)g.axis[1], (float)g.axis[2], (float)g.axis[3],
+                         (float)(2 * g.analogButton[6] - 1), (float)(2 * g.analogButton[7] - 1)};
+        static const int from[15] = {0, 1, 2, 3, 4, 5, 8, 9, 16, 10, 11, 12, 15, 13, 14};
+        unsigned char buttons[15];
+        for (int b = 0; b < 15; b++)
+            buttons[b] = from[b] < g.numButtons && g.digitalButton[from[b]] ? GLFW_PRESS : GLFW_RELEASE;
+        bl_gamepad_record(axes, buttons, &raw);
+    } else if (in.device) {
+        char record[FLYBOX_RECORD];
+        flybox_raw sent;
+        flybox_emulator_motion(now_s() - in.last_at, &sent);
+        flybox_encode_record(&sent, record);
+        if (!flybox_parse_record(record, sizeof record, &raw))
+            return;
+        s->polls = ++in.polls;
+    } else {
+        return;
+    }
+    flybox_state st;
+    flybox_state_from_raw(&raw, in.deadzone, &st);
+    s->x = st.x, s->y = st.y, s->twist = st.twist, s->lever1 = st.lever1, s->lever2 = st.lever2;
+    s->buttons = st.buttons, s->connected = true;
+}
+
+void bl_input_close(void) { memset(&in, 0, sizeof in); }
+#else
 static void poll_gamepad(bl_input_state *s)
 {
     GLFWgamepadstate g;
@@ -240,3 +310,4 @@ void bl_input_close(void)
         glfwTerminate();
     memset(&in, 0, sizeof in);
 }
+#endif

@@ -101,7 +101,12 @@ static bool render(bl_app *app, bl_pass_timing *timing, double *pass_ms)
         }
         double t0 = pass_ms ? bl_now() : 0;
         bl_geometry_count before = bl_mesh_submitted();
+        bool capture = app->capture_blend && i == n - 1;
+        if (capture)
+            bl_gl_capture_begin(false);
         app->sample->draw_pass(passes[i], &app->frame);
+        if (capture)
+            app->shown_blend_states = bl_gl_capture_end(&app->shown_blend);
         if (timing) {
             glEndQuery(GL_SAMPLES_PASSED);
             glEndQuery(GL_TIME_ELAPSED);

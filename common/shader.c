@@ -64,14 +64,33 @@ static void print_log(const char *file, const char *stage, const char *log)
     }
 }
 
+/* The header every shader gets. GLSL 3.30 and GLSL ES 3.00 (WebGL 2) share the language the
+ * samples use; ES needs precisions, and has no gl_ClipDistance: a reflection's clip plane becomes
+ * a varying its fragments are discarded by (BL_CLIP_DISTANCE in the vertex shader,
+ * BL_CLIP_FRAGMENT first in the fragment shader's main, BL_CLIP_VARYING where both declare it).
+ * A plane of zeros clips nothing, as GL_CLIP_DISTANCE0 disabled (room.c resets it so). */
+#ifdef __EMSCRIPTEN__
+static const char version_line[] = "#version 300 es\n";
+static const char version_header[] =
+    "precision highp float;\nprecision highp int;\nprecision highp sampler2D;\nprecision highp sampler3D;\n"
+    "precision highp sampler2DArray;\n"
+    "#ifdef VERTEX_SHADER\n#define BL_CLIP_VARYING out float bl_clip_distance;\n"
+    "#define BL_CLIP_DISTANCE(d) bl_clip_distance = (d)\n"
+    "#else\n#define BL_CLIP_VARYING in float bl_clip_distance;\n"
+    "#define BL_CLIP_FRAGMENT() if (bl_clip_distance < 0.0) discard\n#endif\n";
+#else
+static const char version_line[] = "#version 330 core\n";
+static const char version_header[] =
+    "#define BL_CLIP_VARYING\n#define BL_CLIP_DISTANCE(d) gl_ClipDistance[0] = (d)\n#define BL_CLIP_FRAGMENT()\n";
+#endif
+
 static GLuint compile(const char *file, GLenum type, const char *source, const char *defines)
 {
     const char *stage = type == GL_VERTEX_SHADER ? "vertex" : "fragment";
-    const char *parts[] = {"#version 330 core\n",
-                           type == GL_VERTEX_SHADER ? "#define VERTEX_SHADER\n" : "#define FRAGMENT_SHADER\n",
-                           defines ? defines : "", "\n#line 1\n", source};
+    const char *parts[] = {version_line, type == GL_VERTEX_SHADER ? "#define VERTEX_SHADER\n" : "#define FRAGMENT_SHADER\n",
+                           version_header, defines ? defines : "", "\n#line 1\n", source};
     GLuint shader = glCreateShader(type);
-    glShaderSource(shader, 5, parts, NULL);
+    glShaderSource(shader, 6, parts, NULL);
     glCompileShader(shader);
     GLint ok = 0, len = 0;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);

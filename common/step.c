@@ -8,6 +8,7 @@
 #include "render.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -93,7 +94,7 @@ static void blend_history(const bl_blend_state *b, const float term[4], const fl
         char sname[48], dname[48];
         snprintf(sname, sizeof sname, sf == GL_ZERO || sf == GL_ONE ? "%s" : "%s(%.3f)", bl_gl_enum_name(sf), s);
         snprintf(dname, sizeof dname, df == GL_ZERO || df == GL_ONE ? "%s" : "%s(%.3f)", bl_gl_enum_name(df), d);
-        const char *channel = "RGBA" + c;
+        const char *channel = &"RGBA"[c];
         int n;
         if (eq == GL_FUNC_SUBTRACT) {
             out[c] = term[c] * s - before[c] * d;
@@ -118,8 +119,22 @@ static void blend_history(const bl_blend_state *b, const float term[4], const fl
 
 /* The history at --pixel, printed and (with a step directory) into pixel.json: for each pass the
  * term, the blend with its numbers, the total before and after, and whether the framebuffer clamped. */
+/* A line of the history: printed, and kept in full (the web page shows it) when full is not NULL. */
+static void say(bl_text *full, const char *format, ...) __attribute__((format(printf, 2, 3)));
+static void say(bl_text *full, const char *format, ...)
+{
+    char line[1536];
+    va_list args;
+    va_start(args, format);
+    vsnprintf(line, sizeof line, format, args);
+    va_end(args);
+    fputs(line, stdout);
+    if (full)
+        bl_text_printf(full, "%s", line);
+}
+
 static bool write_pixel_history(const bl_app *app, const char *dir, const step_record *rec, int n, bool fixed_point,
-                                bl_text *hud_history, char *err, size_t errlen)
+                                bl_text *hud_history, bl_text *full, char *err, size_t errlen)
 {
     const bl_sample *s = app->sample;
     int passes[BL_MAX_PASSES];
@@ -127,7 +142,7 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
     const int *px = app->cli.pixel;
     bl_text j = {0};
     bl_text_printf(&j, "{\"pixel\": [%d, %d], \"format\": \"%s\", \"passes\": [", px[0], px[1], fixed_point ? "rgba8" : "float");
-    printf("%s: pixel %d,%d (from the top left) of %s, %s\n", s->name, px[0], px[1], s->methods[app->frame.method].name,
+    say(full, "%s: pixel %d,%d (from the top left) of %s, %s\n", s->name, px[0], px[1], s->methods[app->frame.method].name,
            fixed_point ? "8-bit target: every value in [0, 1]" : "float target: values unclamped");
     for (int i = 0; i < n; i++) {
         const step_record *r = &rec[i];
@@ -154,10 +169,10 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
                            after[0], after[1], after[2], clamped ? " CLAMPED" : "");
         }
         if (!r->touched)
-            printf("  %2d %-18s left the pixel alone   total %.3f %.3f %.3f %.3f\n", i + 1, name, after[0], after[1],
+            say(full, "  %2d %-18s left the pixel alone   total %.3f %.3f %.3f %.3f\n", i + 1, name, after[0], after[1],
                    after[2], after[3]);
         else
-            printf("  %2d %-18s term %.3f %.3f %.3f %.3f%s   %s%s%s   before %.3f %.3f %.3f %.3f -> after %.3f %.3f %.3f %.3f%s%s\n",
+            say(full, "  %2d %-18s term %.3f %.3f %.3f %.3f%s   %s%s%s   before %.3f %.3f %.3f %.3f -> after %.3f %.3f %.3f %.3f%s%s\n",
                    i + 1, name, r->at[0], r->at[1], r->at[2], r->at[3], raw, r->blend.enabled ? bl_gl_enum_name(r->blend.equation) : "replace",
                    r->blend.enabled ? ": " : "", blend, r->before[0], r->before[1], r->before[2], r->before[3], after[0],
                    after[1], after[2], after[3], clamped ? "   CLAMPED" : "",
@@ -198,7 +213,8 @@ static void copy_colour(const bl_target *from, const bl_target *to)
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-/* Draws the pass alone into term over a cleared colour; returns the frame read back. */
+/* Draws the pass alone into term over a cleared colour; returns the frame read back (out NULL: not
+ * read). */
 static bool draw_term(bl_app *app, int pass, const bl_target *saved, bl_target *term, float clear, bl_image *out)
 {
     copy_depth_stencil(saved, term);
@@ -211,10 +227,45 @@ static bool draw_term(bl_app *app, int pass, const bl_target *saved, bl_target *
     bl_gl_capture_begin(true);
     app->sample->draw_pass(pass, &f);
     bl_gl_capture_end(NULL);
-    return bl_target_read(term, out);
+    return !out || bl_target_read(term, out);
 }
 
-static const char *operation_text(const bl_blend_state *b, char *buf, size_t size)
+const bl_target *bl_step_term(bl_app *app)
+{
+    bl_target *frame = bl_app_target(app, app->frame.method), *saved = &app->term_targets[0], *term = &app->term_targets[1];
+    int passes[BL_MAX_PASSES], n = bl_method_passes(app->sample, app->frame.method, passes);
+    if (!frame || app->stop < 0 || app->stop >= n)
+        return NULL;
+    char err[256];
+    for (int k = 0; k < 2; k++)
+        if (app->term_targets[k].fbo && (app->term_targets[k].format != frame->format ||
+                                         app->term_targets[k].width != frame->width))
+            bl_target_destroy(&app->term_targets[k]);
+    for (int k = 0; k < 2; k++)
+        if (!app->term_targets[k].fbo &&
+            !bl_target_create(&app->term_targets[k], frame->width, frame->height, frame->format, err, sizeof err)) {
+            fprintf(stderr, "%s: the term view: %s\n", app->sample->name, err);
+            return NULL;
+        }
+    /* The frame as it was before the pass, into saved; the pass alone over it, into term. */
+    bl_app_clear(app, saved->fbo);
+    app->frame.target_fbo = app->frame.source_fbo = saved->fbo;
+    for (int i = 0; i < app->stop; i++) {
+        bl_app_reset_state(saved->fbo, saved->width, saved->height);
+        app->sample->draw_pass(passes[i], &app->frame);
+    }
+    draw_term(app, passes[app->stop], saved, term, 0.0f, NULL);
+    app->frame.target_fbo = app->frame.source_fbo = frame->fbo;
+    return term;
+}
+
+void bl_step_term_free(bl_app *app)
+{
+    for (int k = 0; k < 2; k++)
+        bl_target_destroy(&app->term_targets[k]);
+}
+
+const char *bl_step_operation_text(const bl_blend_state *b, char *buf, size_t size)
 {
     const char *eq = bl_gl_enum_name(b->equation), *src = bl_gl_enum_name(b->src), *dst = bl_gl_enum_name(b->dst);
     if (!b->enabled)
@@ -283,7 +334,7 @@ static bool write_contact_sheet(const bl_app *app, const char *dir, step_record 
         bl_hud_rasterize(sheet.pixels, width, height, pad, y + 4, 2, white, label);
         paste(&sheet, &rec[i].term_img, label_w, y, tw, th, true);
         bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + pad + 6, y + 4, 1, yellow,
-                         operation_text(&rec[i].blend, op, sizeof op));
+                         bl_step_operation_text(&rec[i].blend, op, sizeof op));
         paste(&sheet, &rec[i].total_img, label_w + tw + 2 * pad + op_w, y, tw, th, false);
     }
     bool ok = write_step_file(dir, "contact.png", &sheet, NULL, err, errlen);
@@ -302,7 +353,7 @@ static void json_blend(bl_text *j, const bl_blend_state *b, int states)
                    states > 1 ? ", \"mixed\": true" : "");
 }
 
-int bl_step_write(bl_app *app, const char *dir, bl_text *hud)
+int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full)
 {
     const bl_sample *s = app->sample;
     char err[512];
@@ -405,7 +456,7 @@ int bl_step_write(bl_app *app, const char *dir, bl_text *hud)
         bl_text_printf(&j, " ]}\n");
         if (!j.data || !write_step_file(dir, "steps.json", NULL, &j, err, sizeof err) ||
             (dir && !write_contact_sheet(app, dir, rec, n, err, sizeof err)) ||
-            (pixel && !write_pixel_history(app, dir, rec, n, fixed_point, hud, err, sizeof err))) {
+            (pixel && !write_pixel_history(app, dir, rec, n, fixed_point, hud, full, err, sizeof err))) {
             fprintf(stderr, "%s: --step: %s\n", s->name, err);
             status = 1;
         }
@@ -424,14 +475,16 @@ int bl_step_write(bl_app *app, const char *dir, bl_text *hud)
     return status;
 }
 
-int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud)
+int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud, bl_text *full)
 {
     bl_cli saved = app->cli;
     app->cli.has_pixel = true, app->cli.pixel[0] = x, app->cli.pixel[1] = y;
-    hud->length = 0;
-    if (hud->data)
-        hud->data[0] = '\0';
-    int status = bl_step_write(app, NULL, hud);
+    for (bl_text *t = hud; t; t = t == hud ? full : NULL) {
+        t->length = 0;
+        if (t->data)
+            t->data[0] = '\0';
+    }
+    int status = bl_step_write(app, NULL, hud, full);
     app->cli = saved;
     return status;
 }

@@ -39,6 +39,55 @@ static void mix(const float a[4], const float b[4], float t, float out[4])
         out[k] = a[k] + (b[k] - a[k]) * t;
 }
 
+#ifdef __EMSCRIPTEN__
+/* WebGL 2 converts no texels: an 8-bit format takes bytes only, and it has no swizzle. So floats
+ * become bytes here, rounded as GL rounds them, and one gray channel becomes (v, v, v, 1) in the
+ * RGBA format of the same depth (what the swizzle shows natively). */
+static GLenum rgba_of(GLenum format)
+{
+    return format == GL_R8 ? GL_RGBA8 : format == GL_R16F ? GL_RGBA16F : format == GL_R32F ? GL_RGBA32F : format;
+}
+
+void bl_tex_image_floats(GLenum target, int level, GLenum format, int width, int height, int depth, GLenum source,
+                         const float *values)
+{
+    size_t n = (size_t)width * (size_t)height * (size_t)depth;
+    bool bytes = format == GL_RGBA8 || format == GL_R8;
+    void *texels = values ? malloc(n * 4 * (bytes ? 1 : sizeof(float))) : NULL;
+    for (size_t i = 0; texels && i < n; i++)
+        for (int c = 0; c < 4; c++) {
+            float v = source == GL_RED ? (c == 3 ? 1.0f : values[i]) : values[4 * i + (size_t)c];
+            if (bytes)
+                ((unsigned char *)texels)[4 * i + (size_t)c] = (unsigned char)lrintf(255.0f * (v < 0 ? 0 : v > 1 ? 1 : v));
+            else
+                ((float *)texels)[4 * i + (size_t)c] = v;
+        }
+    GLenum type = bytes ? GL_UNSIGNED_BYTE : GL_FLOAT;
+    if (target == GL_TEXTURE_2D)
+        glTexImage2D(target, level, (GLint)rgba_of(format), width, height, 0, GL_RGBA, type, texels);
+    else
+        glTexImage3D(target, level, (GLint)rgba_of(format), width, height, depth, 0, GL_RGBA, type, texels);
+    free(texels);
+}
+
+static void swizzle_gray(GLenum target) { (void)target; } /* expanded on upload instead */
+#else
+void bl_tex_image_floats(GLenum target, int level, GLenum format, int width, int height, int depth, GLenum source,
+                         const float *values)
+{
+    if (target == GL_TEXTURE_2D)
+        glTexImage2D(target, level, (GLint)format, width, height, 0, source, GL_FLOAT, values);
+    else
+        glTexImage3D(target, level, (GLint)format, width, height, depth, 0, source, GL_FLOAT, values);
+}
+
+static void swizzle_gray(GLenum target)
+{
+    const GLint swizzle[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
+    glTexParameteriv(target, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+}
+#endif
+
 /* The mipmap levels below level 0, each the 2x2 box average of the one above (an odd side's last
  * texel counts twice), uploaded as floats for GL to convert as it converts level 0. Made here rather
  * than by glGenerateMipmap: llvmpipe generates mipmaps by drawing, which compiles a shader for each
@@ -65,10 +114,7 @@ static void upload_mipmaps(GLenum target, GLenum format, GLenum source, int widt
                             0.25f * (AT(x0, y0) + AT(x1, y0) + AT(x0, y1) + AT(x1, y1));
 #undef AT
                     }
-        if (target == GL_TEXTURE_2D_ARRAY)
-            glTexImage3D(target, level, (GLint)format, w, h, layers, 0, source, GL_FLOAT, below);
-        else
-            glTexImage2D(target, level, (GLint)format, w, h, 0, source, GL_FLOAT, below);
+        bl_tex_image_floats(target, level, format, w, h, layers, source, below);
         free(owned);
         above = owned = below, width = w, height = h;
         glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, level);
@@ -93,9 +139,12 @@ static GLuint texture_2d(int width, int height, const void *texels, GLenum forma
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_2D, tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, (GLint)format, width, height, 0, source, type, texels);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
     float *bytes_as_floats = type == GL_UNSIGNED_BYTE ? floats_of_bytes(texels, (size_t)width * (size_t)height * 4) : NULL;
+    if (type == GL_UNSIGNED_BYTE)
+        glTexImage2D(GL_TEXTURE_2D, 0, (GLint)format, width, height, 0, source, type, texels);
+    else
+        bl_tex_image_floats(GL_TEXTURE_2D, 0, format, width, height, 1, source, texels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
     if (type != GL_UNSIGNED_BYTE || bytes_as_floats)
         upload_mipmaps(GL_TEXTURE_2D, format, source, width, height, 1, bytes_as_floats ? bytes_as_floats : texels);
     free(bytes_as_floats);
@@ -114,8 +163,7 @@ GLuint bl_texture_from_pixels(const bl_pixels *p, GLenum wrap)
 GLuint bl_texture_gray(int width, int height, const float *values, GLenum format, GLenum wrap)
 {
     GLuint tex = texture_2d(width, height, values, format, GL_RED, GL_FLOAT, wrap);
-    const GLint swizzle[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
-    glTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+    swizzle_gray(GL_TEXTURE_2D);
     return tex;
 }
 
@@ -131,15 +179,14 @@ GLuint bl_texture_array_gray(int width, int height, int layers, const float *val
     glBindTexture(GL_TEXTURE_2D_ARRAY, tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     /* Floats go in as they are; GL converts to the internal format (clamping and rounding for R8). */
-    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, (GLint)format, width, height, layers, 0, GL_RED, GL_FLOAT, values);
+    bl_tex_image_floats(GL_TEXTURE_2D_ARRAY, 0, format, width, height, layers, GL_RED, values);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
     upload_mipmaps(GL_TEXTURE_2D_ARRAY, format, GL_RED, width, height, layers, values);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    const GLint swizzle[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
-    glTexParameteriv(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+    swizzle_gray(GL_TEXTURE_2D_ARRAY);
     return tex;
 }
 

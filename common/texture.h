@@ -22,6 +22,11 @@ GLuint bl_texture_procedural(void (*fill)(bl_pixels *));
 
 /* A single-channel 2D texture of width x height floats (rows bottom to top), stored as format
  * (GL_R8 clamps and rounds, GL_R16F, GL_R32F), read as (r, r, r, 1): mipmapped, trilinear. */
+/* glTexImage2D (target GL_TEXTURE_2D, depth 1) or glTexImage3D of float texels (source GL_RED or
+ * GL_RGBA) into any internal format, converted as GL converts them (clamped and rounded into 8-bit
+ * formats); in WebGL 2, which converts nothing, converted first. */
+void bl_tex_image_floats(GLenum target, int level, GLenum format, int width, int height, int depth, GLenum source,
+                         const float *values);
 GLuint bl_texture_gray(int width, int height, const float *values, GLenum format, GLenum wrap);
 /* RGBA floats (4 per texel) as GL_RGBA8 (clamped, rounded) or float: for data such as normal maps. */
 GLuint bl_texture_rgba_floats(int width, int height, const float *values, GLenum format, GLenum wrap);

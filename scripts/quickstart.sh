@@ -4,15 +4,21 @@
 #   scripts/quickstart.sh demo   runs the full room (99_full_scene): a window when a display is
 #                                there, otherwise headless, writing a still and an animated GIF of
 #                                the tour and printing their paths;
-#   scripts/quickstart.sh test   runs the whole test suite with ctest.
+#   scripts/quickstart.sh test   runs the whole test suite with ctest;
+#   scripts/quickstart.sh web    builds every sample's web page with Emscripten into build-web/ (and
+#                                installs what the pages' tests need: chromium, playwright-core),
+#                                then prints how to serve it.
 set -eu
 cd "$(dirname "$0")/.."
 what=${1:-demo}
-case $what in demo|test) ;; *) echo "usage: scripts/quickstart.sh demo|test" >&2; exit 2 ;; esac
+case $what in demo|test|web) ;; *) echo "usage: scripts/quickstart.sh demo|test|web" >&2; exit 2 ;; esac
 
 packages="g++ pkg-config libglfw3-dev libegl-dev libgl-dev libosmesa6 libgl1-mesa-dri libegl-mesa0 \
 libglx-mesa0 libopenimageio-dev openimageio-tools libcglm-dev libstb-dev libmagickcore-6.q16-dev libgif-dev \
 libwebp-dev python3-matplotlib python3-pil xvfb xauth"
+# The web build: Debian's Emscripten (with its node and prebuilt system libraries); its tests drive
+# Debian's chromium through playwright-core (npm), which downloads no browser of its own.
+[ "$what" = web ] && packages="$packages emscripten chromium npm"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"
@@ -33,6 +39,20 @@ fi
 
 cmake --preset default >/dev/null
 cmake --build --preset default -j "$(nproc)"
+
+if [ "$what" = web ]; then
+  cmake --preset web >/dev/null
+  cmake --build --preset web -j "$(nproc)"
+  # playwright-core for the web tests (ctest --preset web), at the version web/package-lock.json pins.
+  if [ ! -d web/node_modules/playwright-core ]; then
+    PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --prefix web --no-audit --no-fund --loglevel=error >/dev/null ||
+      echo "quickstart: npm could not install playwright-core: the pages work, their tests (ctest --preset web) cannot run" >&2
+  fi
+  echo "build-web/index.html lists every sample's page. Serve them (a page cannot load from file://) with"
+  echo "  python3 -m http.server -d build-web"
+  echo "and open http://localhost:8000/ (or http://localhost:8000/05_bumpmap.html?method=emboss&pass=2)"
+  exit 0
+fi
 
 demo=99_full_scene
 if [ "$what" = test ]; then

@@ -253,3 +253,20 @@ add_test(NAME bench.smoke.01_reflection
   COMMAND sh -c "\"$0\" --headless --size 64x48 --bench --method all --bench-warmup 0 --bench-frames 2 --bench-json '${TEST_OUT}/bench.json' --bench-csv '${TEST_OUT}/bench.csv' && \
                  '${Python3_EXECUTABLE}' -c 'import json,sys; d=json.load(open(sys.argv[1])); m=d[\"methods\"]; assert len(m)==4 and all(x[\"frame_ms\"][\"median\"]>0 and x[\"error\"][\"against\"]==\"reference\" and len(x[\"passes\"])>=4 for x in m), m; print(\"bench json ok\")' '${TEST_OUT}/bench.json'"
           $<TARGET_FILE:01_reflection>)
+
+# The web pages (docs/DESIGN.md section 8), in Debian's headless chromium against the native frames:
+# labelled web, outside the default run (the test preset leaves the label out); `ctest --preset web`
+# runs them after scripts/quickstart.sh web has built build-web/ and installed playwright-core.
+set(BL_WEB_DIR ${PROJECT_SOURCE_DIR}/build-web)
+set(BL_PLAYWRIGHT ${PROJECT_SOURCE_DIR}/web/node_modules)
+function(bl_web_test sample)
+  add_test(NAME web.${sample} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/web/web_test.py
+           $<TARGET_FILE:${sample}> ${BL_WEB_DIR} ${BL_PLAYWRIGHT} ${ARGN})
+  set_tests_properties(web.${sample} PROPERTIES LABELS web TIMEOUT 300)
+endfunction()
+foreach(sample 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 99_full_scene)
+  bl_web_test(${sample} -- --size 160x90)
+endforeach()
+# 08 has no image test (its frame follows a device): its page flies on the emulator, and a serial
+# device is refused in one line.
+bl_web_test(08_flybox --interactive-only --flybox -- --size 160x90)

@@ -1,6 +1,6 @@
 // The room's ordinary surfaces: texture times (ambient + diffuse) of one point light, per pixel.
 // u_mirror is applied after lighting, so a reflected object keeps the light it has in the room;
-// gl_ClipDistance[0] = dot(u_clip_plane, world) lets a reflection clip at its mirror.
+// BL_CLIP_DISTANCE(dot(u_clip_plane, world)) lets a reflection clip at its mirror (gl_ClipDistance[0]).
 uniform mat4 u_view_projection;
 uniform mat4 u_model;
 uniform mat4 u_mirror;
@@ -11,6 +11,7 @@ uniform float u_alpha;
 uniform vec4 u_tint;
 uniform sampler2D u_texture;
 
+BL_CLIP_VARYING // the clip distance, where the GLSL has no gl_ClipDistance (shader.c)
 #ifdef VERTEX_SHADER
 in vec3 a_position;
 in vec3 a_normal;
@@ -27,7 +28,7 @@ void main()
     v_normal = mat3(u_model) * a_normal; // models are rigid: no inverse transpose needed
     v_texcoord = a_texcoord;
     v_color = a_color;
-    gl_ClipDistance[0] = dot(u_clip_plane, world);
+    BL_CLIP_DISTANCE(dot(u_clip_plane, world));
     gl_Position = u_view_projection * (u_mirror * world);
 }
 #endif
@@ -40,6 +41,7 @@ in vec4 v_color;
 out vec4 frag_color;
 void main()
 {
+    BL_CLIP_FRAGMENT();
     vec3 to_light = u_light - v_world;
     float d = length(to_light);
     float lambert = d > 0.0 ? max(dot(normalize(v_normal), to_light / d), 0.0) : 1.0;

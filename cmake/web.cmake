@@ -1,0 +1,69 @@
+# The web build's part of the build (docs/DESIGN.md section 8): each sample links to
+# <build-web>/<sample>.js and .wasm, gets its page <sample>.html from web/sample.html.in, and
+# index.html lists them all. The page's script and style (web/bumplogo.js, web/bumplogo.css) are
+# shared by every page.
+# emcc runs the python3 on the PATH and, to optimise, node with Debian's node modules: both named
+# for every compile and link, so a build needs no environment of its own (another python3 or node
+# earlier on the PATH, pyenv's or nodesource's, lacks what emcc needs).
+set(launcher env NODE_PATH=/usr/share/nodejs)
+if(EXISTS /usr/bin/python3)
+  list(APPEND launcher EMSDK_PYTHON=/usr/bin/python3)
+endif()
+set(CMAKE_C_COMPILER_LAUNCHER ${launcher})
+set(CMAKE_C_LINKER_LAUNCHER ${launcher})
+set(BL_WEB_LINK_OPTIONS
+  -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
+  -sALLOW_MEMORY_GROWTH=1 -sINVOKE_RUN=0 -sEXIT_RUNTIME=0 -sENVIRONMENT=web
+  "-sEXPORTED_RUNTIME_METHODS=['callMain','FS','ccall','UTF8ToString']"
+  "-sEXPORTED_FUNCTIONS=['_main','_bl_web_describe','_bl_web_state','_bl_web_key','_bl_web_set']")
+set(BL_WEB_SAMPLES "" CACHE INTERNAL "")
+
+# A shipped data file, at its path under the page's virtual file system (bl_install_path: /share/...).
+function(bl_web_data target source virtual)
+  target_link_options(${target} PRIVATE "SHELL:--preload-file ${source}@${virtual}")
+  set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${source})
+endfunction()
+
+function(bl_web_page name)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} SUFFIX ".js")
+  target_link_options(${name} PRIVATE ${BL_WEB_LINK_OPTIONS})
+  # The page's title and summary from the sample's own descriptor, and its README's first image as
+  # the thumbnail of the index.
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/main.c main_c)
+  string(REGEX MATCH "\\.summary = \"([^\"]*)\"" _ "${main_c}")
+  set(SAMPLE ${name})
+  set(SUMMARY "${CMAKE_MATCH_1}")
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/README.md readme)
+  string(REGEX MATCH "\\((images/[^)]*\\.png)\\)" _ "${readme}")
+  set(thumb "${CMAKE_MATCH_1}")
+  if(thumb)
+    configure_file(${CMAKE_CURRENT_SOURCE_DIR}/${thumb} ${CMAKE_BINARY_DIR}/thumbs/${name}.png COPYONLY)
+    set(thumb "thumbs/${name}.png")
+  endif()
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/README.md ${CMAKE_BINARY_DIR}/readme/${name}.md COPYONLY)
+  configure_file(${PROJECT_SOURCE_DIR}/web/sample.html.in ${CMAKE_BINARY_DIR}/${name}.html @ONLY)
+  set(BL_WEB_SAMPLES "${BL_WEB_SAMPLES};${name}|${SUMMARY}|${thumb}" CACHE INTERNAL "")
+endfunction()
+
+# After every sample's folder: the index and the shared files.
+function(bl_web_index)
+  set(ITEMS "")
+  foreach(entry ${BL_WEB_SAMPLES})
+    string(REPLACE "|" ";" parts "${entry}")
+    list(GET parts 0 name)
+    list(GET parts 1 summary)
+    list(LENGTH parts n)
+    set(img "<span class=\"nothumb\">no picture</span>")
+    if(n GREATER 2)
+      list(GET parts 2 thumb)
+      if(thumb)
+        set(img "<img src=\"${thumb}\" alt=\"${name}\" width=\"240\">")
+      endif()
+    endif()
+    string(APPEND ITEMS "  <li><a href=\"${name}.html\">${img}<b>${name}</b></a><p>${summary}</p></li>\n")
+  endforeach()
+  configure_file(${PROJECT_SOURCE_DIR}/web/index.html.in ${CMAKE_BINARY_DIR}/index.html @ONLY)
+  foreach(f bumplogo.js bumplogo.css)
+    configure_file(${PROJECT_SOURCE_DIR}/web/${f} ${CMAKE_BINARY_DIR}/${f} COPYONLY)
+  endforeach()
+endfunction()

@@ -1,0 +1,177 @@
+#!/usr/bin/env python3
+"""A sample's web page against its native build, in Debian's headless chromium (docs/DESIGN.md
+section 8): the page's dumped frame against the native osmesa frame with the same options
+(PSNR at least 30 dB), a `pass` in the query stopping where --pass stops, a bad option's one line
+in #error exactly as the native program prints it, and the interactive page: the stepper, the
+term view, a clicked pixel's history.
+
+  web_test.py NATIVE_BINARY WEB_DIR PLAYWRIGHT_DIR [--interactive-only] -- OPTIONS...
+"""
+import functools
+import http.server
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+import caselib  # noqa: E402
+from caselib import finish, report  # noqa: E402
+
+from PIL import Image  # noqa: E402
+
+DRIVER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "page_driver.js")
+
+
+def psnr(a_path, b_path):
+    a, b = Image.open(a_path).convert("RGBA"), Image.open(b_path).convert("RGBA")
+    if a.size != b.size:
+        return -1.0
+    pa, pb = a.tobytes(), b.tobytes()
+    mse = sum((x - y) * (x - y) for x, y in zip(pa, pb)) / len(pa)
+    return float("inf") if mse == 0 else 10 * math.log10(255 * 255 / mse)
+
+
+def query_of(options):
+    """--size 160x90 --time 1 --hud -> size=160x90&time=1&hud"""
+    parts, i = [], 0
+    while i < len(options):
+        key = options[i][2:]
+        if i + 1 < len(options) and not options[i + 1].startswith("--"):
+            parts.append(f"{key}={options[i + 1]}")
+            i += 2
+        else:
+            parts.append(key)
+            i += 1
+    return "&".join(parts)
+
+
+class QuietHandler(http.server.SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+def serve(directory):
+    handler = functools.partial(QuietHandler, directory=directory)
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return server
+
+
+def native(binary, args, out_dir, name):
+    """The native run: its PNG path, or its stderr's text on failure."""
+    png = os.path.join(out_dir, name + ".native.png")
+    r = subprocess.run([binary, "--headless", "--backend", "osmesa", *args, "--out", png],
+                       capture_output=True, text=True, timeout=120)
+    return (png if r.returncode == 0 else None), r.stderr.strip(), r.returncode
+
+
+def main():
+    argv = sys.argv[1:]
+    split = argv.index("--") if "--" in argv else len(argv)
+    binary, web_dir, playwright = (os.path.abspath(a) for a in argv[:3])
+    flags, options = argv[3:split], argv[split + 1:]
+    sample = os.path.basename(binary)
+    page = os.path.join(web_dir, sample + ".html")
+    if not os.path.exists(page) or not os.path.isdir(os.path.join(playwright, "playwright-core")):
+        report(False, f"no web build ({page}) or no playwright-core in {playwright}: run scripts/quickstart.sh web")
+        finish()
+    out = tempfile.mkdtemp(prefix=f"bl-web-{sample}-")
+    server = serve(web_dir)
+    base = f"http://127.0.0.1:{server.server_address[1]}/{sample}.html"
+    # The pass tests need a method with two passes at least: the default one, or the first that has.
+    methods = [line.split()[0] for line in
+               subprocess.run([binary, "--list-methods"], capture_output=True, text=True).stdout.splitlines()]
+    passes_of = {m: [line.split()[1] for line in subprocess.run([binary, "--list-passes", "--method", m],
+                                                                  capture_output=True, text=True).stdout.splitlines()[1:]]
+                 for m in methods}
+    method = next((m for m in methods if len(passes_of[m]) >= 2), methods[0])
+    stop = max(1, len(passes_of[method]) - 1)  # a pass before the last: its frame differs from all passes'
+    q = query_of(options)
+    amp = "&" if q else ""
+    mq = f"{q}{amp}method={method}"
+    cases = {}
+    if "--interactive-only" not in flags:
+        cases.update({"frame": f"{q}{amp}dump", "pass": f"{mq}&pass={stop}&dump",
+                      "bad_method": f"{q}{amp}method=nosuch&dump", "unknown": f"{q}{amp}bogus=1&dump"})
+    cases["page"] = f"!{stop}!{mq}"
+    for name, extra in [(k, v) for k, v in (("sim", "flybox=sim&dump"), ("serial", "flybox=/dev/ttyS0&dump"))
+                        if "--flybox" in flags]:
+        cases[name] = f"{q}{amp}{extra}"
+    r = subprocess.run(["node", DRIVER, playwright, base, out, *[f"{k}={v}" for k, v in cases.items()]],
+                       capture_output=True, text=True, timeout=600)
+    server.shutdown()
+    for name in cases:
+        failed = os.path.join(out, name + ".failed")
+        if os.path.exists(failed):
+            report(False, f"{sample} {name}: the page did not finish: {open(failed).read().strip()[:600]}")
+    if r.returncode not in (0, 1):
+        report(False, f"{sample}: the driver failed: {r.stderr.strip()[:600]}")
+
+    def page_png(name):
+        p = os.path.join(out, name + ".png")
+        return p if os.path.exists(p) else None
+
+    def page_error(name):
+        p = os.path.join(out, name + ".error")
+        return open(p).read().strip() if os.path.exists(p) else None
+
+    if "frame" in cases:
+        nat, err, _ = native(binary, options, out, "frame")
+        web = page_png("frame")
+        frame_text = open(os.path.join(out, "frame.frame")).read() if os.path.exists(os.path.join(out, "frame.frame")) else ""
+        report(frame_text.startswith("data:image/png;base64,"), f"{sample}: #frame holds a PNG data URL ({frame_text!r})")
+        ok = nat and web
+        value = psnr(web, nat) if ok else -1
+        report(ok and value >= 30, f"{sample}: the page's frame against the native osmesa frame: {value:.2f} dB (>= 30)"
+               + ("" if ok else f" [native: {err}; page: {page_error('frame')}]"))
+        nat2, err2, _ = native(binary, [*options, "--method", method, "--pass", str(stop)], out, "pass")
+        nat_all, _, _ = native(binary, [*options, "--method", method], out, "all")
+        web2 = page_png("pass")
+        if nat2 and web2 and nat_all:
+            same, full = psnr(web2, nat2), psnr(web2, nat_all)
+            report(same >= 30 and same > full, f"{sample}: method={method}&pass={stop} stops where --pass {stop} stops: "
+                   f"{same:.2f} dB against --pass {stop}, {full:.2f} dB against all {len(passes_of[method])} passes")
+        else:
+            report(False, f"{sample}: pass={stop}: native {err2 or 'ok'}, page {page_error('pass')}")
+        for name, args in (("bad_method", ["--method", "nosuch"]), ("unknown", ["--bogus", "1"])):
+            _, line, status = native(binary, [*options, *args], out, name)
+            shown = page_error(name)
+            report(status == 2 and shown == line and "\n" not in line,
+                   f"{sample}: {name}: #error shows the native line {line!r} (page: {shown!r}); no frame: "
+                   f"{page_png(name) is None}")
+            report(page_png(name) is None, f"{sample}: {name}: nothing drawn")
+    shown_path = os.path.join(out, "page.json")
+    if os.path.exists(shown_path):
+        shown = json.load(open(shown_path))
+        passes = subprocess.run([binary, "--list-passes", "--method", method], capture_output=True, text=True).stdout
+        report(shown["pass"].startswith(f"pass {stop}/") and shown["summary"] and shown["summary"] in passes,
+               f"{sample}: the stepper's next, {stop} times: {shown['pass']!r}, its summary from the pass table")
+        report(shown["blend"].startswith("blend: "), f"{sample}: the pass's blend shown: {shown['blend']!r}")
+        report(shown["term"] is True, f"{sample}: the term view is on after its toggle")
+        report(len(shown["methods"]) == len(methods), f"{sample}: the method selector lists the {len(methods)} methods")
+        lines = shown["pixel"].splitlines()
+        report(len(lines) >= 2 and lines[0].startswith("pixel ") and any(":" in x for x in lines[1:]),
+               f"{sample}: a click shows the pixel's history: {lines[:3]}")
+        report(shown["error"] == "", f"{sample}: the interactive page shows no error")
+        report(float(shown["frame_ms"]) > 0, f"{sample}: the frame time shown: {shown['frame_ms']} ms")
+    else:
+        report(False, f"{sample}: the interactive page reported nothing")
+    if "sim" in cases:
+        report(page_png("sim") is not None, f"{sample}: ?flybox=sim flies on the page's emulator: "
+               f"{page_error('sim') or 'a frame'}")
+        report((page_error("serial") or "").endswith("(the page offers --flybox sim and --gamepad)"),
+               f"{sample}: a serial device on the page: {page_error('serial')!r}")
+    if not caselib.failed: # a failure keeps what the page showed, to look at
+        shutil.rmtree(out, ignore_errors=True)
+    else:
+        print(f"what the pages showed: {out}")
+    finish()
+
+
+if __name__ == "__main__":
+    main()

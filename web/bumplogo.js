@@ -1,0 +1,172 @@
+// The page of one sample (docs/DESIGN.md section 8). The sample itself is the C program built with
+// Emscripten; this script turns the query into its command line, builds the pass stepper, the
+// method selector and the options from what the program describes (bl_web_describe), and shows
+// what it reports each moment (bl_web_state). It computes nothing of the technique.
+'use strict';
+
+(function () {
+  const $ = (id) => document.getElementById(id);
+  const sample = document.body.dataset.sample;
+  let errorLines = [];
+  let described = null;
+  let finished = false;
+
+  // ?time=1.7&eye=1,2,3&hud&dump: each key a long option without its dashes, a bare key a flag.
+  // dump: the requested frame, headless (at --time, --frames of them), as a PNG data URL in #frame.
+  function commandLine(search) {
+    const args = [];
+    let dump = false;
+    for (const [key, value] of new URLSearchParams(search)) {
+      if (key === 'dump') { dump = true; continue; }
+      args.push('--' + key);
+      if (value !== '') args.push(value);
+    }
+    if (dump) args.push('--headless', '--out', '/frame.png');
+    return { args, dump };
+  }
+  const cli = commandLine(location.search);
+
+  function log(line) {
+    const el = $('log');
+    el.textContent += line + '\n';
+    el.scrollTop = el.scrollHeight;
+  }
+
+  function showFailure() {
+    // The program's own last line, as the native program prints it on stderr.
+    $('error').textContent = errorLines.length ? errorLines[errorLines.length - 1] : sample + ': failed';
+    $('canvas').hidden = true;
+  }
+
+  function toDataUrl(bytes) {
+    let binary = '';
+    for (let i = 0; i < bytes.length; i += 0x8000)
+      binary += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+    return 'data:image/png;base64,' + btoa(binary);
+  }
+
+  function finish(status) {
+    if (finished) return;
+    finished = true;
+    clearInterval(Module.blTimer);
+    if (status !== 0) { showFailure(); return; }
+    if (cli.dump) {
+      let bytes;
+      try {
+        // The program gives a new file the mode the umask leaves, and Emscripten's umask leaves none.
+        Module.FS.chmod('/frame.png', 0o644);
+        bytes = Module.FS.readFile('/frame.png');
+      } catch (e) {
+        errorLines.push(sample + ': the dumped frame cannot be read back (' + (e.errno || e) + ')');
+        showFailure();
+        return;
+      }
+      const frame = $('frame');
+      frame.textContent = toDataUrl(bytes);
+      frame.dataset.done = '1';
+    }
+  }
+
+  const call = (name, ...args) => Module.ccall(name, 'string', args.map(() => 'string'), args);
+  const key = (k) => Module.ccall('bl_web_key', null, ['number'], [k.charCodeAt(0)]);
+
+  function buildPage(d) {
+    const methods = $('method');
+    d.methods.forEach((m, i) => {
+      const o = document.createElement('option');
+      o.value = i;
+      o.textContent = m.name + (m.reference ? ' (reference)' : '') + (m.float && !d.float_targets ? ' (needs float targets: not in this browser)' : '');
+      methods.appendChild(o);
+    });
+    methods.onchange = () => call('bl_web_set', 'method', methods.value);
+    $('prev').onclick = () => key('[');
+    $('next').onclick = () => key(']');
+    $('all').onclick = () => key('0');
+    $('term').onchange = () => key('T');
+    const form = $('options');
+    d.options.forEach((o, i) => {
+      const label = document.createElement('label');
+      let input;
+      if (o.type === 'choice') {
+        input = document.createElement('select');
+        o.choices.forEach((c) => { const e = document.createElement('option'); e.textContent = c; input.appendChild(e); });
+      } else {
+        input = document.createElement('input');
+        if (o.type === 'flag') input.type = 'checkbox';
+        else if (o.type === 'int' || o.type === 'float') {
+          input.type = 'number';
+          input.min = o.min; input.max = o.max;
+          input.step = o.type === 'int' ? 1 : 'any';
+        } else input.type = 'text';
+      }
+      input.id = 'option' + o.name.replace(/^--/, '-');
+      const settable = ['int', 'float', 'choice', 'flag', 'floats'].includes(o.type);
+      input.disabled = !settable;
+      input.onchange = () => call('bl_web_set', 'option', o.name + ' ' + (o.type === 'flag' ? (input.checked ? '1' : '0') : input.value));
+      const range = o.type === 'int' || o.type === 'float' ? ` in [${o.min}, ${o.max}]` : '';
+      label.append(o.name + ' ', input);
+      const help = document.createElement('span');
+      help.className = 'help';
+      help.textContent = o.help + range + (settable ? '' : ' (in the query only: ?' + o.name.slice(2) + '=...)');
+      label.appendChild(help);
+      form.appendChild(label);
+    });
+    form.onsubmit = (e) => e.preventDefault();
+    if (sample === '08_flybox')
+      $('note').textContent = 'The browser has no serial port: fly with ?flybox=sim (the emulator, in the page) or ?gamepad.';
+    if (!d.float_targets)
+      log('this browser has no EXT_color_buffer_float: the float methods cannot render here');
+  }
+
+  function showState() {
+    const s = JSON.parse(Module.UTF8ToString(Module._bl_web_state()));
+    if (!s || !described) return;
+    const m = described.methods[s.method];
+    const methods = $('method');
+    if (document.activeElement !== methods) methods.value = s.method;
+    $('method-summary').textContent = m.summary;
+    if (s.stop >= 0 && s.stop < m.passes.length) {
+      const p = m.passes[s.stop];
+      $('pass-name').textContent = `pass ${s.stop + 1}/${m.passes.length}: ${p.name}`;
+      $('pass-summary').textContent = p.summary;
+      $('blend').textContent = 'blend: ' + s.blend.replace(/\n/g, ' ') + (s.mixed ? ' (and others)' : '');
+    } else {
+      $('pass-name').textContent = `all ${m.passes.length} passes`;
+      $('pass-summary').textContent = '';
+      $('blend').textContent = '';
+    }
+    $('term').checked = s.term;
+    $('frame-ms').textContent = s.frame_ms.toFixed(2);
+    described.options.forEach((o, i) => {
+      const input = $('option' + o.name.replace(/^--/, '-'));
+      if (!input || document.activeElement === input || s.options[i] === null) return;
+      if (o.type === 'flag') input.checked = s.options[i]; else input.value = s.options[i];
+    });
+    $('pixel').textContent = s.pixel ? `pixel ${s.pixel[0]},${s.pixel[1]} (Esc on the canvas clears):\n${s.history}` : '';
+    // The clicked pixel stays marked, as in the window, over the canvas at its displayed scale.
+    const marker = $('marker'), canvas = $('canvas');
+    marker.hidden = !s.pixel;
+    if (s.pixel) {
+      marker.style.left = ((s.pixel[0] + 0.5) * canvas.clientWidth / canvas.width) + 'px';
+      marker.style.top = ((s.pixel[1] + 0.5) * canvas.clientHeight / canvas.height) + 'px';
+    }
+  }
+
+  window.Module = {
+    canvas: $('canvas'),
+    print: log,
+    printErr: (line) => { errorLines.push(line); log(line); },
+    onRuntimeInitialized: () => {
+      const status = Module.callMain(cli.args);
+      if (typeof status === 'number' && !Module.blRunning) finish(status);
+    },
+    onExit: (status) => finish(status),
+    blStarted: () => {
+      Module.blRunning = true;
+      described = JSON.parse(Module.UTF8ToString(Module._bl_web_describe()));
+      buildPage(described);
+      if (!cli.dump) Module.blTimer = setInterval(showState, 200);
+    },
+    blFinished: (status) => finish(status),
+  };
+})();
