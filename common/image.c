@@ -67,6 +67,11 @@ typedef struct bl_module {
 
 static bool load_module(bl_module *m, bool (*look_up)(void *lib), char *err, size_t errlen)
 {
+#ifdef __EMSCRIPTEN__
+    (void)look_up; /* a page loads no modules: PNG alone, through stb */
+    snprintf(err, errlen, "a web page has no %s module: PNG only here (the native build reads and writes the rest)", m->what);
+    return false;
+#endif
     if (!m->tried) {
         m->tried = true;
         char path[PATH_MAX + 64] = "";

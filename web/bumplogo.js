@@ -112,8 +112,13 @@
       form.appendChild(label);
     });
     form.onsubmit = (e) => e.preventDefault();
-    if (sample === '08_flybox')
-      $('note').textContent = 'The browser has no serial port: fly with ?flybox=sim (the emulator, in the page) or ?gamepad.';
+    if (sample === '08_flybox') {
+      // A page has no serial port: the emulator runs in the page, and the browser reads gamepads.
+      const fly = (q, text) => { const a = document.createElement('a'); a.href = '?' + q; a.textContent = text; return a; };
+      $('note').append('The browser has no serial port for a real Flybox. Fly the ',
+        fly('flybox=sim', 'simulated box'), ' (the emulator, in the page, through the record format) or a ',
+        fly('gamepad', 'gamepad'), ' (press one of its buttons first: a browser shows a gamepad only then).');
+    }
     if (!d.float_targets)
       log('this browser has no EXT_color_buffer_float: the float methods cannot render here');
   }
@@ -131,7 +136,7 @@
       $('pass-summary').textContent = p.summary;
       $('blend').textContent = 'blend: ' + s.blend.replace(/\n/g, ' ') + (s.mixed ? ' (and others)' : '');
     } else {
-      $('pass-name').textContent = `all ${m.passes.length} passes`;
+      $('pass-name').textContent = m.passes.length > 1 ? `all ${m.passes.length} passes` : `its only pass: ${m.passes[0].name}`;
       $('pass-summary').textContent = '';
       $('blend').textContent = '';
     }

@@ -80,7 +80,6 @@ def main():
     if not os.path.exists(page) or not os.path.isdir(os.path.join(playwright, "playwright-core")):
         report(False, f"no web build ({page}) or no playwright-core in {playwright}: run scripts/quickstart.sh web")
         finish()
-    out = tempfile.mkdtemp(prefix=f"bl-web-{sample}-")
     server = serve(web_dir)
     base = f"http://127.0.0.1:{server.server_address[1]}/{sample}.html"
     # The pass tests need a method with two passes at least: the default one, or the first that has.
@@ -90,7 +89,16 @@ def main():
                                                                   capture_output=True, text=True).stdout.splitlines()[1:]]
                  for m in methods}
     method = next((m for m in methods if len(passes_of[m]) >= 2), methods[0])
-    stop = max(1, len(passes_of[method]) - 1)  # a pass before the last: its frame differs from all passes'
+    out = tempfile.mkdtemp(prefix=f"bl-web-{sample}-")
+    # The last pass whose natively stopped frame differs from all passes' (an overlay pass, a cursor,
+    # may leave a headless frame as it is): stopping there shows whether the page stopped.
+    nat_all, _, _ = native(binary, [*options, "--method", method], out, "all")
+    stop = 1
+    for k in range(len(passes_of[method]) - 1, 0, -1):
+        nat_k, _, _ = native(binary, [*options, "--method", method, "--pass", str(k)], out, "pass")
+        if nat_all and nat_k and psnr(nat_k, nat_all) < 60:
+            stop = k
+            break
     q = query_of(options)
     amp = "&" if q else ""
     mq = f"{q}{amp}method={method}"
@@ -130,7 +138,6 @@ def main():
         report(ok and value >= 30, f"{sample}: the page's frame against the native osmesa frame: {value:.2f} dB (>= 30)"
                + ("" if ok else f" [native: {err}; page: {page_error('frame')}]"))
         nat2, err2, _ = native(binary, [*options, "--method", method, "--pass", str(stop)], out, "pass")
-        nat_all, _, _ = native(binary, [*options, "--method", method], out, "all")
         web2 = page_png("pass")
         if nat2 and web2 and nat_all:
             same, full = psnr(web2, nat2), psnr(web2, nat_all)
@@ -145,6 +152,10 @@ def main():
                    f"{sample}: {name}: #error shows the native line {line!r} (page: {shown!r}); no frame: "
                    f"{page_png(name) is None}")
             report(page_png(name) is None, f"{sample}: {name}: nothing drawn")
+    index = open(os.path.join(web_dir, "index.html")).read()
+    summary = subprocess.run([binary, "--help"], capture_output=True, text=True).stdout.splitlines()[0]
+    report(f'<a href="{sample}.html">' in index and f"<p>{summary.split(': ', 1)[1]}</p>" in index,
+           f"{sample}: index.html links its page with its summary ({summary!r})")
     shown_path = os.path.join(out, "page.json")
     if os.path.exists(shown_path):
         shown = json.load(open(shown_path))
