@@ -270,3 +270,7 @@ endforeach()
 # 08 has no image test (its frame follows a device): its page flies on the emulator, and a serial
 # device is refused in one line.
 bl_web_test(08_flybox --interactive-only --flybox -- --size 160x90)
+# The web build's differences live in common/ alone: no sample's main.c and no technique module
+# names Emscripten (docs/DESIGN.md section 9).
+add_test(NAME web.sources_portable COMMAND sh -c "! grep -n __EMSCRIPTEN__ \"$0\"/[0-9][0-9]_*/*.c \"$0\"/[0-9][0-9]_*/*.h"
+         ${PROJECT_SOURCE_DIR})

@@ -83,8 +83,9 @@ def main():
     server = serve(web_dir)
     base = f"http://127.0.0.1:{server.server_address[1]}/{sample}.html"
     # The pass tests need a method with two passes at least: the default one, or the first that has.
-    methods = [line.split()[0] for line in
-               subprocess.run([binary, "--list-methods"], capture_output=True, text=True).stdout.splitlines()]
+    listed = subprocess.run([binary, "--list-methods"], capture_output=True, text=True).stdout.splitlines()
+    methods = [line.split()[0] for line in listed]
+    reference = next((line.split()[0] for line in listed if line.endswith("[reference]")), None)
     passes_of = {m: [line.split()[1] for line in subprocess.run([binary, "--list-passes", "--method", m],
                                                                   capture_output=True, text=True).stdout.splitlines()[1:]]
                  for m in methods}
@@ -104,6 +105,8 @@ def main():
     mq = f"{q}{amp}method={method}"
     cases = {}
     if "--interactive-only" not in flags:
+        if reference and reference != methods[0]:  # most references draw into a float target
+            cases["reference"] = f"{q}{amp}method={reference}&dump"
         cases.update({"frame": f"{q}{amp}dump", "pass": f"{mq}&pass={stop}&dump",
                       "bad_method": f"{q}{amp}method=nosuch&dump", "unknown": f"{q}{amp}bogus=1&dump"})
     cases["page"] = f"!{stop}!{mq}"
@@ -137,6 +140,12 @@ def main():
         value = psnr(web, nat) if ok else -1
         report(ok and value >= 30, f"{sample}: the page's frame against the native osmesa frame: {value:.2f} dB (>= 30)"
                + ("" if ok else f" [native: {err}; page: {page_error('frame')}]"))
+        if "reference" in cases:
+            nat_ref, err_ref, _ = native(binary, [*options, "--method", reference], out, "reference")
+            web_ref = page_png("reference")
+            value = psnr(web_ref, nat_ref) if nat_ref and web_ref else -1
+            report(value >= 30, f"{sample}: method={reference} against the native: {value:.2f} dB (>= 30)"
+                   + ("" if value >= 0 else f" [native: {err_ref}; page: {page_error('reference')}]"))
         nat2, err2, _ = native(binary, [*options, "--method", method, "--pass", str(stop)], out, "pass")
         web2 = page_png("pass")
         if nat2 and web2 and nat_all:
