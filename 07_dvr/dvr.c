@@ -18,6 +18,18 @@ void dvr_viewport(float factor, int width, int height, int *out_width, int *out_
     *out_height = h < 1 ? 1 : h;
 }
 
+void dvr_source_pixel(int w, int h, int out_width, int out_height, int x, int y, int *source_x, int *source_y)
+{
+    /* The scaling maps the region's [0, w] onto the output's [0, out_width]: the output pixel's
+     * centre lands at (x + 0.5) w / out_width, in the texel whose floor that is (GL's rows count
+     * from the bottom, the history's from the top). */
+    int gy = out_height - 1 - y;
+    int sx = (int)floor((x + 0.5) * w / out_width), sgy = (int)floor((gy + 0.5) * h / out_height);
+    *source_x = sx < 0 ? 0 : sx >= w ? w - 1 : sx;
+    sgy = sgy < 0 ? 0 : sgy >= h ? h - 1 : sgy;
+    *source_y = out_height - 1 - sgy;
+}
+
 bool dvr_controller_init(dvr_controller *c, float target_ms, float minimum, char *err, size_t errlen)
 {
     if (!(target_ms > 0) || !isfinite(target_ms)) {

@@ -14,6 +14,10 @@
 /* The resized viewport: round(F W) x round(F H), at least 1 x 1. */
 void dvr_viewport(float factor, int width, int height, int *out_width, int *out_height);
 
+/* The pixel of the resized region (0, 0, w, h) that output pixel x, y is scaled up from: the texel
+ * its centre falls in (the bilinear filter's heaviest). Both from the top left of the whole output. */
+void dvr_source_pixel(int w, int h, int out_width, int out_height, int x, int y, int *source_x, int *source_y);
+
 typedef struct dvr_controller {
     float target_ms;      /* the frame time to hold */
     float minimum;        /* the smallest factor, in (0, 1] */

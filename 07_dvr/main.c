@@ -212,6 +212,14 @@ static bool key(int k)
 
 static const char *hud_text(void) { return state.hud; }
 
+/* A pixel's history: the passes before the upscale drew what an output pixel shows at the pixel of
+ * the resized viewport it is scaled up from. */
+static void pixel_source(int pass, const bl_frame *f, int x, int y, int at[2])
+{
+    if (pass < PASS_UPSCALE)
+        dvr_source_pixel(state.vw, state.vh, f->width, f->height, x, y, &at[0], &at[1]);
+}
+
 /* The bench's sweep: seven factors, each with both filters. */
 static const float sweep_factors[] = {1, 0.875f, 0.75f, 0.625f, 0.5f, 0.375f, 0.25f};
 static void sweep_apply(int setting)
@@ -284,6 +292,7 @@ int main(int argc, char **argv)
         .methods = methods, .method_count = BL_COUNT(methods),
         .options = options, .option_count = BL_COUNT(options),
         .bench_sweep = &sweep, .bench_summary = bench_summary, .key = key, .hud_text = hud_text,
+        .pixel_source = pixel_source,
         .eye = {2.45f, 1.4f, 2.45f}, .look = {0.2f, 0.75f, 0.2f},
         .has_light = true, .light = {1.5f, 2.6f, 1.2f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},

@@ -139,11 +139,10 @@ static bool init_logo(void)
         !emboss_programs_init(&state.bump, true) || !texgen_programs_init(&state.slice_programs))
         return false;
     char err[1024];
-    if (!texgen_volume_load(&state.volume, state.slices.path, state.slices.count, true, false, err, sizeof err)) {
+    bool loaded = texgen_volume_load(&state.volume, state.slices.path, state.slices.count, true, false, err, sizeof err);
+    if (!loaded)
         bl_error("%s", err);
-        return false;
-    }
-    return true;
+    return loaded;
 }
 
 static bool init(const bl_frame *f)
@@ -323,9 +322,7 @@ static void draw_pass(int pass, const bl_frame *f)
     const int *viewport = state.main.viewport; /* 07: every channel on the resized viewport */
     glViewport(0, 0, viewport[2], viewport[3]);
     switch (pass) {
-    case PASS_WATER_REFLECTION:
-    case PASS_WATER:
-    case PASS_REFRACTION:
+    case PASS_WATER_REFLECTION: case PASS_WATER: case PASS_REFRACTION: /* 02's three */
         water_draw_pass(&state.water, (water_pass)(pass - PASS_WATER_REFLECTION), &view, draw_water_reflection);
         break;
     case PASS_REFLECT_FLOOR:
@@ -363,6 +360,11 @@ static void draw_pass(int pass, const bl_frame *f)
 }
 
 static const char *hud_text(void) { return state.hud; }
+static void pixel_source(int pass, const bl_frame *f, int x, int y, int at[2]) /* 07's: the resized pixel */
+{
+    if (pass < PASS_UPSCALE)
+        dvr_source_pixel(state.main.viewport[2], state.main.viewport[3], f->width, f->height, x, y, &at[0], &at[1]);
+}
 static double animation_period(void) { return state.tour ? TOUR_SECONDS : 0; }
 
 static void cleanup(void)
@@ -387,11 +389,9 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "99_full_scene",
         .summary = "the whole bumplogo room: mirrors, water, light maps, lobes, emboss, 3D texture, DVR, Flybox",
-        .passes = passes, .pass_count = BL_COUNT(passes),
-        .methods = methods, .method_count = BL_COUNT(methods),
-        .options = options, .option_count = BL_COUNT(options),
-        .hud_text = hud_text, .budget_baseline = "full",
-        .animation_period = animation_period,
+        .passes = passes, .pass_count = BL_COUNT(passes), .methods = methods, .method_count = BL_COUNT(methods),
+        .options = options, .option_count = BL_COUNT(options), .animation_period = animation_period,
+        .hud_text = hud_text, .budget_baseline = "full", .pixel_source = pixel_source,
         .eye = {2.6f, 1.7f, 3.0f}, .look = {0, 0.9f, 0},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
         .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,

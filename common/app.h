@@ -127,6 +127,10 @@ typedef struct bl_sample {
     bool (*key)(int key);
     /* True: the sample steers with frame.input itself (the run loop's orbit keeps off). */
     bool own_input;
+    /* For a pixel's history (--pixel, a click): the pixel where pass k wrote what output pixel x, y
+     * finally shows, into at (07's and 99's resized passes: the pixel the upscale reads); NULL, or
+     * at left as it is: x, y itself. */
+    void (*pixel_source)(int pass, const bl_frame *f, int x, int y, int at[2]);
     /* A line of the sample's own for the HUD (its state), or NULL. */
     const char *(*hud_text)(void);
     /* The length of one loop of the sample's animation in seconds, for an animated --out to span:

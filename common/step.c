@@ -25,6 +25,7 @@ typedef struct step_record {
     bool touched;            /* at --pixel: the pass wrote a fragment there */
     float before[4], at[4];  /* at --pixel: the total before the pass, and the term */
     float raw[4];            /* at --pixel: the term as the shader wrote it, before an 8-bit target clamps it */
+    int xy[2];               /* at --pixel: where the pass wrote what the pixel shows (pixel_source) */
 } step_record;
 
 /* dir/name into out; false if it does not fit. */
@@ -146,7 +147,10 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
            fixed_point ? "8-bit target: every value in [0, 1]" : "float target: values unclamped");
     for (int i = 0; i < n; i++) {
         const step_record *r = &rec[i];
-        const float *after = bl_image_at(&r->total_img, px[0], px[1]);
+        const float *after = bl_image_at(&r->total_img, r->xy[0], r->xy[1]);
+        char where[48] = ""; /* a pass read where it drew what the pixel shows (a resized pass) */
+        if (r->xy[0] != px[0] || r->xy[1] != px[1])
+            snprintf(where, sizeof where, " at %d,%d", r->xy[0], r->xy[1]);
         float computed[4] = {after[0], after[1], after[2], after[3]};
         char blend[640] = "";
         bool clamped = false;
@@ -164,24 +168,24 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
         const char *name = s->passes[passes[i]].name;
         if (hud_history && r->touched) { /* the red channel's arithmetic: the HUD is narrow */
             const char *cut = strstr(blend, ", G ");
-            bl_text_printf(hud_history, "%2d %s: %s%.*s -> %.3f %.3f %.3f%s\n", i + 1, name,
+            bl_text_printf(hud_history, "%2d %s%s: %s%.*s -> %.3f %.3f %.3f%s\n", i + 1, name, where,
                            r->blend.enabled ? "" : "replace", cut ? (int)(cut - blend) : (int)strlen(blend), blend,
                            after[0], after[1], after[2], clamped ? " CLAMPED" : "");
         }
         if (!r->touched)
-            say(full, "  %2d %-18s left the pixel alone   total %.3f %.3f %.3f %.3f\n", i + 1, name, after[0], after[1],
-                   after[2], after[3]);
+            say(full, "  %2d %-18s left the pixel alone%s   total %.3f %.3f %.3f %.3f\n", i + 1, name, where, after[0],
+                after[1], after[2], after[3]);
         else
-            say(full, "  %2d %-18s term %.3f %.3f %.3f %.3f%s   %s%s%s   before %.3f %.3f %.3f %.3f -> after %.3f %.3f %.3f %.3f%s%s\n",
-                   i + 1, name, r->at[0], r->at[1], r->at[2], r->at[3], raw, r->blend.enabled ? bl_gl_enum_name(r->blend.equation) : "replace",
+            say(full, "  %2d %-18s%s term %.3f %.3f %.3f %.3f%s   %s%s%s   before %.3f %.3f %.3f %.3f -> after %.3f %.3f %.3f %.3f%s%s\n",
+                   i + 1, name, where, r->at[0], r->at[1], r->at[2], r->at[3], raw, r->blend.enabled ? bl_gl_enum_name(r->blend.equation) : "replace",
                    r->blend.enabled ? ": " : "", blend, r->before[0], r->before[1], r->before[2], r->before[3], after[0],
                    after[1], after[2], after[3], clamped ? "   CLAMPED" : "",
                    r->blend_states > 1 ? "   (the pass draws with more than one blend state: the first shown)" : "");
-        bl_text_printf(&j, "%s\n  {\"name\": \"%s\", \"touched\": %s, \"term\": [%.6f, %.6f, %.6f, %.6f], "
+        bl_text_printf(&j, "%s\n  {\"name\": \"%s\", \"at\": [%d, %d], \"touched\": %s, \"term\": [%.6f, %.6f, %.6f, %.6f], "
                            "\"before\": [%.6f, %.6f, %.6f, %.6f], \"after\": [%.6f, %.6f, %.6f, %.6f], "
                            "\"computed\": [%.6f, %.6f, %.6f, %.6f], \"term_unclamped\": [%.6f, %.6f, %.6f, %.6f], "
                            "\"clamped\": %s, \"blend_states\": %d}",
-                       i ? "," : "", name, r->touched ? "true" : "false", r->at[0], r->at[1], r->at[2], r->at[3],
+                       i ? "," : "", name, r->xy[0], r->xy[1], r->touched ? "true" : "false", r->at[0], r->at[1], r->at[2], r->at[3],
                        r->before[0], r->before[1], r->before[2], r->before[3], after[0], after[1], after[2], after[3],
                        computed[0], computed[1], computed[2], computed[3], r->raw[0], r->raw[1], r->raw[2], r->raw[3],
                        clamped ? "true" : "false", r->blend_states);
@@ -417,10 +421,17 @@ int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full)
             bl_image raw = {0};
             if (pixel && (!fixed_point || (ok = draw_term(app, passes[i], &saved, &raw_term, 0.0f, &raw)))) {
                 const bl_image *before = i ? &rec[i - 1].total_img : &cleared;
-                memcpy(rec[i].before, bl_image_at(before, px, py), sizeof rec[i].before);
-                memcpy(rec[i].at, bl_image_at(&rec[i].term_img, px, py), sizeof rec[i].at);
-                memcpy(rec[i].raw, bl_image_at(fixed_point ? &raw : &rec[i].term_img, px, py), sizeof rec[i].raw);
-                rec[i].touched = *bl_image_at(&mask, px, py) > 0;
+                int *xy = rec[i].xy;
+                xy[0] = px, xy[1] = py;
+                if (s->pixel_source) { /* a resized pass: where it drew what the output pixel shows */
+                    s->pixel_source(passes[i], &app->frame, px, py, xy);
+                    xy[0] = xy[0] < 0 ? 0 : xy[0] >= frame->width ? frame->width - 1 : xy[0];
+                    xy[1] = xy[1] < 0 ? 0 : xy[1] >= frame->height ? frame->height - 1 : xy[1];
+                }
+                memcpy(rec[i].before, bl_image_at(before, xy[0], xy[1]), sizeof rec[i].before);
+                memcpy(rec[i].at, bl_image_at(&rec[i].term_img, xy[0], xy[1]), sizeof rec[i].at);
+                memcpy(rec[i].raw, bl_image_at(fixed_point ? &raw : &rec[i].term_img, xy[0], xy[1]), sizeof rec[i].raw);
+                rec[i].touched = *bl_image_at(&mask, xy[0], xy[1]) > 0;
             }
             bl_image_free(&raw);
             ok = ok && write_step_file(dir, rec[i].total, &rec[i].total_img, NULL, err, sizeof err) &&

@@ -203,6 +203,7 @@ foreach(sample 01_reflection 02_fresnel_water 03_lightmap 06_texture3d 08_flybox
 endforeach()
 bl_pixel_test(04_lightmap_add.saturated 04_lightmap_add --clamp lobes -- --size 128x72 --time 1 --lobe-gain 4)
 bl_pixel_test(05_bumpmap.clamped 05_bumpmap --clamp bump_shifted -- --size 128x72 --time 1 --bump-scale 1.5)
+bl_pixel_test(99_full_scene.dvr 99_full_scene -- --size 128x72 --time 10 --dvr 0.5) # read where the resized passes drew
 bl_pixel_test(07_dvr 07_dvr -- --size 128x72 --dvr 0.5)
 bl_pixel_test(99_full_scene 99_full_scene -- --size 128x72 --time 10)
 bl_pixel_test(99_full_scene.reference 99_full_scene -- --size 128x72 --time 10 --method reference)

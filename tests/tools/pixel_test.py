@@ -68,11 +68,21 @@ def check_pixel(pixel):
     report(hist["pixel"] == list(pixel) and len(hist["passes"]) == len(steps["passes"]) == len(lines),
            f"pixel {pixel}: {len(hist['passes'])} passes in pixel.json, {len(lines)} lines printed")
     previous = [min(max(v, 0), 1) for v in steps["clear"]] if fixed else steps["clear"]
+    previous_at, previous_total = list(pixel), None
     bad = []
     for p, s in zip(hist["passes"], steps["passes"]):
+        if p["at"] != previous_at and previous_total:
+            # A pass read elsewhere (07's resized passes: where the output pixel's value is drawn; the
+            # upscale at the pixel itself): the pass before's total there, from its step image.
+            if fixed:
+                rgba = Image.open(os.path.join(step_dir, previous_total)).convert("RGBA").getpixel(tuple(p["at"]))
+                previous = [v / 255 for v in rgba]
+            else:
+                previous = p["before"]  # a float frame's EXR: PIL reads no EXR
         close = all(abs(a - b) <= tolerance for a, b in zip(p["before"], previous))
         if not close:
             bad.append(f"{p['name']}: before {p['before']} is not the total after the pass before, {previous}")
+        previous_at, previous_total = p["at"], s["total"]
         if not p["touched"]:
             if any(abs(a - b) > 1e-6 for a, b in zip(p["after"], p["before"])):
                 bad.append(f"{p['name']}: untouched, yet the total moved")

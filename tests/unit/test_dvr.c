@@ -26,6 +26,24 @@ int main(void)
     dvr_viewport(7, 64, 48, &w, &h);
     CHECK(w == 64 && h == 48);
 
+    /* The resized pixel an output pixel is scaled up from, both from the top left: the region
+     * (0, 0, w, h) sits at GL's bottom left, i.e. in the bottom rows of the output. */
+    int sx, sy;
+    dvr_source_pixel(4, 2, 8, 4, 0, 0, &sx, &sy);
+    CHECK(sx == 0 && sy == 2);  /* the output's top left: the region's top row, row 2 of 4 */
+    dvr_source_pixel(4, 2, 8, 4, 7, 3, &sx, &sy);
+    CHECK(sx == 3 && sy == 3);  /* the bottom right: the region's bottom right */
+    dvr_source_pixel(4, 2, 8, 4, 3, 1, &sx, &sy);
+    CHECK(sx == 1 && sy == 2);  /* 3.5 x 0.5 = 1.75: column 1; GL row 2: 2.5 x 0.5 = 1.25: region row 1 */
+    dvr_source_pixel(64, 48, 64, 48, 17, 29, &sx, &sy);
+    CHECK(sx == 17 && sy == 29); /* F = 1: the same pixel */
+    dvr_source_pixel(1, 1, 1280, 720, 1279, 719, &sx, &sy);
+    CHECK(sx == 0 && sy == 719); /* a one-pixel region: every output pixel comes from it */
+    for (int x = 0; x < 640; x++) { /* never outside the region, whatever the rounding */
+        dvr_source_pixel(213, 120, 640, 360, x, x % 360, &sx, &sy);
+        CHECK(sx >= 0 && sx < 213 && sy >= 360 - 120 && sy < 360);
+    }
+
     char err[128];
     dvr_controller c;
     CHECK(!dvr_controller_init(&c, 0, 0.25f, err, sizeof err) && strstr(err, "target"));
