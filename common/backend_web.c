@@ -160,24 +160,18 @@ static void *web_getproc(const char *name)
         es.enable = (PFNGLENABLEPROC)emscripten_webgl_get_proc_address("glEnable");
         es.disable = (PFNGLDISABLEPROC)emscripten_webgl_get_proc_address("glDisable");
     }
-    if (!strcmp(name, "glEnable"))
-        return (void *)enable;
-    if (!strcmp(name, "glDisable"))
-        return (void *)disable;
-    if (!strcmp(name, "glClearDepth"))
-        return (void *)clear_depth;
-    if (!strcmp(name, "glDepthRange"))
-        return (void *)depth_range;
-    if (!strcmp(name, "glDrawBuffer"))
-        return (void *)draw_buffer;
-    if (!strcmp(name, "glGetQueryObjectiv"))
-        return (void *)get_query_iv;
-    if (!strcmp(name, "glGetQueryObjectui64v"))
-        return (void *)get_query_ui64v;
-    if (!strcmp(name, "glQueryCounter"))
-        return (void *)query_counter;
-    if (!strcmp(name, "glDebugMessageCallback"))
-        return NULL;
+    static const struct {
+        const char *name;
+        void *wrapper; /* NULL: none in WebGL, and none needed (debug output) */
+    } wrapped[] = {
+        {"glEnable", (void *)enable}, {"glDisable", (void *)disable}, {"glClearDepth", (void *)clear_depth},
+        {"glDepthRange", (void *)depth_range}, {"glDrawBuffer", (void *)draw_buffer},
+        {"glGetQueryObjectiv", (void *)get_query_iv}, {"glGetQueryObjectui64v", (void *)get_query_ui64v},
+        {"glQueryCounter", (void *)query_counter}, {"glDebugMessageCallback", NULL},
+    };
+    for (size_t i = 0; i < sizeof wrapped / sizeof wrapped[0]; i++)
+        if (!strcmp(name, wrapped[i].name))
+            return wrapped[i].wrapper;
     return emscripten_webgl_get_proc_address(name);
 }
 

@@ -18,7 +18,12 @@ libglx-mesa0 libopenimageio-dev openimageio-tools libcglm-dev libstb-dev libmagi
 libwebp-dev python3-matplotlib python3-pil xvfb xauth"
 # The web build: Debian's Emscripten (with its node and prebuilt system libraries); its tests drive
 # Debian's chromium through playwright-core (npm), which downloads no browser of its own.
-[ "$what" = web ] && packages="$packages emscripten chromium npm"
+# npm from Debian only where none is there: a Node.js from elsewhere (nodesource's) has its own, and
+# Debian's npm would want to replace that Node.js with Debian's.
+if [ "$what" = web ]; then
+  packages="$packages emscripten chromium"
+  command -v npm >/dev/null 2>&1 || packages="$packages npm"
+fi
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"

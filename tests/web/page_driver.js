@@ -43,6 +43,23 @@ async function main() {
           await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
           await page.waitForFunction(() => document.getElementById('pixel').textContent !== '', null, { timeout: 20000 });
           await page.waitForTimeout(400); // one more state poll: the term checkbox as the program has it
+          // The first numeric option: its largest value is taken, one past it refused in one line.
+          const option = await page.evaluate(() => {
+            const i = document.querySelector('#options input[type=number]');
+            return i ? { id: '#' + i.id, max: i.max } : null;
+          });
+          let changed = null;
+          if (option) {
+            const set = async (v) => {
+              await page.fill(option.id, v);
+              await page.press(option.id, 'Tab'); // a change event, and the field no longer focused
+              await page.waitForTimeout(1200);
+              return page.inputValue(option.id);
+            };
+            const taken = await set(String(option.max));
+            const refused = await set(String(Number(option.max) + 1));
+            changed = { max: option.max, taken, refused, log: await page.textContent('#log') };
+          }
           const shown = await page.evaluate(() => ({
             pass: document.getElementById('pass-name').textContent,
             summary: document.getElementById('pass-summary').textContent,
@@ -54,6 +71,7 @@ async function main() {
             frame_ms: document.getElementById('frame-ms').textContent,
             error: document.getElementById('error').textContent,
           }));
+          shown.option = changed;
           fs.writeFileSync(path.join(outDir, name + '.json'), JSON.stringify(shown, null, 1));
         } else {
           await page.waitForFunction(() => document.getElementById('error').textContent !== '' ||

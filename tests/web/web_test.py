@@ -165,6 +165,11 @@ def main():
     summary = subprocess.run([binary, "--help"], capture_output=True, text=True).stdout.splitlines()[0]
     report(f'<a href="{sample}.html">' in index and f"<p>{summary.split(': ', 1)[1]}</p>" in index,
            f"{sample}: index.html links its page with its summary ({summary!r})")
+    readme = os.path.join(web_dir, "readme", sample + ".html")
+    source = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", sample, "README.md")
+    first = open(source).readline().strip().replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+    report(f'href="readme/{sample}.html"' in open(page).read() and os.path.exists(readme) and
+           first in open(readme).read(), f"{sample}: the page links its README, there as text ({first!r})")
     shown_path = os.path.join(out, "page.json")
     if os.path.exists(shown_path):
         shown = json.load(open(shown_path))
@@ -179,6 +184,12 @@ def main():
                f"{sample}: a click shows the pixel's history: {lines[:3]}")
         report(shown["error"] == "", f"{sample}: the interactive page shows no error")
         report(float(shown["frame_ms"]) > 0, f"{sample}: the frame time shown: {shown['frame_ms']} ms")
+        o = shown["option"]
+        if o:
+            taken = float(o["taken"]) == float(o["max"]) and float(o["refused"]) == float(o["max"])
+            said = [line for line in o["log"].splitlines() if "expected" in line and line.startswith(sample + ": --")]
+            report(taken and len(said) == 1, f"{sample}: an option field: its largest value {o['max']} taken "
+                   f"({o['taken']}), one past it refused ({o['refused']}) in one line {said}")
     else:
         report(False, f"{sample}: the interactive page reported nothing")
     if "sim" in cases:
