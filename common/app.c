@@ -179,9 +179,12 @@ static void draw_hud(bl_app *app, GLuint fbo, int width, int height, double fram
             for (char *c = blend; *c; c++)
                 *c = *c == '\n' ? ' ' : *c;
         }
-        snprintf(pass, sizeof pass, "pass %d/%d %s %s\n  %s\n  %s (T)%s%s", app->stop + 1, n,
-                 s->passes[passes[app->stop]].name, keys, s->passes[passes[app->stop]].summary,
-                 app->show_term ? "its term alone" : "the total so far", blend[0] ? ", blend: " : "", blend);
+        char view[240] = ""; /* in a window (where T works): what is shown, and the blend */
+        if (app->capture_blend)
+            snprintf(view, sizeof view, "\n  %s (T)%s%s", app->show_term ? "its term alone" : "the total so far",
+                     blend[0] ? ", blend: " : "", blend);
+        snprintf(pass, sizeof pass, "pass %d/%d %s %s\n  %s%s", app->stop + 1, n, s->passes[passes[app->stop]].name,
+                 keys, s->passes[passes[app->stop]].summary, view);
     }
     else
         snprintf(pass, sizeof pass, "pass all %d %s", n, keys);
