@@ -144,7 +144,11 @@ EMSCRIPTEN_KEEPALIVE const char *bl_web_state(void)
         bl_text_printf(j, "%s", i ? ", " : "");
         option_value(j, &s->options[i]);
     }
-    bl_text_printf(j, "], \"pixel\": ");
+    /* The sample's own HUD line (07's factor, 08's device), or the input's warning (no gamepad). */
+    const char *own = s->hud_text ? s->hud_text() : app->frame.input.warning;
+    bl_text_printf(j, "], \"status\": ");
+    json_string(j, own);
+    bl_text_printf(j, ", \"pixel\": ");
     if (app->picked)
         bl_text_printf(j, "[%d, %d]", app->pick_pixel[0], app->pick_pixel[1]);
     else

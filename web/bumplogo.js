@@ -142,6 +142,7 @@
     }
     $('term').checked = s.term;
     $('frame-ms').textContent = s.frame_ms.toFixed(2);
+    $('status').textContent = s.status ? ' \u00b7 ' + s.status : ''; // the sample's HUD line, or the input's warning
     described.options.forEach((o, i) => {
       const input = $('option' + o.name.replace(/^--/, '-'));
       if (!input || document.activeElement === input || s.options[i] === null) return;

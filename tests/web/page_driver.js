@@ -69,6 +69,7 @@ async function main() {
             options: document.getElementById('options').querySelectorAll('label').length,
             methods: Array.from(document.getElementById('method').options).map((o) => o.textContent),
             frame_ms: document.getElementById('frame-ms').textContent,
+            status: document.getElementById('status').textContent,
             error: document.getElementById('error').textContent,
           }));
           shown.option = changed;

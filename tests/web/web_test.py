@@ -184,6 +184,8 @@ def main():
                f"{sample}: a click shows the pixel's history: {lines[:3]}")
         report(shown["error"] == "", f"{sample}: the interactive page shows no error")
         report(float(shown["frame_ms"]) > 0, f"{sample}: the frame time shown: {shown['frame_ms']} ms")
+        if sample == "07_dvr":  # its HUD line, beside the frame time
+            report("DVR F" in shown["status"], f"{sample}: the sample's own state shown: {shown['status']!r}")
         o = shown["option"]
         if o:
             taken = float(o["taken"]) == float(o["max"]) and float(o["refused"]) == float(o["max"])
