@@ -205,7 +205,9 @@ static void draw_hud(bl_app *app, GLuint fbo, int width, int height, double fram
     bl_hud_draw(width, height, 9, 9, 2, (float[]){0, 0, 0, 0.8f}, text);
     bl_hud_draw(width, height, 8, 8, 2, (float[]){1, 1, 0.6f, 1}, text);
     if (app->picked && app->pick_text.data) { /* the Ctrl+click's pixel: marked, its history below the HUD */
-        float mx = (float)app->pick_at[0], my = (float)app->pick_at[1];
+        /* where it is shown: the frame is scaled to the window */
+        float mx = (app->pick_pixel[0] + 0.5f) * (float)width / (float)app->cli.width;
+        float my = (app->pick_pixel[1] + 0.5f) * (float)height / (float)app->cli.height;
         bl_hud_draw(width, height, mx - 5, my - 7, 2, (float[]){0, 0, 0, 1}, "+");
         bl_hud_draw(width, height, mx - 6, my - 8, 2, (float[]){1, 0.3f, 0.3f, 1}, "+");
         char head[96];
@@ -340,23 +342,25 @@ bool bl_app_set_option(bl_app *app, const char *text)
     for (int i = 0; i < s->option_count && !o; i++)
         if (strlen(s->options[i].name) == name_len && !strncmp(s->options[i].name, text, name_len))
             o = &s->options[i];
-    char err[400];
-    option_value saved;
     if (!o || !option_size(o)) {
         fprintf(stderr, "%s: %.*s: not an option the page can change (give it in the query)\n", s->name, (int)name_len, text);
         return true;
     }
-    memcpy(&saved, o->value, option_size(o));
+    /* Parsed into a copy first: a bad value changes nothing, and the sample is taken down with the
+     * value it was made with. */
+    char err[400];
+    option_value saved, changed;
+    bl_option probe = *o;
+    probe.value = &changed;
+    memcpy(&changed, o->value, option_size(o));
     if (o->type == BL_OPTION_FLAG) {
-        *(bool *)o->value = strcmp(value, "0") && strcmp(value, "off");
-    } else if (bl_option_parse(o, value, err, sizeof err) != BL_CLI_RUN) {
-        fprintf(stderr, "%s: %s\n", s->name, err); /* the value stays as it was */
+        changed.b = strcmp(value, "0") && strcmp(value, "off");
+    } else if (bl_option_parse(&probe, value, err, sizeof err) != BL_CLI_RUN) {
+        fprintf(stderr, "%s: %s\n", s->name, err);
         return true;
     }
-    option_value changed;
-    memcpy(&changed, o->value, option_size(o));
-    memcpy(o->value, &saved, option_size(o));
-    s->cleanup(); /* with the value it was made with */
+    memcpy(&saved, o->value, option_size(o));
+    s->cleanup();
     memcpy(o->value, &changed, option_size(o));
     return remake(app, o, restore, &saved);
 }
@@ -430,7 +434,7 @@ static bool add_animation_frame(bl_app *app)
 /* The frame loop's state: the loop is a function a frame, so that a browser can call it from its
  * own loop (the web backend's run_loop) as well as the native while loop below. */
 static struct frame_loop {
-    bool window, paused, hud;
+    bool paused, hud;
     int frames, index, status;
     double step, start, paused_at, paused_total, last, frame_ms;
 } loop;
@@ -438,16 +442,16 @@ static struct frame_loop {
 static void begin_frames(bl_app *app)
 {
     const bl_cli *c = &app->cli;
-    /* --headless on a backend with a window (the web page's dump): the frames of a headless run. */
-    loop = (struct frame_loop){.window = app->backend->has_window && !c->headless};
-    loop.frames = c->frames ? c->frames : loop.window ? 0 : 1;
+    bool window = app->frame.in_window; /* not with --headless, even on a backend with a window (a page's dump) */
+    loop = (struct frame_loop){.frames = c->frames ? c->frames : window ? 0 : 1};
     /* An animated output of a looping animation spans the loop: its frames spread evenly over it. */
-    double period = !loop.window && bl_image_is_animation(c->out) && app->sample->animation_period ? app->sample->animation_period() : 0;
+    double period = !window && bl_image_is_animation(c->out) && app->sample->animation_period ? app->sample->animation_period() : 0;
     loop.step = period > 0 ? period / loop.frames : 1.0 / 60.0;
     /* A window shows the HUD unless H hides it; a page (its backend runs the loop) has the HUD's
      * facts beside the canvas, and draws it only with --hud. */
-    loop.hud = (loop.window && !app->backend->run_loop) || c->hud;
+    loop.hud = (window && !app->backend->run_loop) || c->hud;
     loop.start = loop.last = bl_now();
+    app->capture_blend = window; /* the blend of the pass shown, for the HUD and the page */
 }
 
 /* The page's method selector and option fields (web.c), through the same input as the keys. */
@@ -471,8 +475,9 @@ static bool frame_once(void *ctx)
     if (loop.frames && loop.index >= loop.frames)
         return false;
     int i = loop.index++;
+    const bool window = app->frame.in_window;
     bl_input in = {0};
-    if (loop.window) {
+    if (window) {
         app->backend->poll(&in);
         bool was_paused = loop.paused;
         if (!handle_keys(app, &in, &loop.paused, &loop.hud) || !apply_page_input(app, &in))
@@ -511,21 +516,19 @@ static bool frame_once(void *ctx)
                             1.0f - 0.02f * (bl_lever_throttle(d->lever1) - bl_lever_throttle(d->lever2)));
     }
     app->sample->update(&app->frame);
-    app->capture_blend = loop.window; /* the blend of the pass shown, for the HUD and the page */
     if (!bl_app_render(app, NULL)) {
         loop.status = 1;
         return false;
     }
-    if (loop.window && in.pick && in.window_width > 0 && in.window_height > 0) { /* Ctrl+click: the pixel's history */
+    if (window && in.pick && in.window_width > 0 && in.window_height > 0) { /* Ctrl+click: the pixel's history */
         int x = (int)(in.pick_x * c->width / in.window_width), y = (int)(in.pick_y * c->height / in.window_height);
         x = x < 0 ? 0 : x >= c->width ? c->width - 1 : x, y = y < 0 ? 0 : y >= c->height ? c->height - 1 : y;
         app->picked = bl_step_pixel(app, x, y, &app->pick_text, &app->pick_full) == 0;
-        app->pick_at[0] = in.pick_x, app->pick_at[1] = in.pick_y;
         app->pick_pixel[0] = x, app->pick_pixel[1] = y;
     }
-    if (loop.hud && !loop.window) /* headless --hud: into the image itself */
+    if (loop.hud && !window) /* headless --hud: into the image itself */
         draw_hud(app, app->frame.target_fbo, c->width, c->height, loop.frame_ms, loop.paused);
-    if (loop.window) {
+    if (window) {
         /* T: the pass shown alone (its term, as --step writes it) instead of the total so far. */
         const bl_target *shown = app->show_term && app->stop >= 0 ? bl_step_term(app) : NULL;
         app->backend->present(shown ? shown->fbo : app->frame.target_fbo, c->width, c->height);
@@ -539,7 +542,7 @@ static bool frame_once(void *ctx)
     }
     loop.frame_ms = 1000.0 * (bl_now() - t0);
     loop.last = bl_now();
-    if (bl_image_is_animation(c->out) && !loop.window && !add_animation_frame(app)) {
+    if (bl_image_is_animation(c->out) && !window && !add_animation_frame(app)) {
         loop.status = 1;
         return false;
     }
@@ -632,8 +635,6 @@ static int end_run(int status, bool outputs)
     bl_input_close();
     return status ? fail(status) : finish();
 }
-
-static bool frame_loop_frame(void *ctx) { return frame_once(ctx); }
 
 /* The browser's loop ended (a dump's frames are done, or an error): the outputs, then the page
  * hears how it ended. */
@@ -734,7 +735,7 @@ int bl_run(const bl_sample *s, int argc, char **argv)
     bl_web_started(app);
 #endif
     if (app->backend->run_loop) /* the browser's: this call does not return */
-        app->backend->run_loop(frame_loop_frame, frame_loop_done, app);
+        app->backend->run_loop(frame_once, frame_loop_done, app);
     while (frame_once(app))
         ;
     return end_run(loop.status, true);

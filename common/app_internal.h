@@ -28,7 +28,6 @@ typedef struct bl_app {
     int option;           /* the sample's option the window's + and - step (O picks it); -1 none */
     bl_animation *animation; /* --out x.gif: the frames so far, encoded */
     bool picked;             /* a Ctrl+click's pixel is marked, its history in pick_text (Esc clears) */
-    double pick_at[2];       /* where, in window pixels */
     bl_text pick_text;
     bl_text pick_full;       /* the whole history, as printed (the web page shows it) */
     int pick_pixel[2];       /* the marked pixel, in output pixels */

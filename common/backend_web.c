@@ -92,34 +92,6 @@ static EM_BOOL on_wheel(int type, const EmscriptenWheelEvent *e, void *user)
     return EM_TRUE;
 }
 
-static bool web_open(int width, int height, const char *title, char *err, size_t errlen)
-{
-    (void)title;
-    EmscriptenWebGLContextAttributes a;
-    emscripten_webgl_init_context_attributes(&a);
-    a.majorVersion = 2, a.minorVersion = 0;
-    a.alpha = a.depth = a.stencil = a.antialias = EM_FALSE; /* all of that lives in the offscreen target */
-    a.preserveDrawingBuffer = EM_TRUE; /* the canvas keeps the last frame once the loop has stopped */
-    emscripten_set_canvas_element_size("#canvas", width, height);
-    w.ctx = emscripten_webgl_create_context("#canvas", &a);
-    if (w.ctx <= 0 || emscripten_webgl_make_context_current(w.ctx) != EMSCRIPTEN_RESULT_SUCCESS) {
-        snprintf(err, errlen, "web: this browser gives the canvas no WebGL 2 context");
-        return false;
-    }
-    /* RGBA16F and RGBA32F targets (the float methods) render only with this extension. */
-    w.float_targets = emscripten_webgl_enable_extension(w.ctx, "EXT_color_buffer_float");
-    emscripten_webgl_enable_extension(w.ctx, "OES_texture_float_linear"); /* a float target read filtered */
-    emscripten_set_keydown_callback("#canvas", NULL, EM_TRUE, on_key);
-    emscripten_set_mousedown_callback("#canvas", NULL, EM_TRUE, on_mouse);
-    emscripten_set_mousemove_callback("#canvas", NULL, EM_FALSE, on_hover);
-    emscripten_set_mousemove_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, NULL, EM_TRUE, on_mouse);
-    emscripten_set_mouseup_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, NULL, EM_TRUE, on_mouse);
-    emscripten_set_wheel_callback("#canvas", NULL, EM_TRUE, on_wheel);
-    return true;
-}
-
-bool bl_web_float_targets(void) { return w.float_targets; }
-
 /* The desktop entry points WebGL 2 spells otherwise; a pointer to a function of another type
  * would trap in WebAssembly, so each is a wrapper of the desktop type. */
 static struct {
@@ -150,16 +122,43 @@ static void APIENTRY get_query_iv(GLuint id, GLenum name, GLint *v) { es.get_que
 static void APIENTRY get_query_ui64v(GLuint id, GLenum name, GLuint64 *v) { (void)id, (void)name, *v = 0; }
 static void APIENTRY query_counter(GLuint id, GLenum target) { (void)id, (void)target; }
 
+static bool web_open(int width, int height, const char *title, char *err, size_t errlen)
+{
+    (void)title;
+    EmscriptenWebGLContextAttributes a;
+    emscripten_webgl_init_context_attributes(&a);
+    a.majorVersion = 2, a.minorVersion = 0;
+    a.alpha = a.depth = a.stencil = a.antialias = EM_FALSE; /* all of that lives in the offscreen target */
+    a.preserveDrawingBuffer = EM_TRUE; /* the canvas keeps the last frame once the loop has stopped */
+    emscripten_set_canvas_element_size("#canvas", width, height);
+    w.ctx = emscripten_webgl_create_context("#canvas", &a);
+    if (w.ctx <= 0 || emscripten_webgl_make_context_current(w.ctx) != EMSCRIPTEN_RESULT_SUCCESS) {
+        snprintf(err, errlen, "web: this browser gives the canvas no WebGL 2 context");
+        return false;
+    }
+    /* What the wrappers above call, once the context is current. */
+    es.clear_depthf = (PFNGLCLEARDEPTHFPROC)emscripten_webgl_get_proc_address("glClearDepthf");
+    es.depth_rangef = (PFNGLDEPTHRANGEFPROC)emscripten_webgl_get_proc_address("glDepthRangef");
+    es.draw_buffers = (PFNGLDRAWBUFFERSPROC)emscripten_webgl_get_proc_address("glDrawBuffers");
+    es.get_query_uiv = (PFNGLGETQUERYOBJECTUIVPROC)emscripten_webgl_get_proc_address("glGetQueryObjectuiv");
+    es.enable = (PFNGLENABLEPROC)emscripten_webgl_get_proc_address("glEnable");
+    es.disable = (PFNGLDISABLEPROC)emscripten_webgl_get_proc_address("glDisable");
+    /* RGBA16F and RGBA32F targets (the float methods) render only with this extension. */
+    w.float_targets = emscripten_webgl_enable_extension(w.ctx, "EXT_color_buffer_float");
+    emscripten_webgl_enable_extension(w.ctx, "OES_texture_float_linear"); /* a float target read filtered */
+    emscripten_set_keydown_callback("#canvas", NULL, EM_TRUE, on_key);
+    emscripten_set_mousedown_callback("#canvas", NULL, EM_TRUE, on_mouse);
+    emscripten_set_mousemove_callback("#canvas", NULL, EM_FALSE, on_hover);
+    emscripten_set_mousemove_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, NULL, EM_TRUE, on_mouse);
+    emscripten_set_mouseup_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, NULL, EM_TRUE, on_mouse);
+    emscripten_set_wheel_callback("#canvas", NULL, EM_TRUE, on_wheel);
+    return true;
+}
+
+bool bl_web_float_targets(void) { return w.float_targets; }
+
 static void *web_getproc(const char *name)
 {
-    if (!es.clear_depthf) {
-        es.clear_depthf = (PFNGLCLEARDEPTHFPROC)emscripten_webgl_get_proc_address("glClearDepthf");
-        es.depth_rangef = (PFNGLDEPTHRANGEFPROC)emscripten_webgl_get_proc_address("glDepthRangef");
-        es.draw_buffers = (PFNGLDRAWBUFFERSPROC)emscripten_webgl_get_proc_address("glDrawBuffers");
-        es.get_query_uiv = (PFNGLGETQUERYOBJECTUIVPROC)emscripten_webgl_get_proc_address("glGetQueryObjectuiv");
-        es.enable = (PFNGLENABLEPROC)emscripten_webgl_get_proc_address("glEnable");
-        es.disable = (PFNGLDISABLEPROC)emscripten_webgl_get_proc_address("glDisable");
-    }
     static const struct {
         const char *name;
         void *wrapper; /* NULL: none in WebGL, and none needed (debug output) */

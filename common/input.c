@@ -203,7 +203,7 @@ bool bl_input_open(const bl_cli *cli, char *err, size_t errlen)
     }
     if (cli->flybox) {
         in.device = "sim";
-        in.last_at = now_s();
+        in.last_at = now_s(); /* here: when the box started, its motion's time 0 */
     }
     return true;
 }

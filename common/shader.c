@@ -71,7 +71,7 @@ static void print_log(const char *file, const char *stage, const char *log)
  * A plane of zeros clips nothing, as GL_CLIP_DISTANCE0 disabled (room.c resets it so). */
 #ifdef __EMSCRIPTEN__
 static const char version_line[] = "#version 300 es\n";
-static const char version_header[] =
+static const char dialect[] =
     "precision highp float;\nprecision highp int;\nprecision highp sampler2D;\nprecision highp sampler3D;\n"
     "precision highp sampler2DArray;\n"
     "#ifdef VERTEX_SHADER\n#define BL_CLIP_VARYING out float bl_clip_distance;\n"
@@ -80,7 +80,7 @@ static const char version_header[] =
     "#define BL_CLIP_FRAGMENT() if (bl_clip_distance < 0.0) discard\n#endif\n";
 #else
 static const char version_line[] = "#version 330 core\n";
-static const char version_header[] =
+static const char dialect[] =
     "#define BL_CLIP_VARYING\n#define BL_CLIP_DISTANCE(d) gl_ClipDistance[0] = (d)\n#define BL_CLIP_FRAGMENT()\n";
 #endif
 
@@ -88,7 +88,7 @@ static GLuint compile(const char *file, GLenum type, const char *source, const c
 {
     const char *stage = type == GL_VERTEX_SHADER ? "vertex" : "fragment";
     const char *parts[] = {version_line, type == GL_VERTEX_SHADER ? "#define VERTEX_SHADER\n" : "#define FRAGMENT_SHADER\n",
-                           version_header, defines ? defines : "", "\n#line 1\n", source};
+                           dialect, defines ? defines : "", "\n#line 1\n", source};
     GLuint shader = glCreateShader(type);
     glShaderSource(shader, 6, parts, NULL);
     glCompileShader(shader);

@@ -118,8 +118,6 @@ static void blend_history(const bl_blend_state *b, const float term[4], const fl
     }
 }
 
-/* The history at --pixel, printed and (with a step directory) into pixel.json: for each pass the
- * term, the blend with its numbers, the total before and after, and whether the framebuffer clamped. */
 /* A line of the history: printed, and kept in full (the web page shows it) when full is not NULL. */
 static void say(bl_text *full, const char *format, ...) __attribute__((format(printf, 2, 3)));
 static void say(bl_text *full, const char *format, ...)
@@ -134,6 +132,8 @@ static void say(bl_text *full, const char *format, ...)
         bl_text_printf(full, "%s", line);
 }
 
+/* The history at --pixel, printed and (with a step directory) into pixel.json: for each pass the
+ * term, the blend with its numbers, the total before and after, and whether the framebuffer clamped. */
 static bool write_pixel_history(const bl_app *app, const char *dir, const step_record *rec, int n, bool fixed_point,
                                 bl_text *hud_history, bl_text *full, char *err, size_t errlen)
 {
@@ -242,8 +242,7 @@ const bl_target *bl_step_term(bl_app *app)
         return NULL;
     char err[256];
     for (int k = 0; k < 2; k++)
-        if (app->term_targets[k].fbo && (app->term_targets[k].format != frame->format ||
-                                         app->term_targets[k].width != frame->width))
+        if (app->term_targets[k].fbo && app->term_targets[k].format != frame->format) /* another method's */
             bl_target_destroy(&app->term_targets[k]);
     for (int k = 0; k < 2; k++)
         if (!app->term_targets[k].fbo &&
@@ -486,15 +485,20 @@ int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full)
     return status;
 }
 
+static void empty(bl_text *t)
+{
+    if (t && t->data)
+        t->data[0] = '\0';
+    if (t)
+        t->length = 0;
+}
+
 int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud, bl_text *full)
 {
     bl_cli saved = app->cli;
     app->cli.has_pixel = true, app->cli.pixel[0] = x, app->cli.pixel[1] = y;
-    for (bl_text *t = hud; t; t = t == hud ? full : NULL) {
-        t->length = 0;
-        if (t->data)
-            t->data[0] = '\0';
-    }
+    empty(hud);
+    empty(full);
     int status = bl_step_write(app, NULL, hud, full);
     app->cli = saved;
     return status;

@@ -162,7 +162,7 @@ EMSCRIPTEN_KEEPALIVE const char *bl_web_state(void)
 /* A key as the window has them: '[' ']' '0'-'9' passes, 'T' term or total, ' ' pause, 'H' HUD. */
 EMSCRIPTEN_KEEPALIVE void bl_web_key(int key) { bl_web_queue_key(key); }
 
-/* "method" N, "option" "--name value", "pick" "x,y" (output pixels), "unpick". */
+/* "method" N (its index), or "option" "--name value". (A click is the canvas's own, backend_web.c.) */
 EMSCRIPTEN_KEEPALIVE void bl_web_set(const char *what, const char *value)
 {
     bl_input *in = bl_web_pending();
@@ -170,14 +170,5 @@ EMSCRIPTEN_KEEPALIVE void bl_web_set(const char *what, const char *value)
         in->set_method = 1 + atoi(value);
     } else if (!strcmp(what, "option")) {
         snprintf(in->set_option, sizeof in->set_option, "%s", value);
-    } else if (!strcmp(what, "pick") && web.app) {
-        int x, y;
-        if (sscanf(value, "%d,%d", &x, &y) == 2 && web.app->cli.width > 0) {
-            /* in window pixels, as the canvas's own click: the canvas is drawn at the output's size */
-            in->pick = true;
-            in->pick_x = x + 0.5, in->pick_y = y + 0.5;
-        }
-    } else if (!strcmp(what, "unpick")) {
-        bl_web_queue_key(BL_KEY_ESCAPE);
     }
 }

@@ -67,7 +67,7 @@
     }
   }
 
-  const call = (name, ...args) => Module.ccall(name, 'string', args.map(() => 'string'), args);
+  const set = (what, value) => Module.ccall('bl_web_set', null, ['string', 'string'], [what, value]);
   const key = (k) => Module.ccall('bl_web_key', null, ['number'], [k.charCodeAt(0)]);
 
   function buildPage(d) {
@@ -78,7 +78,7 @@
       o.textContent = m.name + (m.reference ? ' (reference)' : '') + (m.float && !d.float_targets ? ' (needs float targets: not in this browser)' : '');
       methods.appendChild(o);
     });
-    methods.onchange = () => call('bl_web_set', 'method', methods.value);
+    methods.onchange = () => set('method', methods.value);
     $('prev').onclick = () => key('[');
     $('next').onclick = () => key(']');
     $('all').onclick = () => key('0');
@@ -102,7 +102,7 @@
       input.id = 'option' + o.name.replace(/^--/, '-');
       const settable = ['int', 'float', 'choice', 'flag', 'floats'].includes(o.type);
       input.disabled = !settable;
-      input.onchange = () => call('bl_web_set', 'option', o.name + ' ' + (o.type === 'flag' ? (input.checked ? '1' : '0') : input.value));
+      input.onchange = () => set('option', o.name + ' ' + (o.type === 'flag' ? (input.checked ? '1' : '0') : input.value));
       const range = o.type === 'int' || o.type === 'float' ? ` in [${o.min}, ${o.max}]` : '';
       label.append(o.name + ' ', input);
       const help = document.createElement('span');

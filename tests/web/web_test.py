@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A sample's web page against its native build, in Debian's headless chromium (docs/DESIGN.md
-section 8): the page's dumped frame against the native osmesa frame with the same options
-(PSNR at least 30 dB), a `pass` in the query stopping where --pass stops, a bad option's one line
+section 9): the page's dumped frame against the native osmesa frame with the same options
+(PSNR at least 30 dB, by the native program's own --compare), a `pass` in the query stopping where --pass stops, a bad option's one line
 in #error exactly as the native program prints it, and the interactive page: the stepper, the
 term view, a clicked pixel's history.
 
@@ -10,8 +10,8 @@ term view, a clicked pixel's history.
 import functools
 import http.server
 import json
-import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -22,18 +22,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import caselib  # noqa: E402
 from caselib import finish, report  # noqa: E402
 
-from PIL import Image  # noqa: E402
-
 DRIVER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "page_driver.js")
-
-
-def psnr(a_path, b_path):
-    a, b = Image.open(a_path).convert("RGBA"), Image.open(b_path).convert("RGBA")
-    if a.size != b.size:
-        return -1.0
-    pa, pb = a.tobytes(), b.tobytes()
-    mse = sum((x - y) * (x - y) for x, y in zip(pa, pb)) / len(pa)
-    return float("inf") if mse == 0 else 10 * math.log10(255 * 255 / mse)
 
 
 def query_of(options):
@@ -70,6 +59,17 @@ def native(binary, args, out_dir, name):
     return (png if r.returncode == 0 else None), r.stderr.strip(), r.returncode
 
 
+def compare(binary, args, reference):
+    """The native osmesa frame of args against the image reference, by the program's own --compare
+    (docs/DESIGN.md section 6): the PSNR in dB (inf: the same pixels), or -1 when either is missing."""
+    if not reference:
+        return -1.0
+    r = subprocess.run([binary, "--headless", "--backend", "osmesa", *args, "--compare", reference],
+                       capture_output=True, text=True, timeout=120)
+    found = re.search(r" psnr=(\S+)", r.stdout)
+    return float(found.group(1)) if r.returncode == 0 and found else -1.0
+
+
 def main():
     argv = sys.argv[1:]
     split = argv.index("--") if "--" in argv else len(argv)
@@ -94,12 +94,8 @@ def main():
     # The last pass whose natively stopped frame differs from all passes' (an overlay pass, a cursor,
     # may leave a headless frame as it is): stopping there shows whether the page stopped.
     nat_all, _, _ = native(binary, [*options, "--method", method], out, "all")
-    stop = 1
-    for k in range(len(passes_of[method]) - 1, 0, -1):
-        nat_k, _, _ = native(binary, [*options, "--method", method, "--pass", str(k)], out, "pass")
-        if nat_all and nat_k and psnr(nat_k, nat_all) < 60:
-            stop = k
-            break
+    stop = next((k for k in range(len(passes_of[method]) - 1, 0, -1)
+                 if 0 <= compare(binary, [*options, "--method", method, "--pass", str(k)], nat_all) < 60), 1)
     q = query_of(options)
     amp = "&" if q else ""
     mq = f"{q}{amp}method={method}"
@@ -110,9 +106,8 @@ def main():
         cases.update({"frame": f"{q}{amp}dump", "pass": f"{mq}&pass={stop}&dump",
                       "bad_method": f"{q}{amp}method=nosuch&dump", "unknown": f"{q}{amp}bogus=1&dump"})
     cases["page"] = f"!{stop}!{mq}"
-    for name, extra in [(k, v) for k, v in (("sim", "flybox=sim&dump"), ("serial", "flybox=/dev/ttyS0&dump"))
-                        if "--flybox" in flags]:
-        cases[name] = f"{q}{amp}{extra}"
+    if "--flybox" in flags:  # 08: the emulator in the page, and a serial device refused
+        cases.update({"sim": f"{q}{amp}flybox=sim&dump", "serial": f"{q}{amp}flybox=/dev/ttyS0&dump"})
     r = subprocess.run(["node", DRIVER, playwright, base, out, *[f"{k}={v}" for k, v in cases.items()]],
                        capture_output=True, text=True, timeout=600)
     server.shutdown()
@@ -132,28 +127,20 @@ def main():
         return open(p).read().strip() if os.path.exists(p) else None
 
     if "frame" in cases:
-        nat, err, _ = native(binary, options, out, "frame")
-        web = page_png("frame")
         frame_text = open(os.path.join(out, "frame.frame")).read() if os.path.exists(os.path.join(out, "frame.frame")) else ""
         report(frame_text.startswith("data:image/png;base64,"), f"{sample}: #frame holds a PNG data URL ({frame_text!r})")
-        ok = nat and web
-        value = psnr(web, nat) if ok else -1
-        report(ok and value >= 30, f"{sample}: the page's frame against the native osmesa frame: {value:.2f} dB (>= 30)"
-               + ("" if ok else f" [native: {err}; page: {page_error('frame')}]"))
+        value = compare(binary, options, page_png("frame"))
+        report(value >= 30, f"{sample}: the page's frame against the native osmesa frame: {value:.2f} dB (>= 30)"
+               + ("" if value >= 0 else f" [page: {page_error('frame')}]"))
         if "reference" in cases:
-            nat_ref, err_ref, _ = native(binary, [*options, "--method", reference], out, "reference")
-            web_ref = page_png("reference")
-            value = psnr(web_ref, nat_ref) if nat_ref and web_ref else -1
+            value = compare(binary, [*options, "--method", reference], page_png("reference"))
             report(value >= 30, f"{sample}: method={reference} against the native: {value:.2f} dB (>= 30)"
-                   + ("" if value >= 0 else f" [native: {err_ref}; page: {page_error('reference')}]"))
-        nat2, err2, _ = native(binary, [*options, "--method", method, "--pass", str(stop)], out, "pass")
-        web2 = page_png("pass")
-        if nat2 and web2 and nat_all:
-            same, full = psnr(web2, nat2), psnr(web2, nat_all)
-            report(same >= 30 and same > full, f"{sample}: method={method}&pass={stop} stops where --pass {stop} stops: "
-                   f"{same:.2f} dB against --pass {stop}, {full:.2f} dB against all {len(passes_of[method])} passes")
-        else:
-            report(False, f"{sample}: pass={stop}: native {err2 or 'ok'}, page {page_error('pass')}")
+                   + ("" if value >= 0 else f" [page: {page_error('reference')}]"))
+        same = compare(binary, [*options, "--method", method, "--pass", str(stop)], page_png("pass"))
+        full = compare(binary, [*options, "--method", method], page_png("pass"))
+        report(same >= 30 and same > full, f"{sample}: method={method}&pass={stop} stops where --pass {stop} stops: "
+               f"{same:.2f} dB against --pass {stop}, {full:.2f} dB against all {len(passes_of[method])} passes"
+               + ("" if same >= 0 else f" [page: {page_error('pass')}]"))
         for name, args in (("bad_method", ["--method", "nosuch"]), ("unknown", ["--bogus", "1"])):
             _, line, status = native(binary, [*options, *args], out, name)
             shown = page_error(name)
