@@ -52,7 +52,7 @@ else()
   bl_require(CGLM cglm libcglm-dev)
   bl_require(EGL egl libegl-dev)
   # The animation module's: ImageMagick's quantiser, giflib, libwebp's animation encoder.
-  bl_require(MAGICK MagickCore libmagickcore-6.q16-dev)
+  bl_require(MAGICK MagickCore "libmagickcore-7.q16-dev (Debian 13) or libmagickcore-6.q16-dev (Debian 12)")
   bl_require(GIF libgif libgif-dev)
   bl_require(WEBPMUX libwebpmux libwebp-dev)
   find_path(STB_INCLUDE_DIR stb/stb_easy_font.h REQUIRED)

@@ -99,7 +99,7 @@ float *texgen_load_slices(const char *const *paths, int count, int *width, int *
                           size_t errlen)
 {
     char shipped[TEXGEN_MAX_SLICES][4096];
-    const char *names[TEXGEN_MAX_SLICES];
+    const char *names[TEXGEN_MAX_SLICES] = {0};
     int n = count < TEXGEN_MAX_SLICES ? count : TEXGEN_MAX_SLICES;
     for (int i = 0; i < (n ? n : TEXGEN_MAX_SLICES); i++) {
         if (n) {

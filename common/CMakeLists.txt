@@ -37,4 +37,7 @@ set_target_properties(bl_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY
 add_library(bl_anim MODULE animation.c)
 target_include_directories(bl_anim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bl_anim PRIVATE PkgConfig::MAGICK PkgConfig::GIF PkgConfig::WEBPMUX m)
+# MagickCore 6 or 7 (Debian 12 or 13): animation.c picks the API by pkg-config's major version.
+string(REGEX MATCH "^[0-9]+" magickcore_major "${MAGICK_VERSION}")
+target_compile_definitions(bl_anim PRIVATE BL_MAGICKCORE_MAJOR=${magickcore_major})
 set_target_properties(bl_anim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

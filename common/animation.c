@@ -21,9 +21,29 @@
 #include <unistd.h>
 
 #include <gif_lib.h>
-#include <magick/MagickCore.h>
 #include <webp/encode.h>
 #include <webp/mux.h>
+
+/* MagickCore 6 (Debian 12) and 7 (Debian 13) differ here alone: the header's folder, the dither
+ * switch (7 has only the method), the exception argument of QuantizeImage, and how a pixel's
+ * palette index is read (6: an index queue beside the pixels; 7: a channel of the pixel). CMake
+ * passes pkg-config's major version. */
+#if BL_MAGICKCORE_MAJOR >= 7
+#include <MagickCore/MagickCore.h>
+#define QUANTIZE(info, image, exception) QuantizeImage(info, image, exception)
+#define SET_DITHER(info) ((info)->dither_method = FloydSteinbergDitherMethod)
+typedef const Quantum *row_pixels;
+#define ROW_INDEX(image, row, x) ((size_t)GetPixelIndex(image, (row) + (size_t)(x) * GetPixelChannels(image)))
+#define READ_ROW(image, y, width, exception) GetVirtualPixels(image, 0, y, width, 1, exception)
+#else
+#include <magick/MagickCore.h>
+#define QUANTIZE(info, image, exception) ((void)(exception), QuantizeImage(info, image))
+#define SET_DITHER(info) ((info)->dither = MagickTrue, (info)->dither_method = FloydSteinbergDitherMethod)
+typedef const IndexPacket *row_pixels;
+#define ROW_INDEX(image, row, x) ((size_t)(row)[x])
+#define READ_ROW(image, y, width, exception) \
+    (GetVirtualPixels(image, 0, y, width, 1, exception) ? GetVirtualIndexQueue(image) : NULL)
+#endif
 
 struct bl_anim {
     char name[512];
@@ -147,10 +167,9 @@ static bool gif_add(bl_anim *a, char *err, size_t errlen)
         QuantizeInfo quantize;
         GetQuantizeInfo(&quantize);
         quantize.number_colors = 256;
-        quantize.dither = MagickTrue;
-        quantize.dither_method = FloydSteinbergDitherMethod;
+        SET_DITHER(&quantize);
         (void)SetImageArtifact(image, "dither:diffusion-amount", "50%");
-        ok = QuantizeImage(&quantize, image) == MagickTrue && image->storage_class == PseudoClass &&
+        ok = QUANTIZE(&quantize, image, exception) == MagickTrue && image->storage_class == PseudoClass &&
              image->colors >= 1 && image->colors <= 256;
     }
     if (!ok) {
@@ -162,8 +181,9 @@ static bool gif_add(bl_anim *a, char *err, size_t errlen)
     }
     GifColorType colours[256] = {{0}};
     for (size_t i = 0; i < image->colors; i++)
-        colours[i] = (GifColorType){ScaleQuantumToChar(image->colormap[i].red), ScaleQuantumToChar(image->colormap[i].green),
-                                    ScaleQuantumToChar(image->colormap[i].blue)};
+        colours[i] = (GifColorType){ScaleQuantumToChar(ClampToQuantum(image->colormap[i].red)),
+                                    ScaleQuantumToChar(ClampToQuantum(image->colormap[i].green)),
+                                    ScaleQuantumToChar(ClampToQuantum(image->colormap[i].blue))};
     ColorMapObject *map = GifMakeMapObject(256, colours);
     /* The delays are hundredths of a second: frame k ends at round(100 (k + 1) / fps), so 30 fps is
      * 3, 4, 3, ... and the animation keeps its length. */
@@ -175,14 +195,13 @@ static bool gif_add(bl_anim *a, char *err, size_t errlen)
     ok = map && EGifPutExtension(a->gif, GRAPHICS_EXT_FUNC_CODE, (int)extension_size, extension) != GIF_ERROR &&
          EGifPutImageDesc(a->gif, 0, 0, a->width, a->height, false, map) != GIF_ERROR;
     for (int y = 0; ok && y < a->height; y++) {
-        const IndexPacket *index = GetVirtualPixels(image, 0, y, (size_t)a->width, 1, exception)
-                                       ? GetVirtualIndexQueue(image) : NULL;
-        if (!index) {
+        row_pixels row = READ_ROW(image, y, (size_t)a->width, exception);
+        if (!row) {
             ok = false;
             break;
         }
         for (int x = 0; x < a->width; x++)
-            a->row[x] = (GifByteType)index[x];
+            a->row[x] = (GifByteType)ROW_INDEX(image, row, x);
         ok = EGifPutLine(a->gif, a->row, a->width) != GIF_ERROR;
     }
     if (!ok)

@@ -13,9 +13,12 @@ cd "$(dirname "$0")/.."
 what=${1:-demo}
 case $what in demo|test|web) ;; *) echo "usage: scripts/quickstart.sh demo|test|web" >&2; exit 2 ;; esac
 
-packages="g++ pkg-config libglfw3-dev libegl-dev libgl-dev libosmesa6 libgl1-mesa-dri libegl-mesa0 \
-libglx-mesa0 libopenimageio-dev openimageio-tools libcglm-dev libstb-dev libmagickcore-6.q16-dev libgif-dev \
-libwebp-dev python3-matplotlib python3-pil xvfb xauth"
+# What the build needs, as Debian names it. A word "a|b" is the first of those that this machine's apt
+# sources offer (ImageMagick is 6 on Debian 12 and 7 on Debian 13); a word ending in "?" is installed
+# where the release has it (OSMesa: Mesa 25.1 and later have none, and headless runs use EGL).
+packages="g++ pkg-config libglfw3-dev libegl-dev libgl-dev libosmesa6? libgl1-mesa-dri libegl-mesa0 \
+libglx-mesa0 libopenimageio-dev openimageio-tools libcglm-dev libstb-dev \
+libmagickcore-7.q16-dev|libmagickcore-6.q16-dev libgif-dev libwebp-dev python3-matplotlib python3-pil xvfb xauth"
 # The web build: Debian's Emscripten (with its node and prebuilt system libraries); its tests drive
 # Debian's chromium through playwright-core (npm), which downloads no browser of its own.
 # npm from Debian only where none is there: a Node.js from elsewhere (nodesource's) has its own, and
@@ -24,22 +27,56 @@ if [ "$what" = web ]; then
   packages="$packages emscripten chromium"
   command -v npm >/dev/null 2>&1 || packages="$packages npm"
 fi
-missing=""
-for p in $packages; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing="$missing $p"
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "ok installed"; }
+offered() { apt-cache policy "$1" 2>/dev/null | grep -q 'Candidate: [^(]'; }
+pending=""
+for word in $packages; do
+  satisfied=no
+  for p in $(echo "${word%\?}" | tr '|' ' '); do
+    if installed "$p"; then satisfied=yes; break; fi
+  done
+  [ $satisfied = yes ] || pending="$pending $word"
 done
-if [ -n "$missing" ]; then
-  echo "installing:$missing"
+# An optional package this release's lists do not have is no reason to update them (or to ask for
+# root) on every run.
+needed=""
+for word in $pending; do
+  if [ "${word%\?}" != "$word" ] && apt-cache pkgnames 2>/dev/null | grep -q . && ! offered "${word%\?}"; then
+    echo "quickstart: ${word%\?} is not in this release (Mesa without OSMesa): headless runs use EGL"
+  else
+    needed="$needed $word"
+  fi
+done
+pending=$needed
+if [ -n "$pending" ]; then
   if [ "$(id -u)" -eq 0 ]; then
     as_root=""
   elif command -v sudo >/dev/null 2>&1; then
     as_root="sudo"
   else
-    echo "quickstart: need root or sudo to install:$missing" >&2
+    echo "quickstart: need root or sudo to install:$pending" >&2
     exit 1
   fi
   $as_root apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $as_root apt-get install -y -qq --no-install-recommends $missing >/dev/null
+  missing=""
+  for word in $pending; do
+    chosen=""
+    for p in $(echo "${word%\?}" | tr '|' ' '); do
+      if offered "$p"; then chosen=$p; break; fi
+    done
+    if [ -n "$chosen" ]; then
+      missing="$missing $chosen"
+    elif [ "${word%\?}" != "$word" ]; then
+      echo "quickstart: ${word%\?} is not in this release (Mesa without OSMesa): headless runs use EGL"
+    else
+      echo "quickstart: this machine's apt sources offer no package $(echo "$word" | sed 's/|/ or /g')" >&2
+      exit 1
+    fi
+  done
+  if [ -n "$missing" ]; then
+    echo "installing:$missing"
+    DEBIAN_FRONTEND=noninteractive $as_root apt-get install -y -qq --no-install-recommends $missing >/dev/null
+  fi
 fi
 
 cmake --preset default >/dev/null
