@@ -4,6 +4,8 @@
 
 #include <dlfcn.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 /* The few osmesa.h declarations used, so building needs no OSMesa headers either. */
 typedef struct osmesa_context *OSMesaContext;
@@ -29,6 +31,13 @@ static struct {
 static bool osmesa_open(int width, int height, const char *title, char *err, size_t errlen)
 {
     (void)width, (void)height, (void)title;
+    /* BL_NO_OSMESA=1 behaves as a Mesa without OSMesa (25.1 and later): the suite proves the EGL
+     * fallback on a machine that still has the library. */
+    const char *hidden = getenv("BL_NO_OSMESA");
+    if (hidden && *hidden && strcmp(hidden, "0") != 0) {
+        snprintf(err, errlen, "osmesa: not loaded (BL_NO_OSMESA is set)");
+        return false;
+    }
     static const char *const names[] = {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"};
     for (size_t i = 0; i < sizeof names / sizeof *names && !osm.lib; i++)
         osm.lib = dlopen(names[i], RTLD_NOW | RTLD_LOCAL);
