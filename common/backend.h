@@ -44,6 +44,9 @@ typedef struct bl_backend {
 extern const bl_backend bl_backend_glfw, bl_backend_osmesa, bl_backend_egl;
 extern const bl_backend bl_backend_web; /* the Emscripten build's only backend */
 
+/* glfwInit, with the platform a reachable display asks for (X11 when only DISPLAY is set). */
+bool bl_glfw_init(void);
+
 /* True when a display server is reachable (DISPLAY or WAYLAND_DISPLAY set). */
 bool bl_display_available(void);
 

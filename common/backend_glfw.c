@@ -171,7 +171,7 @@ static bool glfw_open(int width, int height, const char *title, char *err, size_
         return false;
     }
     glfwSetErrorCallback(on_error);
-    if (!glfwInit()) {
+    if (!bl_glfw_init()) {
         snprintf(err, errlen, "glfw: cannot open a window: %s", g.error[0] ? g.error : "glfwInit failed");
         return false;
     }
@@ -242,6 +242,19 @@ static const char *glfw_describe(void)
     snprintf(g.description, sizeof g.description, "glfw %s (%s)", glfwGetVersionString(),
              renderer ? renderer : "?");
     return g.description;
+}
+
+bool bl_glfw_init(void)
+{
+#ifdef GLFW_PLATFORM /* GLFW 3.4 and later: a platform is chosen at run time */
+    /* With an X display and no Wayland one, X11 at once: GLFW 3.4 would first probe Wayland, whose
+     * library prints "XDG_RUNTIME_DIR is invalid or not set" on stderr where that is unset (su, sudo,
+     * xvfb-run). */
+    const char *x = getenv("DISPLAY"), *wl = getenv("WAYLAND_DISPLAY");
+    if (x && *x && !(wl && *wl) && glfwPlatformSupported(GLFW_PLATFORM_X11))
+        glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11);
+#endif
+    return glfwInit() == GLFW_TRUE;
 }
 
 bool bl_display_available(void)

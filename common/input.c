@@ -18,6 +18,7 @@ enum { GLFW_RELEASE, GLFW_PRESS, GLFW_GAMEPAD_BUTTON_LAST = 14 };
 #define GLFW_INCLUDE_NONE /* gl.h has the GL declarations */
 #include <GLFW/glfw3.h>
 #endif
+#include "backend.h"
 #include "flybox_emulator.h"
 #include "flybox.h"
 
@@ -160,7 +161,7 @@ bool bl_input_open(const bl_cli *cli, char *err, size_t errlen)
         in.reader_running = true;
     }
     if (in.gamepad) {
-        if (!glfwInit()) {
+        if (!bl_glfw_init()) {
             snprintf(err, errlen, "--gamepad: GLFW cannot start (no display?)");
             return false;
         }

@@ -18,7 +18,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
-from caselib import finish, report  # noqa: E402
+from caselib import finish, our_lines, report, window_env, xvfb_command  # noqa: E402
 import signal
 import termios
 import threading
@@ -135,10 +135,9 @@ report(err.count("going on") == 1 and "answers again" in err,
 # and said once.
 xvfb = shutil.which("xvfb-run")
 if xvfb:
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    r = subprocess.run([xvfb, "-a", *BASE, "--gamepad", "--frames", "5", "--print-state"], capture_output=True,
-                       text=True, timeout=60, env=env)
-    lines, err = states(r.stdout), r.stderr.strip().splitlines()
+    r = subprocess.run(xvfb_command(*BASE, "--gamepad", "--frames", "5", "--print-state"), capture_output=True,
+                       text=True, timeout=60, env=window_env())
+    lines, err = states(r.stdout), our_lines(r.stderr)
     report(r.returncode == 0 and lines == [neutral] * 5 and err == ["gamepad: none connected, going on with the stick centred"],
            f"--gamepad, none connected: exit {r.returncode}, {len(lines)} neutral frames, stderr {err}")
 else:

@@ -12,14 +12,15 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from caselib import library_lines, our_lines, window_env, xvfb_command  # noqa: E402
+
 FAULTS = "3:320x200,6:0x0,10:1x1,13:640x360,16:0x0,20:97x31,23:160x120"
 
 
 def run(exe, out, faults, args):
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    env["BL_FAULT_WINDOW"] = faults
-    cmd = [shutil.which("xvfb-run"), "-a", "-s", "-screen 0 1024x768x24", exe, "--backend", "glfw",
-           "--frames", "26", "--size", "160x120", *args, "--out", out]
+    env = window_env(BL_FAULT_WINDOW=faults)
+    cmd = xvfb_command(exe, "--backend", "glfw", "--frames", "26", "--size", "160x120", *args, "--out", out)
     return subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=120)
 
 
@@ -32,12 +33,15 @@ def main():
     out = os.path.join(tmp, "frame.png")
     failures = 0
     r = run(exe, out, FAULTS, args)
-    ok = r.returncode == 0 and not r.stderr.strip() and os.path.exists(out)
+    ours = our_lines(r.stderr)
+    ok = r.returncode == 0 and not ours and os.path.exists(out)
     failures += not ok
-    print(f"{'ok' if ok else 'FAIL'}: {FAULTS}: exit {r.returncode}, stderr: {r.stderr.strip() or '(empty)'}")
+    print(f"{'ok' if ok else 'FAIL'}: {FAULTS}: exit {r.returncode}, our stderr: {' / '.join(ours) or '(empty)'}")
+    for line in library_lines(r.stderr):
+        print(f"  (a library's line, not judged: {line})")
     bad = os.path.join(tmp, "bad.png")
     r = run(exe, bad, "3:320", args)
-    lines = [line for line in r.stderr.splitlines() if line.strip()]
+    lines = our_lines(r.stderr)
     ok = r.returncode == 1 and len(lines) == 1 and "BL_FAULT_WINDOW" in lines[0] and not os.path.exists(bad)
     failures += not ok
     print(f"{'ok' if ok else 'FAIL'}: a malformed fault list: exit {r.returncode}, {lines[0] if lines else 'no message'}")

@@ -19,7 +19,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from caselib import finish, report  # noqa: E402
+from caselib import finish, report, window_env, xvfb_command  # noqa: E402
 
 bin_dir = sys.argv[1]
 tmp = tempfile.mkdtemp(prefix="bl-keys-")
@@ -31,10 +31,8 @@ def exe(sample):
 
 
 def window(sample, keys, out, *args):
-    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    env["BL_KEYS"] = keys
-    cmd = [shutil.which("xvfb-run"), "-a", "-s", "-screen 0 1024x768x24", exe(sample), "--backend", "glfw",
-           "--frames", "5", *SIZE, *args, "--out", out]
+    env = window_env(BL_KEYS=keys)
+    cmd = xvfb_command(exe(sample), "--backend", "glfw", "--frames", "5", *SIZE, *args, "--out", out)
     return subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=120)
 
 
@@ -63,10 +61,9 @@ cases = [
 ]
 # Ctrl+click (BL_CLICK="N:X,Y" clicks at window pixel X,Y before frame N): the pixel's history, as
 # --pixel prints it headless for the same frame: the same passes touch it, with the same operations.
-env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-env.update(BL_KEYS="0: ", BL_CLICK="2:40,60")
-r = subprocess.run([shutil.which("xvfb-run"), "-a", "-s", "-screen 0 1024x768x24", exe("03_lightmap"), "--backend", "glfw",
-                    "--frames", "4", *SIZE], capture_output=True, text=True, env=env, timeout=120)
+env = window_env(BL_KEYS="0: ", BL_CLICK="2:40,60")
+r = subprocess.run(xvfb_command(exe("03_lightmap"), "--backend", "glfw", "--frames", "4", *SIZE),
+                   capture_output=True, text=True, env=env, timeout=120)
 h = subprocess.run([exe("03_lightmap"), "--headless", *SIZE, "--pixel", "40,60"], capture_output=True, text=True, timeout=60)
 
 
