@@ -79,8 +79,8 @@ def main():
         (2, ["--out", keep, "--compare", keep]),
         (2, ["--out", os.path.join(tmp, ".", "keep.png"), "--compare", keep]),
         (2, ["--bench", "--bench-json", report, "--bench-csv", report]),
-        # Formats that cannot take the frame, or whose writer cannot report a failed write.
-        (2, ["--out", os.path.join(tmp, "x.sgi")]),
+        # Formats that cannot take the frame, or whose writer cannot report a failed write (SGI is
+        # one in OpenImageIO 2.4 but not in 2.5: file_faults.py takes either answer).
         (2, ["--out", os.path.join(tmp, "x.fits")]),
         (2, ["--size", "300x300", "--out", os.path.join(tmp, "x.ico")]),
         (2, ["--out", long_name]),

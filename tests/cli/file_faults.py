@@ -90,6 +90,17 @@ if mounted:
             # A lossy WebP of the frame fits in the 64 KiB: the disk is filled first.
             full_disk_case(f"01 --out .{ext}", "01_reflection", target, "--size", "640x480", "--out", target,
                            fill=ext == "webp")
+        # SGI: OpenImageIO 2.4 writes it through a file of its own (no failed write reported: refused
+        # up front), 2.5 through ours (each write checked): either answer, never a silent hole.
+        probe = os.path.join(tmp, "probe.sgi")
+        r = run("01_reflection", "--size", "32x24", "--out", probe)
+        if r.returncode == 2:
+            report("cannot report a failed write" in r.stderr and not os.path.exists(probe),
+                   f"--out .sgi refused by this OpenImageIO: {one_line(r)[:1]}")
+        else:
+            report(r.returncode == 0 and os.path.getsize(probe) > 0, f"--out .sgi written: exit {r.returncode}")
+            target = os.path.join(full, "x.sgi")
+            full_disk_case("01 --out .sgi", "01_reflection", target, "--size", "640x480", "--out", target)
         gif = os.path.join(full, "x.gif")
         full_disk_case("99 --tour --out .gif", "99_full_scene", gif, "--size", "160x120", "--frames", "30", "--tour",
                        "--out", gif)
