@@ -130,13 +130,21 @@ if(BL_SANITIZE)
     FAIL_REGULAR_EXPRESSION "unknown module")
 endif()
 
-# bl_image_test(name sample golden fail failpercent hardfail args...): an idiff test (image_test.py).
-function(bl_image_test name sample golden fail failpercent hardfail)
+# bl_image_test(name sample golden rounding edges args...): a frame against its golden (image_test.py):
+# at most `rounding` % of its pixels off by more than 8/255 and `edges` % by more than 0.25, set per
+# test from the spread measured between rasterisers (tests/image/README.md).
+function(bl_image_test name sample golden rounding edges)
   add_test(NAME image.${name}
     COMMAND Python3::Interpreter ${TOOLS}/image_test.py $<TARGET_FILE:${sample}>
             ${CMAKE_CURRENT_SOURCE_DIR}/image/${golden} ${TEST_OUT}/${name}.png
-            --fail ${fail} --failpercent ${failpercent} --hardfail ${hardfail} -- ${ARGN})
+            --rounding ${rounding} --edges ${edges} -- ${ARGN})
 endfunction()
+# The comparison must fail for a real change: 01's open mirror (the reflection leaking past the
+# mirror's aperture) against the closed one, under the closed one's thresholds.
+add_test(NAME image.checker_catches_change
+  COMMAND Python3::Interpreter ${TOOLS}/image_test.py --compare-only ${CMAKE_CURRENT_SOURCE_DIR}/image/01_reflection/depth.png
+          ${CMAKE_CURRENT_SOURCE_DIR}/image/01_reflection/depth_open.png --rounding 1 --edges 0.1)
+set_tests_properties(image.checker_catches_change PROPERTIES PASS_REGULAR_EXPRESSION "differs from .* beyond the thresholds")
 
 # bl_step_test(name sample [stepcheck options] -- args...): the generic step-through check.
 function(bl_step_test name sample)

@@ -9,8 +9,9 @@ code).
                                                    remove what the README does not show
   tutorial_images.py check SAMPLE_DIR BIN_DIR      the test: every image the README shows comes
       from a line of commands.txt whose command the README carries word for word, and that command,
-      run afresh in a scratch copy of the folder, makes the same image (PNG: within 1/255 on all
-      but a thousandth of the pixels; GIF: as many frames; SVG: written)"""
+      run afresh in a scratch copy of the folder, makes the same image (PNG: by the image tests'
+      rule, image_test.py, with TUTORIAL_ROUNDING and TUTORIAL_EDGES; GIF: as many frames; SVG:
+      written)"""
 import os
 import re
 import shutil
@@ -18,7 +19,16 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from image_test import metrics  # noqa: E402
+
 KEEP = {"commands.txt", "bench.json"}  # the manifest, and data a command reads
+# A tutorial image is the picture its command makes today, on whatever rasteriser runs the test: at
+# most this share (%) of its pixels off by more than 8/255, and by more than 0.25 (image_test.py's two
+# tiers), twice the widest spread measured over every tutorial image between llvmpipe and softpipe
+# (0.79 % and 0.08 %), the goldens' rule (tests/image/README.md). The goldens hold each technique's
+# checks; this one says that the README shows what the code draws.
+TUTORIAL_ROUNDING, TUTORIAL_EDGES = 1.6, 0.16
 
 
 def manifest(images):
@@ -73,11 +83,11 @@ def same_image(made, committed):
     if open(made, "rb").read() == open(committed, "rb").read():
         return True, "the same bytes"
     if committed.endswith(".png"):
-        r = subprocess.run(["idiff", "-fail", "0.004", "-failpercent", "0.1", "-hardfail", "0.1", made, committed],
-                           capture_output=True, text=True)
-        # 0 passes, 1 is idiff's warning (differences under -fail, over its 1e-6 warn level: a
-        # sanitizer build's float code, say), 2 and more fail.
-        return r.returncode in (0, 1), (r.stdout.strip().splitlines() or ["?"])[-1]
+        m = metrics(committed, made)
+        if m is None:
+            return False, "another size"
+        return (m["rounding_pct"] <= TUTORIAL_ROUNDING and m["edges_pct"] <= TUTORIAL_EDGES,
+                f"{m['rounding_pct']:.3f} % of pixels off by more than 8/255, {m['edges_pct']:.3f} % by more than 0.25")
     if committed.endswith(".gif"):
         count = [subprocess.run(["oiiotool", "--info", f], capture_output=True, text=True).stdout for f in (made, committed)]
         n = [re.search(r"\((\d+) subimages\)", c) for c in count]

@@ -1,20 +1,23 @@
 # 01_reflection image tests: 256x144 frames against the goldens beside this file.
 #
-# Thresholds (idiff, absolute, per channel): the goldens come from Mesa llvmpipe on Debian 12, which
-# renders them bit for bit; -fail 0.008 (2/255) with -failpercent 0.2 leaves room for another Mesa
-# version's rounding along edges, and -hardfail 0.25 catches any real change (a missing reflection
-# or a leak differs by far more than a quarter of the range somewhere).
+# Thresholds (image_test.py): the first number is the share of pixels, in %, that may differ from
+# the golden by more than 8/255, the second the share that may differ by more than 0.25. The goldens
+# come from Mesa's llvmpipe on Debian 12, which Debian 13's llvmpipe renders alike; Mesa's softpipe,
+# an independent rasteriser, rounds its filtering and blending differently over whole surfaces and
+# puts some edges a pixel aside. Each test allows twice the widest spread measured between them
+# (never less than 0.1 % and 0.02 %), the table in ../README.md; the real changes these goldens guard
+# against move far more (the open mirror's leak against the closed mirror: 21 % and 1.2 %).
 set(args --size 256x144 --time 1.0)
-bl_image_test(01_reflection.depth       01_reflection 01_reflection/depth.png       0.008 0.2 0.25 ${args} --method depth)
-bl_image_test(01_reflection.premirrored 01_reflection 01_reflection/premirrored.png 0.008 0.2 0.25 ${args} --method premirrored)
-bl_image_test(01_reflection.stencil     01_reflection 01_reflection/stencil.png     0.008 0.2 0.25 ${args} --method stencil)
-bl_image_test(01_reflection.reference   01_reflection 01_reflection/reference.png   0.008 0.2 0.25 ${args} --method reference)
+bl_image_test(01_reflection.depth       01_reflection 01_reflection/depth.png       0.45 0.02 ${args} --method depth)
+bl_image_test(01_reflection.premirrored 01_reflection 01_reflection/premirrored.png 0.45 0.02 ${args} --method premirrored)
+bl_image_test(01_reflection.stencil     01_reflection 01_reflection/stencil.png     0.45 0.02 ${args} --method stencil)
+bl_image_test(01_reflection.reference   01_reflection 01_reflection/reference.png   0.45 0.02 ${args} --method reference)
 # The hard cases, where the methods part: the leak and the crossing are what these goldens show.
-bl_image_test(01_reflection.depth_open      01_reflection 01_reflection/depth_open.png      0.008 0.2 0.25 ${args} --method depth --hard-case open)
-bl_image_test(01_reflection.depth_crossing  01_reflection 01_reflection/depth_crossing.png  0.008 0.2 0.25 ${args} --method depth --hard-case crossing)
-bl_image_test(01_reflection.reference_crossing 01_reflection 01_reflection/reference_crossing.png 0.008 0.2 0.25 ${args} --method reference --hard-case crossing)
+bl_image_test(01_reflection.depth_open      01_reflection 01_reflection/depth_open.png      0.45 0.02 ${args} --method depth --hard-case open)
+bl_image_test(01_reflection.depth_crossing  01_reflection 01_reflection/depth_crossing.png  0.4 0.02 ${args} --method depth --hard-case crossing)
+bl_image_test(01_reflection.reference_crossing 01_reflection 01_reflection/reference_crossing.png 0.4 0.02 ${args} --method reference --hard-case crossing)
 # A view from below the floor and one from behind the wall mirror: mirrors seen from behind show nothing.
-bl_image_test(01_reflection.eye_behind_floor 01_reflection 01_reflection/eye_behind_floor.png 0.008 0.2 0.25 ${args} --eye 1,-0.5,2 --look 0,1,-2)
+bl_image_test(01_reflection.eye_behind_floor 01_reflection 01_reflection/eye_behind_floor.png 0.1 0.02 ${args} --eye 1,-0.5,2 --look 0,1,-2)
 
 add_test(NAME image.01_reflection.hard_cases COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../reflection_cases.py $<TARGET_FILE:01_reflection>)
 

@@ -1,15 +1,15 @@
-# 02_fresnel_water image tests: 256x144 frames against the goldens beside this file (from Mesa
-# llvmpipe on Debian 12, bit for bit; thresholds as for 01: -fail 2/255 on at most 0.2 % of the
-# pixels for another rasteriser's rounding, -hardfail 0.25 for any real change).
+# 02_fresnel_water image tests: 256x144 frames against the goldens beside this file (thresholds as
+# for 01: from the spread measured between rasterisers, ../README.md).
 set(args --size 256x144 --time 1.0)
-foreach(method vertex_fresnel vertex_schlick pixel_schlick reference)
-  bl_image_test(02_fresnel_water.${method} 02_fresnel_water 02_fresnel_water/${method}.png 0.008 0.2 0.25 ${args} --method ${method})
-endforeach()
+bl_image_test(02_fresnel_water.vertex_fresnel 02_fresnel_water 02_fresnel_water/vertex_fresnel.png 0.3 0.02 ${args} --method vertex_fresnel)
+bl_image_test(02_fresnel_water.vertex_schlick 02_fresnel_water 02_fresnel_water/vertex_schlick.png 0.3 0.02 ${args} --method vertex_schlick)
+bl_image_test(02_fresnel_water.pixel_schlick 02_fresnel_water 02_fresnel_water/pixel_schlick.png 0.3 0.02 ${args} --method pixel_schlick)
+bl_image_test(02_fresnel_water.reference 02_fresnel_water 02_fresnel_water/reference.png 0.3 0.02 ${args} --method reference)
 # Grazing, where F climbs fastest and the coarse grid's interpolation shows; and from below the water.
 set(grazing --eye 2.6,0.95,2.6 --look 0.6,0.8,0.6)
-bl_image_test(02_fresnel_water.grazing_grid2 02_fresnel_water 02_fresnel_water/grazing_grid2.png 0.008 0.2 0.25 ${args} ${grazing} --grid 2)
-bl_image_test(02_fresnel_water.grazing_reference 02_fresnel_water 02_fresnel_water/grazing_reference.png 0.008 0.2 0.25 ${args} ${grazing} --method reference)
-bl_image_test(02_fresnel_water.eye_below 02_fresnel_water 02_fresnel_water/eye_below.png 0.008 0.2 0.25 ${args} --eye 2.4,0.5,2.4 --look 1.25,0.6,1.25)
+bl_image_test(02_fresnel_water.grazing_grid2 02_fresnel_water 02_fresnel_water/grazing_grid2.png 0.45 0.02 ${args} ${grazing} --grid 2)
+bl_image_test(02_fresnel_water.grazing_reference 02_fresnel_water 02_fresnel_water/grazing_reference.png 0.45 0.02 ${args} ${grazing} --method reference)
+bl_image_test(02_fresnel_water.eye_below 02_fresnel_water 02_fresnel_water/eye_below.png 0.9 0.02 ${args} --eye 2.4,0.5,2.4 --look 1.25,0.6,1.25)
 
 add_test(NAME image.02_fresnel_water.hard_cases COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../water_cases.py $<TARGET_FILE:02_fresnel_water>)
 

@@ -1,10 +1,11 @@
-# 03_lightmap image tests: 256x144 frames against the goldens beside this file (llvmpipe, Debian 12;
-# thresholds as for 01: -fail 2/255 on at most 0.2 % of the pixels, -hardfail 0.25).
+# 03_lightmap image tests: 256x144 frames against the goldens beside this file (thresholds as for
+# 01: from the spread measured between rasterisers, ../README.md).
 set(args --size 256x144 --time 1.0)
-foreach(method multipass multipass_2x singlepass singlepass_2x)
-  bl_image_test(03_lightmap.${method} 03_lightmap 03_lightmap/${method}.png 0.008 0.2 0.25 ${args} --method ${method})
-endforeach()
-bl_image_test(03_lightmap.along_floor 03_lightmap 03_lightmap/along_floor.png 0.008 0.2 0.25 ${args} --eye 3.0,0.1,3.0 --look -3,0.05,-3)
+bl_image_test(03_lightmap.multipass 03_lightmap 03_lightmap/multipass.png 0.2 0.02 ${args} --method multipass)
+bl_image_test(03_lightmap.multipass_2x 03_lightmap 03_lightmap/multipass_2x.png 0.65 0.02 ${args} --method multipass_2x)
+bl_image_test(03_lightmap.singlepass 03_lightmap 03_lightmap/singlepass.png 0.2 0.02 ${args} --method singlepass)
+bl_image_test(03_lightmap.singlepass_2x 03_lightmap 03_lightmap/singlepass_2x.png 0.65 0.02 ${args} --method singlepass_2x)
+bl_image_test(03_lightmap.along_floor 03_lightmap 03_lightmap/along_floor.png 0.1 0.02 ${args} --eye 3.0,0.1,3.0 --look -3,0.05,-3)
 # (No golden of the fighting itself: its pattern follows the last bit of every vertex, and differs
 # between an optimised and a sanitizer build. lightmap_cases.py asserts that it fights.)
 

@@ -1,13 +1,15 @@
 # 05_bumpmap image tests: 256x144 frames against the goldens beside this file (thresholds as for 01).
 set(args --size 256x144 --time 1.0)
-foreach(method emboss emboss_float emboss_gpu normalmap reference)
-  bl_image_test(05_bumpmap.${method} 05_bumpmap 05_bumpmap/${method}.png 0.008 0.2 0.25 ${args} --method ${method})
-endforeach()
+bl_image_test(05_bumpmap.emboss 05_bumpmap 05_bumpmap/emboss.png 0.1 0.02 ${args} --method emboss)
+bl_image_test(05_bumpmap.emboss_float 05_bumpmap 05_bumpmap/emboss_float.png 0.1 0.02 ${args} --method emboss_float)
+bl_image_test(05_bumpmap.emboss_gpu 05_bumpmap 05_bumpmap/emboss_gpu.png 0.1 0.02 ${args} --method emboss_gpu)
+bl_image_test(05_bumpmap.normalmap 05_bumpmap 05_bumpmap/normalmap.png 0.1 0.02 ${args} --method normalmap)
+bl_image_test(05_bumpmap.reference 05_bumpmap 05_bumpmap/reference.png 0.1 0.02 ${args} --method reference)
 # The error sources made visible: grazing light (5 degrees), clamping at a large bump scale, and
 # double vision from a shift far longer than the bumps.
-bl_image_test(05_bumpmap.grazing 05_bumpmap 05_bumpmap/grazing.png 0.008 0.2 0.25 ${args} --light-elevation 5)
-bl_image_test(05_bumpmap.clamped 05_bumpmap 05_bumpmap/clamped.png 0.008 0.2 0.25 ${args} --bump-scale 1.5)
-bl_image_test(05_bumpmap.double_vision 05_bumpmap 05_bumpmap/double_vision.png 0.008 0.2 0.25 ${args} --shift-texels 6)
+bl_image_test(05_bumpmap.grazing 05_bumpmap 05_bumpmap/grazing.png 0.1 0.02 ${args} --light-elevation 5)
+bl_image_test(05_bumpmap.clamped 05_bumpmap 05_bumpmap/clamped.png 0.6 0.02 ${args} --bump-scale 1.5)
+bl_image_test(05_bumpmap.double_vision 05_bumpmap 05_bumpmap/double_vision.png 0.35 0.02 ${args} --shift-texels 6)
 
 add_test(NAME image.05_bumpmap.hard_cases COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../emboss_cases.py $<TARGET_FILE:05_bumpmap>)
 

@@ -1,9 +1,9 @@
 # 99_full_scene: the full frame at three times of the tour (256x144, thresholds as for 01), one
 # resized, and the step-through check over every pass of the composition.
-foreach(t 0 10 25)
-  bl_image_test(99_full_scene.tour_${t} 99_full_scene 99_full_scene/tour_${t}.png 0.008 0.2 0.25 --size 256x144 --time ${t})
-endforeach()
-bl_image_test(99_full_scene.dvr_0.5 99_full_scene 99_full_scene/dvr_0.5.png 0.008 0.2 0.25 --size 256x144 --time 10 --dvr 0.5)
+bl_image_test(99_full_scene.tour_0 99_full_scene 99_full_scene/tour_0.png 0.3 0.05 --size 256x144 --time 0)
+bl_image_test(99_full_scene.tour_10 99_full_scene 99_full_scene/tour_10.png 0.3 0.07 --size 256x144 --time 10)
+bl_image_test(99_full_scene.tour_25 99_full_scene 99_full_scene/tour_25.png 0.35 0.08 --size 256x144 --time 25)
+bl_image_test(99_full_scene.dvr_0.5 99_full_scene 99_full_scene/dvr_0.5.png 0.6 0.03 --size 256x144 --time 10 --dvr 0.5)
 bl_step_test(99_full_scene.full 99_full_scene --expect-passes 14 --expect-blend mirrors=add:src_alpha:one_minus_src_alpha
              --expect-blend lightmap=add:dst_color:zero --expect-blend lobes=add:dst_color:zero
              --expect-blend logo_bump_shifted=reverse_subtract:one:one --expect-blend logo_texture=add:dst_color:src_color
