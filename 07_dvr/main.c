@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "app.h"
+#include "cli.h"
 #include "dvr.h"
 #include "room.h"
 #include "water.h"
@@ -71,13 +72,12 @@ static struct {
 static bool parse_dvr(const char *text, void *value, char *err, size_t errlen)
 {
     dvr_setting *s = value;
-    char *end;
-    double f = strtod(text, &end);
+    double f = 0;
     if (!strcmp(text, "off"))
         *s = (dvr_setting){DVR_OFF, 1};
     else if (!strcmp(text, "auto"))
         *s = (dvr_setting){DVR_AUTO, 1};
-    else if (*text && !*end && f > 0 && f <= 1)
+    else if (bl_parse_decimal(text, &f) && f > 0 && f <= 1) /* decimal only, as every number */
         *s = (dvr_setting){DVR_FIXED, (float)f};
     else {
         snprintf(err, errlen, "expected off, auto or a factor F in (0, 1], got '%s'", text);

@@ -31,6 +31,7 @@
 #if BL_MAGICKCORE_MAJOR >= 7
 #include <MagickCore/MagickCore.h>
 #define QUANTIZE(info, image, exception) QuantizeImage(info, image, exception)
+#define QUANTIZE_EXCEPTION(image, exception) (exception)
 #define SET_DITHER(info) ((info)->dither_method = FloydSteinbergDitherMethod)
 typedef const Quantum *row_pixels;
 #define ROW_INDEX(image, row, x) ((size_t)GetPixelIndex(image, (row) + (size_t)(x) * GetPixelChannels(image)))
@@ -38,6 +39,7 @@ typedef const Quantum *row_pixels;
 #else
 #include <magick/MagickCore.h>
 #define QUANTIZE(info, image, exception) ((void)(exception), QuantizeImage(info, image))
+#define QUANTIZE_EXCEPTION(image, exception) (&(image)->exception) /* 6 reports into the image */
 #define SET_DITHER(info) ((info)->dither = MagickTrue, (info)->dither_method = FloydSteinbergDitherMethod)
 typedef const IndexPacket *row_pixels;
 #define ROW_INDEX(image, row, x) ((size_t)(row)[x])
@@ -172,8 +174,13 @@ static bool gif_add(bl_anim *a, char *err, size_t errlen)
         ok = QUANTIZE(&quantize, image, exception) == MagickTrue && image->storage_class == PseudoClass &&
              image->colors >= 1 && image->colors <= 256;
     }
-    if (!ok) {
-        say(err, errlen, a, exception->reason ? exception->reason : "the colour quantiser failed");
+    if (!ok) { /* ImageMagick's own words: "cache resources exhausted", say */
+        const ExceptionInfo *said = image && QUANTIZE_EXCEPTION(image, exception)->reason
+                                        ? QUANTIZE_EXCEPTION(image, exception) : exception;
+        char why[400];
+        snprintf(why, sizeof why, "the colour quantiser failed: %s%s%s", said->reason ? said->reason : "no reason given",
+                 said->description ? ": " : "", said->description ? said->description : "");
+        say(err, errlen, a, why);
         if (image)
             DestroyImage(image);
         DestroyExceptionInfo(exception);
@@ -273,10 +280,34 @@ static void free_anim(bl_anim *a)
     free(a);
 }
 
+/* ImageMagick's start, once. Its pixel cache stays in memory: with no disk and no mapped files
+ * allowed, a frame too large for its memory limit fails at once, saying so ("cache resources
+ * exhausted"), where it would otherwise crawl through temporary files in /tmp (a 6000x6000 frame
+ * took over 400 s, and an interrupted run left 350 MB of magick-* files behind). */
+static void start_magick(void)
+{
+    static bool started;
+    if (started)
+        return;
+    SetMagickAlignedMemoryMethods(magick_acquire_aligned, magick_relinquish_aligned);
+    MagickCoreGenesis(NULL, MagickFalse);
+    SetMagickResourceLimit(DiskResource, 0);
+    SetMagickResourceLimit(MapResource, 0);
+    started = true;
+}
+
+/* The largest GIF frame, in pixels, that ImageMagick's memory limit (its policy: 256 MiB on Debian)
+ * quantises in memory: the frame's pixel cache, its palette indexes and the dither's copy, some 20
+ * bytes a pixel (measured: 4096x4096, 16 bytes a pixel of the limit, fails; 3600x3600 passes). */
+double bl_anim_gif_pixel_limit(void)
+{
+    start_magick();
+    return (double)GetMagickResourceLimit(MemoryResource) / 20.0;
+}
+
 bl_anim *bl_anim_begin(const char *name, int fd, bl_anim_format format, int width, int height, int fps, char *err,
                        size_t errlen)
 {
-    static bool magick_started;
     bl_anim *a = calloc(1, sizeof *a);
     if (a) {
         a->rgb = malloc((size_t)width * (size_t)height * 3);
@@ -290,11 +321,8 @@ bl_anim *bl_anim_begin(const char *name, int fd, bl_anim_format format, int widt
     }
     snprintf(a->name, sizeof a->name, "%s", name);
     a->fd = fd, a->format = format, a->width = width, a->height = height, a->fps = fps;
-    if (format == BL_ANIM_GIF && !magick_started) {
-        SetMagickAlignedMemoryMethods(magick_acquire_aligned, magick_relinquish_aligned);
-        MagickCoreGenesis(NULL, MagickFalse); /* once: ImageMagick's own start-up */
-        magick_started = true;
-    }
+    if (format == BL_ANIM_GIF)
+        start_magick();
     if (!(format == BL_ANIM_GIF ? gif_begin(a, err, errlen) : webp_begin(a, err, errlen))) {
         bl_anim_end(a, false, NULL, 0);
         return NULL;

@@ -15,7 +15,8 @@ typedef struct bl_anim bl_anim;
     X(bl_anim *, bl_anim_begin, (const char *name, int fd, bl_anim_format format, int width, int height,      \
                                  int fps, char *err, size_t errlen))                                          \
     X(bool, bl_anim_add, (bl_anim * a, const bl_image *frame, char *err, size_t errlen))                       \
-    X(bool, bl_anim_end, (bl_anim * a, bool keep, char *err, size_t errlen))
+    X(bool, bl_anim_end, (bl_anim * a, bool keep, char *err, size_t errlen))                                   \
+    X(double, bl_anim_gif_pixel_limit, (void))
 
 #define X(ret, name, params) ret name params;
 BL_ANIM_FUNCTIONS(X)

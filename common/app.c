@@ -75,6 +75,11 @@ static bool paths_distinct(const bl_app *app, char *err, size_t errlen)
     for (int i = 0; i < BL_COUNT(outputs); i++) {
         if (!outputs[i][1])
             continue;
+        if (c->step_dir && bl_path_inside(outputs[i][1], c->step_dir)) {
+            snprintf(err, errlen, "%s %s is inside --step %s, which the step run replaces whole", outputs[i][0],
+                     outputs[i][1], c->step_dir);
+            return false;
+        }
         for (int k = 0; k < n_in; k++)
             if (inputs[k][1] && bl_same_file(outputs[i][1], inputs[k][1])) {
                 snprintf(err, errlen, "%s %s is also %s: it would be replaced by what it is read for", outputs[i][0],
@@ -92,20 +97,27 @@ static bool paths_distinct(const bl_app *app, char *err, size_t errlen)
 }
 
 /* Everything the command line names is checked before a context is made: nothing is rendered
- * for a run that would fail at its end. A step directory this run makes is taken back (every
- * level of it) when anything fails, as is everything the run writes (bl_cleanup_run). */
-static int check_paths(const bl_app *app)
+ * for a run that would fail at its end. From here on every output waits under a temporary name
+ * until the run's end (bl_outputs_hold), and a step directory is staged beside its target: a run
+ * that fails takes back all of it (bl_cleanup_run) and leaves every old output as it was. */
+static int check_paths(bl_app *app)
 {
     const bl_cli *c = &app->cli;
     char err[512];
-    /* The step directory first, so --out may name a file inside it. */
-    if ((c->step_dir && !bl_make_directory(c->step_dir, err, sizeof err)) ||
-        (c->out && !bl_image_check_output(c->out, c->width, c->height, err, sizeof err)) ||
-        (c->bench_json && !bl_check_output_file(c->bench_json, err, sizeof err)) ||
-        (c->bench_csv && !bl_check_output_file(c->bench_csv, err, sizeof err)) || !paths_distinct(app, err, sizeof err)) {
+    /* The frames an animated --out gets: --frames, or one headless, or a window's until it is closed (0). */
+    int frames = c->frames ? c->frames : c->headless || !bl_display_available() ? 1 : 0;
+    int out_status = c->out ? bl_image_check_output(c->out, c->width, c->height, frames, err, sizeof err) : 0;
+    if (out_status) {
+        fprintf(stderr, "%s: %s\n", app->sample->name, err);
+        return out_status;
+    }
+    if ((c->bench_json && !bl_check_output_file(c->bench_json, err, sizeof err)) ||
+        (c->bench_csv && !bl_check_output_file(c->bench_csv, err, sizeof err)) || !paths_distinct(app, err, sizeof err) ||
+        (c->step_dir && !bl_stage_directory(c->step_dir, app->step_staging, sizeof app->step_staging, err, sizeof err))) {
         fprintf(stderr, "%s: %s\n", app->sample->name, err);
         return 2;
     }
+    bl_outputs_hold(true);
     return 0;
 }
 
@@ -402,8 +414,10 @@ static bool handle_keys(bl_app *app, const bl_input *in, bool *paused, bool *hud
             static int shot;
             char path[256];
             snprintf(path, sizeof path, "%s-screenshot-%d.png", s->name, ++shot);
+            bl_outputs_hold(false); /* a screenshot is there when it is taken */
             if (write_output(app, path) == 0)
                 printf("%s\n", path);
+            bl_outputs_hold(true);
         }
     }
     return !in->close_requested;
@@ -542,7 +556,7 @@ static bool frame_once(void *ctx)
     }
     loop.frame_ms = 1000.0 * (bl_now() - t0);
     loop.last = bl_now();
-    if (bl_image_is_animation(c->out) && !window && !add_animation_frame(app)) {
+    if (bl_image_is_animation(c->out) && !add_animation_frame(app)) { /* in a window too: every frame shown */
         loop.status = 1;
         return false;
     }
@@ -594,6 +608,11 @@ static int finish(void)
         fprintf(stderr, "%s: cannot write to standard output: %s\n", errors.sample, strerror(errno ? errno : EIO));
         return fail(1);
     }
+    char err[512];
+    if (!bl_outputs_publish(err, sizeof err)) { /* the outputs, together, after the last thing that can fail */
+        fprintf(stderr, "%s: %s\n", errors.sample, err);
+        return fail(1);
+    }
     bl_cleanup_keep_all();
     return 0;
 }
@@ -614,7 +633,7 @@ static int end_run(int status, bool outputs)
     char err[512];
     if (status == 0 && outputs) {
         if (app->cli.step_dir || app->cli.has_pixel) /* --pixel: --step's capture, no files without a DIR */
-            status = bl_step_write(app, app->cli.step_dir, NULL, NULL);
+            status = bl_step_write(app, app->cli.step_dir ? app->step_staging : NULL, NULL, NULL);
         if (!status && app->cli.out && (status = write_output(app, app->cli.out)) == 0)
             printf("%s\n", app->cli.out);
         if (!status && run.reference.pixels)

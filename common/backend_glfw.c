@@ -3,6 +3,7 @@
 
 #include <GLFW/glfw3.h>
 #include <stdio.h>
+#include <errno.h>
 #include <stdlib.h>
 
 /* BL_FAULT_WINDOW="N:WxH,..." (the fault tests): before frame N the window is resized to WxH, or
@@ -164,11 +165,25 @@ static bool glfw_open(int width, int height, const char *title, char *err, size_
     g.fault_count = g.typed_count = 0, g.frame = 0, g.minimised = false, g.click_frame = -1, g.click_x = -1;
     if ((faults && !parse_faults(faults, err, errlen)) || (typed && !parse_typed_keys(typed, err, errlen)))
         return false;
-    int used = 0;
-    if (click && (sscanf(click, "%d:%d,%d%n", &g.click_frame, &g.click_x, &g.click_y, &used) != 3 || click[used] ||
-                  g.click_frame < 0 || g.click_x < 0 || g.click_y < 0)) {
-        snprintf(err, errlen, "BL_CLICK: expected N:X,Y, got '%s'", click);
-        return false;
+    if (click) { /* N:X,Y, whole numbers, the pixel inside the window */
+        char *end = NULL;
+        const char *p = click;
+        long v[3] = {-1, -1, -1};
+        for (int k = 0; k < 3; k++) {
+            errno = 0;
+            v[k] = *p >= '0' && *p <= '9' ? strtol(p, &end, 10) : -1;
+            if (v[k] < 0 || errno || *end != (k == 0 ? ':' : k == 1 ? ',' : '\0')) {
+                v[k] = -1;
+                break;
+            }
+            p = end + 1;
+        }
+        if (v[0] < 0 || v[1] < 0 || v[2] < 0 || v[0] > 1000000 || v[1] >= width || v[2] >= height) {
+            snprintf(err, errlen, "BL_CLICK: expected N:X,Y with the pixel inside the %dx%d window, got '%s'", width,
+                     height, click);
+            return false;
+        }
+        g.click_frame = (int)v[0], g.click_x = (int)v[1], g.click_y = (int)v[2];
     }
     glfwSetErrorCallback(on_error);
     if (!bl_glfw_init()) {

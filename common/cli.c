@@ -63,7 +63,7 @@ static double decimal_strtod(const char *s, char **end)
     return v;
 }
 
-static bool parse_double(const char *s, double *out)
+bool bl_parse_decimal(const char *s, double *out)
 {
     if (!*s || isspace((unsigned char)*s))
         return false;
@@ -113,7 +113,7 @@ static bool parse_vec3(const char *s, float out[3])
     }
     for (int i = 0; i < 3; i++) {
         double v;
-        if (!parse_double(parts[i], &v) || fabs(v) > BL_COORD_LIMIT)
+        if (!bl_parse_decimal(parts[i], &v) || fabs(v) > BL_COORD_LIMIT)
             return false;
         out[i] = (float)v;
     }
@@ -165,7 +165,7 @@ bl_cli_status bl_option_parse(const bl_option *o, const char *v, char *err, size
         *(int *)o->value = (int)iv;
         return BL_CLI_RUN;
     case BL_OPTION_FLOAT:
-        if (!parse_double(v, &dv) || dv < o->min || dv > o->max)
+        if (!bl_parse_decimal(v, &dv) || dv < o->min || dv > o->max)
             return fail(err, errlen, "%s: expected a number in [%g, %g], got '%s'", o->name, o->min, o->max, v);
         *(float *)o->value = (float)dv;
         return BL_CLI_RUN;
@@ -272,6 +272,12 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
             return fail(err, errlen, "%s takes no value", name);
         }
 
+        /* A file's name that is the next option is a missing value (--slices --out x.png), not a file. */
+        bool takes_file = sample >= 0 ? s->options[sample].type == BL_OPTION_PATHS
+                                      : !strcmp(name, "--out") || !strcmp(name, "--step") || !strcmp(name, "--compare") ||
+                                            !strcmp(name, "--bench-json") || !strcmp(name, "--bench-csv");
+        if (takes_file && !eq && !strncmp(value, "--", 2))
+            return fail(err, errlen, "%s needs a file name, got the option '%s' (a file named so: ./%s)", name, value, value);
         if (common >= 0 && !strncmp(name, "--bench-", 8))
             bench_detail = true;
         if (sample >= 0) {
@@ -313,7 +319,7 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
                 return fail(err, errlen, "--flybox-rate: expected 2400, 4800, 9600, 19200, 38400, 57600 or 115200, got '%s'", value);
             cli->flybox_rate = (int)iv;
         } else if (!strcmp(name, "--deadzone")) {
-            if (!parse_double(value, &dv) || dv < 0 || dv >= 1)
+            if (!bl_parse_decimal(value, &dv) || dv < 0 || dv >= 1)
                 return fail(err, errlen, "--deadzone: expected a number in [0, 1), got '%s'", value);
             cli->deadzone = (float)dv;
         } else if (!strcmp(name, "--gamepad")) {
@@ -323,7 +329,7 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
                 return fail(err, errlen, "--frames: expected an integer in 1..%d, got '%s'", BL_FRAMES_MAX, value);
             cli->frames = (int)iv;
         } else if (!strcmp(name, "--time")) {
-            if (!parse_double(value, &dv) || fabs(dv) > BL_TIME_LIMIT)
+            if (!bl_parse_decimal(value, &dv) || fabs(dv) > BL_TIME_LIMIT)
                 return fail(err, errlen, "--time: expected seconds in [-%g, %g], got '%s'", BL_TIME_LIMIT, BL_TIME_LIMIT, value);
             cli->time = dv;
         } else if (!strcmp(name, "--eye") || !strcmp(name, "--look") || !strcmp(name, "--light")) {
@@ -359,7 +365,7 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
             bench_frames_given = true;
         } else if (!strcmp(name, "--bench-seconds") || !strcmp(name, "--bench-warmup")) {
             bool warmup = !strcmp(name, "--bench-warmup");
-            if (!parse_double(value, &dv) || dv > 3600 || dv < 0 || (!warmup && dv == 0))
+            if (!bl_parse_decimal(value, &dv) || dv > 3600 || dv < 0 || (!warmup && dv == 0))
                 return fail(err, errlen, "%s: expected seconds in %s0, 3600], got '%s'", name, warmup ? "[" : "(", value);
             *(warmup ? &cli->bench_warmup : &cli->bench_seconds) = dv;
             bench_seconds_given = bench_seconds_given || !warmup;

@@ -54,4 +54,8 @@ bl_cli_status bl_option_parse(const bl_option *o, const char *value, char *err, 
 void bl_option_step(const bl_option *o, int dir);
 void bl_option_text(const bl_option *o, char *out, size_t size);
 
+/* A decimal number, finite, and nothing else: [+-] digits [. digits] [e [+-] digits]. Every option's
+ * numbers go through it (strtod would also take "0x.8", " 0.5", "inf"). */
+bool bl_parse_decimal(const char *s, double *out);
+
 #endif

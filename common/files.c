@@ -1,13 +1,19 @@
 #define _XOPEN_SOURCE 700 /* realpath */
+#define _DEFAULT_SOURCE    /* syscall: renameat2's exchange */
 #include "files.h"
 
+#include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#ifdef __linux__
+#include <sys/syscall.h>
+#endif
 
 static void directory_of(const char *path, char *dir, size_t size)
 {
@@ -176,6 +182,28 @@ bool bl_same_file(const char *a, const char *b)
     return !strcmp(ra, rb) && !strcmp(base_of(a), base_of(b));
 }
 
+/* path resolved: realpath where it exists, else its directory's realpath and its name. */
+static bool resolve(const char *path, char *out, size_t size)
+{
+    char dir[4096], real[4096];
+    if (realpath(path, real))
+        return snprintf(out, size, "%s", real) < (int)size;
+    directory_of(path, dir, sizeof dir);
+    if (!realpath(dir, real))
+        return false;
+    return snprintf(out, size, "%s/%s", strcmp(real, "/") ? real : "", base_of(path)) < (int)size;
+}
+
+bool bl_path_inside(const char *file, const char *dir)
+{
+    char f[4096], d[4096], fd[4096];
+    directory_of(file, fd, sizeof fd);
+    if (!resolve(fd, f, sizeof f) || !resolve(dir, d, sizeof d))
+        return false;
+    size_t n = strlen(d);
+    return !strncmp(f, d, n) && (f[n] == '\0' || f[n] == '/');
+}
+
 bool bl_make_directory(const char *path, char *err, size_t errlen)
 {
     char buf[4096];
@@ -212,6 +240,173 @@ bool bl_make_directory(const char *path, char *err, size_t errlen)
 }
 
 /* ---- outputs ---- */
+
+/* Outputs held back (bl_outputs_hold): each committed file's temporary name and target, and the
+ * staged directories, put in place together by bl_outputs_publish. */
+enum { HELD_MAX = 512 };
+static struct {
+    bool on;
+    int count;
+    char *tmp[HELD_MAX], *path[HELD_MAX];
+    char staging[4096], target[4096]; /* one staged directory: --step's */
+} held;
+
+void bl_outputs_hold(bool on)
+{
+    held.on = on;
+}
+
+/* A step run's own names: NN_NAME_{total,term,mask}.{png,exr}, steps.json, contact.png, pixel.json. */
+static bool step_file_name(const char *name)
+{
+    size_t n = strlen(name);
+    if (!strcmp(name, "steps.json") || !strcmp(name, "contact.png") || !strcmp(name, "pixel.json"))
+        return true;
+    return n > 8 && name[0] >= '0' && name[0] <= '9' && name[1] >= '0' && name[1] <= '9' && name[2] == '_' &&
+           (!strcmp(name + n - 4, ".png") || !strcmp(name + n - 4, ".exr"));
+}
+
+bool bl_stage_directory(const char *given, char *staging, size_t size, char *err, size_t errlen)
+{
+    char parent[4096], path[4096];
+    struct stat st;
+    if (!*given || strlen(given) >= sizeof parent - 32) {
+        snprintf(err, errlen, "bad directory name '%.200s'", given);
+        return false;
+    }
+    snprintf(path, sizeof path, "%s", given);
+    for (size_t n = strlen(path); n > 1 && path[n - 1] == '/'; n--) /* "steps/" is steps */
+        path[n - 1] = '\0';
+    const char *base = base_of(path);
+    if (!*base || !strcmp(base, ".") || !strcmp(base, "..")) {
+        snprintf(err, errlen, "%s: name the step directory itself, not . or ..", path);
+        return false;
+    }
+    if (lstat(path, &st) == 0) {
+        if (!S_ISDIR(st.st_mode)) {
+            snprintf(err, errlen, "%s: exists and is not a directory", path);
+            return false;
+        }
+        DIR *d = opendir(path);
+        if (!d) {
+            snprintf(err, errlen, "%s: cannot read the directory: %s", path, strerror(errno));
+            return false;
+        }
+        const struct dirent *e;
+        char foreign[256] = "";
+        while ((e = readdir(d)) && !foreign[0])
+            if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..") && !step_file_name(e->d_name))
+                snprintf(foreign, sizeof foreign, "%s", e->d_name);
+        closedir(d);
+        if (foreign[0]) { /* the directory is replaced whole: nothing of anyone else's may be in it */
+            snprintf(err, errlen, "%s: holds '%s', which no step run writes: --step replaces its directory whole, "
+                     "so name an empty or a step directory", path, foreign);
+            return false;
+        }
+    }
+    directory_of(path, parent, sizeof parent);
+    if (!bl_make_directory(parent, err, errlen))
+        return false;
+    int n = snprintf(staging, size, "%s/.bl-step-XXXXXX", parent);
+    if (n < 0 || (size_t)n >= size) {
+        snprintf(err, errlen, "%.200s: the path is too long", path);
+        return false;
+    }
+    sigset_t saved;
+    hold_signals(&saved); /* made and registered as one step */
+    bool made_it = mkdtemp(staging) != NULL;
+    int made_errno = errno;
+    if (made_it)
+        bl_cleanup_add(staging, true);
+    sigprocmask(SIG_SETMASK, &saved, NULL);
+    if (!made_it) {
+        snprintf(err, errlen, "%s: cannot create directory: %s", path, strerror(made_errno));
+        return false;
+    }
+    mode_t mask = umask(0);
+    umask(mask);
+    chmod(staging, 0777 & ~mask);
+    snprintf(held.staging, sizeof held.staging, "%s", staging);
+    snprintf(held.target, sizeof held.target, "%s", path);
+    return true;
+}
+
+/* Empties and removes dir (the old step directory, swapped out): its files are a step run's. */
+static void remove_old_directory(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (d) {
+        const struct dirent *e;
+        char path[4600];
+        while ((e = readdir(d)))
+            if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..") &&
+                snprintf(path, sizeof path, "%s/%s", dir, e->d_name) < (int)sizeof path)
+                unlink(path);
+        closedir(d);
+    }
+    rmdir(dir);
+}
+
+/* The staged directory into the target's place: swapped with an existing one in one step (Linux's
+ * renameat2 exchange), so that no moment and no signal leaves the target missing or mixed. */
+static int put_directory_in_place(const char *staging, const char *target)
+{
+    if (rename(staging, target) == 0)
+        return 0; /* no target yet, or an empty one */
+    if (errno != ENOTEMPTY && errno != EEXIST)
+        return errno;
+#if defined(__linux__) && defined(SYS_renameat2)
+    if (syscall(SYS_renameat2, AT_FDCWD, staging, AT_FDCWD, target, 2 /* RENAME_EXCHANGE */) == 0) {
+        remove_old_directory(staging); /* the old one, now under the staging name */
+        return 0;
+    }
+    if (errno != EINVAL && errno != ENOSYS)
+        return errno;
+#endif
+    /* No exchange on this file system: the old one aside, the new one in, the old one removed. */
+    char aside[4200];
+    snprintf(aside, sizeof aside, "%s.old", staging);
+    if (rename(target, aside) != 0)
+        return errno;
+    if (rename(staging, target) != 0) {
+        int why = errno;
+        rename(aside, target);
+        return why;
+    }
+    remove_old_directory(aside);
+    return 0;
+}
+
+bool bl_outputs_publish(char *err, size_t errlen)
+{
+    sigset_t saved;
+    hold_signals(&saved); /* all of them or, failing, none of what is left */
+    int why = 0;
+    const char *failed = NULL;
+    for (int i = 0; i < held.count; i++) {
+        if (!why && rename(held.tmp[i], held.path[i]) != 0)
+            why = errno, failed = held.path[i];
+        if (!why)
+            bl_cleanup_forget(held.tmp[i]); /* in place; the cleanup still takes back what was not */
+    }
+    if (!why && held.staging[0]) { /* the step directory, whole, after its files are in it */
+        if ((why = put_directory_in_place(held.staging, held.target)) != 0) {
+            failed = held.target;
+            remove_old_directory(held.staging); /* this run's files: the old directory stays as it was */
+        }
+        bl_cleanup_forget(held.staging);
+    } else if (why && held.staging[0]) {
+        remove_old_directory(held.staging);
+        bl_cleanup_forget(held.staging);
+    }
+    for (int i = 0; i < held.count; i++)
+        free(held.tmp[i]), free(held.path[i]);
+    held.count = 0, held.staging[0] = held.target[0] = '\0';
+    sigprocmask(SIG_SETMASK, &saved, NULL);
+    if (why)
+        snprintf(err, errlen, "%s: cannot write: %s", failed, strerror(why));
+    return !why;
+}
 
 bool bl_output_open(bl_output *o, const char *path, char *err, size_t errlen)
 {
@@ -267,6 +462,18 @@ bool bl_output_commit(bl_output *o, char *err, size_t errlen)
     if (fclose(o->file) != 0 && !why)
         why = errno ? errno : EIO;
     o->file = NULL;
+    if (!why && held.on) { /* renamed with the run's other outputs, at its end */
+        if (held.count == HELD_MAX || !(held.tmp[held.count] = strdup(o->tmp)) ||
+            !(held.path[held.count] = strdup(o->path))) {
+            free(held.tmp[held.count]);
+            held.tmp[held.count] = NULL;
+            why = ENOMEM;
+        } else {
+            held.count++;
+            o->tmp[0] = '\0'; /* still registered for cleanup until it is published */
+            return true;
+        }
+    }
     if (!why && rename(o->tmp, o->path) != 0)
         why = errno;
     if (why) {

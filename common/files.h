@@ -13,6 +13,8 @@ bool bl_check_output_file(const char *path, char *err, size_t errlen);
 /* True when a and b name the same file: the same inode if both exist, else the same directory
  * (after resolving links) and the same name. */
 bool bl_same_file(const char *a, const char *b);
+/* True when file would lie in dir or below it (both resolved: "./d/../d/x.png" is inside "d"). */
+bool bl_path_inside(const char *file, const char *dir);
 /* Creates the directory and its parents (like mkdir -p); fails if it exists as a non-directory.
  * Every level it creates is removed again if the run fails (bl_cleanup_run). */
 bool bl_make_directory(const char *path, char *err, size_t errlen);
@@ -30,6 +32,18 @@ bool bl_output_open(bl_output *o, const char *path, char *err, size_t errlen);
  * one-line reason naming the target. */
 bool bl_output_commit(bl_output *o, char *err, size_t errlen);
 void bl_output_abandon(bl_output *o);
+/* Outputs put in place together at the end of a run, after the last thing that can fail: from
+ * bl_outputs_hold(true) on, a committed output waits under its temporary name (checked, closed),
+ * and bl_outputs_publish renames them all; a run that fails instead takes them back with the rest
+ * (bl_cleanup_run), so every old output stays as it was. */
+void bl_outputs_hold(bool on);
+bool bl_outputs_publish(char *err, size_t errlen);
+/* A step directory (--step DIR) is one output: its files go into a staging directory made beside
+ * it (DIR's parent/.bl-step-XXXXXX, into staging), which bl_outputs_publish puts in DIR's place whole,
+ * swapping it with an existing DIR in one step; any failure, signal or kill before that leaves DIR
+ * as it was. An existing DIR may hold only a step run's files (NN_*.png or .exr, steps.json,
+ * contact.png, pixel.json): anything else is refused, since the directory is replaced. */
+bool bl_stage_directory(const char *path, char *staging, size_t size, char *err, size_t errlen);
 /* Writes data to path as one bl_output. */
 bool bl_write_file(const char *path, const char *data, size_t size, char *err, size_t errlen);
 

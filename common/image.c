@@ -3,10 +3,12 @@
  * a sample that reads PNG slices starts without OpenImageIO. Everything else (EXR, JPEG and the
  * other formats, the error metrics) goes through OpenImageIO, whose module is loaded with dlopen the
  * first time it is needed (see image_oiio.cpp for why); animations through their own module. */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "image.h"
 
 #include <dlfcn.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <math.h>
 #include <stdint.h>
@@ -65,23 +67,35 @@ typedef struct bl_module {
     char error[600];
 } bl_module;
 
+static bool module_failed; /* a module could not be had: a run-time failure, not bad usage */
+
 static bool load_module(bl_module *m, bool (*look_up)(void *lib), char *err, size_t errlen)
 {
 #ifdef __EMSCRIPTEN__
     (void)look_up; /* a page loads no modules: PNG alone, through stb */
     snprintf(err, errlen, "a web page has no %s module: PNG only here (the native build reads and writes the rest)", m->what);
+    module_failed = true;
     return false;
 #endif
     if (!m->tried) {
         m->tried = true;
-        char path[PATH_MAX + 64] = "";
-        const char *env = getenv(m->env);
-        if (env && *env)
+        char path[PATH_MAX + 64] = "", prefix[PATH_MAX + 64] = "", real[PATH_MAX], real_prefix[PATH_MAX];
+        const char *env = m->env ? getenv(m->env) : NULL;
+        bool ours = true;
+        if (env && *env) {
+            /* The override (the image fuzzer's instrumented build of the module) must be a file of
+             * this build: a constructor runs at dlopen, before anything of the module could be checked. */
             snprintf(path, sizeof path, "%s", env);
-        else if (!bl_install_path(m->file, path, sizeof path))
+            size_t n = bl_install_path("", prefix, sizeof prefix) && realpath(prefix, real_prefix) ? strlen(real_prefix) : 0;
+            ours = n && realpath(path, real) && !strncmp(real, real_prefix, n) && real[n] == '/';
+        } else if (!bl_install_path(m->file, path, sizeof path)) {
             path[0] = '\0';
-        m->lib = path[0] ? dlopen(path, RTLD_NOW | RTLD_LOCAL) : NULL;
-        if (!m->lib) {
+        }
+        m->lib = path[0] && ours ? dlopen(path, RTLD_NOW | RTLD_LOCAL) : NULL;
+        if (!ours) {
+            snprintf(m->error, sizeof m->error, "%s=%.300s: not a file of this build (%.200s): not loaded", m->env, path,
+                     real_prefix);
+        } else if (!m->lib) {
             const char *why = dlerror();
             snprintf(m->error, sizeof m->error, "cannot load the %s module %.300s: %.200s", m->what, path, why ? why : "?");
         } else if (!look_up(m->lib)) {
@@ -89,8 +103,10 @@ static bool load_module(bl_module *m, bool (*look_up)(void *lib), char *err, siz
             m->lib = NULL;
         }
     }
-    if (!m->lib)
+    if (!m->lib) {
         snprintf(err, errlen, "%s", m->error);
+        module_failed = true;
+    }
     return m->lib != NULL;
 }
 
@@ -126,7 +142,7 @@ static bool load_oiio(char *err, size_t errlen)
 
 static bool load_anim(char *err, size_t errlen)
 {
-    static bl_module module = {"lib/libbl_anim.so", "BL_ANIM_MODULE", "animation", false, NULL, ""};
+    static bl_module module = {"lib/libbl_anim.so", NULL, "animation", false, NULL, ""};
     return load_module(&module, look_up_anim, err, errlen);
 }
 
@@ -340,6 +356,94 @@ static bool png_chunks_ok(const unsigned char *b, size_t n)
     return false;
 }
 
+/* CRC-32 as the PNG specification gives it (ISO 3309), over a chunk's type and data. */
+static uint32_t png_crc(const unsigned char *p, size_t n)
+{
+    static uint32_t table[256];
+    if (!table[1])
+        for (uint32_t k = 0; k < 256; k++) {
+            uint32_t c = k;
+            for (int i = 0; i < 8; i++)
+                c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
+            table[k] = c;
+        }
+    uint32_t c = 0xffffffffu;
+    for (size_t i = 0; i < n; i++)
+        c = table[(c ^ p[i]) & 0xff] ^ (c >> 8);
+    return c ^ 0xffffffffu;
+}
+
+/* The bytes a PNG's image data inflates to, by its header: a filter byte and the packed samples of
+ * each row, of each of Adam7's seven passes if interlaced. 0 for a header PNG does not allow. */
+static uint64_t png_inflated_size(const unsigned char *ihdr)
+{
+    uint64_t w = be32(ihdr), h = be32(ihdr + 4);
+    int depth = ihdr[8], type = ihdr[9], interlaced = ihdr[12];
+    int channels = type == 0 || type == 3 ? 1 : type == 2 ? 3 : type == 4 ? 2 : type == 6 ? 4 : 0;
+    if (!channels || (depth != 1 && depth != 2 && depth != 4 && depth != 8 && depth != 16))
+        return 0;
+    static const int adam7[7][4] = {{0, 0, 8, 8}, {4, 0, 8, 8}, {0, 4, 4, 8}, {2, 0, 4, 4},
+                                    {0, 2, 2, 4}, {1, 0, 2, 2}, {0, 1, 1, 2}};
+    static const int whole[1][4] = {{0, 0, 1, 1}};
+    const int(*pass)[4] = interlaced ? adam7 : whole;
+    uint64_t total = 0;
+    for (int p = 0; p < (interlaced ? 7 : 1); p++) {
+        uint64_t pw = w > (uint64_t)pass[p][0] ? (w - pass[p][0] + pass[p][2] - 1) / pass[p][2] : 0;
+        uint64_t ph = h > (uint64_t)pass[p][1] ? (h - pass[p][1] + pass[p][3] - 1) / pass[p][3] : 0;
+        if (pw && ph)
+            total += ph * (1 + (pw * (uint64_t)channels * (uint64_t)depth + 7) / 8);
+    }
+    return total;
+}
+
+/* A PNG's chunks all whole with their CRCs right, and its image data inflating to exactly the size
+ * its header gives: a decompression bomb (a small header, gigabytes of data) stops at that size
+ * instead of taking the memory (stb_image grows its buffer to whatever the data holds). */
+static bool png_data_ok(const unsigned char *b, size_t n, char *why, size_t whylen)
+{
+    uint64_t expected = png_inflated_size(b + 16), idat = 0;
+    if (!expected) {
+        snprintf(why, whylen, "a PNG whose header gives no valid bit depth and colour type");
+        return false;
+    }
+    for (uint64_t at = 8; at + 12 <= n;) {
+        uint32_t length = be32(b + at);
+        if (png_crc(b + at + 4, 4 + (size_t)length) != be32(b + at + 8 + length)) {
+            snprintf(why, whylen, "a PNG chunk '%.4s' whose CRC is wrong (a damaged file)", (const char *)b + at + 4);
+            return false;
+        }
+        if (!memcmp(b + at + 4, "IDAT", 4))
+            idat += length;
+        if (!memcmp(b + at + 4, "IEND", 4))
+            break;
+        at += 12 + (uint64_t)length;
+    }
+    if (expected > INT_MAX - 1 || idat > INT_MAX)
+        return true; /* too large to check here: the size limits refuse what is too large to read */
+    char *data = malloc(idat ? idat : 1), *inflated = malloc(expected + 1);
+    bool ok = data && inflated;
+    if (ok) {
+        size_t k = 0;
+        for (uint64_t at = 8; at + 12 <= n; at += 12 + (uint64_t)be32(b + at)) {
+            uint32_t length = be32(b + at);
+            if (!memcmp(b + at + 4, "IDAT", 4))
+                memcpy(data + k, b + at + 8, length), k += length;
+            if (!memcmp(b + at + 4, "IEND", 4))
+                break;
+        }
+        /* One byte of room past the size: data that inflates further fails to fit, and stops there. */
+        ok = stbi_zlib_decode_buffer(inflated, (int)expected + 1, data, (int)idat) == (int)expected;
+        if (!ok)
+            snprintf(why, whylen, "a PNG whose image data does not inflate to the %llu bytes its %ux%u header gives "
+                     "(corrupt, or a decompression bomb)", (unsigned long long)expected, be32(b + 16), be32(b + 20));
+    } else {
+        snprintf(why, whylen, "out of memory for the PNG's image data");
+    }
+    free(data);
+    free(inflated);
+    return ok;
+}
+
 /* The decoder's name for OpenImageIO and the image's size, or NULL with the reason in why. */
 static const char *image_format(const unsigned char *b, size_t n, int64_t size[2], char *why, size_t whylen)
 {
@@ -362,20 +466,28 @@ static const char *image_format(const unsigned char *b, size_t n, int64_t size[2
     return NULL;
 }
 
-/* The whole file, read once through one open: what is checked is what is decoded. */
+/* The whole file, read once through one open: what is checked is what is decoded. The open does
+ * not wait (O_NONBLOCK: a FIFO would block it until a writer came), and anything but a regular file
+ * is refused before a byte is read. */
 static unsigned char *read_whole(const char *path, size_t *size, char *err, size_t errlen)
 {
-    FILE *f = fopen(path, "rb");
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     struct stat st;
-    if (!f || fstat(fileno(f), &st) != 0) {
+    if (fd < 0 || fstat(fd, &st) != 0) {
         snprintf(err, errlen, "%s: %s", path, strerror(errno));
-        if (f)
-            fclose(f);
+        if (fd >= 0)
+            close(fd);
         return NULL;
     }
     if (!S_ISREG(st.st_mode)) {
         snprintf(err, errlen, "%s: not a regular file", path);
-        fclose(f);
+        close(fd);
+        return NULL;
+    }
+    FILE *f = fdopen(fd, "rb");
+    if (!f) {
+        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        close(fd);
         return NULL;
     }
     if ((uint64_t)st.st_size > FILE_MAX) {
@@ -435,6 +547,8 @@ bool bl_image_read_sized(const char *path, int width, int height, bl_image *img,
     else if (width > 0 && (size[0] != width || size[1] != height))
         snprintf(err, errlen, "%s is %lldx%lld, the frame is %dx%d", path, (long long)size[0], (long long)size[1], width,
                  height);
+    else if (!strcmp(format, "png") && !png_data_ok(data, n, why, sizeof why))
+        snprintf(err, errlen, "%s: %s", path, why);
     else if (!strcmp(format, "png"))
         ok = read_png(path, data, n, img, err, errlen);
     else
@@ -528,32 +642,60 @@ bool bl_animation_end(bl_animation *a, bool keep, char *err, size_t errlen)
     return ok;
 }
 
-bool bl_image_check_output(const char *path, int width, int height, char *err, size_t errlen)
+/* WebP's encoder holds every frame's compressed form until the end: about 0.11 bytes a pixel
+ * measured (100 KB a 1280x720 frame), 0.25 allowed for, within this budget. */
+#define WEBP_BYTES_PER_PIXEL 0.25
+#define WEBP_BUDGET (1024.0 * 1024 * 1024)
+
+int bl_image_check_output(const char *path, int width, int height, int frames, char *err, size_t errlen)
 {
+    module_failed = false;
     if (!bl_check_output_file(path, err, errlen))
-        return false;
+        return 2;
     if (is_png(path))
-        return true;
+        return 0;
     if (bl_image_is_animation(path)) {
         bool webp = animation_format(path) == BL_ANIM_WEBP;
         int side = webp ? 16383 : 65535; /* WebP's and GIF's largest sides */
+        double pixels = (double)width * height;
         if (width > side || height > side) {
             snprintf(err, errlen, "%s: %s animations are at most %d pixels a side, the frame is %dx%d", path,
                      webp ? "WebP" : "GIF", side, width, height);
-            return false;
+            return 2;
         }
-        return load_anim(err, errlen);
+        if (webp && frames <= 0) {
+            snprintf(err, errlen, "%s: a WebP animation is held in memory until its end: give --frames N", path);
+            return 2;
+        }
+        if (webp && frames * pixels * WEBP_BYTES_PER_PIXEL > WEBP_BUDGET) {
+            snprintf(err, errlen, "%s: %d frames of %dx%d would hold some %.1f GiB until the WebP is written, more than "
+                     "the %.0f GiB allowed: fewer --frames, a smaller --size, or a GIF (written as it goes)", path, frames,
+                     width, height, frames * pixels * WEBP_BYTES_PER_PIXEL / WEBP_BUDGET, WEBP_BUDGET / (1 << 30));
+            return 2;
+        }
+        if (!load_anim(err, errlen))
+            return 1;
+        double limit = webp ? 0 : anim.bl_anim_gif_pixel_limit();
+        if (!webp && pixels > limit) {
+            snprintf(err, errlen, "%s: a GIF frame of %dx%d is more than ImageMagick's memory limit quantises (%.0f "
+                     "megapixels, %.0fx%.0f): a smaller --size, or --out x.webp", path, width, height, limit / 1e6,
+                     floor(sqrt(limit)), floor(sqrt(limit)));
+            return 2;
+        }
+        return 0;
     }
     bl_oiio_format format;
-    if (!load_oiio(err, errlen) || !oiio.bl_oiio_output_format(path, width, height, &format, err, errlen))
-        return false;
+    if (!load_oiio(err, errlen))
+        return 1;
+    if (!oiio.bl_oiio_output_format(path, width, height, &format, err, errlen))
+        return 2;
     /* Formats whose writers open their own file may fail silently (a full disk leaves holes that
      * even read back): refused before anything is rendered. */
     if (!format.through_fd) {
         refuse_unchecked_writer(path, err, errlen);
-        return false;
+        return 2;
     }
-    return true;
+    return 0;
 }
 
 bool bl_image_compare(const bl_image *a, const bl_image *b, bl_metrics *m, char *err, size_t errlen)

@@ -48,9 +48,10 @@ bl_animation *bl_animation_begin(const char *path, int width, int height, int fp
 bool bl_animation_add(bl_animation *a, const bl_image *frame, char *err, size_t errlen);
 bool bl_animation_end(bl_animation *a, bool keep, char *err, size_t errlen);
 
-/* Checks, before any rendering, that path names a writable file of a format that takes a frame of
- * width x height (an animation where the extension says so). */
-bool bl_image_check_output(const char *path, int width, int height, char *err, size_t errlen);
+/* Checks, before any rendering, that path names a writable file of a format that takes frames of
+ * width x height (an animation where the extension says so: frames of them, 0 for a window's
+ * until it is closed). Returns an exit status: 0 fine, 2 bad usage, 1 a module that cannot be had. */
+int bl_image_check_output(const char *path, int width, int height, int frames, char *err, size_t errlen);
 
 typedef struct bl_metrics {
     double rmse, psnr, max_abs, pct_over_1lsb; /* over RGB in [0,1]; psnr is INFINITY if equal */

@@ -23,12 +23,14 @@ enum { GLFW_RELEASE, GLFW_PRESS, GLFW_GAMEPAD_BUTTON_LAST = 14 };
 #include "flybox.h"
 
 /* The Flybox is read on a thread of its own, so that no frame ever waits for the serial line: the
- * frame takes the latest good record, which holds for GRACE_S (a garbled reply or two between good
- * ones changes nothing); a box quiet for QUIET_S, or gone, is reported once as lost, the state goes
- * neutral, and the thread opens it again every second, however long that takes, while frames keep
- * their pace. */
-#define GRACE_S 0.25
+ * frame takes the latest good record, which holds until the box is lost (a garbled reply or two
+ * between good ones changes nothing); a box that gave no good record in QUIET_POLLS polls in a row
+ * and for QUIET_S, or is gone, is reported once as lost, the state goes neutral, and the thread opens
+ * it again every second, however long that takes, while frames keep their pace. Counting polls as
+ * well as seconds keeps a loaded machine, whose threads wait their turn, from losing a box that
+ * answers. */
 #define QUIET_S 0.5
+#define QUIET_POLLS 3
 #define RETRY_S 1.0
 enum { POLL_TIMEOUT_MS = 100 };
 
@@ -46,6 +48,7 @@ static struct {
     double retry_at;
     flybox_raw last;          /* the latest good record */
     double last_at;           /* when it came */
+    int bad_polls;            /* polls since it that gave no good record */
     bool lost;                /* said so on stderr; waiting for the device to answer again */
     char why[256];            /* why there is no state, for the HUD */
     double poll_ms;
@@ -101,7 +104,7 @@ static void *read_flybox(void *unused)
             if (ok) {
                 box.poll_timeout_ms = POLL_TIMEOUT_MS;
                 box.dropped += in.box.dropped;
-                in.box = box, in.open = true, in.lost = false, in.last_at = now_s();
+                in.box = box, in.open = true, in.lost = false, in.last_at = now_s(), in.bad_polls = 0;
                 fprintf(stderr, "flybox: %s answers again\n", in.device);
             } else {
                 in.retry_at = now_s() + RETRY_S;
@@ -117,10 +120,10 @@ static void *read_flybox(void *unused)
         pthread_mutex_lock(&lock);
         in.poll_ms = 1000 * (t1 - t0), in.dropped = in.box.dropped;
         if (r > 0) {
-            in.last = raw, in.last_at = t1, in.polls++;
+            in.last = raw, in.last_at = t1, in.polls++, in.bad_polls = 0;
         } else if (r < 0) {
             lose(err);
-        } else if (t1 - in.last_at > QUIET_S) {
+        } else if (++in.bad_polls >= QUIET_POLLS && t1 - in.last_at > QUIET_S) {
             char why[256];
             snprintf(why, sizeof why, "flybox: %.150s quiet for %.1f s", in.device, QUIET_S);
             lose(why);
@@ -282,7 +285,7 @@ void bl_input_poll(bl_input_state *s)
         return;
     /* Never waits for the device: the reader thread's latest record, if it is fresh enough. */
     pthread_mutex_lock(&lock);
-    if (in.open && in.polls > 0 && now_s() - in.last_at <= GRACE_S) {
+    if (in.open && in.polls > 0) {
         flybox_state st;
         flybox_state_from_raw(&in.last, in.deadzone, &st);
         s->x = st.x, s->y = st.y, s->twist = st.twist, s->lever1 = st.lever1, s->lever2 = st.lever2;

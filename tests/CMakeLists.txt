@@ -180,10 +180,11 @@ bl_bad_usage_test(05_bumpmap "2 --bump-scale -0.1" "2 --bump-scale 9" "2 --shift
                   "2 --tile-texcoords none" "2 --light 0,1e30,0" "2 --method reference --pass bump")
 bl_bad_usage_test(06_texture3d "2 --wrap mirror" "2 --plane 1,2,3" "2 --plane 1,2,3,4,5" "2 --plane 1,,3,4" "2 --plane 1,2,3,nan"
                   "2 --speed 1000" "2 --guard maybe" "2 --slices a b c d e" "2 --slices" "1 --slices /no/such/slice.png"
-                  "2 --method texture3d --pass slice_2")
+                  "2 --method texture3d --pass slice_2" "2 --slices --out sl.png")
 bl_bad_usage_test(07_dvr "2 --dvr 0" "2 --dvr 1.5" "2 --dvr -0.5" "2 --dvr fast" "2 --dvr" "2 --target-ms 0" "2 --target-ms -3"
                   "2 --min-factor 0" "2 --min-factor 2" "2 --filter nearest" "2 --cursor 10" "2 --cursor -5,5"
-                  "2 --cursor-method hardware" "2 --load 65" "2 --method reference --pass upscale")
+                  "2 --cursor-method hardware" "2 --load 65" "2 --method reference --pass upscale" "2 --dvr 0x.8" "2 --dvr 0X1"
+                  "2 --dvr +0x1p-1")
 bl_bad_usage_test(08_flybox "1 --flybox /dev/no-such-flybox" "1 --flybox /dev/null" "2 --flybox-rate 300" "2 --deadzone 1"
                   "2 --deadzone nan" "2 --print-state=yes" "2 --flybox")
 bl_bad_usage_test(99_full_scene "2 --dvr 0" "2 --dvr 2" "2 --dvr auto" "2 --tour=1" "1 --flybox /dev/null"
@@ -221,6 +222,9 @@ add_test(NAME plots.scripts COMMAND Python3::Interpreter ${TOOLS}/plot_test.py $
 add_test(NAME cli.file_faults COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/file_faults.py
          ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(cli.file_faults PROPERTIES SKIP_RETURN_CODE 77)
+# A step directory replaced whole or not at all; a failed run keeps every old output.
+add_test(NAME cli.step_replace COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/step_replace.py
+         ${CMAKE_BINARY_DIR}/bin)
 
 # Every backend gives the same pixels; frames are deterministic.
 foreach(sample 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 08_flybox)

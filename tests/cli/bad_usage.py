@@ -67,6 +67,13 @@ def main():
         (2, ["--headless=yes"]),
         (2, ["stray"]),
         (2, ["--out", os.path.join(tmp, "missing", "x.png")]),
+        # A file option whose value is the next option: a missing value, not a file named so.
+        (2, ["--compare", "--out", os.path.join(tmp, "x.png")]),
+        (2, ["--out", "--step", os.path.join(tmp, "steps")]),
+        # Animations whose frames could not be made: a GIF frame past ImageMagick's memory (its pixel
+        # cache would go to disk, taking minutes), a WebP held in memory past its budget.
+        (2, ["--size", "6000x6000", "--out", os.path.join(tmp, "big.gif")]),
+        (2, ["--size", "1280x720", "--frames", "1000000", "--out", os.path.join(tmp, "long.webp")]),
         (2, ["--out", tmp]),
         (2, ["--out", os.path.join(tmp, "x.nosuchformat")]),
         (2, ["--out", "/dev/null"]),

@@ -22,6 +22,7 @@
 Exits 77 (skipped) only when no tmpfs can be mounted here, after running everything else."""
 import os
 import resource
+import shutil
 import signal
 import subprocess
 import sys
@@ -32,6 +33,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from caselib import finish, report  # noqa: E402
 
 bin_dir = sys.argv[1]
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SAMPLES = ["01_reflection", "02_fresnel_water", "03_lightmap", "04_lightmap_add", "05_bumpmap", "06_texture3d",
            "07_dvr", "08_flybox", "99_full_scene"]
 tmp = tempfile.mkdtemp(prefix="bl-files-")
@@ -101,6 +103,16 @@ if mounted:
             report(r.returncode == 0 and os.path.getsize(probe) > 0, f"--out .sgi written: exit {r.returncode}")
             target = os.path.join(full, "x.sgi")
             full_disk_case("01 --out .sgi", "01_reflection", target, "--size", "640x480", "--out", target)
+        # A full disk for --out fails the run at its end: the step directory beside it, elsewhere,
+        # keeps the previous run's files byte for byte.
+        steps = os.path.join(tmp, "steps-kept")
+        run("01_reflection", "--size", "64x36", "--step", steps)
+        steps_before = {f: open(os.path.join(steps, f), "rb").read() for f in os.listdir(steps)}
+        target = os.path.join(full, "x.png")
+        r = run("01_reflection", "--size", "640x480", "--time", "3", "--step", steps, "--out", target)
+        steps_after = {f: open(os.path.join(steps, f), "rb").read() for f in os.listdir(steps)}
+        report(r.returncode == 1 and steps_after == steps_before and not os.path.exists(target),
+               f"full disk for --out: exit {r.returncode}, the step directory kept whole ({len(steps_after)} files)")
         gif = os.path.join(full, "x.gif")
         full_disk_case("99 --tour --out .gif", "99_full_scene", gif, "--size", "160x120", "--frames", "30", "--tour",
                        "--out", gif)
@@ -224,6 +236,60 @@ with open(huge, "wb") as f:
 r = run("01_reflection", "--size", "160x120", "--compare", huge)
 report(r.returncode == 1 and "is 8192x8192, the frame is 160x120" in r.stderr and len(one_line(r)) == 1,
        f"an 8192x8192 reference against 160x120, from its header: {one_line(r)[:1]}")
+
+# A decompression bomb: a 64x64 header whose data inflates to 200 MiB stops at the header's size, in
+# one line and without the memory (the address space is capped well under it); a chunk whose CRC is
+# wrong is a damaged file, as a slice too.
+bomb_png = os.path.join(tmp, "bomb.png")
+with open(bomb_png, "wb") as f:
+    f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 64, 64, 8, 6, 0, 0, 0)) +
+            chunk(b"IDAT", zlib.compress(bytes(200 << 20), 9)) + chunk(b"IEND", b""))
+capped = [sys.executable, "-c", "import resource, subprocess, sys; resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30)); "
+          "r = subprocess.run(sys.argv[1:], capture_output=True, text=True); sys.stderr.write(r.stderr); sys.exit(r.returncode)"]
+for label, args in [("--compare", ["01_reflection", "--size", "64x64", "--compare", bomb_png]),
+                    ("--slices", ["06_texture3d", "--size", "64x48", "--slices", bomb_png])]:
+    start = time.time()
+    r = subprocess.run([*capped, exe(args[0]), "--headless", *args[1:]], capture_output=True, text=True, timeout=120)
+    report(r.returncode == 1 and len(one_line(r)) == 1 and "decompression bomb" in r.stderr,
+           f"a PNG bomb (64x64 inflating to 200 MiB) as {label}: {one_line(r)[:1]}")
+slice_png = os.path.join(ROOT, "06_texture3d", "slices", "slice_1.png")
+damaged = os.path.join(tmp, "damaged.png")
+data = bytearray(open(slice_png, "rb").read())
+data[41] ^= 0x01  # a byte inside the first chunk after IHDR, its CRC left as it was
+open(damaged, "wb").write(bytes(data))
+r = run("06_texture3d", "--size", "64x48", "--slices", damaged, damaged, damaged, damaged)
+report(r.returncode == 1 and len(one_line(r)) == 1 and "CRC" in r.stderr, f"a slice with a wrong CRC: {one_line(r)[:1]}")
+
+# A FIFO as an input is refused, not waited on (its open would block until a writer came).
+fifo = os.path.join(tmp, "fifo.png")
+os.mkfifo(fifo)
+for label, args in [("06 --slices", ["06_texture3d", "--size", "64x48", "--slices", fifo]),
+                    ("99 --slices", ["99_full_scene", "--size", "64x48", "--slices", fifo]),
+                    ("01 --compare", ["01_reflection", "--size", "64x48", "--compare", fifo])]:
+    try:
+        r = subprocess.run([exe(args[0]), "--headless", *args[1:]], capture_output=True, text=True, timeout=30)
+        report(r.returncode == 1 and len(one_line(r)) == 1 and "not a regular file" in r.stderr,
+               f"a FIFO as {label}: {one_line(r)[:1]}")
+    except subprocess.TimeoutExpired:
+        report(False, f"a FIFO as {label}: the run waited on it (30 s)")
+
+# An animated GIF leaves nothing in ImageMagick's temporary folder (its pixel cache stays in memory).
+magick_tmp = os.path.join(tmp, "magick-tmp")
+os.mkdir(magick_tmp)
+r = subprocess.run([exe("07_dvr"), "--headless", "--size", "320x180", "--frames", "2", "--out", os.path.join(tmp, "a.gif")],
+                   capture_output=True, text=True, timeout=120,
+                   env={**os.environ, "MAGICK_TEMPORARY_PATH": magick_tmp, "TMPDIR": magick_tmp})
+report(r.returncode == 0 and not os.listdir(magick_tmp), f"a GIF: exit {r.returncode}, ImageMagick's temporary folder "
+       f"holds {os.listdir(magick_tmp)}")
+
+# The module override loads only a file of this build (its constructor would run at dlopen): one
+# elsewhere is a run-time failure, in one line, and nothing of it runs.
+evil = os.path.join(tmp, "libbl_oiio.so")
+shutil.copyfile(os.path.join(bin_dir, "..", "lib", "libbl_oiio.so"), evil)
+r = subprocess.run([exe("01_reflection"), "--headless", "--size", "64x48", "--out", os.path.join(tmp, "x.tif")],
+                   capture_output=True, text=True, timeout=60, env={**os.environ, "BL_OIIO_MODULE": evil})
+report(r.returncode == 1 and len(one_line(r)) == 1 and "not a file of this build" in r.stderr
+       and not os.path.exists(os.path.join(tmp, "x.tif")), f"BL_OIIO_MODULE outside the build: {one_line(r)[:1]}")
 
 exr, big_exr = os.path.join(tmp, "frame.exr"), os.path.join(tmp, "big_header.exr")
 run("01_reflection", "--size", "64x48", "--out", exr)

@@ -40,6 +40,10 @@ def max_abs(args, ref):
     return float(m.group(1)) if m else 1.0
 
 
+# The factor is decimal, as every number: a space before it is no number (strtod skipped it).
+r = subprocess.run([exe, *BASE, "--dvr", " 0.5"], capture_output=True, text=True, timeout=60)
+report(r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, f"--dvr ' 0.5' refused: {r.stderr.strip()}")
+
 # Both channels resized: every scene pass writes inside the region only.
 d = os.path.join(tmp, "step")
 run(["--dvr", "0.5", "--step", d])

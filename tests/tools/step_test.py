@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Runs a sample with --step DIR --out DIR/frame.png, then the step-through check on DIR.
+"""Runs a sample with --step DIR --out DIR-frame.png (beside it: a step directory holds only its
+own files), then the step-through check on DIR.
 
   step_test.py EXE DIR [stepcheck options] -- sample arguments..."""
 import os
@@ -12,7 +13,7 @@ argv = sys.argv[1:]
 cut = argv.index("--") if "--" in argv else len(argv)
 exe, out_dir, check_args, sample_args = argv[0], argv[1], argv[2:cut], argv[cut + 1:]
 shutil.rmtree(out_dir, ignore_errors=True)
-frame = os.path.join(out_dir, "frame.png")
+frame = out_dir.rstrip("/") + "-frame.png"
 env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
 run = subprocess.run([exe, "--headless", *sample_args, "--step", out_dir, "--out", frame],
                      capture_output=True, text=True, env=env)
