@@ -13,16 +13,25 @@
 
   // ?time=1.7&eye=1,2,3&hud&dump: each key a long option without its dashes, a bare key a flag.
   // dump: the requested frame, headless (at --time, --frames of them), as a PNG data URL in #frame.
+  // A key with a value is one argument, --key=value, so that the native parser refuses a value given
+  // to a flag (?hud=1) as it does on the command line; a NUL would cut the value short on its way to
+  // C, so it is refused here, in the native style of one line.
   function commandLine(search) {
     const args = [];
-    let dump = false;
+    let dump = false, error = null;
     for (const [key, value] of new URLSearchParams(search)) {
-      if (key === 'dump') { dump = true; continue; }
-      args.push('--' + key);
-      if (value !== '') args.push(value);
+      if (error) break;
+      if (key.includes('\0') || value.includes('\0'))
+        error = sample + ': --' + key.replace(/\0/g, '\\0') + ': a NUL character in the query';
+      else if (key === 'dump' && value !== '')
+        error = sample + ': dump takes no value';
+      else if (key === 'dump')
+        dump = true;
+      else
+        args.push(value === '' ? '--' + key : '--' + key + '=' + value);
     }
     if (dump) args.push('--headless', '--out', '/frame.png');
-    return { args, dump };
+    return { args, dump, error };
   }
   const cli = commandLine(location.search);
 
@@ -163,6 +172,7 @@
     print: log,
     printErr: (line) => { errorLines.push(line); log(line); },
     onRuntimeInitialized: () => {
+      if (cli.error) { errorLines.push(cli.error); finish(2); return; }
       const status = Module.callMain(cli.args);
       if (typeof status === 'number' && !Module.blRunning) finish(status);
     },

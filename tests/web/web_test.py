@@ -104,7 +104,10 @@ def main():
         if reference and reference != methods[0]:  # most references draw into a float target
             cases["reference"] = f"{q}{amp}method={reference}&dump"
         cases.update({"frame": f"{q}{amp}dump", "pass": f"{mq}&pass={stop}&dump",
-                      "bad_method": f"{q}{amp}method=nosuch&dump", "unknown": f"{q}{amp}bogus=1&dump"})
+                      "bad_method": f"{q}{amp}method=nosuch&dump", "unknown": f"{q}{amp}bogus=1&dump",
+                      # A value cut at a NUL, a flag given a value, dump given one: each refused.
+                      "nul": f"{q}{amp}method={method}%00junk&dump", "flag_value": f"{q}{amp}hud=1&dump",
+                      "dump_value": f"{q}{amp}dump=0"})
     cases["page"] = f"!{stop}!{mq}"
     if "--flybox" in flags:  # 08: the emulator in the page, and a serial device refused
         cases.update({"sim": f"{q}{amp}flybox=sim&dump", "serial": f"{q}{amp}flybox=/dev/ttyS0&dump"})
@@ -141,8 +144,13 @@ def main():
         report(same >= 30 and same > full, f"{sample}: method={method}&pass={stop} stops where --pass {stop} stops: "
                f"{same:.2f} dB against --pass {stop}, {full:.2f} dB against all {len(passes_of[method])} passes"
                + ("" if same >= 0 else f" [page: {page_error('pass')}]"))
-        for name, args in (("bad_method", ["--method", "nosuch"]), ("unknown", ["--bogus", "1"])):
-            _, line, status = native(binary, [*options, *args], out, name)
+        for name, args in (("bad_method", ["--method", "nosuch"]), ("unknown", ["--bogus=1"]), ("nul", None),
+                           ("flag_value", ["--hud=1"]), ("dump_value", None)):
+            if args is None:  # refused by the page before the program runs, in the native style
+                line, status = (f"{sample}: --method: a NUL character in the query" if name == "nul"
+                                else f"{sample}: dump takes no value"), 2
+            else:
+                _, line, status = native(binary, [*options, *args], out, name)
             shown = page_error(name)
             report(status == 2 and shown == line and "\n" not in line,
                    f"{sample}: {name}: #error shows the native line {line!r} (page: {shown!r}); no frame: "
