@@ -70,6 +70,21 @@ target_link_libraries(test_image PRIVATE blcommon)
 add_test(NAME unit.image COMMAND test_image ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/image_seeds)
 find_program(CLANG_FOR_FUZZING NAMES clang clang-16 clang-15 clang-14)
 find_program(CLANGXX_FOR_FUZZING NAMES clang++ clang++-16 clang++-15 clang++-14)
+# A clang without its sanitizer and libFuzzer runtimes (Debian's emscripten brings clang, not
+# libclang-rt-N-dev) cannot link a fuzzer: the targets are left out rather than failing the build.
+foreach(compiler CLANG_FOR_FUZZING CLANGXX_FOR_FUZZING)
+  if(${compiler})
+    set(probe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe)
+    file(WRITE ${probe}.c "#include <stddef.h>\n#include <stdint.h>\nint LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }\n")
+    execute_process(COMMAND ${${compiler}} -fsanitize=fuzzer,address,undefined -x c ${probe}.c -o ${probe}
+                    RESULT_VARIABLE probe_status OUTPUT_QUIET ERROR_QUIET)
+    file(REMOVE ${probe} ${probe}.c)
+    if(NOT probe_status EQUAL 0)
+      message(STATUS "${${compiler}} cannot link a libFuzzer target (its runtime, libclang-rt-*-dev, is missing): the fuzz targets are left out, their seeds still replayed")
+      set(${compiler} "")
+    endif()
+  endif()
+endforeach()
 if(CLANG_FOR_FUZZING)
   set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/fuzz_flybox)
   add_custom_command(OUTPUT ${fuzzer}
