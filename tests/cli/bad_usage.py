@@ -71,8 +71,9 @@ def main():
         (2, ["--compare", "--out", os.path.join(tmp, "x.png")]),
         (2, ["--out", "--step", os.path.join(tmp, "steps")]),
         # Animations whose frames could not be made: a GIF frame past ImageMagick's memory (its pixel
-        # cache would go to disk, taking minutes), a WebP held in memory past its budget.
-        (2, ["--size", "6000x6000", "--out", os.path.join(tmp, "big.gif")]),
+        # cache would go to disk, taking minutes; 8192x8192 is past both Debian 12's 256 MiB and
+        # Debian 13's 1 GiB policy), a WebP held in memory past its budget.
+        (2, ["--size", "8192x8192", "--out", os.path.join(tmp, "big.gif")]),
         (2, ["--size", "1280x720", "--frames", "1000000", "--out", os.path.join(tmp, "long.webp")]),
         (2, ["--out", tmp]),
         (2, ["--out", os.path.join(tmp, "x.nosuchformat")]),
