@@ -40,13 +40,22 @@ unmount_all() {
     if mountpoint -q "$root/$m" 2>/dev/null; then umount -l "$root/$m" || true; fi
   done
 }
+# Removes the root only once nothing is mounted below it (a bound /dev must never be emptied), and
+# never across a file system's edge.
+remove_root() {
+  if grep -q " $root/" /proc/mounts 2>/dev/null; then
+    echo "fresh-debian: something is still mounted below $root: not removed" >&2
+    return 1
+  fi
+  rm -rf --one-file-system "$root"
+}
 finish() {
   status=$?
   unmount_all
   if [ "${BL_FRESH_KEEP:-0}" = 1 ]; then
     echo "fresh-debian: kept $root"
   else
-    rm -rf "$root"
+    remove_root || status=1
   fi
   exit $status
 }
@@ -54,7 +63,7 @@ trap finish EXIT
 trap 'exit 130' INT TERM
 
 unmount_all
-rm -rf "$root"
+remove_root
 mkdir -p "$root"
 echo "fresh-debian: debootstrap $suite into $root"
 debootstrap --variant=minbase --include=gcc,g++,make,cmake,git,python3,ca-certificates \
