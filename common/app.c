@@ -100,12 +100,18 @@ static bool paths_distinct(const bl_app *app, char *err, size_t errlen)
  * for a run that would fail at its end. From here on every output waits under a temporary name
  * until the run's end (bl_outputs_hold), and a step directory is staged beside its target: a run
  * that fails takes back all of it (bl_cleanup_run) and leaves every old output as it was. */
+/* Whether the run will draw in a window: glfw asked for, or found by auto with a display. */
+static bool wants_window(const bl_cli *c)
+{
+    return !c->headless && (c->backend == BL_BACKEND_GLFW || (c->backend == BL_BACKEND_AUTO && bl_display_available()));
+}
+
 static int check_paths(bl_app *app)
 {
     const bl_cli *c = &app->cli;
     char err[512];
     /* The frames an animated --out gets: --frames, or one headless, or a window's until it is closed (0). */
-    int frames = c->frames ? c->frames : c->headless || !bl_display_available() ? 1 : 0;
+    int frames = c->frames ? c->frames : wants_window(c) ? 0 : 1;
     int out_status = c->out ? bl_image_check_output(c->out, c->width, c->height, frames, err, sizeof err) : 0;
     if (out_status) {
         fprintf(stderr, "%s: %s\n", app->sample->name, err);
@@ -113,7 +119,7 @@ static int check_paths(bl_app *app)
     }
     if ((c->bench_json && !bl_check_output_file(c->bench_json, err, sizeof err)) ||
         (c->bench_csv && !bl_check_output_file(c->bench_csv, err, sizeof err)) || !paths_distinct(app, err, sizeof err) ||
-        (c->step_dir && !bl_stage_directory(c->step_dir, app->step_staging, sizeof app->step_staging, err, sizeof err))) {
+        (c->step_dir && !(app->step_staging = bl_stage_directory(c->step_dir, err, sizeof err)))) {
         fprintf(stderr, "%s: %s\n", app->sample->name, err);
         return 2;
     }
@@ -139,7 +145,7 @@ static const bl_backend *open_backend(bl_app *app)
     case BL_BACKEND_OSMESA: order[n++] = &bl_backend_osmesa; break;
     case BL_BACKEND_EGL: order[n++] = &bl_backend_egl; break;
     case BL_BACKEND_AUTO:
-        if (!c->headless && bl_display_available())
+        if (wants_window(c))
             order[n++] = &bl_backend_glfw;
         order[n++] = &bl_backend_osmesa;
         order[n++] = &bl_backend_egl;

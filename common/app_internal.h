@@ -36,7 +36,7 @@ typedef struct bl_app {
     bool capture_blend;      /* record the blend of the last pass drawn (in a window: HUD, page) */
     bl_blend_state shown_blend;
     int shown_blend_states;  /* 0: the pass drew nothing; more than 1: mixed */
-    char step_staging[4096]; /* --step DIR's files are written here, beside DIR, until the run's end */
+    const char *step_staging; /* --step DIR's files are written here, beside DIR, until the run's end */
 } bl_app;
 
 /* The pass to stop after (-1: all of the method's n) once key is pressed: '1'-'9' that pass, '0'

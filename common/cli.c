@@ -63,6 +63,13 @@ static double decimal_strtod(const char *s, char **end)
     return v;
 }
 
+/* The common options whose value is a file's or directory's path. */
+static bool is_path_option(const char *name)
+{
+    return !strcmp(name, "--out") || !strcmp(name, "--step") || !strcmp(name, "--compare") ||
+           !strcmp(name, "--bench-json") || !strcmp(name, "--bench-csv");
+}
+
 bool bl_parse_decimal(const char *s, double *out)
 {
     if (!*s || isspace((unsigned char)*s))
@@ -273,9 +280,7 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
         }
 
         /* A file's name that is the next option is a missing value (--slices --out x.png), not a file. */
-        bool takes_file = sample >= 0 ? s->options[sample].type == BL_OPTION_PATHS
-                                      : !strcmp(name, "--out") || !strcmp(name, "--step") || !strcmp(name, "--compare") ||
-                                            !strcmp(name, "--bench-json") || !strcmp(name, "--bench-csv");
+        bool takes_file = sample >= 0 ? s->options[sample].type == BL_OPTION_PATHS : is_path_option(name);
         if (takes_file && !eq && !strncmp(value, "--", 2))
             return fail(err, errlen, "%s needs a file name, got the option '%s' (a file named so: ./%s)", name, value, value);
         if (common >= 0 && !strncmp(name, "--bench-", 8))
@@ -348,8 +353,7 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
             method_name = value;
         } else if (!strcmp(name, "--pass")) {
             pass_arg = value;
-        } else if (!strcmp(name, "--out") || !strcmp(name, "--step") || !strcmp(name, "--compare") ||
-                   !strcmp(name, "--bench-json") || !strcmp(name, "--bench-csv")) {
+        } else if (is_path_option(name)) {
             if (!*value)
                 return fail(err, errlen, "%s: empty path", name);
             const char **dst = !strcmp(name, "--out") ? &cli->out : !strcmp(name, "--step") ? &cli->step_dir

@@ -266,13 +266,13 @@ static bool step_file_name(const char *name)
            (!strcmp(name + n - 4, ".png") || !strcmp(name + n - 4, ".exr"));
 }
 
-bool bl_stage_directory(const char *given, char *staging, size_t size, char *err, size_t errlen)
+const char *bl_stage_directory(const char *given, char *err, size_t errlen)
 {
     char parent[4096], path[4096];
     struct stat st;
     if (!*given || strlen(given) >= sizeof parent - 32) {
         snprintf(err, errlen, "bad directory name '%.200s'", given);
-        return false;
+        return NULL;
     }
     snprintf(path, sizeof path, "%s", given);
     for (size_t n = strlen(path); n > 1 && path[n - 1] == '/'; n--) /* "steps/" is steps */
@@ -280,17 +280,17 @@ bool bl_stage_directory(const char *given, char *staging, size_t size, char *err
     const char *base = base_of(path);
     if (!*base || !strcmp(base, ".") || !strcmp(base, "..")) {
         snprintf(err, errlen, "%s: name the step directory itself, not . or ..", path);
-        return false;
+        return NULL;
     }
     if (lstat(path, &st) == 0) {
         if (!S_ISDIR(st.st_mode)) {
             snprintf(err, errlen, "%s: exists and is not a directory", path);
-            return false;
+            return NULL;
         }
         DIR *d = opendir(path);
         if (!d) {
             snprintf(err, errlen, "%s: cannot read the directory: %s", path, strerror(errno));
-            return false;
+            return NULL;
         }
         const struct dirent *e;
         char foreign[256] = "";
@@ -301,16 +301,17 @@ bool bl_stage_directory(const char *given, char *staging, size_t size, char *err
         if (foreign[0]) { /* the directory is replaced whole: nothing of anyone else's may be in it */
             snprintf(err, errlen, "%s: holds '%s', which no step run writes: --step replaces its directory whole, "
                      "so name an empty or a step directory", path, foreign);
-            return false;
+            return NULL;
         }
     }
     directory_of(path, parent, sizeof parent);
     if (!bl_make_directory(parent, err, errlen))
-        return false;
-    int n = snprintf(staging, size, "%s/.bl-step-XXXXXX", parent);
-    if (n < 0 || (size_t)n >= size) {
+        return NULL;
+    char staging[sizeof held.staging];
+    int n = snprintf(staging, sizeof staging, "%s/.bl-step-XXXXXX", parent);
+    if (n < 0 || (size_t)n >= sizeof staging) {
         snprintf(err, errlen, "%.200s: the path is too long", path);
-        return false;
+        return NULL;
     }
     sigset_t saved;
     hold_signals(&saved); /* made and registered as one step */
@@ -321,14 +322,14 @@ bool bl_stage_directory(const char *given, char *staging, size_t size, char *err
     sigprocmask(SIG_SETMASK, &saved, NULL);
     if (!made_it) {
         snprintf(err, errlen, "%s: cannot create directory: %s", path, strerror(made_errno));
-        return false;
+        return NULL;
     }
     mode_t mask = umask(0);
     umask(mask);
     chmod(staging, 0777 & ~mask);
-    snprintf(held.staging, sizeof held.staging, "%s", staging);
+    memcpy(held.staging, staging, sizeof staging);
     snprintf(held.target, sizeof held.target, "%s", path);
-    return true;
+    return held.staging;
 }
 
 /* Empties and removes dir (the old step directory, swapped out): its files are a step run's. */

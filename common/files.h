@@ -39,11 +39,12 @@ void bl_output_abandon(bl_output *o);
 void bl_outputs_hold(bool on);
 bool bl_outputs_publish(char *err, size_t errlen);
 /* A step directory (--step DIR) is one output: its files go into a staging directory made beside
- * it (DIR's parent/.bl-step-XXXXXX, into staging), which bl_outputs_publish puts in DIR's place whole,
+ * it (DIR's parent/.bl-step-XXXXXX, whose path is returned; NULL with the reason in err), which
+ * bl_outputs_publish puts in DIR's place whole,
  * swapping it with an existing DIR in one step; any failure, signal or kill before that leaves DIR
  * as it was. An existing DIR may hold only a step run's files (NN_*.png or .exr, steps.json,
  * contact.png, pixel.json): anything else is refused, since the directory is replaced. */
-bool bl_stage_directory(const char *path, char *staging, size_t size, char *err, size_t errlen);
+const char *bl_stage_directory(const char *path, char *err, size_t errlen);
 /* Writes data to path as one bl_output. */
 bool bl_write_file(const char *path, const char *data, size_t size, char *err, size_t errlen);
 

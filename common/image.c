@@ -67,34 +67,31 @@ typedef struct bl_module {
     char error[600];
 } bl_module;
 
-static bool module_failed; /* a module could not be had: a run-time failure, not bad usage */
-
 static bool load_module(bl_module *m, bool (*look_up)(void *lib), char *err, size_t errlen)
 {
 #ifdef __EMSCRIPTEN__
     (void)look_up; /* a page loads no modules: PNG alone, through stb */
     snprintf(err, errlen, "a web page has no %s module: PNG only here (the native build reads and writes the rest)", m->what);
-    module_failed = true;
     return false;
 #endif
     if (!m->tried) {
         m->tried = true;
-        char path[PATH_MAX + 64] = "", prefix[PATH_MAX + 64] = "", real[PATH_MAX], real_prefix[PATH_MAX];
+        char path[PATH_MAX + 64] = "", prefix[PATH_MAX + 64] = "", real[PATH_MAX];
         const char *env = m->env ? getenv(m->env) : NULL;
         bool ours = true;
         if (env && *env) {
             /* The override (the image fuzzer's instrumented build of the module) must be a file of
-             * this build: a constructor runs at dlopen, before anything of the module could be checked. */
+             * this build, links resolved: a constructor runs at dlopen, before anything of the module
+             * could be checked. */
             snprintf(path, sizeof path, "%s", env);
-            size_t n = bl_install_path("", prefix, sizeof prefix) && realpath(prefix, real_prefix) ? strlen(real_prefix) : 0;
-            ours = n && realpath(path, real) && !strncmp(real, real_prefix, n) && real[n] == '/';
+            ours = bl_install_path("", prefix, sizeof prefix) && realpath(path, real) && bl_path_inside(real, prefix);
         } else if (!bl_install_path(m->file, path, sizeof path)) {
             path[0] = '\0';
         }
         m->lib = path[0] && ours ? dlopen(path, RTLD_NOW | RTLD_LOCAL) : NULL;
         if (!ours) {
             snprintf(m->error, sizeof m->error, "%s=%.300s: not a file of this build (%.200s): not loaded", m->env, path,
-                     real_prefix);
+                     prefix);
         } else if (!m->lib) {
             const char *why = dlerror();
             snprintf(m->error, sizeof m->error, "cannot load the %s module %.300s: %.200s", m->what, path, why ? why : "?");
@@ -103,10 +100,8 @@ static bool load_module(bl_module *m, bool (*look_up)(void *lib), char *err, siz
             m->lib = NULL;
         }
     }
-    if (!m->lib) {
+    if (!m->lib)
         snprintf(err, errlen, "%s", m->error);
-        module_failed = true;
-    }
     return m->lib != NULL;
 }
 
@@ -649,7 +644,6 @@ bool bl_animation_end(bl_animation *a, bool keep, char *err, size_t errlen)
 
 int bl_image_check_output(const char *path, int width, int height, int frames, char *err, size_t errlen)
 {
-    module_failed = false;
     if (!bl_check_output_file(path, err, errlen))
         return 2;
     if (is_png(path))
@@ -675,8 +669,8 @@ int bl_image_check_output(const char *path, int width, int height, int frames, c
         }
         if (!load_anim(err, errlen))
             return 1;
-        double limit = webp ? 0 : anim.bl_anim_gif_pixel_limit();
-        if (!webp && pixels > limit) {
+        double limit = webp ? INFINITY : anim.bl_anim_gif_pixel_limit();
+        if (pixels > limit) {
             snprintf(err, errlen, "%s: a GIF frame of %dx%d is more than ImageMagick's memory limit quantises (%.0f "
                      "megapixels, %.0fx%.0f): a smaller --size, or --out x.webp", path, width, height, limit / 1e6,
                      floor(sqrt(limit)), floor(sqrt(limit)));

@@ -27,6 +27,7 @@ if [ "$what" = web ]; then
   packages="$packages emscripten chromium"
   command -v npm >/dev/null 2>&1 || packages="$packages npm"
 fi
+left_out() { echo "quickstart: $1 is not in this release (Mesa without OSMesa): headless runs use EGL"; }
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "ok installed"; }
 offered() { apt-cache policy "$1" 2>/dev/null | grep -q 'Candidate: [^(]'; }
 pending=""
@@ -42,7 +43,7 @@ done
 needed=""
 for word in $pending; do
   if [ "${word%\?}" != "$word" ] && apt-cache pkgnames 2>/dev/null | grep -q . && ! offered "${word%\?}"; then
-    echo "quickstart: ${word%\?} is not in this release (Mesa without OSMesa): headless runs use EGL"
+    left_out "${word%\?}"
   else
     needed="$needed $word"
   fi
@@ -67,7 +68,7 @@ if [ -n "$pending" ]; then
     if [ -n "$chosen" ]; then
       missing="$missing $chosen"
     elif [ "${word%\?}" != "$word" ]; then
-      echo "quickstart: ${word%\?} is not in this release (Mesa without OSMesa): headless runs use EGL"
+      left_out "${word%\?}"
     else
       echo "quickstart: this machine's apt sources offer no package $(echo "$word" | sed 's/|/ or /g')" >&2
       exit 1

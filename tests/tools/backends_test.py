@@ -19,7 +19,8 @@ ONE_LSB = "0.00396"  # 1.01 / 255: at most one 8-bit step anywhere
 
 SKIP = 77
 # What a backend that cannot be had on this machine says (common/backend_osmesa.c, backend_egl.c).
-UNAVAILABLE = ("libOSMesa not found", "BL_NO_OSMESA is set", "lacks OSMesaCreateContextAttribs")
+UNAVAILABLE = ("libOSMesa not found", "BL_NO_OSMESA is set", "lacks OSMesaCreateContextAttribs",
+               "no EGL display with surfaceless contexts", "desktop OpenGL is not available through EGL")
 
 
 def render(exe, out, backend, args, env=None, wrapper=(), may_be_missing=False):

@@ -1,7 +1,11 @@
 """What every cases script shares: report(ok, text) prints ok/FAIL and counts, finish() prints the
 summary and exits with the status."""
+import atexit
+import os
 import re
+import shutil
 import sys
+import tempfile
 
 failed = 0
 
@@ -28,10 +32,6 @@ _runtime_dir = []
 
 
 def window_env(**extra):
-    import atexit
-    import os
-    import shutil
-    import tempfile
     if not _runtime_dir:
         _runtime_dir.append(tempfile.mkdtemp(prefix="bl-xdg-"))  # mkdtemp makes it 0700
         atexit.register(shutil.rmtree, _runtime_dir[0], True)
@@ -42,7 +42,6 @@ def window_env(**extra):
 
 
 def xvfb_command(*cmd):
-    import shutil
     return [shutil.which("xvfb-run"), *XVFB_ARGS, *cmd]
 
 
