@@ -1,3 +1,3 @@
-bl_add_sample(02_fresnel_water main.c water.c fresnel.c ${PROJECT_SOURCE_DIR}/01_reflection/mirror.c)
-target_include_directories(02_fresnel_water PRIVATE ${PROJECT_SOURCE_DIR}/01_reflection)
-bl_embed_shaders(02_fresnel_water water_shaders.h water.glsl)
+# The water (reflected channel, Fresnel surface, refraction) builds on 01's mirror math.
+bl_add_module(bl_water SOURCES water.c fresnel.c SHADERS water_shaders.h water.glsl LINKS bl_mirror)
+bl_add_sample(02_fresnel_water main.c LINKS bl_water)

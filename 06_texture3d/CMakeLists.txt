@@ -1,5 +1,5 @@
-bl_add_sample(06_texture3d main.c texgen.c)
-bl_embed_shaders(06_texture3d texture3d_shaders.h texture3d.glsl)
+bl_add_module(bl_texgen SOURCES texgen.c SHADERS texture3d_shaders.h texture3d.glsl)
+bl_add_sample(06_texture3d main.c LINKS bl_texgen)
 # The shipped slices, where the binary finds them: <build>/share/06_texture3d/ (configure_file:
 # copied again whenever one changes).
 foreach(k 1 2 3 4)
