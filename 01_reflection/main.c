@@ -23,7 +23,6 @@
 
 enum { PASS_MASK, PASS_REFLECT_FLOOR, PASS_REFLECT_WALL, PASS_MIRRORS, PASS_SCENE };
 enum { METHOD_DEPTH, METHOD_PREMIRRORED, METHOD_STENCIL, METHOD_REFERENCE };
-enum { FLOOR_MIRROR, WALL_MIRROR, MIRROR_COUNT };
 enum { CASE_NONE, CASE_CROSSING, CASE_OPEN };
 
 static const bl_pass_info passes[] = {
@@ -44,16 +43,22 @@ static const bl_method_info methods[] = {
 
 static const char *const hard_cases[] = {"none", "crossing", "open", NULL};
 
+/* How each method keeps a reflection inside its mirror (mirror.h). */
+static const mirror_mask masks[] = {
+    [METHOD_DEPTH] = MIRROR_MASK_DEPTH, [METHOD_PREMIRRORED] = MIRROR_PREMIRRORED,
+    [METHOD_STENCIL] = MIRROR_MASK_STENCIL, [METHOD_REFERENCE] = MIRROR_MASK_STENCIL_CLIPPED,
+};
+
 static struct {
     int hard_case;            /* --hard-case: where depth masking breaks */
     bl_room room;
     bl_lit lit;
-    mirror_plane mirror[MIRROR_COUNT];
+    mirror_room mirrors;      /* the floor and the wall mirror: planes, what each reflects */
     unsigned scene_parts;     /* room parts of the real scene (the mirrors' own surfaces apart) */
-    unsigned reflected_parts[MIRROR_COUNT]; /* room parts each mirror reflects (not its own plane) */
-    bl_mesh premirrored[MIRROR_COUNT][BL_ROOM_PART_COUNT];
+    bl_mesh premirrored[MIRROR_ROOM_COUNT][BL_ROOM_PART_COUNT];
     GLuint glass;             /* the wall mirror's surface */
     mat4 logo_model;
+    const bl_frame *frame;    /* the frame being drawn, for the mirror module's callbacks */
 } state;
 
 static const bl_option options[] = {
@@ -69,25 +74,22 @@ static bool init(const bl_frame *f)
     if (!bl_room_init(&state.room, &config) || !bl_lit_init(&state.lit))
         return false;
 
-    mirror_plane_through((float[]){0, 1, 0}, (float[]){0, 0, 0}, &state.mirror[FLOOR_MIRROR]);
-    mirror_plane_through((float[]){0, 0, 1}, (float[]){0, 0, -4}, &state.mirror[WALL_MIRROR]);
     unsigned all = BL_ROOM_ALL_PARTS;
     if (state.hard_case == CASE_CROSSING) /* the logo stands on the floor itself */
         all &= ~(1u << BL_ROOM_PEDESTAL);
+    mirror_room_init(&state.mirrors, all);
     state.scene_parts = all & ~((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_OPENING));
-    state.reflected_parts[FLOOR_MIRROR] = all & ~(1u << BL_ROOM_FLOOR);
-    state.reflected_parts[WALL_MIRROR] = all & ~((1u << BL_ROOM_BACK_WALL) | (1u << BL_ROOM_OPENING));
 
     /* premirrored: every part a mirror reflects, mirrored once, here, as data. */
-    for (int m = 0; m < MIRROR_COUNT; m++)
+    for (int m = 0; m < MIRROR_ROOM_COUNT; m++)
         for (int part = 0; part < BL_ROOM_PART_COUNT; part++) {
-            if (!(state.reflected_parts[m] & (1u << part)))
+            if (!(state.mirrors.reflected_parts[m] & (1u << part)))
                 continue;
-            bl_mesh_data mirrored = mirror_mesh(&state.room.data[part], &state.mirror[m]);
+            bl_mesh_data mirrored = mirror_mesh(&state.room.data[part], &state.mirrors.plane[m]);
             state.premirrored[m][part] = bl_mesh_upload(&mirrored, false);
             bl_mesh_data_free(&mirrored);
         }
-    state.glass = bl_texture_solid((float[]){0.75f, 0.82f, 0.88f, 1});
+    state.glass = bl_texture_solid(bl_room_glass);
     return true;
 }
 
@@ -101,75 +103,81 @@ static void update(const bl_frame *f)
 
 static const float *model_of(int part) { return part == BL_ROOM_LOGO ? (float *)state.logo_model : NULL; }
 
-/* In a reflection the other mirror's glass is drawn opaque: one level of reflection only. */
+/* In a reflection the other mirror's glass is drawn opaque silver: one level of reflection only. */
 static void draw_room_part(const bl_mesh *mesh, int part, const float *model)
 {
-    const float silver[4] = {0.55f, 0.58f, 0.62f, 1};
-    bl_lit_draw(&state.lit, mesh, state.room.texture[part], model,
-                part == BL_ROOM_OPENING ? silver : NULL, 1.0f);
+    bl_lit_draw(&state.lit, mesh, state.room.texture[part], model, part == BL_ROOM_OPENING ? bl_room_silver : NULL, 1.0f);
 }
 
-static void draw_reflection(int m, const bl_frame *f)
+/* The mirror module's callback: the room as mirror m reflects it, through view's matrix and clip
+ * plane, or (premirrored) the mirrored copies with the light and the logo's motion mirrored too. */
+static void draw_reflected_room(const mirror_view *view, void *ctx)
 {
-    const mirror_plane *plane = &state.mirror[m];
-    if (!mirror_faces(plane, f->camera->eye))
-        return; /* from behind (or in its plane) a mirror shows nothing */
-    if (f->method == METHOD_STENCIL || f->method == METHOD_REFERENCE)
-        mirror_stencil_only(1 + m);
+    int m = *(const int *)ctx;
+    const bl_frame *f = state.frame;
     bl_lit_begin(&state.lit, (float *)f->camera->view_projection, f->light);
-    if (f->method == METHOD_REFERENCE) { /* cut away whatever lies behind the mirror before reflecting */
-        float clip[4];
-        mirror_clip_plane(plane, clip);
-        bl_lit_set_clip_plane(&state.lit, clip);
-        glEnable(GL_CLIP_DISTANCE0);
-    }
-    mat4 reflect, logo;
-    mirror_matrix(plane, (float *)reflect);
-    if (f->method == METHOD_PREMIRRORED) {
-        /* The data is already mirrored; the light and the logo's motion are mirrored with it
-         * (M * model * M keeps the model a rotation, so the winding stays as built). */
-        float light[3];
-        mirror_point(plane, f->light, light);
-        bl_lit_set_light(&state.lit, light);
-        glm_mat4_mul(reflect, state.logo_model, logo);
-        glm_mat4_mul(logo, reflect, logo);
+    if (view->clip_plane)
+        bl_lit_set_clip_plane(&state.lit, view->clip_plane);
+    if (view->matrix) {
+        bl_lit_set_mirror(&state.lit, view->matrix);
         for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
-            if (state.reflected_parts[m] & (1u << part))
-                draw_room_part(&state.premirrored[m][part], part, part == BL_ROOM_LOGO ? (float *)logo : NULL);
-    } else {
-        bl_lit_set_mirror(&state.lit, (float *)reflect);
-        mirror_begin_reversed_winding();
-        for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
-            if (state.reflected_parts[m] & (1u << part))
+            if (state.mirrors.reflected_parts[m] & (1u << part))
                 draw_room_part(&state.room.mesh[part], part, model_of(part));
-        mirror_end_reversed_winding();
+        return;
     }
+    /* M * model * M keeps the logo's model a rotation, so the winding stays as built. */
+    mat4 reflect, logo;
+    float light[3];
+    mirror_matrix(&state.mirrors.plane[m], (float *)reflect);
+    mirror_point(&state.mirrors.plane[m], f->light, light);
+    bl_lit_set_light(&state.lit, light);
+    glm_mat4_mul(reflect, state.logo_model, logo);
+    glm_mat4_mul(logo, reflect, logo);
+    for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
+        if (state.mirrors.reflected_parts[m] & (1u << part))
+            draw_room_part(&state.premirrored[m][part], part, part == BL_ROOM_LOGO ? (float *)logo : NULL);
+}
+
+/* The stencil methods' mask: mirror m's own surface, where it is seen. */
+static void draw_aperture(void *ctx)
+{
+    int m = *(const int *)ctx, part = state.mirrors.aperture[m];
+    bl_lit_begin(&state.lit, (float *)state.frame->camera->view_projection, state.frame->light);
+    bl_lit_draw(&state.lit, &state.room.mesh[part], m == MIRROR_WALL ? state.glass : state.room.texture[part], NULL, NULL, 1.0f);
 }
 
 static void draw_pass(int pass, const bl_frame *f)
 {
+    static const int floor_mirror = MIRROR_FLOOR, wall_mirror = MIRROR_WALL;
     const bl_room *room = &state.room;
+    state.frame = f;
+    mirror_reflection reflection[MIRROR_ROOM_COUNT];
+    for (int m = 0; m < MIRROR_ROOM_COUNT; m++) /* the stencil methods mark the floor 1, the wall mirror 2 */
+        reflection[m] = (mirror_reflection){.plane = &state.mirrors.plane[m], .eye = f->camera->eye,
+                                            .mask = masks[f->method], .stencil_ref = 1 + m};
     switch (pass) {
-    case PASS_MASK: /* stencil 1 where the floor is, 2 where the wall mirror is; nothing visible */
-        bl_lit_begin(&state.lit, (float *)f->camera->view_projection, f->light);
-        mirror_stencil_mark_aperture(1);
-        bl_lit_draw(&state.lit, &room->mesh[BL_ROOM_FLOOR], room->texture[BL_ROOM_FLOOR], NULL, NULL, 1.0f);
-        mirror_stencil_mark(2);
-        bl_lit_draw(&state.lit, &room->mesh[BL_ROOM_OPENING], state.glass, NULL, NULL, 1.0f);
+    case PASS_MASK: /* each mirror's aperture into the stencil; nothing visible */
+        mirror_mark_aperture(&reflection[MIRROR_FLOOR], draw_aperture, (void *)&floor_mirror);
+        mirror_mark_aperture(&reflection[MIRROR_WALL], draw_aperture, (void *)&wall_mirror);
         break;
     case PASS_REFLECT_FLOOR:
-        draw_reflection(FLOOR_MIRROR, f);
+        mirror_draw_reflection(&reflection[MIRROR_FLOOR], draw_reflected_room, (void *)&floor_mirror);
         break;
     case PASS_REFLECT_WALL:
-        draw_reflection(WALL_MIRROR, f);
+        mirror_draw_reflection(&reflection[MIRROR_WALL], draw_reflected_room, (void *)&wall_mirror);
         break;
-    case PASS_MIRRORS: /* the mirrors' own surfaces, so the planes look lit; alpha kept opaque */
-        mirror_begin_surfaces();
-        bl_lit_begin(&state.lit, (float *)f->camera->view_projection, f->light);
-        bl_lit_draw(&state.lit, &room->mesh[BL_ROOM_FLOOR], room->texture[BL_ROOM_FLOOR], NULL, NULL, 0.6f);
-        bl_lit_draw(&state.lit, &room->mesh[BL_ROOM_OPENING], state.glass, NULL, NULL, 0.2f);
+    case PASS_MIRRORS: { /* the mirrors' own surfaces, so the planes look lit; alpha kept opaque */
+        const mirror_surface surfaces[] = {
+            {&room->mesh[BL_ROOM_FLOOR], room->texture[BL_ROOM_FLOOR], NULL, state.mirrors.alpha[MIRROR_FLOOR]},
+            {&room->mesh[BL_ROOM_OPENING], state.glass, NULL, state.mirrors.alpha[MIRROR_WALL]},
+        };
+        mirror_draw_surfaces(&state.lit, (float *)f->camera->view_projection, f->light, surfaces, BL_COUNT(surfaces));
         break;
-    case PASS_SCENE:
+    }
+    case PASS_SCENE: /* opaque, depth LESS with writes: it covers every reflected pixel outside the mirrors */
+        glDisable(GL_BLEND);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
         bl_lit_begin(&state.lit, (float *)f->camera->view_projection, f->light);
         for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
             if (state.scene_parts & (1u << part))
@@ -180,7 +188,7 @@ static void draw_pass(int pass, const bl_frame *f)
 
 static void cleanup(void)
 {
-    for (int m = 0; m < MIRROR_COUNT; m++)
+    for (int m = 0; m < MIRROR_ROOM_COUNT; m++)
         for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
             bl_mesh_destroy(&state.premirrored[m][part]);
     glDeleteTextures(1, &state.glass);

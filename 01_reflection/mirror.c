@@ -73,50 +73,89 @@ bl_mesh_data mirror_mesh(const bl_mesh_data *src, const mirror_plane *p)
     return out;
 }
 
-void mirror_begin_reversed_winding(void) { glFrontFace(GL_CW); }
-
-void mirror_end_reversed_winding(void) { glFrontFace(GL_CCW); }
-
-void mirror_stencil_mark(int ref)
+bool mirror_mark_aperture(const mirror_reflection *r, void (*draw_aperture)(void *ctx), void *ctx)
 {
+    if (!mirror_faces(r->plane, r->eye))
+        return false;
+    if (r->scissor) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(r->scissor[0], r->scissor[1], r->scissor[2], r->scissor[3]);
+    }
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE); /* nothing visible: the stencil only */
+    glDepthMask(GL_FALSE);
+    glDepthFunc(GL_LESS); /* only where the aperture itself is seen, not what hides it */
     glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_ALWAYS, ref, 0xFF);
+    glStencilFunc(GL_ALWAYS, r->stencil_ref, 0xFF);
     glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
     glStencilMask(0xFF);
-}
-
-void mirror_stencil_only(int ref)
-{
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_EQUAL, ref, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    glStencilMask(0);
-}
-
-void mirror_stencil_mark_aperture(int ref)
-{
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glDepthMask(GL_FALSE);
-    mirror_stencil_mark(ref);
-}
-
-void mirror_stencil_end_aperture(void)
-{
+    draw_aperture(ctx);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_TRUE);
-}
-
-void mirror_begin_surfaces(void)
-{
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-}
-
-bool mirror_begin_scissor(const float view_projection[16], const bl_hull aperture, const int viewport[4], int rect[4])
-{
-    if (!bl_screen_rect(view_projection, aperture, viewport, rect))
-        return false;
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(rect[0], rect[1], rect[2], rect[3]);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_SCISSOR_TEST);
     return true;
+}
+
+bool mirror_draw_reflection(const mirror_reflection *r, mirror_draw_fn *draw_scene, void *ctx)
+{
+    if (!mirror_faces(r->plane, r->eye))
+        return false;
+    float matrix[16], clip[4];
+    mirror_matrix(r->plane, matrix);
+    mirror_clip_plane(r->plane, clip);
+    const bool stencil = r->mask == MIRROR_MASK_STENCIL || r->mask == MIRROR_MASK_STENCIL_CLIPPED;
+    const bool clipped = r->mask == MIRROR_MASK_STENCIL_CLIPPED;
+    if (r->scissor) { /* the reflection can land in the mirror's rectangle only */
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(r->scissor[0], r->scissor[1], r->scissor[2], r->scissor[3]);
+    }
+    glDisable(GL_BLEND);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    if (stencil) { /* only where mirror_mark_aperture wrote this mirror's reference */
+        glEnable(GL_STENCIL_TEST);
+        glStencilFunc(GL_EQUAL, r->stencil_ref, 0xFF);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        glStencilMask(0);
+    }
+    if (clipped) /* whatever lies behind the mirror is cut away before it is reflected */
+        glEnable(GL_CLIP_DISTANCE0);
+    /* The matrix's determinant is -1: every reflected triangle turns over, so its front face is
+     * clockwise. Premirrored data was turned back when it was built. */
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(r->mask == MIRROR_PREMIRRORED ? GL_CCW : GL_CW);
+    const mirror_view view = {.matrix = r->mask == MIRROR_PREMIRRORED ? NULL : matrix,
+                              .clip_plane = clipped ? clip : NULL, .scissor = r->scissor};
+    draw_scene(&view, ctx);
+    glFrontFace(GL_CCW);
+    glDisable(GL_CLIP_DISTANCE0);
+    glStencilMask(0xFF);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    return true;
+}
+
+void mirror_draw_surfaces(const bl_lit *lit, const float view_projection[16], const float light[3],
+                          const mirror_surface *surfaces, int count)
+{
+    glEnable(GL_BLEND); /* colour: src a + dst (1 - a); alpha: the frame's, kept */
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    bl_lit_begin(lit, view_projection, light);
+    for (int k = 0; k < count; k++)
+        bl_lit_draw(lit, surfaces[k].mesh, surfaces[k].texture, NULL, surfaces[k].tint, surfaces[k].alpha);
+    glDisable(GL_BLEND);
+}
+
+void mirror_room_init(mirror_room *m, unsigned parts)
+{
+    *m = (mirror_room){.aperture = {BL_ROOM_FLOOR, BL_ROOM_OPENING}, .alpha = {0.6f, 0.2f}};
+    mirror_plane_through((float[]){0, 1, 0}, (float[]){0, 0, 0}, &m->plane[MIRROR_FLOOR]);
+    mirror_plane_through((float[]){0, 0, 1}, (float[]){0, 0, -BL_ROOM_HALF_WIDTH}, &m->plane[MIRROR_WALL]);
+    m->reflected_parts[MIRROR_FLOOR] = parts & ~(1u << BL_ROOM_FLOOR);
+    /* The wall mirror reflects neither the wall it hangs in nor its own glass. */
+    m->reflected_parts[MIRROR_WALL] = parts & ~((1u << BL_ROOM_BACK_WALL) | (1u << BL_ROOM_OPENING));
 }

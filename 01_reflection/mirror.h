@@ -1,11 +1,13 @@
-/* Planar mirrors by reflecting geometry through a plane: the pure math (no GL) and the few GL
- * state changes the technique needs. Reused by 02, 07 and 99. */
+/* Planar mirrors by reflecting geometry through a plane: the pure math (no GL), and the reflection
+ * pass with every GL state it needs written where it draws. Reused by 02, 07 and 99. */
 #ifndef MIRROR_H
 #define MIRROR_H
 
 #include <stdbool.h>
 #include "camera.h"
+#include "gl.h"
 #include "mesh.h"
+#include "room.h"
 
 /* The plane n.x + d = 0 with |n| = 1; the mirror's reflecting side is where n.x + d > 0. */
 typedef struct mirror_plane {
@@ -34,25 +36,62 @@ void mirror_clip_plane(const mirror_plane *p, float out[4]);
  * winding reversed, so front faces stay front faces and drawing needs no matrix or cull change. */
 bl_mesh_data mirror_mesh(const bl_mesh_data *src, const mirror_plane *p);
 
-/* Drawing through the matrix instead: the reflection turns the winding, so the front face is
- * clockwise while reflected geometry is drawn. */
-void mirror_begin_reversed_winding(void);
-void mirror_end_reversed_winding(void);
+/* --- GL: the reflection pass, as 01, 99 (and every room with a planar mirror) draw it --- */
+/* How a reflection is kept inside its mirror. */
+typedef enum {
+    MIRROR_MASK_DEPTH,           /* the depth buffer alone: the real scene, drawn after, covers what
+                                  * leaks outside the aperture (the technique) */
+    MIRROR_PREMIRRORED,          /* the same, with geometry the caller built mirrored (mirror_mesh) */
+    MIRROR_MASK_STENCIL,         /* only where the stencil holds the mirror's reference (the textbook) */
+    MIRROR_MASK_STENCIL_CLIPPED, /* and clipped at the plane: nothing behind the mirror comes through */
+} mirror_mask;
 
-/* The textbook alternative: the mirror's aperture in the stencil buffer. */
-void mirror_stencil_mark(int ref);  /* draws that follow write ref where they pass the depth test */
-void mirror_stencil_only(int ref);  /* draws that follow land only where the stencil holds ref */
-/* Marking alone: draws that follow write ref where they pass the depth test, and neither colour nor
- * depth; end restores both writes. */
-void mirror_stencil_mark_aperture(int ref);
-void mirror_stencil_end_aperture(void);
+typedef struct mirror_reflection {
+    const mirror_plane *plane;
+    const float *eye;    /* 3: the viewer, who must be on the reflecting side */
+    mirror_mask mask;
+    int stencil_ref;     /* the aperture's value in the stencil, for the stencil masks */
+    const int *scissor;  /* 4: the mirror's rectangle on the screen (x, y, w, h), or NULL */
+} mirror_reflection;
 
-/* Drawing only where the mirror can be seen: the scissor on the screen rectangle (rect) of its
- * aperture's hull; false, and no scissor, when none of the aperture is on the viewport. */
-bool mirror_begin_scissor(const float view_projection[16], const bl_hull aperture, const int viewport[4], int rect[4]);
+/* What the caller's scene is drawn through: the mirror matrix (NULL for MIRROR_PREMIRRORED: the data
+ * is mirrored already) and the clip plane to keep (NULL: no clipping). */
+typedef struct mirror_view {
+    const float *matrix;     /* 16 */
+    const float *clip_plane; /* 4, for gl_ClipDistance[0] */
+    const int *scissor;      /* as in the reflection */
+} mirror_view;
+typedef void mirror_draw_fn(const mirror_view *view, void *ctx);
 
-/* The mirrors' own surfaces over their reflections: blended by their alpha (the glass's sheen, the
+/* The stencil methods' first step: draw_aperture's triangles write r->stencil_ref into the stencil
+ * where they pass the depth test, and neither colour nor depth. False, drawing nothing, when the
+ * eye is not on the reflecting side. */
+bool mirror_mark_aperture(const mirror_reflection *r, void (*draw_aperture)(void *ctx), void *ctx);
+/* The reflection: the scene drawn through the mirror matrix with its winding reversed (the matrix
+ * turns every triangle over), masked as r->mask says. False, drawing nothing, when the eye is not on
+ * the reflecting side: from behind, or in its plane, a mirror shows nothing. */
+bool mirror_draw_reflection(const mirror_reflection *r, mirror_draw_fn *draw_scene, void *ctx);
+
+/* The mirrors' own surfaces over their reflections, blended by their alpha (the glass's sheen, the
  * floor's polish), the frame's alpha kept as it is. */
-void mirror_begin_surfaces(void);
+typedef struct mirror_surface {
+    const bl_mesh *mesh;
+    GLuint texture;
+    const float *tint; /* 4, or NULL: white */
+    float alpha;
+} mirror_surface;
+void mirror_draw_surfaces(const bl_lit *lit, const float view_projection[16], const float light[3],
+                          const mirror_surface *surfaces, int count);
+
+/* --- the shared room's two mirrors (01, 99): the floor and the back wall's opening --- */
+enum { MIRROR_FLOOR, MIRROR_WALL, MIRROR_ROOM_COUNT };
+typedef struct mirror_room {
+    mirror_plane plane[MIRROR_ROOM_COUNT];
+    int aperture[MIRROR_ROOM_COUNT];          /* the room part that is each mirror's surface */
+    unsigned reflected_parts[MIRROR_ROOM_COUNT]; /* what each reflects: every part but its own plane */
+    float alpha[MIRROR_ROOM_COUNT];           /* each surface's alpha over its reflection */
+} mirror_room;
+/* parts: the room parts that stand in the scene (01's crossing case leaves out the pedestal). */
+void mirror_room_init(mirror_room *m, unsigned parts);
 
 #endif

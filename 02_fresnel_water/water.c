@@ -162,26 +162,27 @@ bool water_screen_rect(const water *w, const water_channel *c, int rect[4])
     return bl_screen_rect((const float *)c->view_projection, (const float(*)[3])w->surface_hull, c->viewport, rect);
 }
 
-void water_begin_reflection(const water *w, const water_channel *reflected, const bl_lit *lit, const float light[3])
+void water_draw_reflection(const water *w, const water_view *v, void (*draw_reflected_scene)(void))
 {
-    set_viewport(reflected);
+    set_viewport(v->reflected);
     int rect[4] = {0, 0, 0, 0}; /* nowhere on the screen: an empty scissor */
-    water_screen_rect(w, reflected, rect);
+    water_screen_rect(w, v->reflected, rect);
     glEnable(GL_SCISSOR_TEST);
     glScissor(rect[0], rect[1], rect[2], rect[3]);
-    bl_lit_begin(lit, (const float *)reflected->view_projection, light);
+    glDisable(GL_BLEND);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_CLIP_DISTANCE0); /* what lies under the water would rise above it */
+    glFrontFace(GL_CW);          /* the reflected view turns every triangle over */
+    bl_lit_begin(v->lit, (const float *)v->reflected->view_projection, v->light);
     float clip[4];
-    mirror_clip_plane(&w->plane, clip); /* what lies under the water would rise above it */
-    bl_lit_set_clip_plane(lit, clip);
-    glEnable(GL_CLIP_DISTANCE0);
-    mirror_begin_reversed_winding();
-}
-
-void water_end_reflection(void)
-{
-    glDisable(GL_SCISSOR_TEST);
-    mirror_end_reversed_winding();
+    mirror_clip_plane(&w->plane, clip);
+    bl_lit_set_clip_plane(v->lit, clip);
+    draw_reflected_scene();
+    water_draw_reflected_bowl(w, v->lit);
+    glFrontFace(GL_CCW);
     glDisable(GL_CLIP_DISTANCE0);
+    glDisable(GL_SCISSOR_TEST);
 }
 
 void water_draw_surface(const water *w, const water_channel *main, water_fresnel fresnel, bool keep_weight)
@@ -198,8 +199,10 @@ void water_draw_surface(const water *w, const water_channel *main, water_fresnel
         glDisable(GL_SCISSOR_TEST);
     }
     set_viewport(main);
+    glDepthFunc(GL_LESS);
     glDepthMask(GL_FALSE); /* the refraction lies under the surface and must pass the depth test */
     glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
     /* black * a + reflection * (1 - a), with a = 1 - F: F times the reflection. */
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, keep_weight ? GL_ONE : GL_ZERO,
                         keep_weight ? GL_ZERO : GL_ONE);
@@ -224,7 +227,10 @@ void water_apparent_depth_matrix(const water *w, float m[16])
 void water_draw_refraction(const water *w, const water_channel *main, const bl_lit *lit, const float light[3], bool weighted)
 {
     set_viewport(main);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
     glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
     if (weighted) /* refraction * (1 - F) + F * reflection; alpha back to opaque */
         glBlendFuncSeparate(GL_DST_ALPHA, GL_ONE, GL_ONE, GL_ZERO);
     else          /* the original: added whole, never dimmed by the reflection term */
@@ -255,10 +261,7 @@ void water_draw_pass(const water *w, water_pass pass, const water_view *v, void 
         return; /* from below: no reflection to see, nothing to refract */
     switch (pass) {
     case WATER_PASS_REFLECTION:
-        water_begin_reflection(w, v->reflected, v->lit, v->light);
-        draw_reflected_scene();
-        water_draw_reflected_bowl(w, v->lit);
-        water_end_reflection();
+        water_draw_reflection(w, v, draw_reflected_scene);
         break;
     case WATER_PASS_SURFACE:
         water_draw_surface(w, v->main, v->fresnel, v->weighted);

@@ -62,10 +62,23 @@ void water_reflection_channel(const water *w, const water_channel *main, water_c
  * seen there only, so pass 1 draws there only (the scissor), and what cannot land there is culled. */
 bool water_screen_rect(const water *w, const water_channel *c, int rect[4]);
 
-/* Pass 1: between begin and end, draw the scene through lit (its program is bound): winding
- * reversed, everything below the water clipped away, the scissor on the surface's rectangle. */
-void water_begin_reflection(const water *w, const water_channel *reflected, const bl_lit *lit, const float light[3]);
-void water_end_reflection(void);
+/* The three water passes, for a sample that composes them (02, 07, 99): what the frame draws them
+ * with. With the eye under the water they draw nothing. */
+typedef enum { WATER_PASS_REFLECTION, WATER_PASS_SURFACE, WATER_PASS_REFRACTION } water_pass;
+typedef struct water_view {
+    const water_channel *main, *reflected;
+    const bl_lit *lit;
+    const float *light;
+    water_fresnel fresnel;
+    bool weighted; /* the reference's physically weighted sum: pass 2 keeps 1 - F in the alpha */
+} water_view;
+void water_draw_pass(const water *w, water_pass pass, const water_view *v, void (*draw_reflected_scene)(void));
+
+/* Each pass alone, its GL state written where it draws. Pass 1: the caller's scene through v->lit
+ * (bound, with the reflected view and the clip plane) from the reflected channel, winding reversed,
+ * everything below the water clipped away, the scissor on the surface's rectangle; the module adds
+ * the bowl's rim. */
+void water_draw_reflection(const water *w, const water_view *v, void (*draw_reflected_scene)(void));
 /* Pass 2: the reflection's depth is spent (cleared), then the black surface whose alpha 1 - F
  * leaves F times the reflection. keep_weight stores 1 - F in the framebuffer's alpha for pass 3. */
 void water_draw_surface(const water *w, const water_channel *main, water_fresnel fresnel, bool keep_weight);
@@ -78,19 +91,6 @@ void water_draw_bowl(const water *w, const bl_lit *lit, const float eye[3]);
 /* For the reflection pass: what of the bowl shows above the water (its rim). */
 void water_draw_reflected_bowl(const water *w, const bl_lit *lit);
 
-/* The three water passes as one call each, for a sample that composes them (02, 07, 99): what the
- * frame draws them with, and the caller's scene for the reflection (drawn through v->lit, bound,
- * between water_begin_reflection and water_end_reflection; the module adds the bowl's rim). With
- * the eye under the water they draw nothing. */
-typedef enum { WATER_PASS_REFLECTION, WATER_PASS_SURFACE, WATER_PASS_REFRACTION } water_pass;
-typedef struct water_view {
-    const water_channel *main, *reflected;
-    const bl_lit *lit;
-    const float *light;
-    water_fresnel fresnel;
-    bool weighted; /* the reference's physically weighted sum (water_draw_surface's keep_weight) */
-} water_view;
-void water_draw_pass(const water *w, water_pass pass, const water_view *v, void (*draw_reflected_scene)(void));
 /* What the water reflects of the shared room: all above it (the floor and pedestal lie wholly under it). */
 #define WATER_REFLECTED_PARTS (BL_ROOM_ALL_PARTS & ~((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_PEDESTAL)))
 

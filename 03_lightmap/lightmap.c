@@ -407,14 +407,16 @@ void lightmap_draw_room_surfaces(const bl_room *room, GLuint program, unsigned p
     }
 }
 
-void lightmap_begin_multiply(bool doubled, lightmap_depth_fix fix)
+void lightmap_draw_multiply(const bl_mesh *light_set, bool doubled, lightmap_depth_fix fix)
 {
     glEnable(GL_BLEND);
-    glBlendFunc(GL_DST_COLOR, doubled ? GL_SRC_COLOR : GL_ZERO); /* dst * src, or 2 dst src */
+    glBlendEquation(GL_FUNC_ADD);
+    if (doubled)
+        glBlendFunc(GL_DST_COLOR, GL_SRC_COLOR); /* dst src + src dst = 2 dst src */
+    else
+        glBlendFunc(GL_DST_COLOR, GL_ZERO);      /* dst src: the light map multiplies the frame */
     glDepthMask(GL_FALSE); /* the base pass's depth stays the one that counts */
-    if (fix == LIGHTMAP_DEPTH_LESS)
-        return;
-    glDepthFunc(GL_LEQUAL);
+    glDepthFunc(fix == LIGHTMAP_DEPTH_LESS ? GL_LESS : GL_LEQUAL);
     if (fix == LIGHTMAP_DEPTH_OFFSET) {
         /* Two tessellations of one plane round their depths differently, by a few units in the
          * last place, more where the plane is steep in depth (a grazing view). The offset pulls
@@ -423,11 +425,10 @@ void lightmap_begin_multiply(bool doubled, lightmap_depth_fix fix)
          * stands off the wall by more than a pixel's footprint. */
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(-1.0f, -1.0f);
+    } else {
+        glDisable(GL_POLYGON_OFFSET_FILL);
     }
-}
-
-void lightmap_end_multiply(void)
-{
+    bl_mesh_draw(light_set);
     glDisable(GL_POLYGON_OFFSET_FILL);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);

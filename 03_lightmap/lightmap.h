@@ -87,10 +87,10 @@ void lightmap_set_surfaces(GLuint program);
 void lightmap_draw_room_surfaces(const bl_room *room, GLuint program, unsigned parts);
 
 typedef enum { LIGHTMAP_DEPTH_OFFSET, LIGHTMAP_DEPTH_LEQUAL, LIGHTMAP_DEPTH_LESS } lightmap_depth_fix;
-/* The multiply pass's state: (GL_DST_COLOR, GL_ZERO), or doubled (GL_DST_COLOR, GL_SRC_COLOR);
- * depth writes off and the depth test that lets coplanar geometry of another tessellation through
- * (LIGHTMAP_DEPTH_OFFSET, the fix; the other two show the fighting it fixes). */
-void lightmap_begin_multiply(bool doubled, lightmap_depth_fix fix);
-void lightmap_end_multiply(void);
+/* The multiply pass: the light set drawn through the bound program (lightmap_use) with
+ * (GL_DST_COLOR, GL_ZERO), or doubled (GL_DST_COLOR, GL_SRC_COLOR); depth writes off and the depth
+ * test that lets coplanar geometry of another tessellation through (LIGHTMAP_DEPTH_OFFSET, the fix;
+ * the other two show the fighting it fixes). */
+void lightmap_draw_multiply(const bl_mesh *light_set, bool doubled, lightmap_depth_fix fix);
 
 #endif

@@ -8,7 +8,7 @@
  *
  * The light-map fans lie in the planes of the detailed walls but are tessellated differently, so
  * their depths round differently: LEQUAL plus a polygon offset of one slope unit lets them win
- * every tie without reaching through anything (lightmap_begin_multiply); sharing the base's border
+ * every tie without reaching through anything (lightmap_draw_multiply); sharing the base's border
  * vertices, they cover exactly its pixels (lightmap_outline_mesh). The singlepass methods
  * (pass 3) multiply in one shader on the base geometry: the reference. */
 #include <cglm/cglm.h>
@@ -99,9 +99,7 @@ static void draw_pass(int pass, const bl_frame *f)
         break;
     case PASS_LIGHTMAP:
         use_program(LIGHTMAP_LIGHT, f);
-        lightmap_begin_multiply(doubled, (lightmap_depth_fix)state.depth_fix);
-        bl_mesh_draw(&state.surfaces);
-        lightmap_end_multiply();
+        lightmap_draw_multiply(&state.surfaces, doubled, (lightmap_depth_fix)state.depth_fix);
         break;
     case PASS_SINGLE:
         lightmap_draw_room_surfaces(&state.room, use_program(doubled ? LIGHTMAP_SINGLE_2X : LIGHTMAP_SINGLE, f),

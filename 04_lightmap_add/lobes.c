@@ -134,6 +134,20 @@ void lobes_update(lobes *l, const float light[3])
 
 void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode, double t, float gain, unsigned portions)
 {
+    if (mode == LOBES_SINGLE || mode == LOBES_FLOAT) { /* one pass: the lit surface itself */
+        glDisable(GL_BLEND);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+    } else { /* multiplied into the frame, over the base pass's own depth (03's offset) */
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_DST_COLOR, GL_ZERO);
+        glDepthMask(GL_FALSE);
+        glDepthFunc(GL_LEQUAL);
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(-1.0f, -1.0f);
+    }
     GLuint p = l->program[mode];
     glUseProgram(p);
     bl_uniform_mat4(p, "u_view_projection", view_projection);
@@ -151,4 +165,8 @@ void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode
         glBindTexture(GL_TEXTURE_2D, l->room->texture[portion_parts[k]]);
         bl_mesh_draw(&l->mesh[k]);
     }
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
 }

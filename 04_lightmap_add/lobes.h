@@ -50,8 +50,10 @@ void lobes_cleanup(lobes *l);
 void lobes_update(lobes *l, const float light[3]);
 
 
-/* Draws the portions in the mask (bit k: portion k; LOBES_ALL) with their colours at time t; the
- * caller sets the blend (03's lightmap_begin_multiply for the multiply passes). */
+/* Draws the portions in the mask (bit k: portion k; LOBES_ALL) with their colours at time t, with
+ * the state mode needs, written there: LOBES_ADD, LOBE_ONLY and VERTEX_ONLY are multiplied into the
+ * frame, glBlendFunc(GL_DST_COLOR, GL_ZERO), over the base's depth as 03's light map is (LEQUAL,
+ * polygon offset); LOBES_SINGLE and LOBES_FLOAT replace, depth LESS with writes. */
 enum { LOBES_ALL = (1u << LOBE_PORTIONS) - 1, LOBES_CEILING = 1u << 1 };
 void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode, double t, float gain, unsigned portions);
 

@@ -86,9 +86,7 @@ static void draw_pass(int pass, const bl_frame *f)
     case PASS_LOBES:
     case PASS_LOBES_FIRST:
     case PASS_VERTEX_LIGHT:
-        lightmap_begin_multiply(false, LIGHTMAP_DEPTH_OFFSET);
         draw_lobes(pass == PASS_LOBES ? LOBES_ADD : pass == PASS_LOBES_FIRST ? LOBES_LOBE_ONLY : LOBES_VERTEX_ONLY, f);
-        lightmap_end_multiply();
         break;
     case PASS_SINGLE:
         draw_lobes(f->method == METHOD_FLOAT ? LOBES_FLOAT : LOBES_SINGLE, f);

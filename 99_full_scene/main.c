@@ -36,7 +36,6 @@ enum { METHOD_FULL, METHOD_REFERENCE, METHOD_REF_MIRRORS, METHOD_REF_WATER, METH
 /* The modules a method draws as their reference does. */
 enum { EXACT_MIRRORS = 1, EXACT_WATER = 2, EXACT_LIGHTMAP = 4, EXACT_LOBES = 8, EXACT_LOGO = 16, EXACT_SIZE = 32,
        EXACT_ALL = 63 };
-enum { FLOOR_MIRROR, WALL_MIRROR };
 #define TOUR_SECONDS 48.0 /* one loop of the tour */
 
 static const bl_pass_info passes[] = {
@@ -88,8 +87,7 @@ static struct {
     bl_lit lit;
     water water;
     water_channel main, reflected;
-    mirror_plane mirror[2];
-    unsigned reflected_parts[2];
+    mirror_room mirrors;    /* 01's two: the floor and the back wall's opening */
     GLuint lightmap_program[LIGHTMAP_MODES], lightmaps;
     bl_mesh wall_set;
     lobes lobes;
@@ -152,11 +150,7 @@ static bool init(const bl_frame *f)
     if (!bl_room_init(&state.room, &rc) || !bl_lit_init(&state.lit) || !water_init(&state.water, &wc) ||
         !dvr_init(&state.dvr_gl) || !lobes_init(&state.lobes, &state.room, 3, 128) || !init_lightmaps() || !init_logo())
         return false;
-    /* 01: the floor and the back wall's opening are mirrors. */
-    mirror_plane_through((float[]){0, 1, 0}, (float[]){0, 0, 0}, &state.mirror[FLOOR_MIRROR]);
-    mirror_plane_through((float[]){0, 0, 1}, (float[]){0, 0, -4}, &state.mirror[WALL_MIRROR]);
-    state.reflected_parts[FLOOR_MIRROR] = BL_ROOM_ALL_PARTS & ~(1u << BL_ROOM_FLOOR);
-    state.reflected_parts[WALL_MIRROR] = BL_ROOM_ALL_PARTS & ~((1u << BL_ROOM_BACK_WALL) | (1u << BL_ROOM_OPENING));
+    mirror_room_init(&state.mirrors, BL_ROOM_ALL_PARTS); /* 01: the floor and the back wall's opening */
     bl_camera_init(&state.camera, f->camera->eye, f->camera->look, (float)f->width / (float)f->height);
     return true;
 }
@@ -210,7 +204,7 @@ static void draw_room_parts(unsigned parts)
     for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
         if (parts & (1u << part) & ~(1u << BL_ROOM_LOGO))
             bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part], NULL,
-                        part == BL_ROOM_OPENING ? (float[]){0.55f, 0.58f, 0.62f, 1} : NULL, 1.0f);
+                        part == BL_ROOM_OPENING ? bl_room_silver : NULL, 1.0f);
 }
 
 /* A reflection of parts (and the bowl) through its matrix and clip plane (NULL: none), only what the
@@ -239,33 +233,40 @@ static void draw_water_reflection(void)
         draw_reflected(WATER_REFLECTED_PARTS, (float *)state.reflected.view_projection, NULL, clip, rect, false);
 }
 
-/* 01's reflection through mirror m: masked by depth alone, or (exact) by the stencil marked with
- * the mirror's visible aperture and clipped at its plane, as 01's reference does. */
+/* 01's callbacks: mirror m's aperture for the stencil, and the room it reflects (with the bowl). */
+static void draw_aperture(void *ctx)
+{
+    int part = state.mirrors.aperture[*(const int *)ctx];
+    bl_lit_begin(&state.lit, (float *)state.main.view_projection, state.lamp);
+    bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part], NULL, NULL, 1.0f);
+}
+
+static void draw_reflected_room(const mirror_view *view, void *ctx)
+{
+    float *view_projection = (float *)state.main.view_projection;
+    bl_lit_begin(&state.lit, view_projection, state.lamp);
+    if (view->clip_plane)
+        bl_lit_set_clip_plane(&state.lit, view->clip_plane);
+    bl_lit_set_mirror(&state.lit, view->matrix);
+    draw_reflected(state.mirrors.reflected_parts[*(const int *)ctx], view_projection, view->matrix, view->clip_plane,
+                   view->scissor, true);
+}
+
+/* 01's reflection through mirror m, only where the mirror can be seen (the scissor on its
+ * rectangle, what it cannot show culled): masked by depth alone, or (exact) by the stencil marked
+ * with the mirror's visible aperture and clipped at its plane, as 01's reference does. */
 static void draw_mirror(int m)
 {
-    const mirror_plane *plane = &state.mirror[m];
-    int part = m == FLOOR_MIRROR ? BL_ROOM_FLOOR : BL_ROOM_OPENING, rect[4];
-    float reflect[16], clip[4], *view_projection = (float *)state.main.view_projection;
-    /* Drawn only where the mirror can be seen: the scissor on its rectangle, culled to it. */
-    if (!mirror_faces(plane, state.main.eye) ||
-        !mirror_begin_scissor(view_projection, state.room.hull[part], state.main.viewport, rect))
+    int rect[4];
+    if (!bl_screen_rect((float *)state.main.view_projection, state.room.hull[state.mirrors.aperture[m]],
+                        state.main.viewport, rect))
         return;
     bool exact = state.exact & EXACT_MIRRORS;
-    mirror_matrix(plane, reflect);
-    mirror_clip_plane(plane, clip);
-    bl_lit_begin(&state.lit, view_projection, state.lamp);
-    if (exact) {
-        mirror_stencil_mark_aperture(1 + m);
-        bl_lit_draw(&state.lit, &state.room.mesh[part], state.room.texture[part], NULL, NULL, 1.0f);
-        mirror_stencil_end_aperture();
-        mirror_stencil_only(1 + m);
-        bl_lit_set_clip_plane(&state.lit, clip);
-        glEnable(GL_CLIP_DISTANCE0);
-    }
-    bl_lit_set_mirror(&state.lit, reflect);
-    mirror_begin_reversed_winding();
-    draw_reflected(state.reflected_parts[m], view_projection, reflect, exact ? clip : NULL, rect, true);
-    mirror_end_reversed_winding();
+    const mirror_reflection r = {.plane = &state.mirrors.plane[m], .eye = state.main.eye, .stencil_ref = 1 + m,
+                                 .mask = exact ? MIRROR_MASK_STENCIL_CLIPPED : MIRROR_MASK_DEPTH, .scissor = rect};
+    if (exact)
+        mirror_mark_aperture(&r, draw_aperture, &m);
+    mirror_draw_reflection(&r, draw_reflected_room, &m);
 }
 
 /* 03's program in one of its modes, the walls' light maps on unit 1. */
@@ -327,28 +328,26 @@ static void draw_pass(int pass, const bl_frame *f)
         break;
     case PASS_REFLECT_FLOOR:
     case PASS_REFLECT_WALL:
-        draw_mirror(pass == PASS_REFLECT_FLOOR ? FLOOR_MIRROR : WALL_MIRROR);
+        draw_mirror(pass == PASS_REFLECT_FLOOR ? MIRROR_FLOOR : MIRROR_WALL);
         break;
-    case PASS_MIRRORS:
-        mirror_begin_surfaces();
-        bl_lit_begin(&state.lit, (float *)state.main.view_projection, state.lamp);
-        bl_lit_draw(&state.lit, &state.room.mesh[BL_ROOM_FLOOR], state.room.texture[BL_ROOM_FLOOR], NULL, NULL, 0.6f);
-        bl_lit_draw(&state.lit, &state.room.mesh[BL_ROOM_OPENING], state.room.texture[BL_ROOM_OPENING], NULL,
-                    (float[]){0.75f, 0.82f, 0.88f, 1}, 0.2f);
+    case PASS_MIRRORS: { /* 01's surfaces; the glass is the opening's picture, tinted */
+        const bl_room *room = &state.room;
+        const mirror_surface surfaces[] = {
+            {&room->mesh[BL_ROOM_FLOOR], room->texture[BL_ROOM_FLOOR], NULL, state.mirrors.alpha[MIRROR_FLOOR]},
+            {&room->mesh[BL_ROOM_OPENING], room->texture[BL_ROOM_OPENING], bl_room_glass, state.mirrors.alpha[MIRROR_WALL]},
+        };
+        mirror_draw_surfaces(&state.lit, (float *)state.main.view_projection, state.lamp, surfaces, BL_COUNT(surfaces));
         break;
+    }
     case PASS_ROOM:
         draw_room();
         break;
     case PASS_LIGHTMAP:
         use_lightmap_program(LIGHTMAP_LIGHT);
-        lightmap_begin_multiply(false, LIGHTMAP_DEPTH_OFFSET);
-        bl_mesh_draw(&state.wall_set);
-        lightmap_end_multiply();
+        lightmap_draw_multiply(&state.wall_set, false, LIGHTMAP_DEPTH_OFFSET);
         break;
     case PASS_LOBES:
-        lightmap_begin_multiply(false, LIGHTMAP_DEPTH_OFFSET);
         lobes_draw(&state.lobes, (float *)state.main.view_projection, LOBES_ADD, f->time, 1.0f, LOBES_CEILING);
-        lightmap_end_multiply();
         break;
     case PASS_UPSCALE:
         dvr_upscale(&state.dvr_gl, f->source_fbo, f->target_fbo, viewport[2], viewport[3], f->width, f->height, DVR_BILINEAR);

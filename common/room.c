@@ -113,6 +113,8 @@ static void fill_opening(bl_pixels *p)
     bl_fill_noise(p, (float[]){0.70f, 0.75f, 0.80f, 1}, 0.04f, 2, 23);
 }
 
+const float bl_room_glass[4] = {0.75f, 0.82f, 0.88f, 1}, bl_room_silver[4] = {0.55f, 0.58f, 0.62f, 1};
+
 bool bl_room_init(bl_room *room, const bl_room_config *config)
 {
     memset(room, 0, sizeof *room);

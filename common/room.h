@@ -40,6 +40,10 @@ typedef struct bl_room {
     bl_hull hull[BL_ROOM_PART_COUNT]; /* each part's box, the logo's where it rests (at logo_centre) */
 } bl_room;
 
+/* The room's two mirror colours, for every sample that shows them: the wall mirror's glass, and the
+ * silver a mirror shows where another mirror reflects it (one level of reflection only). */
+extern const float bl_room_glass[4], bl_room_silver[4];
+
 bl_room_config bl_room_default_config(void);
 bool bl_room_init(bl_room *room, const bl_room_config *config);
 void bl_room_cleanup(bl_room *room);
