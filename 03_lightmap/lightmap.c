@@ -347,20 +347,14 @@ GLuint lightmap_program(int mode)
 
 bool lightmap_programs_init(GLuint program[LIGHTMAP_MODES])
 {
+    if (!bl_programs_by_mode(program, LIGHTMAP_MODES, "03_lightmap/lightmap.glsl", shader_lightmap, shader_surface))
+        return false;
     for (int mode = 0; mode < LIGHTMAP_MODES; mode++)
-        if (!(program[mode] = lightmap_program(mode)))
-            return false;
+        lightmap_set_surfaces(program[mode]);
     return true;
 }
 
-void lightmap_programs_cleanup(GLuint program[LIGHTMAP_MODES])
-{
-    for (int mode = 0; mode < LIGHTMAP_MODES; mode++) {
-        if (program[mode])
-            glDeleteProgram(program[mode]);
-        program[mode] = 0;
-    }
-}
+void lightmap_programs_cleanup(GLuint program[LIGHTMAP_MODES]) { bl_programs_delete(program, LIGHTMAP_MODES); }
 
 static const int room_surface_parts[] = {BL_ROOM_FLOOR, BL_ROOM_CEILING, BL_ROOM_SIDE_WALLS, BL_ROOM_BACK_WALL,
                                          BL_ROOM_OPENING};
@@ -397,6 +391,9 @@ bl_mesh_data lightmap_room_outline(const bl_room *room, unsigned parts)
 
 void lightmap_draw_room_surfaces(const bl_room *room, GLuint program, unsigned parts)
 {
+    glDisable(GL_BLEND); /* the base (or the one pass): replace, and the depth the multiply tests against */
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
     glUseProgram(program);
     glActiveTexture(GL_TEXTURE0);
     for (int i = 0; i < ROOM_SURFACE_PARTS; i++) {

@@ -97,13 +97,11 @@ bool lobes_init(lobes *l, const bl_room *room, int count, int size)
     l->texture8 = bl_texture_array_gray(size, size, LIGHTMAP_SURFACES, values, GL_R8);
     l->texture_float = bl_texture_array_gray(size, size, LIGHTMAP_SURFACES, values, GL_R32F);
     free(values);
-    for (int mode = 0; mode < LOBES_MODES; mode++) {
-        char defines[2048];
-        snprintf(defines, sizeof defines, "#define MODE %d\n%s", mode, lightmap_surface_source());
-        if (!(l->program[mode] = bl_program("04_lightmap_add/lobes.glsl", shader_lobes, defines)))
-            return false;
+    if (!bl_programs_by_mode(l->program, LOBES_MODES, "04_lightmap_add/lobes.glsl", shader_lobes,
+                             lightmap_surface_source()))
+        return false;
+    for (int mode = 0; mode < LOBES_MODES; mode++)
         lightmap_set_surfaces(l->program[mode]);
-    }
     return true;
 }
 
@@ -115,9 +113,7 @@ void lobes_cleanup(lobes *l)
     }
     GLuint textures[] = {l->texture8, l->texture_float};
     glDeleteTextures(2, textures);
-    for (int mode = 0; mode < LOBES_MODES; mode++)
-        if (l->program[mode])
-            glDeleteProgram(l->program[mode]);
+    bl_programs_delete(l->program, LOBES_MODES);
     memset(l, 0, sizeof *l);
 }
 

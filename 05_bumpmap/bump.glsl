@@ -4,8 +4,9 @@
 // u_gpu: the emboss shift computed here (emboss_gpu) instead of arriving from the CPU.
 // MODE is defined when the program is built, one program per mode: a constant lets the compiler
 // drop the other modes' work, which a uniform would not (llvmpipe runs the whole shader).
-// SURFACE_TEXTURE_3D (defined or not): the surface's texture T is 06's 3D texture of slices at
-// (s, t, r), r = dot(u_plane.xyz, position) + u_plane.w per fragment, instead of a 2D texture.
+// SURFACE_TEXTURE (defined or not): the surface's texture T comes from another module's
+// surface_texture(st, world), defined before this file with its uniforms (06's slices, for 99),
+// instead of a 2D texture at (s, t).
 const int u_mode = MODE;
 uniform mat4 u_view_projection;
 uniform bool u_gpu;
@@ -14,11 +15,9 @@ uniform float u_bump_scale;
 uniform float u_texel;       // one texel in texture coordinates
 uniform float u_shift_texels;
 uniform sampler2D u_heights;
-#ifdef SURFACE_TEXTURE_3D
-uniform sampler3D u_texture;
-uniform vec4 u_plane;
-#else
+#ifndef SURFACE_TEXTURE
 uniform sampler2D u_texture;
+vec3 surface_texture(vec2 st, vec3 world) { return texture(u_texture, st).rgb; }
 #endif
 uniform sampler2D u_normals;
 
@@ -103,18 +102,9 @@ float diffuse(vec3 n)
     return big > 0.0 ? max(dot(n, normalize(l / big)), 0.0) : 0.0;
 }
 
-vec3 surface_texture()
-{
-#ifdef SURFACE_TEXTURE_3D
-    return texture(u_texture, vec3(v_texcoord, dot(u_plane.xyz, v_world) + u_plane.w)).rgb;
-#else
-    return texture(u_texture, v_texcoord).rgb;
-#endif
-}
-
 void main()
 {
-    vec3 texel = surface_texture();
+    vec3 texel = surface_texture(v_texcoord, v_world);
     vec3 c;
     if (u_mode == 0) {
         c = vec3(v_lz);

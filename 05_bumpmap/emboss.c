@@ -139,70 +139,21 @@ void emboss_surface_cleanup(emboss_surface *s)
     memset(s, 0, sizeof *s);
 }
 
-void emboss_begin_pass(emboss_pass pass)
+/* The shader's modes (bump.glsl's MODE): what a program draws. */
+enum { MODE_LZ, MODE_HEIGHT, MODE_HEIGHT_SHIFTED, MODE_TEXTURE, MODE_NORMALMAP, MODE_BLINN };
+
+bool emboss_programs_init(emboss_programs *p, const char *surface_glsl)
 {
-    if (pass == EMBOSS_LZ) { /* replace, and the depth the other three test against */
-        glDisable(GL_BLEND);
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-        return;
-    }
-    glDepthFunc(GL_LEQUAL); /* the same triangles again, through the same program */
-    glDepthMask(GL_FALSE);
-    glEnable(GL_BLEND);
-    /* Colour only: the alpha stays the opaque 1 of the first pass. */
-    if (pass == EMBOSS_TEXTURE) {
-        glBlendFuncSeparate(GL_DST_COLOR, GL_SRC_COLOR, GL_ZERO, GL_ONE); /* dst src + src dst = 2 T x */
-    } else {
-        glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
-        if (pass == EMBOSS_BUMP_SHIFTED)
-            glBlendEquation(GL_FUNC_REVERSE_SUBTRACT); /* dst - src */
-    }
+    return bl_programs_by_mode(p->program, EMBOSS_PROGRAMS, "05_bumpmap/bump.glsl", shader_bump, surface_glsl);
 }
 
-void emboss_end_pass(void)
-{
-    glBlendEquation(GL_FUNC_ADD);
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
-}
+void emboss_programs_cleanup(emboss_programs *p) { bl_programs_delete(p->program, EMBOSS_PROGRAMS); }
 
-emboss_draw_mode emboss_pass_mode(emboss_pass pass)
+/* Binds a mode's program with every uniform set: T on unit 0, the heights on unit 1, the normal
+ * map on unit 2. */
+static void use_program(const emboss_programs *p, int mode, emboss_pass pass, const emboss_view *v,
+                        const emboss_surface *s)
 {
-    switch (pass) {
-    case EMBOSS_LZ: return EMBOSS_DRAW_LZ;
-    case EMBOSS_BUMP: return EMBOSS_DRAW_HEIGHT;
-    case EMBOSS_BUMP_SHIFTED: return EMBOSS_DRAW_HEIGHT_SHIFTED;
-    case EMBOSS_TEXTURE: break;
-    }
-    return EMBOSS_DRAW_TEXTURE;
-}
-
-bool emboss_programs_init(emboss_programs *p, bool volume)
-{
-    *p = (emboss_programs){.volume = volume};
-    for (int mode = 0; mode < EMBOSS_DRAW_MODES; mode++) {
-        char defines[64];
-        snprintf(defines, sizeof defines, "#define MODE %d\n%s", mode, volume ? "#define SURFACE_TEXTURE_3D\n" : "");
-        if (!(p->program[mode] = bl_program("05_bumpmap/bump.glsl", shader_bump, defines)))
-            return false;
-    }
-    return true;
-}
-
-void emboss_programs_cleanup(emboss_programs *p)
-{
-    for (int mode = 0; mode < EMBOSS_DRAW_MODES; mode++)
-        if (p->program[mode])
-            glDeleteProgram(p->program[mode]);
-    *p = (emboss_programs){0};
-}
-
-void emboss_use(const emboss_programs *p, emboss_draw_mode mode, const emboss_view *v, GLuint texture,
-                GLuint heights, GLuint normals)
-{
-    static const float no_plane[4] = {0, 0, 0, 0};
     GLuint program = p->program[mode];
     glUseProgram(program);
     bl_uniform_mat4(program, "u_view_projection", v->view_projection);
@@ -211,16 +162,72 @@ void emboss_use(const emboss_programs *p, emboss_draw_mode mode, const emboss_vi
     bl_uniform_float(program, "u_bump_scale", v->bump_scale);
     bl_uniform_float(program, "u_texel", v->texel);
     bl_uniform_float(program, "u_shift_texels", v->shift_texels);
-    if (p->volume)
-        bl_uniform_vec4(program, "u_plane", v->plane ? v->plane : no_plane);
     bl_uniform_int(program, "u_texture", 0);
     bl_uniform_int(program, "u_heights", 1);
     bl_uniform_int(program, "u_normals", 2);
     glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, heights);
+    glBindTexture(GL_TEXTURE_2D, v->heights);
     glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, normals);
+    glBindTexture(GL_TEXTURE_2D, v->normals);
     glActiveTexture(GL_TEXTURE0);
-    if (texture)
-        glBindTexture(p->volume ? GL_TEXTURE_3D : GL_TEXTURE_2D, texture);
+    if (v->bind_texture)
+        v->bind_texture(program, pass, v->texture_ctx);
+    else
+        glBindTexture(GL_TEXTURE_2D, s->texture);
+}
+
+void emboss_draw_pass(const emboss_programs *p, emboss_pass pass, const emboss_view *v, const emboss_surface *surfaces,
+                      int count)
+{
+    int mode = MODE_LZ;
+    switch (pass) {
+    case EMBOSS_PASS_LZ: /* replace, and the depth the other three test against */
+        glDisable(GL_BLEND);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        mode = MODE_LZ;
+        break;
+    case EMBOSS_PASS_BUMP: /* dst + k h */
+        glDepthFunc(GL_LEQUAL); /* the same triangles again */
+        glDepthMask(GL_FALSE);
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE); /* colour only: alpha stays 1 */
+        mode = MODE_HEIGHT;
+        break;
+    case EMBOSS_PASS_BUMP_SHIFTED: /* dst - k h(shifted): EXT_blend_subtract's reverse subtract */
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_REVERSE_SUBTRACT);
+        glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
+        mode = MODE_HEIGHT_SHIFTED;
+        break;
+    case EMBOSS_PASS_TEXTURE: /* dst T + T dst = 2 T dst: the doubling modulate */
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFuncSeparate(GL_DST_COLOR, GL_SRC_COLOR, GL_ZERO, GL_ONE);
+        mode = MODE_TEXTURE;
+        break;
+    case EMBOSS_PASS_PER_PIXEL: /* one pass: replace, depth LESS with writes */
+    case EMBOSS_PASS_COUNT:
+        glDisable(GL_BLEND);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        mode = v->blinn ? MODE_BLINN : MODE_NORMALMAP;
+        break;
+    }
+    /* Lz and the shifted coordinates come from the CPU's per-frame copy of each mesh, unless the
+     * vertex shader computes them (gpu) from the mesh as built. */
+    bool per_frame_copy = !v->gpu && (pass == EMBOSS_PASS_LZ || pass == EMBOSS_PASS_BUMP_SHIFTED);
+    for (int i = 0; i < count; i++) {
+        use_program(p, mode, pass, v, &surfaces[i]);
+        bl_mesh_draw(per_frame_copy ? &surfaces[i].shifted : &surfaces[i].mesh);
+    }
+    glBlendEquation(GL_FUNC_ADD);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
 }

@@ -53,45 +53,47 @@ bool emboss_height_textures(int size, GLuint *heights8, GLuint *heights_float);
 void emboss_surface_update(emboss_surface *s, const float light[3], float texel, float texels);
 void emboss_surface_cleanup(emboss_surface *s);
 
-typedef enum { EMBOSS_LZ, EMBOSS_BUMP, EMBOSS_BUMP_SHIFTED, EMBOSS_TEXTURE } emboss_pass;
-/* The blend and depth of each pass, all of it set here: replace, depth LESS with writes; add
- * (one, one); reverse subtract (one, one); the doubling modulate (dst_color, src_color). The last
- * three test LEQUAL against the first's depth, without writing it. Alpha stays the first's 1. */
-void emboss_begin_pass(emboss_pass pass);
-void emboss_end_pass(void);
-
-/* The programs of bump.glsl, one per mode. */
+/* The passes, in the order they run; the emboss is the first four, the per-pixel methods the last. */
 typedef enum {
-    EMBOSS_DRAW_LZ,           /* Lz as the vertex colour (from the CPU, or computed with u_gpu) */
-    EMBOSS_DRAW_HEIGHT,       /* k h(s, t) */
-    EMBOSS_DRAW_HEIGHT_SHIFTED, /* k h at the shifted coordinates */
-    EMBOSS_DRAW_TEXTURE,      /* T */
-    EMBOSS_DRAW_NORMALMAP,    /* 2 T max(0, L.N') from a normal map, per pixel */
-    EMBOSS_DRAW_BLINN,        /* 2 T max(0, L.N') from the float heights, renormalised: the reference */
-    EMBOSS_DRAW_MODES
-} emboss_draw_mode;
-/* What each emboss pass draws with. */
-emboss_draw_mode emboss_pass_mode(emboss_pass pass);
+    EMBOSS_PASS_LZ,           /* Lz as the vertex colour: replace, depth LESS with writes */
+    EMBOSS_PASS_BUMP,         /* + k h(s, t): (one, one) */
+    EMBOSS_PASS_BUMP_SHIFTED, /* - k h(s + Ls, t + Lt): (one, one), reverse subtract */
+    EMBOSS_PASS_TEXTURE,      /* x 2 T: (dst_color, src_color) */
+    EMBOSS_PASS_PER_PIXEL,    /* 2 T max(0, L.N') per pixel, one pass: the normal map or Blinn's */
+    EMBOSS_PASS_COUNT
+} emboss_pass;
+#define EMBOSS_PASSES_EMBOSS 0xfu /* the four emboss passes, as a bl_method_info mask */
 
+/* The programs of bump.glsl, one per mode. surface_glsl: where T comes from, or NULL for a 2D
+ * texture at (s, t). Another module's T (06's slices) defines
+ * `vec3 surface_texture(vec2 st, vec3 world)` with its uniforms, T on unit 0, and binds it in the
+ * view's bind_texture. */
+enum { EMBOSS_PROGRAMS = 6 };
 typedef struct emboss_programs {
-    GLuint program[EMBOSS_DRAW_MODES];
-    bool volume; /* T is a 3D texture of slices (06) */
+    GLuint program[EMBOSS_PROGRAMS];
 } emboss_programs;
-/* volume: T is 06's 3D texture at (s, t, r), r from the texgen plane per fragment. */
-bool emboss_programs_init(emboss_programs *p, bool volume);
+bool emboss_programs_init(emboss_programs *p, const char *surface_glsl);
 void emboss_programs_cleanup(emboss_programs *p);
 
 typedef struct emboss_view {
     const float *view_projection; /* 16 */
     const float *light;           /* 3: the light's position */
-    const float *plane;           /* 4: the texgen plane, for a 3D T */
     float bump_scale;             /* k */
     float texel, shift_texels;    /* one texel of the height map; the shift at grazing light, in texels */
-    bool gpu;                     /* Lz and the shift computed in the vertex shader */
+    bool gpu;                     /* Lz and the shift computed in the vertex shader (else the CPU's copy) */
+    bool blinn;                   /* the per-pixel pass: Blinn's normal from the heights (else the normal map) */
+    GLuint heights, normals;      /* the height map (R8, or R32F for Blinn) and the normal map */
+    /* NULL: T is each surface's 2D texture. Else called with the pass's program bound, instead of
+     * binding T: it binds T and sets its uniforms, or (the texture pass) binds a program of its own
+     * that draws T alone, as 99 draws the slices with 06's texgen. */
+    void (*bind_texture)(GLuint program, emboss_pass pass, const void *ctx);
+    const void *texture_ctx;
 } emboss_view;
-/* Binds mode's program with every uniform set: T on unit 0 (bind it, or pass it here), the heights
- * on unit 1, the normal map on unit 2. */
-void emboss_use(const emboss_programs *p, emboss_draw_mode mode, const emboss_view *v, GLuint texture,
-                GLuint heights, GLuint normals);
+
+/* Pass pass of every surface, with the GL state the article describes written here, right before
+ * the draw (see emboss.c): the last three emboss passes draw the same triangles again, testing
+ * LEQUAL against the first's depth without writing it, and keep the first's alpha of 1. */
+void emboss_draw_pass(const emboss_programs *p, emboss_pass pass, const emboss_view *v, const emboss_surface *surfaces,
+                      int count);
 
 #endif

@@ -19,28 +19,26 @@
 #include "emboss.h"
 #include "texture.h"
 
-enum { PASS_LZ, PASS_BUMP, PASS_BUMP_SHIFTED, PASS_TEXTURE, PASS_PER_PIXEL };
 enum { METHOD_EMBOSS, METHOD_EMBOSS_FLOAT, METHOD_EMBOSS_GPU, METHOD_NORMALMAP, METHOD_REFERENCE };
 enum { TILE, SPHERE, LOGO, OBJECTS, HEIGHT_SIZE = 128 };
 
 static const bl_pass_info passes[] = {
-    [PASS_LZ] = {"lz", "the diffuse term L.N, a per-vertex colour from the CPU"},
-    [PASS_BUMP] = {"bump", "+ the height map: (one, one)"},
-    [PASS_BUMP_SHIFTED] = {"bump_shifted", "- the height map shifted towards the light: reverse subtract"},
-    [PASS_TEXTURE] = {"texture", "x 2 texture: (dst_color, src_color)"},
-    [PASS_PER_PIXEL] = {"per_pixel", "2 texture max(0, L.N') with a per-pixel normal, one pass"},
+    [EMBOSS_PASS_LZ] = {"lz", "the diffuse term L.N, a per-vertex colour from the CPU"},
+    [EMBOSS_PASS_BUMP] = {"bump", "+ the height map: (one, one)"},
+    [EMBOSS_PASS_BUMP_SHIFTED] = {"bump_shifted", "- the height map shifted towards the light: reverse subtract"},
+    [EMBOSS_PASS_TEXTURE] = {"texture", "x 2 texture: (dst_color, src_color)"},
+    [EMBOSS_PASS_PER_PIXEL] = {"per_pixel", "2 texture max(0, L.N') with a per-pixel normal, one pass"},
 };
 
-#define EMBOSS_PASSES 0xfu
 static const bl_method_info methods[] = {
-    [METHOD_EMBOSS] = {"emboss", "the original: CPU shifts, RGBA8, clamps between passes", .passes = EMBOSS_PASSES},
+    [METHOD_EMBOSS] = {"emboss", "the original: CPU shifts, RGBA8, clamps between passes", .passes = EMBOSS_PASSES_EMBOSS},
     [METHOD_EMBOSS_FLOAT] = {"emboss_float", "the same passes into RGBA16F: nothing clamps",
-                             .passes = EMBOSS_PASSES, .target_format = GL_RGBA16F},
-    [METHOD_EMBOSS_GPU] = {"emboss_gpu", "the shift computed in the vertex shader", .passes = EMBOSS_PASSES},
+                             .passes = EMBOSS_PASSES_EMBOSS, .target_format = GL_RGBA16F},
+    [METHOD_EMBOSS_GPU] = {"emboss_gpu", "the shift computed in the vertex shader", .passes = EMBOSS_PASSES_EMBOSS},
     [METHOD_NORMALMAP] = {"normalmap", "the modern way: a normal map from the same heights, per pixel",
-                          .passes = 1u << PASS_PER_PIXEL},
+                          .passes = 1u << EMBOSS_PASS_PER_PIXEL},
     [METHOD_REFERENCE] = {"reference", "Blinn exactly: the normal from the float heights per pixel, renormalised",
-                          .reference = true, .passes = 1u << PASS_PER_PIXEL, .target_format = GL_RGBA32F},
+                          .reference = true, .passes = 1u << EMBOSS_PASS_PER_PIXEL, .target_format = GL_RGBA32F},
 };
 
 static const char *const tile_texcoords[] = {"fine", "collinear", "zero", NULL};
@@ -75,7 +73,7 @@ static void fill_logo(bl_pixels *p) { bl_fill_stripes(p, 4, (float[]){0.85f, 0.2
 static bool init(const bl_frame *f)
 {
     (void)f;
-    bool built = emboss_programs_init(&state.programs, false);
+    bool built = emboss_programs_init(&state.programs, NULL);
     float *heights = emboss_heights(HEIGHT_SIZE);
     float *normals = malloc(sizeof(float) * 4 * HEIGHT_SIZE * HEIGHT_SIZE);
     if (!built || !heights || !normals) {
@@ -134,44 +132,15 @@ static void update(const bl_frame *f)
             emboss_surface_update(&state.surface[i], state.light, 1.0f / HEIGHT_SIZE, state.shift_texels);
 }
 
-/* The emboss passes in order: what each draws, through which program, with which blend (set by
- * emboss_begin_pass, all of it). Lz and the shifted coordinates come from the CPU's per-frame copy of
- * each mesh (emboss_gpu computes both in the vertex shader and draws the mesh as built). */
-static const struct {
-    emboss_pass step;
-    bool per_frame_copy;
-} emboss_passes[] = {
-    [PASS_LZ] = {EMBOSS_LZ, true},
-    [PASS_BUMP] = {EMBOSS_BUMP, false},
-    [PASS_BUMP_SHIFTED] = {EMBOSS_BUMP_SHIFTED, true},
-    [PASS_TEXTURE] = {EMBOSS_TEXTURE, false},
-};
-
-static void draw_objects(emboss_draw_mode mode, const bl_frame *f, bool per_frame_copy)
+/* Each pass of every object, its blend and depth written in emboss_draw_pass (emboss.c). */
+static void draw_pass(int pass, const bl_frame *f)
 {
     const emboss_view view = {.view_projection = (float *)f->camera->view_projection, .light = state.light,
                               .bump_scale = state.bump_scale, .texel = 1.0f / HEIGHT_SIZE,
-                              .shift_texels = state.shift_texels, .gpu = f->method == METHOD_EMBOSS_GPU};
-    GLuint heights = f->method == METHOD_REFERENCE ? state.heights_float : state.heights8;
-    for (int i = 0; i < OBJECTS; i++) {
-        emboss_use(&state.programs, mode, &view, state.surface[i].texture, heights, state.normals);
-        bl_mesh_draw(per_frame_copy ? &state.surface[i].shifted : &state.surface[i].mesh);
-    }
-}
-
-static void draw_pass(int pass, const bl_frame *f)
-{
-    if (pass == PASS_PER_PIXEL) { /* one pass: replace, depth LESS with writes */
-        glDisable(GL_BLEND);
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-        draw_objects(f->method == METHOD_REFERENCE ? EMBOSS_DRAW_BLINN : EMBOSS_DRAW_NORMALMAP, f, false);
-        return;
-    }
-    bool cpu = f->method == METHOD_EMBOSS || f->method == METHOD_EMBOSS_FLOAT;
-    emboss_begin_pass(emboss_passes[pass].step);
-    draw_objects(emboss_pass_mode(emboss_passes[pass].step), f, cpu && emboss_passes[pass].per_frame_copy);
-    emboss_end_pass();
+                              .shift_texels = state.shift_texels, .gpu = f->method == METHOD_EMBOSS_GPU,
+                              .blinn = f->method == METHOD_REFERENCE, .normals = state.normals,
+                              .heights = f->method == METHOD_REFERENCE ? state.heights_float : state.heights8};
+    emboss_draw_pass(&state.programs, (emboss_pass)pass, &view, state.surface, OBJECTS);
 }
 
 static void cleanup(void)

@@ -102,15 +102,9 @@ static void draw_pass(int pass, const bl_frame *f)
         return; /* fewer slices than passes */
     const texgen_view view = {.view_projection = (float *)f->camera->view_projection, .plane = state.shader_plane,
                               .slice = k, .slices = state.n, .repeat = state.wrap == 0, .shaded = true};
-    texgen_use(&state.programs, mode, &view, mode == TEXGEN_DRAW_REFERENCE ? state.volume.texture_float : state.volume.texture8,
-               mode == TEXGEN_DRAW_SLICE ? state.slice[k] : 0);
-    if (mode == TEXGEN_DRAW_SLICE && k > 0) { /* every slice after the first adds onto the same pixels */
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_ONE, GL_ONE);
-        glDepthFunc(GL_LEQUAL);
-        glDepthMask(GL_FALSE);
-    }
-    bl_mesh_draw(&state.logo);
+    texgen_draw_pass(&state.programs, mode, &view,
+                     mode == TEXGEN_DRAW_REFERENCE ? state.volume.texture_float : state.volume.texture8,
+                     mode == TEXGEN_DRAW_SLICE ? state.slice[k] : 0, &state.logo);
 }
 
 static void cleanup(void)

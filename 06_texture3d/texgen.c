@@ -193,23 +193,26 @@ void texgen_volume_cleanup(texgen_volume *v)
 
 bool texgen_programs_init(texgen_programs *p)
 {
-    *p = (texgen_programs){0};
-    for (int mode = 0; mode < TEXGEN_DRAW_MODES; mode++) {
-        char define[32];
-        snprintf(define, sizeof define, "#define MODE %d\n", mode);
-        if (!(p->program[mode] = bl_program("06_texture3d/texture3d.glsl", shader_texture3d, define)))
-            return false;
-    }
-    return true;
+    return bl_programs_by_mode(p->program, TEXGEN_DRAW_MODES, "06_texture3d/texture3d.glsl", shader_texture3d, NULL);
 }
 
-void texgen_programs_cleanup(texgen_programs *p)
+const char texgen_surface_glsl[] =
+    "#define SURFACE_TEXTURE\n"
+    "uniform sampler3D u_texture;\n"
+    "uniform vec4 u_plane; // r = dot(u_plane.xyz, world) + u_plane.w\n"
+    "vec3 surface_texture(vec2 st, vec3 world)\n"
+    "{\n"
+    "    return texture(u_texture, vec3(st, dot(u_plane.xyz, world) + u_plane.w)).rgb;\n"
+    "}\n";
+
+void texgen_bind_surface(GLuint program, const float plane[4], GLuint volume)
 {
-    for (int mode = 0; mode < TEXGEN_DRAW_MODES; mode++)
-        if (p->program[mode])
-            glDeleteProgram(p->program[mode]);
-    *p = (texgen_programs){0};
+    bl_uniform_vec4(program, "u_plane", plane);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_3D, volume);
 }
+
+void texgen_programs_cleanup(texgen_programs *p) { bl_programs_delete(p->program, TEXGEN_DRAW_MODES); }
 
 void texgen_use(const texgen_programs *p, texgen_draw_mode mode, const texgen_view *v, GLuint volume, GLuint slice)
 {
@@ -232,4 +235,25 @@ void texgen_use(const texgen_programs *p, texgen_draw_mode mode, const texgen_vi
     glBindTexture(GL_TEXTURE_2D, slice);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_3D, volume);
+}
+
+void texgen_draw_pass(const texgen_programs *p, texgen_draw_mode mode, const texgen_view *v, GLuint volume,
+                      GLuint slice, const bl_mesh *mesh)
+{
+    if (mode == TEXGEN_DRAW_SLICE && v->slice > 0) { /* slice k: + weight_k(r) slice_k, the same pixels */
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFunc(GL_ONE, GL_ONE);
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+    } else { /* replace, and the depth the later slices test against */
+        glDisable(GL_BLEND);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+    }
+    texgen_use(p, mode, v, volume, slice);
+    bl_mesh_draw(mesh);
+    glDisable(GL_BLEND);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
 }

@@ -12,6 +12,7 @@
 #include <stddef.h>
 #include "gl.h"
 #include "image.h"
+#include "mesh.h"
 
 enum { TEXGEN_MAX_SLICES = 4 };
 
@@ -96,7 +97,18 @@ typedef struct texgen_view {
     int slice, slices;            /* TEXGEN_DRAW_SLICE: which, of how many */
     bool repeat, shaded;          /* r repeats (else clamps); 06's fixed shading */
 } texgen_view;
+/* The slices as another module's surface texture T (05's emboss programs, for 99): the GLSL of
+ * surface_texture(st, world), the volume at (s, t, r) with r from the plane per fragment, and what
+ * binds it in such a program (the volume on unit 0). */
+extern const char texgen_surface_glsl[];
+void texgen_bind_surface(GLuint program, const float plane[4], GLuint volume);
+
 /* Binds mode's program with every uniform set, the volume on unit 0 and a slice on unit 1. */
 void texgen_use(const texgen_programs *p, texgen_draw_mode mode, const texgen_view *v, GLuint volume, GLuint slice);
+/* 06's passes: the mesh drawn through mode's program (texgen_use) with the state the pass needs,
+ * written there: the one-pass methods and the first slice replace (depth LESS with writes); every
+ * later slice of the multipass method adds onto the same pixels, (GL_ONE, GL_ONE), LEQUAL. */
+void texgen_draw_pass(const texgen_programs *p, texgen_draw_mode mode, const texgen_view *v, GLuint volume,
+                      GLuint slice, const bl_mesh *mesh);
 
 #endif

@@ -66,12 +66,8 @@ float dvr_controller_update(dvr_controller *c, float frame_ms)
 bool dvr_init(dvr *d)
 {
     memset(d, 0, sizeof *d);
-    for (int mode = 0; mode < DVR_PROGRAMS; mode++) {
-        char define[32];
-        snprintf(define, sizeof define, "#define MODE %d\n", mode);
-        if (!(d->program[mode] = bl_program("07_dvr/dvr.glsl", shader_dvr, define)))
-            return false;
-    }
+    if (!bl_programs_by_mode(d->program, DVR_PROGRAMS, "07_dvr/dvr.glsl", shader_dvr, NULL))
+        return false;
     glGenVertexArrays(1, &d->vao);
     glGenBuffers(1, &d->vbo);
     glBindVertexArray(d->vao);
@@ -86,9 +82,7 @@ bool dvr_init(dvr *d)
 
 void dvr_cleanup(dvr *d)
 {
-    for (int mode = 0; mode < DVR_PROGRAMS; mode++)
-        if (d->program[mode])
-            glDeleteProgram(d->program[mode]);
+    bl_programs_delete(d->program, DVR_PROGRAMS);
     glDeleteTextures(1, &d->white);
     glDeleteVertexArrays(1, &d->vao);
     glDeleteBuffers(1, &d->vbo);

@@ -134,7 +134,7 @@ static bool init_logo(void)
     bool ok = logo.vertex_count && emboss_surface_init(&state.logo, &logo, 0);
     bl_mesh_data_free(&logo);
     if (!ok || !emboss_height_textures(128, &state.heights8, &state.heights_float) ||
-        !emboss_programs_init(&state.bump, true) || !texgen_programs_init(&state.slice_programs))
+        !emboss_programs_init(&state.bump, texgen_surface_glsl) || !texgen_programs_init(&state.slice_programs))
         return false;
     char err[1024];
     bool loaded = texgen_volume_load(&state.volume, state.slices.path, state.slices.count, true, false, err, sizeof err);
@@ -292,27 +292,27 @@ static void draw_room(void)
         lobes_draw(&state.lobes, (float *)state.main.view_projection, LOBES_FLOAT, state.time, 1.0f, LOBES_CEILING);
 }
 
-static void draw_logo(int pass)
+/* 06 inside 05: T is the slices. The texture pass draws them with 06's own program (r per vertex
+ * from the texgen plane); the per-pixel reference reads them in emboss's program at r per fragment. */
+static void bind_slices(GLuint program, emboss_pass pass, const void *ctx)
 {
-    const emboss_view view = {.view_projection = (float *)state.main.view_projection, .light = state.key,
-                              .plane = state.plane, .bump_scale = 0.4f, .texel = 1.0f / 128, .shift_texels = 1};
-    if (pass == PASS_LOGO_PER_PIXEL) { /* one pass: replace, depth LESS with writes */
-        emboss_use(&state.bump, EMBOSS_DRAW_BLINN, &view, state.volume.texture_float, state.heights_float, 0);
-        bl_mesh_draw(&state.logo.mesh);
-        return;
-    }
-    static const emboss_pass steps[] = {EMBOSS_LZ, EMBOSS_BUMP, EMBOSS_BUMP_SHIFTED, EMBOSS_TEXTURE}; /* PASS_LOGO_LZ.. */
-    emboss_pass step = steps[pass - PASS_LOGO_LZ];
-    if (step == EMBOSS_TEXTURE) { /* 06's texgen instead of a 2D texture: r per vertex from the plane */
+    (void)ctx;
+    if (pass == EMBOSS_PASS_TEXTURE) {
         const texgen_view v = {.view_projection = (float *)state.main.view_projection, .plane = state.plane, .repeat = true};
         texgen_use(&state.slice_programs, TEXGEN_DRAW_3D, &v, state.volume.texture8, 0);
     } else {
-        emboss_use(&state.bump, emboss_pass_mode(step), &view, 0, state.heights8, 0);
+        texgen_bind_surface(program, state.plane, pass == EMBOSS_PASS_PER_PIXEL ? state.volume.texture_float : 0);
     }
-    emboss_begin_pass(step);
-    /* Lz and the shifted coordinates come from the CPU's per-frame copy. */
-    bl_mesh_draw(step == EMBOSS_LZ || step == EMBOSS_BUMP_SHIFTED ? &state.logo.shifted : &state.logo.mesh);
-    emboss_end_pass();
+}
+
+/* 05's passes of the logo: the emboss (logo_lz .. logo_texture), or Blinn's reference per pixel. */
+static void draw_logo(int pass)
+{
+    bool blinn = pass == PASS_LOGO_PER_PIXEL;
+    const emboss_view view = {.view_projection = (float *)state.main.view_projection, .light = state.key,
+                              .bump_scale = 0.4f, .texel = 1.0f / 128, .shift_texels = 1, .blinn = blinn,
+                              .heights = blinn ? state.heights_float : state.heights8, .bind_texture = bind_slices};
+    emboss_draw_pass(&state.bump, (emboss_pass)(pass - PASS_LOGO_LZ), &view, &state.logo, 1);
 }
 
 static void draw_pass(int pass, const bl_frame *f)

@@ -146,6 +146,32 @@ GLuint bl_program(const char *file, const char *source, const char *defines)
     return program;
 }
 
+bool bl_programs_by_mode(GLuint *program, int count, const char *file, const char *source, const char *defines)
+{
+    size_t size = 32 + (defines ? strlen(defines) : 0);
+    char *text = malloc(size);
+    bool ok = text != NULL;
+    for (int mode = 0; mode < count; mode++)
+        program[mode] = 0;
+    for (int mode = 0; ok && mode < count; mode++) {
+        snprintf(text, size, "#define MODE %d\n%s", mode, defines ? defines : "");
+        ok = (program[mode] = bl_program(file, source, text)) != 0;
+    }
+    free(text);
+    if (!ok)
+        bl_programs_delete(program, count);
+    return ok;
+}
+
+void bl_programs_delete(GLuint *program, int count)
+{
+    for (int mode = 0; mode < count; mode++) {
+        if (program[mode])
+            glDeleteProgram(program[mode]);
+        program[mode] = 0;
+    }
+}
+
 /* Debug builds: a uniform set by name that the program's source does not declare is a typo that
  * would otherwise do nothing; said once per name. (A declared uniform that a mode's program does not
  * use also has no location: that is no mistake, and says nothing.) */

@@ -9,6 +9,12 @@
 /* 0 on failure, after printing the log to stderr. defines: extra "#define ..." lines, or NULL. */
 GLuint bl_program(const char *file, const char *source, const char *defines);
 
+/* One program per mode of a source: program[k] built with "#define MODE k" and then defines (or
+ * NULL), so a constant mode lets the compiler drop the other modes' work. False, the ones built so
+ * far deleted, when one fails. */
+bool bl_programs_by_mode(GLuint *program, int count, const char *file, const char *source, const char *defines);
+void bl_programs_delete(GLuint *program, int count); /* each nonzero one; all set to 0 */
+
 /* Uniform setters by name (locations are looked up each call: cheap, and the samples stay short). */
 void bl_uniform_int(GLuint program, const char *name, int v);
 void bl_uniform_float(GLuint program, const char *name, float v);
