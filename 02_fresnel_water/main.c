@@ -152,7 +152,7 @@ int main(int argc, char **argv)
         .passes = passes, .pass_count = BL_COUNT(passes),
         .methods = methods, .method_count = BL_COUNT(methods),
         .options = options, .option_count = BL_COUNT(options),
-        .bench_sweep = &grid_sweep, .bench_json = bench_json,
+        .bench = {.sweep = &grid_sweep, .json = bench_json},
         .eye = {2.45f, 1.4f, 2.45f}, .look = {0.2f, 0.75f, 0.2f},
         .has_light = true, .light = {1.5f, 2.6f, 1.2f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},

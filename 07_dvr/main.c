@@ -236,37 +236,6 @@ static void sweep_apply(int setting)
     state.filter = setting % 2;
 }
 
-/* The measured frame at each F against F = 1, beside the ideal ratio from the passes' own times:
- * the resized passes' time at F = 1 times F^2, plus what does not scale (the upscale). */
-static void bench_summary(const bl_bench_row *rows, int count)
-{
-    const bl_bench_row *full[2] = {NULL, NULL};
-    for (int i = 0; i < count; i++)
-        if (rows[i].sweep >= 0 && sweep_factors[rows[i].sweep / 2] == 1)
-            full[rows[i].sweep % 2] = &rows[i];
-    printf("\nDVR: frame time against F = 1 (same filter), measured and ideal\n");
-    printf("%-6s %-9s %10s %9s %9s\n", "F", "filter", "frame ms", "measured", "ideal");
-    for (int i = 0; i < count; i++) {
-        const bl_bench_row *r = &rows[i], *one = r->sweep >= 0 ? full[r->sweep % 2] : NULL;
-        if (!one)
-            continue;
-        float f = sweep_factors[r->sweep / 2];
-        double scaled = 0, fixed = 0;
-        for (int k = 0; k < one->pass_count; k++)
-            if (strcmp(one->pass_names[k], "upscale") && strcmp(one->pass_names[k], "cursor_native"))
-                scaled += one->pass_ms[k];
-        for (int k = 0; k < r->pass_count; k++)
-            if (!strcmp(r->pass_names[k], "upscale") || !strcmp(r->pass_names[k], "cursor_native"))
-                fixed += r->pass_ms[k];
-        double one_total = scaled;
-        for (int k = 0; k < one->pass_count; k++)
-            if (!strcmp(one->pass_names[k], "upscale") || !strcmp(one->pass_names[k], "cursor_native"))
-                one_total += one->pass_ms[k];
-        printf("%-6.3f %-9s %10.3f %9.3f %9.3f\n", f, filters[r->sweep % 2], r->median_ms, r->median_ms / one->median_ms,
-               (scaled * f * f + fixed) / one_total);
-    }
-}
-
 static void cleanup(void)
 {
     dvr_cleanup(&state.dvr_gl);
@@ -291,7 +260,7 @@ int main(int argc, char **argv)
         .passes = passes, .pass_count = BL_COUNT(passes),
         .methods = methods, .method_count = BL_COUNT(methods),
         .options = options, .option_count = BL_COUNT(options),
-        .bench_sweep = &sweep, .bench_summary = bench_summary, .key = key, .hud_text = hud_text,
+        .bench = {.sweep = &sweep, .output_space = (1u << PASS_UPSCALE) | (1u << PASS_CURSOR_NATIVE)}, .key = key, .hud_text = hud_text,
         .pixel_source = pixel_source,
         .eye = {2.45f, 1.4f, 2.45f}, .look = {0.2f, 0.75f, 0.2f},
         .has_light = true, .light = {1.5f, 2.6f, 1.2f},

@@ -390,7 +390,7 @@ int main(int argc, char **argv)
         .summary = "the whole bumplogo room: mirrors, water, light maps, lobes, emboss, 3D texture, DVR, Flybox",
         .passes = passes, .pass_count = BL_COUNT(passes), .methods = methods, .method_count = BL_COUNT(methods),
         .options = options, .option_count = BL_COUNT(options), .animation_period = animation_period,
-        .hud_text = hud_text, .budget_baseline = "full", .pixel_source = pixel_source,
+        .hud_text = hud_text, .bench = {.budget_baseline = "full", .output_space = 1u << PASS_UPSCALE}, .pixel_source = pixel_source,
         .eye = {2.6f, 1.7f, 3.0f}, .look = {0, 0.9f, 0},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
         .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,

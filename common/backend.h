@@ -18,8 +18,6 @@ typedef struct bl_input {
     bool pick;                   /* a Ctrl+click since the last poll, at pick_x, pick_y (window pixels, top left) */
     double pick_x, pick_y;
     bool close_requested;
-    int set_method;              /* the page's method selector: 1 + the method picked (0: none) */
-    char set_option[160];        /* the page's options: "--name value" to apply ("" none) */
     int window_width, window_height; /* framebuffer pixels; 0 when minimised */
 } bl_input;
 
@@ -39,10 +37,20 @@ typedef struct bl_backend {
     /* The browser owns the frame loop: run_loop calls frame(ctx) once a display frame until it
      * returns false, then done(ctx), and never returns. NULL: the run loop loops itself. */
     void (*run_loop)(bool (*frame)(void *ctx), void (*done)(void *ctx), void *ctx);
+    /* What a run on it cannot do: false with a one-line reason (the page: no --bench, which needs
+     * sample counts and timer queries). NULL: everything. */
+    bool (*allows)(bool bench, char *err, size_t errlen);
+    void (*started)(void);        /* the frames begin (the page builds its controls); or NULL */
+    void (*finished)(int status); /* the run ended with this exit status (the page is told); or NULL */
 } bl_backend;
 
 extern const bl_backend bl_backend_glfw, bl_backend_osmesa, bl_backend_egl;
 extern const bl_backend bl_backend_web; /* the Emscripten build's only backend */
+
+/* The backends to try, in order, for --backend NAME (NULL: auto) and whether a window is wanted:
+ * the native build's (backend_list.c) or the page's (backend_web.c). Returns their count, 0 with a
+ * one-line reason in err when this build has no such backend. */
+int bl_backend_candidates(const char *name, bool window, const bl_backend *order[3], char *err, size_t errlen);
 
 /* glfwInit, with the platform a reachable display asks for (X11 when only DISPLAY is set). */
 bool bl_glfw_init(void);

@@ -279,4 +279,4 @@ bool bl_display_available(void)
 }
 
 const bl_backend bl_backend_glfw = {"glfw", true, glfw_open, glfw_getproc, glfw_poll,
-                                    glfw_present, glfw_swap, glfw_close, glfw_describe, NULL};
+                                    glfw_present, glfw_swap, glfw_close, glfw_describe, NULL, NULL, NULL, NULL};

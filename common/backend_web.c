@@ -6,6 +6,7 @@
  * Input is the canvas's own, not GLFW's: Emscripten's GLFW listens for keys on the whole window,
  * so typing a number into one of the page's option fields would also step the passes. */
 #include "backend.h"
+#include "web.h"
 
 #include <emscripten.h>
 #include <emscripten/html5.h>
@@ -28,8 +29,6 @@ void bl_web_queue_key(int key)
     if (w.pending.key_count < BL_KEY_MAX_QUEUED)
         w.pending.keys[w.pending.key_count++] = key;
 }
-
-bl_input *bl_web_pending(void) { return &w.pending; }
 
 static EM_BOOL on_key(int type, const EmscriptenKeyboardEvent *e, void *user)
 {
@@ -230,5 +229,25 @@ static void web_run_loop(bool (*frame)(void *), void (*done)(void *), void *ctx)
 
 bool bl_display_available(void) { return true; }
 
+/* The page has only its canvas, and WebGL 2 counts no samples and times nothing reliably. */
+int bl_backend_candidates(const char *name, bool window, const bl_backend *order[3], char *err, size_t errlen)
+{
+    (void)window;
+    if (name) {
+        snprintf(err, errlen, "--backend: a web page has only its canvas's WebGL 2 (drop the option)");
+        return 0;
+    }
+    order[0] = &bl_backend_web;
+    return 1;
+}
+
+static bool web_allows(bool bench, char *err, size_t errlen)
+{
+    if (bench)
+        snprintf(err, errlen, "--bench: a web page has no sample counts or timer queries; the bench runs native only");
+    return !bench;
+}
+
 const bl_backend bl_backend_web = {"web", true, web_open, web_getproc, web_poll, web_present,
-                                   web_swap, web_close, web_describe, web_run_loop};
+                                   web_swap, web_close, web_describe, web_run_loop,
+                                   web_allows, bl_web_started, bl_web_finished};

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "files.h"
+#include "json.h"
 #include "room.h"
 #include "image.h"
 #include "shader.h"
@@ -306,8 +307,8 @@ static bool time_method(bl_app *app, int method, const bl_image *reference, meth
 /* The error budget's baseline row (a method row), or -1. */
 static int budget_row(const bl_sample *s, const method_result *res, int count)
 {
-    for (int i = 0; s->budget_baseline && i < count; i++)
-        if (res[i].sweep < 0 && !strcmp(s->methods[res[i].method].name, s->budget_baseline) && res[i].has_error)
+    for (int i = 0; s->bench.budget_baseline && i < count; i++)
+        if (res[i].sweep < 0 && !strcmp(s->methods[res[i].method].name, s->bench.budget_baseline) && res[i].has_error)
             return i;
     return -1;
 }
@@ -323,7 +324,7 @@ static const char *label(const bl_sample *s, const method_result *r, char *buf, 
 {
     if (r->sweep < 0)
         return s->methods[r->method].name;
-    snprintf(buf, len, "%s %s %s", s->methods[r->method].name, s->bench_sweep->name, s->bench_sweep->labels[r->sweep]);
+    snprintf(buf, len, "%s %s %s", s->methods[r->method].name, s->bench.sweep->name, s->bench.sweep->labels[r->sweep]);
     return buf;
 }
 
@@ -338,14 +339,6 @@ static double pass_geometry_ms(const method_result *r, int k, const calibration 
     return (double)r->geometry[k].vertices * c->ms_per_vertex + (double)r->geometry[k].triangles * c->ms_per_triangle;
 }
 
-static void json_number(bl_text *t, double v)
-{
-    if (isfinite(v))
-        bl_text_printf(t, "%.6g", v);
-    else
-        bl_text_printf(t, "null"); /* PSNR of identical images: JSON has no infinity */
-}
-
 static void write_reports(bl_app *app, const method_result *res, int count, const calibration *cal, bool *ok)
 {
     const bl_sample *s = app->sample;
@@ -354,40 +347,53 @@ static void write_reports(bl_app *app, const method_result *res, int count, cons
     int passes[BL_MAX_PASSES];
     if (app->cli.bench_json) {
         bl_text j = {0};
-        bl_text_printf(&j, "{\"sample\": \"%s\", \"device\": \"%s\", \"size\": [%d, %d], \"frames\": %d,\n"
+        bl_text_printf(&j, "{");
+        bl_json_key_string(&j, "sample", s->name, true);
+        bl_json_key_string(&j, "device", device, false); /* the driver's words: quotes and all */
+        bl_text_printf(&j, ", \"size\": [%d, %d], \"frames\": %d,\n"
                            " \"fullscreen_pass_ms\": %.4f, \"calibration\": {\"ns_per_sample\": %.4f, \"ns_per_vertex\": %.3f, "
                            "\"ns_per_triangle\": %.3f, \"ns_per_lit_sample\": %.4f},\n \"methods\": [\n",
-                       s->name, device, app->cli.width, app->cli.height, res[0].frames, cal->fullscreen_pass_ms,
+                       app->cli.width, app->cli.height, res[0].frames, cal->fullscreen_pass_ms,
                        1e6 * cal->ms_per_sample, 1e6 * cal->ms_per_vertex, 1e6 * cal->ms_per_triangle,
                        1e6 * cal->ms_per_lit_sample);
         for (int i = 0; i < count; i++) {
             const method_result *r = &res[i];
             bl_method_passes(s, r->method, passes);
-            bl_text_printf(&j, "  {\"method\": \"%s\", ", s->methods[r->method].name);
-            if (r->sweep >= 0)
-                bl_text_printf(&j, "\"sweep\": {\"name\": \"%s\", \"label\": \"%s\", \"value\": %.9g}, ",
-                               s->bench_sweep->name, s->bench_sweep->labels[r->sweep], s->bench_sweep->values[r->sweep]);
+            bl_text_printf(&j, "  {");
+            bl_json_key_string(&j, "method", s->methods[r->method].name, true);
+            bl_text_printf(&j, ", ");
+            if (r->sweep >= 0) {
+                bl_text_printf(&j, "\"sweep\": {");
+                bl_json_key_string(&j, "name", s->bench.sweep->name, true);
+                bl_json_key_string(&j, "label", s->bench.sweep->labels[r->sweep], false);
+                bl_text_printf(&j, ", \"value\": %.9g}, ", s->bench.sweep->values[r->sweep]);
+            }
             bl_text_printf(&j, "\"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"p5\": %.4f, \"median\": %.4f, \"p95\": %.4f}, "
                                "\"fill_bound_ms\": %.4f, \"geometry_bound_ms\": %.4f, \"fullscreen_passes\": %.3f, "
                                "\"lit_bound_ms\": %.4f, \"update_ms\": %.4f,\n   \"passes\": [",
                            r->frames, r->min_ms, r->p5_ms, r->median_ms, r->p95_ms, r->fill_bound_ms, r->geometry_bound_ms,
                            cal->fullscreen_pass_ms > 0 ? r->median_ms / cal->fullscreen_pass_ms : 0.0, lit_bound_ms(r, cal), r->update_ms);
-            for (int k = 0; k < r->pass_count; k++)
-                bl_text_printf(&j, "%s\n    {\"name\": \"%s\", \"gpu_ms\": %.4f, \"wall_ms\": %.4f, \"samples\": %llu, "
+            for (int k = 0; k < r->pass_count; k++) {
+                bl_text_printf(&j, "%s\n    {", k ? "," : "");
+                bl_json_key_string(&j, "name", s->passes[passes[k]].name, true);
+                bl_text_printf(&j, ", \"output_space\": %s, \"gpu_ms\": %.4f, \"wall_ms\": %.4f, \"samples\": %llu, "
                                    "\"vertices\": %llu, \"triangles\": %llu, \"fill_ms\": %.4f, \"geometry_ms\": %.4f}",
-                               k ? "," : "", s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k], r->samples[k],
+                               s->bench.output_space & (1u << passes[k]) ? "true" : "false", r->gpu_ms[k], r->wall_ms[k], r->samples[k],
                                r->geometry[k].vertices, r->geometry[k].triangles,
                                (double)r->samples[k] * cal->ms_per_sample, pass_geometry_ms(r, k, cal));
+            }
             bl_text_printf(&j, "],\n   \"error\": ");
             if (r->has_error) {
-                bl_text_printf(&j, "{\"against\": \"%s\", \"rmse\": ", s->methods[r->against].name);
-                json_number(&j, r->error.rmse);
+                bl_text_printf(&j, "{");
+                bl_json_key_string(&j, "against", s->methods[r->against].name, true);
+                bl_text_printf(&j, ", \"rmse\": ");
+                bl_json_number(&j, r->error.rmse);
                 bl_text_printf(&j, ", \"psnr\": ");
-                json_number(&j, r->error.psnr);
+                bl_json_number(&j, r->error.psnr);
                 bl_text_printf(&j, ", \"max_abs\": ");
-                json_number(&j, r->error.max_abs);
+                bl_json_number(&j, r->error.max_abs);
                 bl_text_printf(&j, ", \"pct_over_1lsb\": ");
-                json_number(&j, r->error.pct_over_1lsb);
+                bl_json_number(&j, r->error.pct_over_1lsb);
                 bl_text_printf(&j, "}");
             } else {
                 bl_text_printf(&j, "null");
@@ -397,21 +403,24 @@ static void write_reports(bl_app *app, const method_result *res, int count, cons
         bl_text_printf(&j, " ]");
         int base = budget_row(s, res, count), reference = reference_method(s);
         if (base >= 0) {
-            bl_text_printf(&j, ",\n \"error_budget\": {\"baseline\": \"%s\", \"rows\": [", s->budget_baseline);
+            bl_text_printf(&j, ",\n \"error_budget\": {");
+            bl_json_key_string(&j, "baseline", s->bench.budget_baseline, true);
+            bl_text_printf(&j, ", \"rows\": [");
             for (int i = 0, n = 0; i < count; i++) {
                 const method_result *r = &res[i];
                 if (r->sweep >= 0 || r->method == reference || !r->has_error)
                     continue;
-                bl_text_printf(&j, "%s\n  {\"method\": \"%s\", \"median_ms\": %.4f, \"vs_baseline\": %.4f, \"psnr\": ",
-                               n++ ? "," : "", s->methods[r->method].name, r->median_ms,
+                bl_text_printf(&j, "%s\n  {", n++ ? "," : "");
+                bl_json_key_string(&j, "method", s->methods[r->method].name, true);
+                bl_text_printf(&j, ", \"median_ms\": %.4f, \"vs_baseline\": %.4f, \"psnr\": ", r->median_ms,
                                r->median_ms / res[base].median_ms - 1);
-                json_number(&j, r->error.psnr);
+                bl_json_number(&j, r->error.psnr);
                 bl_text_printf(&j, ", \"rmse\": %.6g, \"rmse_removed\": %.4f}", r->error.rmse, removed(r, &res[base]));
             }
             bl_text_printf(&j, "]}");
         }
-        if (s->bench_json)
-            s->bench_json(&j);
+        if (s->bench.json)
+            s->bench.json(&j);
         bl_text_printf(&j, "}\n");
         if (!j.data || !bl_write_file(app->cli.bench_json, j.data, j.length, err, sizeof err)) {
             fprintf(stderr, "%s: %s\n", s->name, err);
@@ -428,7 +437,7 @@ static void write_reports(bl_app *app, const method_result *res, int count, cons
             for (int k = -1; k < r->pass_count; k++) {
                 char sweep[96] = "";
                 if (r->sweep >= 0)
-                    snprintf(sweep, sizeof sweep, "%s=%s", s->bench_sweep->name, s->bench_sweep->labels[r->sweep]);
+                    snprintf(sweep, sizeof sweep, "%s=%s", s->bench.sweep->name, s->bench.sweep->labels[r->sweep]);
                 bl_text_printf(&t, "%s,%s,%s,%s,%d,%.4f,%.4f,%.4f,", s->name, s->methods[r->method].name, sweep,
                                k < 0 ? "" : s->passes[passes[k]].name, r->frames, r->min_ms, r->median_ms, r->p95_ms);
                 if (k < 0)
@@ -465,7 +474,7 @@ int bl_bench_run(bl_app *app)
     calibration cal = calibrate(app);
     if (reference >= 0 && !render_still(app, reference, &ref))
         return 1;
-    const bl_sweep *sw = app->cli.method < 0 ? s->bench_sweep : NULL;
+    const bl_sweep *sw = app->cli.method < 0 ? s->bench.sweep : NULL;
     int rows = count + (sw ? (sw->count < BL_MAX_SWEEP ? sw->count : BL_MAX_SWEEP) : 0);
     /* A run of more than a few seconds says how far it is (on stderr: stdout is the table). */
     bool progress = !app->cli.bench_frames && rows * (app->cli.bench_warmup + app->cli.bench_seconds) > 5;
@@ -554,7 +563,7 @@ int bl_bench_run(bl_app *app)
     }
     int base = budget_row(s, res, count);
     if (base >= 0) {
-        printf("\nError budget (against %s; errors against %s):\n", s->budget_baseline, s->methods[reference].name);
+        printf("\nError budget (against %s; errors against %s):\n", s->bench.budget_baseline, s->methods[reference].name);
         printf("%-16s %10s %10s %10s %10s %14s\n", "method", "median ms", "vs base", "PSNR dB", "RMSE", "RMSE removed");
         for (int i = 0; i < count; i++) {
             const method_result *r = &res[i];
@@ -564,19 +573,6 @@ int bl_bench_run(bl_app *app)
                    100.0 * (r->median_ms / res[base].median_ms - 1), r->error.psnr, r->error.rmse,
                    100.0 * removed(r, &res[base]));
         }
-    }
-    if (s->bench_summary) {
-        bl_bench_row rows[BL_MAX_METHODS + BL_MAX_SWEEP];
-        for (int i = 0; i < count; i++) {
-            int passes[BL_MAX_PASSES];
-            bl_method_passes(s, res[i].method, passes);
-            rows[i] = (bl_bench_row){.method = res[i].method, .sweep = res[i].sweep, .median_ms = res[i].median_ms,
-                                     .pass_count = res[i].pass_count, .has_error = res[i].has_error,
-                                     .rmse = res[i].error.rmse, .psnr = res[i].error.psnr};
-            for (int k = 0; k < res[i].pass_count; k++)
-                rows[i].pass_names[k] = s->passes[passes[k]].name, rows[i].pass_ms[k] = res[i].wall_ms[k];
-        }
-        s->bench_summary(rows, count);
     }
     bool ok = true;
     write_reports(app, res, count, &cal, &ok);

@@ -5,7 +5,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
-#include "app.h"
+#include "sample.h"
 
 enum { BL_SIZE_MAX = 8192, BL_FRAMES_MAX = 1000000 };
 #define BL_TIME_LIMIT 1e6

@@ -24,15 +24,25 @@ typedef struct bl_input_state {
     unsigned long polls, dropped;
 } bl_input_state;
 
-typedef struct bl_cli bl_cli;
-/* Opens what the command line asks for; false with a one-line reason. */
-bool bl_input_open(const bl_cli *cli, char *err, size_t errlen);
+/* What the command line asks for: --flybox DEV|sim (or NULL), --flybox-rate, --deadzone, --gamepad. */
+typedef struct bl_input_config {
+    const char *flybox;
+    int flybox_rate;
+    float deadzone;
+    bool gamepad;
+} bl_input_config;
+/* Opens it; false with a one-line reason. */
+bool bl_input_open(const bl_input_config *config, char *err, size_t errlen);
 /* Once a frame. A lost Flybox leaves the state neutral with a warning (said once on stderr), and
  * is opened again every second until it answers. */
 void bl_input_poll(bl_input_state *state);
 void bl_input_close(void);
 
-/* A gamepad's state (GLFW's 6 axes and 15 buttons) as the Flybox record it stands for. */
+/* A gamepad's state (GLFW's 6 axes and 15 buttons, in GLFW's order and values) as the Flybox record
+ * it stands for. */
+enum { BL_GAMEPAD_AXIS_LEFT_X, BL_GAMEPAD_AXIS_LEFT_Y, BL_GAMEPAD_AXIS_RIGHT_X, BL_GAMEPAD_AXIS_RIGHT_Y,
+       BL_GAMEPAD_AXIS_LEFT_TRIGGER, BL_GAMEPAD_AXIS_RIGHT_TRIGGER };
+enum { BL_GAMEPAD_PRESS = 1, BL_GAMEPAD_BUTTON_LAST = 14 };
 struct flybox_raw;
 void bl_gamepad_record(const float axes[6], const unsigned char buttons[15], struct flybox_raw *raw);
 

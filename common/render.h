@@ -3,7 +3,7 @@
 #ifndef BL_RENDER_H
 #define BL_RENDER_H
 
-#include "app_internal.h"
+#include "run.h"
 
 double bl_now(void); /* seconds, monotonic */
 /* The target the frame's method renders into (created on first use); NULL on failure. */

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "files.h"
+#include "json.h"
 #include "hud.h"
 #include "image.h"
 
@@ -181,11 +182,13 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
                    r->blend.enabled ? ": " : "", blend, r->before[0], r->before[1], r->before[2], r->before[3], after[0],
                    after[1], after[2], after[3], clamped ? "   CLAMPED" : "",
                    r->blend_states > 1 ? "   (the pass draws with more than one blend state: the first shown)" : "");
-        bl_text_printf(&j, "%s\n  {\"name\": \"%s\", \"at\": [%d, %d], \"touched\": %s, \"term\": [%.6f, %.6f, %.6f, %.6f], "
+        bl_text_printf(&j, "%s\n  {", i ? "," : "");
+        bl_json_key_string(&j, "name", name, true);
+        bl_text_printf(&j, ", \"at\": [%d, %d], \"touched\": %s, \"term\": [%.6f, %.6f, %.6f, %.6f], "
                            "\"before\": [%.6f, %.6f, %.6f, %.6f], \"after\": [%.6f, %.6f, %.6f, %.6f], "
                            "\"computed\": [%.6f, %.6f, %.6f, %.6f], \"term_unclamped\": [%.6f, %.6f, %.6f, %.6f], "
                            "\"clamped\": %s, \"blend_states\": %d}",
-                       i ? "," : "", name, r->xy[0], r->xy[1], r->touched ? "true" : "false", r->at[0], r->at[1], r->at[2], r->at[3],
+                       r->xy[0], r->xy[1], r->touched ? "true" : "false", r->at[0], r->at[1], r->at[2], r->at[3],
                        r->before[0], r->before[1], r->before[2], r->before[3], after[0], after[1], after[2], after[3],
                        computed[0], computed[1], computed[2], computed[3], r->raw[0], r->raw[1], r->raw[2], r->raw[3],
                        clamped ? "true" : "false", r->blend_states);
@@ -452,14 +455,21 @@ int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full)
     if (!status) {
         bl_text j = {0};
         const float *c = s->clear_color;
-        bl_text_printf(&j, "{\"sample\": \"%s\", \"method\": \"%s\", \"size\": [%d, %d], \"format\": \"%s\",\n"
+        bl_text_printf(&j, "{");
+        bl_json_key_string(&j, "sample", s->name, true);
+        bl_json_key_string(&j, "method", s->methods[app->frame.method].name, false);
+        bl_text_printf(&j, ", \"size\": [%d, %d], \"format\": \"%s\",\n"
                            " \"clear\": [%.9g, %.9g, %.9g, %.9g],\n \"passes\": [\n",
-                       s->name, s->methods[app->frame.method].name, frame->width, frame->height,
+                       frame->width, frame->height,
                        frame->format == GL_RGBA8 ? "rgba8" : frame->format == GL_RGBA16F ? "rgba16f" : "rgba32f",
                        c[0], c[1], c[2], c[3]);
         for (int i = 0; i < n; i++) {
-            bl_text_printf(&j, "  {\"index\": %d, \"name\": \"%s\", \"term\": \"%s\", \"total\": \"%s\", \"mask\": \"%s\", \"blend\": ",
-                           i + 1, s->passes[passes[i]].name, rec[i].term, rec[i].total, rec[i].mask);
+            bl_text_printf(&j, "  {\"index\": %d", i + 1);
+            bl_json_key_string(&j, "name", s->passes[passes[i]].name, false);
+            bl_json_key_string(&j, "term", rec[i].term, false);
+            bl_json_key_string(&j, "total", rec[i].total, false);
+            bl_json_key_string(&j, "mask", rec[i].mask, false);
+            bl_text_printf(&j, ", \"blend\": ");
             json_blend(&j, &rec[i].blend, rec[i].blend_states);
             bl_text_printf(&j, "}%s\n", i + 1 < n ? "," : "");
         }

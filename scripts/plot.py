@@ -133,6 +133,22 @@ def fresnel(run):
     return fig
 
 
+def dvr_ideal(rows_by_factor):
+    """07's ideal frame ratio to F = 1 for each factor: the resized passes' wall time at F = 1 times
+    F^2 (their pixels), plus the passes drawn at the output's size ("output_space") as measured at F.
+    {factor: bench row} of one filter in, {factor: (measured, ideal)} out."""
+    one = rows_by_factor.get(1.0)
+    if not one:
+        return {}
+    scaled = sum(p["wall_ms"] for p in one["passes"] if not p.get("output_space"))
+    total_one = sum(p["wall_ms"] for p in one["passes"])
+    out = {}
+    for f, r in rows_by_factor.items():
+        fixed = sum(p["wall_ms"] for p in r["passes"] if p.get("output_space"))
+        out[f] = (r["frame_ms"]["median"] / one["frame_ms"]["median"], (scaled * f * f + fixed) / total_one)
+    return out
+
+
 def dvr(run):
     series = {}
     for m in run["methods"]:
@@ -150,6 +166,11 @@ def dvr(run):
                    fmt=MARKERS[k] + "-", capsize=3, label=filt)
         e.plot(f, [psnr_of(r[1])[0] if math.isfinite(psnr_of(r[1])[0]) else None for r in rows], MARKERS[k] + "-",
                label=filt)
+        ideal = dvr_ideal({r[0]: r[1] for r in rows})
+        if ideal and k == 0:  # the ideal of the first filter: the passes' time at F = 1 scaled by F^2
+            one = next(r[1] for r in rows if r[0] == 1.0)["frame_ms"]["median"]
+            t.plot(f, [ideal[x][1] * one for x in f], color="grey", linestyle="--", linewidth=0.8,
+                   label=f"ideal ({filt}): F\u00b2 of the resized passes")
     full = [r for rows in series.values() for r in rows if r[0] == 1.0]
     if full:
         t.axhline(full[0][1]["frame_ms"]["median"], color="grey", linewidth=0.8)
@@ -220,4 +241,5 @@ def main():
         print(out)
 
 
-main()
+if __name__ == "__main__":
+    main()

@@ -2,7 +2,7 @@
  * go through "all" at either end; 1-9 and 0 work as before, a digit past the last pass does nothing. */
 #include <stdio.h>
 
-#include "app_internal.h"
+#include "run.h"
 
 static int failed, checked;
 #define CHECK(cond, ...)                                                                                     \

@@ -1,10 +1,13 @@
-/* The run loop's state (app.c), which rendering (render.c), the step-through (step.c) and the bench
- * (bench.c) work on; samples never include this. app.c calls the other three, step.c and bench.c
- * call render.c, and nothing calls back. */
-#ifndef BL_APP_INTERNAL_H
-#define BL_APP_INTERNAL_H
+/* The run's one state (bl_app, owned by app.c) and what the parts of the run loop share: rendering
+ * (render.c), the step-through (step.c), the bench (bench.c), the controls (controls.c: the
+ * window's keys, the page's requests, option changes), the outputs (outputs.c) and the HUD's text
+ * (overlay.c). Samples never include this (they have sample.h); the page's interface (web.c) sees
+ * the run through controls.h only. app.c calls the others; step.c and bench.c call render.c;
+ * nothing calls back into app.c. */
+#ifndef BL_RUN_H
+#define BL_RUN_H
 
-#include "app.h"
+#include "sample.h"
 #include "backend.h"
 #include "cli.h"
 #include "target.h"
@@ -16,6 +19,20 @@ typedef struct bl_pass_timing {
     GLuint time_query[BL_MAX_PASSES], samples_query[BL_MAX_PASSES];
     bl_geometry_count geometry[BL_MAX_PASSES]; /* what each pass submitted */
 } bl_pass_timing;
+
+/* The frame loop's clock and switches: one frame a call of app.c's frame_once, so that a browser
+ * can call it from its own loop as well as the native while loop. */
+typedef struct bl_frame_loop {
+    bool paused, hud;
+    int frames, index, status;
+    double step, start, paused_at, paused_total, last, frame_ms;
+} bl_frame_loop;
+
+/* What the page (or any panel) asked for since the last frame: applied with the keys. */
+typedef struct bl_requests {
+    int method;        /* 1 + the method picked (0: none) */
+    char option[160];  /* "--name value" ("" none) */
+} bl_requests;
 
 typedef struct bl_app {
     const bl_sample *sample;
@@ -37,11 +54,37 @@ typedef struct bl_app {
     bl_blend_state shown_blend;
     int shown_blend_states;  /* 0: the pass drew nothing; more than 1: mixed */
     const char *step_staging; /* --step DIR's files are written here, beside DIR, until the run's end */
+    bl_frame_loop loop;
+    bl_requests requests;
+    bl_image reference;      /* --compare's, read before the frames */
+    bool initialised;        /* the sample's init succeeded: its cleanup is due */
 } bl_app;
 
+/* controls.c: the window's keys and the page's requests, applied once a frame (false: quit). */
+bool bl_controls_apply(bl_app *app, const bl_input *in);
 /* The pass to stop after (-1: all of the method's n) once key is pressed: '1'-'9' that pass, '0'
  * all, ']' the next and '[' the previous, through "all" at either end; any other key none. */
 int bl_pass_key(int stop, int n, int key);
+/* The next option after option that + and - can step (-1: none after it). */
+int bl_next_option(const bl_sample *s, int option);
+/* The page's option field: "--name value", parsed and checked as on the command line, then the
+ * sample made again; a bad value is said in one line and changes nothing. False: the sample could
+ * not be made again at all. */
+bool bl_app_set_option(bl_app *app, const char *text);
+/* The page sees this run (controls.h) from the first frame on; NULL: none. */
+void bl_controls_attach(bl_app *app);
+
+/* outputs.c: --out (a still, or the animation's last frame ended), --compare, a window's F12. */
+int bl_output_write(bl_app *app, const char *path);
+int bl_output_compare(bl_app *app);
+/* --out x.gif: each frame goes into the encoder as it is rendered (memory stays one frame). */
+bool bl_output_add_frame(bl_app *app);
+/* After the frames: --step and --pixel, --out, --compare, in that order; the first failure's status. */
+int bl_outputs_write(bl_app *app);
+void bl_output_screenshot(bl_app *app);
+
+/* overlay.c: the HUD over the frame in fbo (width x height), in output space. */
+void bl_overlay_draw(bl_app *app, GLuint fbo, int width, int height);
 
 /* --step DIR (step.c) and --bench (bench.c), called by the run loop; both return an exit status. */
 /* --step DIR and --pixel (dir NULL: no files); hud, if not NULL, gets --pixel's history in short, full
@@ -57,15 +100,5 @@ const bl_target *bl_step_term(bl_app *app);
 void bl_step_term_free(bl_app *app);
 /* The blend written out as the contact sheet shows it: "add\nterm * one\n+ total * one". */
 const char *bl_step_operation_text(const bl_blend_state *b, char *buf, size_t size);
-/* The page's option field: "--name value", parsed and checked as on the command line, then the
- * sample made again; a bad value is said in one line and changes nothing. False: the sample could
- * not be made again at all. */
-bool bl_app_set_option(bl_app *app, const char *text);
-
-#ifdef __EMSCRIPTEN__
-/* web.c: the page's side of a run. */
-void bl_web_started(bl_app *app);
-void bl_web_finished(int status);
-#endif
 
 #endif

@@ -1,0 +1,31 @@
+/* What the page (web.c), or any panel, sees of a run and may ask of it, without the run's insides:
+ * a view of the moment, and requests that the run applies at its next frame, together with the
+ * window's keys (controls.c), so keys, page and panel cannot disagree. */
+#ifndef BL_CONTROLS_H
+#define BL_CONTROLS_H
+
+#include <stdbool.h>
+#include "sample.h"
+
+typedef struct bl_run_view {
+    const bl_sample *sample;
+    int width, height;     /* the output */
+    int method;
+    int stop;              /* the pass the frame stops after, an index into the method's passes; -1 all */
+    bool show_term;        /* the pass shown alone (its term), not the total so far */
+    double time, frame_ms;
+    const char *blend;     /* the shown pass's blend as the contact sheet writes it; "" for all passes */
+    bool mixed;            /* the pass draws with more than one blend state (the first is shown) */
+    const char *status;    /* the sample's own HUD line, or the input's warning, or "" */
+    bool picked;           /* a clicked pixel is marked: */
+    int pixel[2];
+    const char *history;   /* its history, every line as printed */
+} bl_run_view;
+
+/* The run as it is now; false when no run has started its frames. */
+bool bl_controls_view(bl_run_view *view);
+/* Asked for the next frame: a method (its index); an option as "--name value". */
+void bl_controls_request_method(int method);
+void bl_controls_request_option(const char *text);
+
+#endif

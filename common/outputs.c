@@ -1,0 +1,96 @@
+/* The run's outputs: --out (a still, or an animation fed frame by frame), --compare, --step and
+ * --pixel after the frames, and the window's F12 screenshot. Every file waits under a temporary
+ * name until the run's end (files.c's bl_outputs_hold), except a screenshot. */
+#include <stdio.h>
+
+#include "render.h"
+
+int bl_output_write(bl_app *app, const char *path)
+{
+    bl_image img;
+    char err[512];
+    if (app->animation) { /* every frame is in it already */
+        bool ok = bl_animation_end(app->animation, true, err, sizeof err);
+        app->animation = NULL;
+        if (!ok) {
+            fprintf(stderr, "%s: %s\n", app->sample->name, err);
+            return 1;
+        }
+        return 0;
+    }
+    bl_target *t = bl_app_target(app, app->frame.method);
+    if (!t || !bl_target_read(t, &img)) {
+        fprintf(stderr, "%s: cannot read the frame back\n", app->sample->name);
+        return 1;
+    }
+    bool ok = bl_image_write(path, &img, err, sizeof err);
+    bl_image_free(&img);
+    if (!ok) {
+        fprintf(stderr, "%s: %s\n", app->sample->name, err);
+        return 1;
+    }
+    return 0;
+}
+
+int bl_output_compare(bl_app *app)
+{
+    bl_image img;
+    bl_metrics m;
+    char err[512];
+    bl_target *t = bl_app_target(app, app->frame.method);
+    if (!t || !bl_target_read(t, &img))
+        return 1;
+    bool ok = bl_image_compare(&img, &app->reference, &m, err, sizeof err);
+    bl_image_free(&img);
+    if (!ok) {
+        fprintf(stderr, "%s: --compare %s: %s\n", app->sample->name, app->cli.compare, err);
+        return 1;
+    }
+    printf("compare %s: rmse=%.6f psnr=%.2f max_abs=%.6f pct_over_1lsb=%.4f\n", app->cli.compare,
+           m.rmse, m.psnr, m.max_abs, m.pct_over_1lsb);
+    return 0;
+}
+
+bool bl_output_add_frame(bl_app *app)
+{
+    char err[512];
+    bl_image img;
+    bl_target *t = bl_app_target(app, app->frame.method);
+    if (!app->animation &&
+        !(app->animation = bl_animation_begin(app->cli.out, t->width, t->height, 30, err, sizeof err))) {
+        fprintf(stderr, "%s: %s\n", app->sample->name, err);
+        return false;
+    }
+    if (!bl_target_read(t, &img)) {
+        fprintf(stderr, "%s: out of memory for the animation's frame\n", app->sample->name);
+        return false;
+    }
+    bool ok = bl_animation_add(app->animation, &img, err, sizeof err);
+    bl_image_free(&img);
+    if (!ok)
+        fprintf(stderr, "%s: %s\n", app->sample->name, err);
+    return ok;
+}
+
+int bl_outputs_write(bl_app *app)
+{
+    int status = 0;
+    if (app->cli.step_dir || app->cli.has_pixel) /* --pixel: --step's capture, no files without a DIR */
+        status = bl_step_write(app, app->cli.step_dir ? app->step_staging : NULL, NULL, NULL);
+    if (!status && app->cli.out && (status = bl_output_write(app, app->cli.out)) == 0)
+        printf("%s\n", app->cli.out);
+    if (!status && app->reference.pixels)
+        status = bl_output_compare(app);
+    return status;
+}
+
+void bl_output_screenshot(bl_app *app)
+{
+    static int shot;
+    char path[256];
+    snprintf(path, sizeof path, "%s-screenshot-%d.png", app->sample->name, ++shot);
+    bl_outputs_hold(false); /* a screenshot is there when it is taken */
+    if (bl_output_write(app, path) == 0)
+        printf("%s\n", path);
+    bl_outputs_hold(true);
+}

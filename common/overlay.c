@@ -1,0 +1,74 @@
+/* The HUD's text: what the frame shows (sample, frame time, method, pass and its blend, the option
+ * + and - step, the backend, the sample's own line) and a Ctrl+click's pixel history, drawn with
+ * hud.c's font over the frame. */
+#include <stdio.h>
+
+#include "cli.h"
+#include "hud.h"
+#include "render.h"
+
+/* "(1-9, [ ] step, 0 all)": the keys that reach every pass of the method, as they are. */
+static void pass_keys_hint(int n, char *out, size_t size)
+{
+    if (n <= 1)
+        snprintf(out, size, "(its only pass)");
+    else
+        snprintf(out, size, "(1-%d%s, 0 all)", n < 9 ? n : 9, n > 1 ? ", [ ] step" : "");
+}
+
+/* The overlays, in output space: after every pass (an upscale included), with the state reset to
+ * the whole target, whatever viewport the last pass left. */
+void bl_overlay_draw(bl_app *app, GLuint fbo, int width, int height)
+{
+    const bl_sample *s = app->sample;
+    int passes[BL_MAX_PASSES], n = bl_method_passes(s, app->frame.method, passes);
+    bool one = app->stop >= 0 && app->stop < n;
+    char pass[256], keys[64];
+    pass_keys_hint(n, keys, sizeof keys);
+    if (one) {
+        char blend[160] = "";
+        if (app->capture_blend && app->shown_blend_states > 0) { /* in a window: what the pass's blend does */
+            bl_step_operation_text(&app->shown_blend, blend, sizeof blend);
+            for (char *c = blend; *c; c++)
+                *c = *c == '\n' ? ' ' : *c;
+        }
+        char view[240] = ""; /* in a window (where T works): what is shown, and the blend */
+        if (app->capture_blend)
+            snprintf(view, sizeof view, "\n  %s (T)%s%s", app->show_term ? "its term alone" : "the total so far",
+                     blend[0] ? ", blend: " : "", blend);
+        snprintf(pass, sizeof pass, "pass %d/%d %s %s\n  %s%s", app->stop + 1, n, s->passes[passes[app->stop]].name,
+                 keys, s->passes[passes[app->stop]].summary, view);
+    }
+    else
+        snprintf(pass, sizeof pass, "pass all %d %s", n, keys);
+    char option[256] = "";
+    if (app->option >= 0) {
+        char value[200];
+        bl_option_text(&s->options[app->option], value, sizeof value);
+        snprintf(option, sizeof option, "\noption %s (+/- step, O next)", value);
+    } else if (bl_next_option(s, -1) >= 0) {
+        snprintf(option, sizeof option, "\noptions: O picks one, +/- steps it");
+    }
+    char text[1024];
+    const char *own = s->hud_text ? s->hud_text() : app->frame.input.warning[0] ? app->frame.input.warning : NULL;
+    snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   %s%s\n%s%s%s", s->name, app->loop.frame_ms,
+             app->loop.paused ? "  [paused]" : "", s->methods[app->frame.method].name, pass, option, app->backend->describe(),
+             own ? "\n" : "", own ? own : "");
+    bl_app_reset_state(fbo, width, height);
+    bl_hud_draw(width, height, 9, 9, 2, (float[]){0, 0, 0, 0.8f}, text);
+    bl_hud_draw(width, height, 8, 8, 2, (float[]){1, 1, 0.6f, 1}, text);
+    if (app->picked && app->pick_text.data) { /* the Ctrl+click's pixel: marked, its history below the HUD */
+        /* where it is shown: the frame is scaled to the window */
+        float mx = (app->pick_pixel[0] + 0.5f) * (float)width / (float)app->cli.width;
+        float my = (app->pick_pixel[1] + 0.5f) * (float)height / (float)app->cli.height;
+        bl_hud_draw(width, height, mx - 5, my - 7, 2, (float[]){0, 0, 0, 1}, "+");
+        bl_hud_draw(width, height, mx - 6, my - 8, 2, (float[]){1, 0.3f, 0.3f, 1}, "+");
+        char head[96];
+        snprintf(head, sizeof head, "pixel history (Ctrl+click another, Esc clears):\n");
+        bl_hud_draw(width, height, 9, (float)height * 0.55f + 1, 1, (float[]){0, 0, 0, 0.8f}, head);
+        bl_hud_draw(width, height, 8, (float)height * 0.55f, 1, (float[]){0.6f, 1, 1, 1}, head);
+        bl_hud_draw(width, height, 9, (float)height * 0.55f + 13, 1, (float[]){0, 0, 0, 0.8f}, app->pick_text.data);
+        bl_hud_draw(width, height, 8, (float)height * 0.55f + 12, 1, (float[]){0.6f, 1, 1, 1}, app->pick_text.data);
+    }
+}
+
