@@ -66,6 +66,8 @@
     X(PFNGLDELETEPROGRAMPROC, glDeleteProgram, 1) \
     X(PFNGLUSEPROGRAMPROC, glUseProgram, 1) \
     X(PFNGLGETUNIFORMLOCATIONPROC, glGetUniformLocation, 1) \
+    X(PFNGLGETACTIVEUNIFORMPROC, glGetActiveUniform, 1) \
+    X(PFNGLGETUNIFORMFVPROC, glGetUniformfv, 1) \
     X(PFNGLUNIFORM1IPROC, glUniform1i, 1) \
     X(PFNGLUNIFORM1FPROC, glUniform1f, 1) \
     X(PFNGLUNIFORM2FPROC, glUniform2f, 1) \
@@ -174,6 +176,8 @@
 #define glDeleteProgram bl_glDeleteProgram
 #define glUseProgram bl_glUseProgram
 #define glGetUniformLocation bl_glGetUniformLocation
+#define glGetActiveUniform bl_glGetActiveUniform
+#define glGetUniformfv bl_glGetUniformfv
 #define glUniform1i bl_glUniform1i
 #define glUniform1f bl_glUniform1f
 #define glUniform2f bl_glUniform2f

@@ -23,7 +23,7 @@ void bl_overlay_draw(bl_app *app, GLuint fbo, int width, int height)
     const bl_sample *s = app->sample;
     int passes[BL_MAX_PASSES], n = bl_method_passes(s, app->frame.method, passes);
     bool one = app->stop >= 0 && app->stop < n;
-    char pass[256], keys[64];
+    char pass[512], keys[64];
     pass_keys_hint(n, keys, sizeof keys);
     if (one) {
         char blend[160] = "";
@@ -49,7 +49,7 @@ void bl_overlay_draw(bl_app *app, GLuint fbo, int width, int height)
     } else if (bl_next_option(s, -1) >= 0) {
         snprintf(option, sizeof option, "\noptions: O picks one, +/- steps it");
     }
-    char text[1024];
+    char text[1536];
     const char *own = s->hud_text ? s->hud_text() : app->frame.input.warning[0] ? app->frame.input.warning : NULL;
     snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   %s%s\n%s%s%s", s->name, app->loop.frame_ms,
              app->loop.paused ? "  [paused]" : "", s->methods[app->frame.method].name, pass, option, app->backend->describe(),

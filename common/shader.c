@@ -17,6 +17,8 @@ static program_source sources[256];
 static int source_count;
 #endif
 
+static void remember_uniforms(GLuint program);
+
 static void remember(GLuint program, const char *file, const char *source, const char *defines)
 {
 #ifdef NDEBUG
@@ -143,6 +145,7 @@ GLuint bl_program(const char *file, const char *source, const char *defines)
         return 0;
     }
     remember(program, file, source, defines);
+    remember_uniforms(program);
     return program;
 }
 
@@ -191,9 +194,101 @@ static bool declares(const char *source, const char *name)
 }
 #endif
 
+/* Every program's uniforms, looked up once when it is made (bl_program): a setter then finds a
+ * location by name in this table, with no call into GL (a WebGL call goes through JavaScript). An
+ * array's elements are there too, "u_x[0]" as "u_x". */
+typedef struct uniform_entry {
+    unsigned hash;
+    GLint location;
+    char name[96];
+} uniform_entry;
+typedef struct program_uniforms {
+    GLuint program;
+    int count;
+    uniform_entry *entries;
+} program_uniforms;
+static program_uniforms tables[256];
+static int table_count;
+
+static unsigned name_hash(const char *s)
+{
+    unsigned h = 2166136261u; /* FNV-1a */
+    for (; *s; s++)
+        h = (h ^ (unsigned char)*s) * 16777619u;
+    return h;
+}
+
+static program_uniforms *table_of(GLuint program)
+{
+    static int last; /* a draw sets several uniforms of one program in a row */
+    if (last < table_count && tables[last].program == program)
+        return &tables[last];
+    for (int i = 0; i < table_count; i++)
+        if (tables[i].program == program)
+            return &tables[last = i];
+    return NULL;
+}
+
+static void add_entry(program_uniforms *t, int *capacity, const char *name, GLint location)
+{
+    if (t->count == *capacity) {
+        int grown = *capacity ? 2 * *capacity : 16;
+        uniform_entry *e = realloc(t->entries, (size_t)grown * sizeof *e);
+        if (!e)
+            return; /* then looked up in GL, as for a program without a table */
+        t->entries = e, *capacity = grown;
+    }
+    uniform_entry *e = &t->entries[t->count++];
+    snprintf(e->name, sizeof e->name, "%s", name);
+    e->hash = name_hash(e->name);
+    e->location = location;
+}
+
+static void remember_uniforms(GLuint program)
+{
+    program_uniforms *t = table_of(program);
+    if (!t) {
+        if (table_count == (int)(sizeof tables / sizeof tables[0]))
+            return; /* beyond the table: looked up in GL on every set */
+        t = &tables[table_count++];
+    }
+    free(t->entries);
+    *t = (program_uniforms){.program = program};
+    int capacity = 0;
+    GLint active = 0;
+    glGetProgramiv(program, GL_ACTIVE_UNIFORMS, &active);
+    for (GLint i = 0; i < active; i++) {
+        char name[64];
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveUniform(program, (GLuint)i, sizeof name, NULL, &size, &type, name);
+        char *bracket = strchr(name, '[');
+        if (bracket) { /* an array: each element by its index, the first also by the bare name */
+            *bracket = '\0';
+            for (GLint k = 0; k < size; k++) {
+                char element[80];
+                snprintf(element, sizeof element, "%s[%d]", name, (int)k);
+                add_entry(t, &capacity, element, glGetUniformLocation(program, element));
+            }
+        }
+        add_entry(t, &capacity, name, glGetUniformLocation(program, name));
+    }
+}
+
 static GLint location(GLuint program, const char *name)
 {
-    GLint at = glGetUniformLocation(program, name);
+    const program_uniforms *t = table_of(program);
+    GLint at = -1;
+    if (t && t->entries) {
+        unsigned h = name_hash(name);
+        for (int i = 0; i < t->count; i++)
+            if (t->entries[i].hash == h && !strcmp(t->entries[i].name, name)) {
+                at = t->entries[i].location;
+                break;
+            }
+    } else {
+        at = glGetUniformLocation(program, name);
+    }
 #ifndef NDEBUG
     if (at < 0) {
         static char warned[32][64];

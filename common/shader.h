@@ -15,7 +15,8 @@ GLuint bl_program(const char *file, const char *source, const char *defines);
 bool bl_programs_by_mode(GLuint *program, int count, const char *file, const char *source, const char *defines);
 void bl_programs_delete(GLuint *program, int count); /* each nonzero one; all set to 0 */
 
-/* Uniform setters by name (locations are looked up each call: cheap, and the samples stay short). */
+/* Uniform setters by name: the locations were looked up once, when bl_program made the program, and
+ * are found here in its table (debug builds warn once of a name its source does not declare). */
 void bl_uniform_int(GLuint program, const char *name, int v);
 void bl_uniform_float(GLuint program, const char *name, float v);
 void bl_uniform_vec2(GLuint program, const char *name, const float *v);
