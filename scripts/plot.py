@@ -138,8 +138,8 @@ def dvr_ideal(rows_by_factor):
     F^2 (their pixels), plus the passes drawn at the output's size ("output_space") as measured at F.
     {factor: bench row} of one filter in, {factor: (measured, ideal)} out."""
     one = rows_by_factor.get(1.0)
-    if not one:
-        return {}
+    if not one or not any("output_space" in p for p in one["passes"]):
+        return {}  # no factor 1, or a JSON from before the bench marked the output-space passes
     scaled = sum(p["wall_ms"] for p in one["passes"] if not p.get("output_space"))
     total_one = sum(p["wall_ms"] for p in one["passes"])
     out = {}

@@ -2,8 +2,7 @@
 # The suite's report (not part of the test run: it takes a few minutes and times things):
 # every sample's bench with --method all at 1280x720, then REPORT.md at the repository root with
 # a table per technique and the plots (scripts/plot.py, matplotlib, from the same bench JSON:
-# report/*.svg and *.png). The tutorials' plots read copies of their samples' JSON (images/bench.json),
-# refreshed here; scripts/tutorial-images.sh redraws them.
+# report/*.svg and *.png), which the tutorials (02, 07, 99) link as they are: one copy of each.
 #   scripts/report.sh [build-dir] [seconds per method]
 set -eu
 cd "$(dirname "$0")/.."
@@ -22,7 +21,6 @@ done
 python3 tests/bench/startup.py "$bin" > "$out/startup.md"
 "$bin/bench_flybox_poll" > "$out/flybox_poll.txt"
 python3 scripts/report.py "$out" REPORT.md
-for s in 02_fresnel_water 07_dvr 99_full_scene; do cp "$out/$s.json" "$s/images/bench.json"; done
 plot=scripts/plot.py # Debian's python3 (its shebang), where python3-matplotlib is
 $plot speed_error "$out"/0*.json "$out"/99_full_scene.json -o "$out/speed_error.svg" -o "$out/speed_error.png"
 $plot fresnel "$out/02_fresnel_water.json" -o "$out/fresnel.svg" -o "$out/fresnel.png"

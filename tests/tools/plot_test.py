@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""scripts/plot.py on the committed bench JSON (report/, the tutorials' images/bench.json): every
+"""scripts/plot.py on the committed bench JSON (report/, which the tutorials' plots come from): every
 kind writes a valid SVG and PNG (parsed by an XML parser and decoded by Pillow, of a plot's size),
 the same bytes twice (dvr); bad input is one line on stderr, a non-zero exit and no file.
 
@@ -28,9 +28,9 @@ def run(*args):
 report_dir = os.path.join(root, "report")
 cases = {
     "speed_error": sorted(glob.glob(os.path.join(report_dir, "0*.json"))) + [os.path.join(report_dir, "99_full_scene.json")],
-    "fresnel": [os.path.join(root, "02_fresnel_water", "images", "bench.json")],
-    "dvr": [os.path.join(root, "07_dvr", "images", "bench.json")],
-    "budget": [os.path.join(root, "99_full_scene", "images", "bench.json")],
+    "fresnel": [os.path.join(report_dir, "02_fresnel_water.json")],
+    "dvr": [os.path.join(report_dir, "07_dvr.json")],
+    "budget": [os.path.join(report_dir, "99_full_scene.json")],
 }
 for kind, inputs in cases.items():
     svg, png = os.path.join(tmp, f"{kind}.svg"), os.path.join(tmp, f"{kind}.png")

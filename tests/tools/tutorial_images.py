@@ -22,7 +22,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from image_test import metrics  # noqa: E402
 
-KEEP = {"commands.txt", "bench.json"}  # the manifest, and data a command reads
+KEEP = {"commands.txt"}  # the manifest
 # A tutorial image is the picture its command makes today, on whatever rasteriser runs the test: at
 # most this share (%) of its pixels off by more than 8/255, and by more than 0.25 (image_test.py's two
 # tiers), twice the widest spread measured over every tutorial image between llvmpipe and softpipe
