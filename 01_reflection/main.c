@@ -33,36 +33,44 @@ static const bl_pass_info passes[] = {
     [PASS_SCENE] = {"scene", "the real room: covers the reflections outside the mirrors"},
 };
 
-#define REFLECTION_PASSES ((1u << PASS_REFLECT_FLOOR) | (1u << PASS_REFLECT_WALL) | (1u << PASS_MIRRORS) | (1u << PASS_SCENE))
+#define REFLECTION_PASSES                                                                                              \
+    ((1u << PASS_REFLECT_FLOOR) | (1u << PASS_REFLECT_WALL) | (1u << PASS_MIRRORS) | (1u << PASS_SCENE))
 static const bl_method_info methods[] = {
-    [METHOD_DEPTH] = {"depth", "mirror matrix at draw time, culling reversed, masked by depth alone", .passes = REFLECTION_PASSES},
-    [METHOD_PREMIRRORED] = {"premirrored", "reflected geometry built once as data: no matrix, no cull change", .passes = REFLECTION_PASSES},
+    [METHOD_DEPTH] = {"depth", "mirror matrix at draw time, culling reversed, masked by depth alone",
+                      .passes = REFLECTION_PASSES},
+    [METHOD_PREMIRRORED] = {"premirrored", "reflected geometry built once as data: no matrix, no cull change",
+                            .passes = REFLECTION_PASSES},
     [METHOD_STENCIL] = {.name = "stencil", .summary = "the textbook way: apertures masked in the stencil buffer"},
-    [METHOD_REFERENCE] = {"reference", "stencil mask plus a clip plane at each mirror: nothing leaks", .reference = true},
+    [METHOD_REFERENCE] = {"reference", "stencil mask plus a clip plane at each mirror: nothing leaks",
+                          .reference = true},
 };
 
 static const char *const hard_cases[] = {"none", "crossing", "open", NULL};
 
 /* How each method keeps a reflection inside its mirror (mirror.h). */
 static const mirror_mask masks[] = {
-    [METHOD_DEPTH] = MIRROR_MASK_DEPTH, [METHOD_PREMIRRORED] = MIRROR_PREMIRRORED,
-    [METHOD_STENCIL] = MIRROR_MASK_STENCIL, [METHOD_REFERENCE] = MIRROR_MASK_STENCIL_CLIPPED,
+    [METHOD_DEPTH] = MIRROR_MASK_DEPTH,
+    [METHOD_PREMIRRORED] = MIRROR_PREMIRRORED,
+    [METHOD_STENCIL] = MIRROR_MASK_STENCIL,
+    [METHOD_REFERENCE] = MIRROR_MASK_STENCIL_CLIPPED,
 };
 
 static struct {
-    int hard_case;            /* --hard-case: where depth masking breaks */
+    int hard_case; /* --hard-case: where depth masking breaks */
     bl_room room;
     bl_lit lit;
-    mirror_room mirrors;      /* the floor and the wall mirror: planes, what each reflects */
-    unsigned scene_parts;     /* room parts of the real scene (the mirrors' own surfaces apart) */
+    mirror_room mirrors;  /* the floor and the wall mirror: planes, what each reflects */
+    unsigned scene_parts; /* room parts of the real scene (the mirrors' own surfaces apart) */
     bl_mesh premirrored[MIRROR_ROOM_COUNT][BL_ROOM_PART_COUNT];
-    GLuint glass;             /* the wall mirror's surface */
+    GLuint glass; /* the wall mirror's surface */
     mat4 logo_model;
-    const bl_frame *frame;    /* the frame being drawn, for the mirror module's callbacks */
+    const bl_frame *frame; /* the frame being drawn, for the mirror module's callbacks */
 } state;
 
 static const bl_option options[] = {
-    BL_CHOICE("--hard-case", "none|crossing|open", "crossing: the logo dips through the floor; open: no wall around the mirror", &state.hard_case, hard_cases),
+    BL_CHOICE("--hard-case", "none|crossing|open",
+              "crossing: the logo dips through the floor; open: no wall around the mirror", &state.hard_case,
+              hard_cases),
 };
 
 static bool init(const bl_frame *f)
@@ -106,7 +114,8 @@ static const float *model_of(int part) { return part == BL_ROOM_LOGO ? (float *)
 /* In a reflection the other mirror's glass is drawn opaque silver: one level of reflection only. */
 static void draw_room_part(const bl_mesh *mesh, int part, const float *model)
 {
-    bl_lit_draw(&state.lit, mesh, state.room.texture[part], model, part == BL_ROOM_OPENING ? bl_room_silver : NULL, 1.0f);
+    bl_lit_draw(&state.lit, mesh, state.room.texture[part], model, part == BL_ROOM_OPENING ? bl_room_silver : NULL,
+                1.0f);
 }
 
 /* The mirror module's callback: the room as mirror m reflects it, through view's matrix and clip
@@ -143,7 +152,8 @@ static void draw_aperture(void *ctx)
 {
     int m = *(const int *)ctx, part = state.mirrors.aperture[m];
     bl_lit_begin(&state.lit, (float *)state.frame->camera->view_projection, state.frame->light);
-    bl_lit_draw(&state.lit, &state.room.mesh[part], m == MIRROR_WALL ? state.glass : state.room.texture[part], NULL, NULL, 1.0f);
+    bl_lit_draw(&state.lit, &state.room.mesh[part], m == MIRROR_WALL ? state.glass : state.room.texture[part], NULL,
+                NULL, 1.0f);
 }
 
 static void draw_pass(int pass, const bl_frame *f)
@@ -153,8 +163,8 @@ static void draw_pass(int pass, const bl_frame *f)
     state.frame = f;
     mirror_reflection reflection[MIRROR_ROOM_COUNT];
     for (int m = 0; m < MIRROR_ROOM_COUNT; m++) /* the stencil methods mark the floor 1, the wall mirror 2 */
-        reflection[m] = (mirror_reflection){.plane = &state.mirrors.plane[m], .eye = f->camera->eye,
-                                            .mask = masks[f->method], .stencil_ref = 1 + m};
+        reflection[m] = (mirror_reflection){
+            .plane = &state.mirrors.plane[m], .eye = f->camera->eye, .mask = masks[f->method], .stencil_ref = 1 + m};
     switch (pass) {
     case PASS_MASK: /* each mirror's aperture into the stencil; nothing visible */
         mirror_mark_aperture(&reflection[MIRROR_FLOOR], draw_aperture, (void *)&floor_mirror);
@@ -201,13 +211,21 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "01_reflection",
         .summary = "planar mirrors: geometry reflected through a plane, masked by the depth buffer alone",
-        .passes = passes, .pass_count = BL_COUNT(passes),
-        .methods = methods, .method_count = BL_COUNT(methods),
-        .options = options, .option_count = BL_COUNT(options),
-        .eye = {2.6f, 1.9f, 3.4f}, .look = {-0.4f, 0.9f, -2.0f},
-        .has_light = true, .light = {1.5f, 2.6f, 1.2f},
+        .passes = passes,
+        .pass_count = BL_COUNT(passes),
+        .methods = methods,
+        .method_count = BL_COUNT(methods),
+        .options = options,
+        .option_count = BL_COUNT(options),
+        .eye = {2.6f, 1.9f, 3.4f},
+        .look = {-0.4f, 0.9f, -2.0f},
+        .has_light = true,
+        .light = {1.5f, 2.6f, 1.2f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
-        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+        .init = init,
+        .update = update,
+        .draw_pass = draw_pass,
+        .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);
 }

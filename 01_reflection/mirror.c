@@ -32,10 +32,7 @@ float mirror_signed_distance(const mirror_plane *p, const float x[3])
     return p->n[0] * x[0] + p->n[1] * x[1] + p->n[2] * x[2] + p->d;
 }
 
-bool mirror_faces(const mirror_plane *p, const float eye[3])
-{
-    return mirror_signed_distance(p, eye) > 0.0f;
-}
+bool mirror_faces(const mirror_plane *p, const float eye[3]) { return mirror_signed_distance(p, eye) > 0.0f; }
 
 void mirror_matrix(const mirror_plane *p, float m[16])
 {
@@ -68,8 +65,8 @@ bl_mesh_data mirror_mesh(const bl_mesh_data *src, const mirror_plane *p)
     float m[16];
     mirror_matrix(p, m);
     bl_mesh_data out = bl_mesh_copy(src);
-    bl_mesh_transform(&out, m);      /* positions, normals and tangents through the mirror */
-    bl_mesh_reverse_winding(&out);   /* the mirror turned every triangle over: turn it back */
+    bl_mesh_transform(&out, m);    /* positions, normals and tangents through the mirror */
+    bl_mesh_reverse_winding(&out); /* the mirror turned every triangle over: turn it back */
     return out;
 }
 
@@ -126,7 +123,8 @@ bool mirror_draw_reflection(const mirror_reflection *r, mirror_draw_fn *draw_sce
     glCullFace(GL_BACK);
     glFrontFace(r->mask == MIRROR_PREMIRRORED ? GL_CCW : GL_CW);
     const mirror_view view = {.matrix = r->mask == MIRROR_PREMIRRORED ? NULL : matrix,
-                              .clip_plane = clipped ? clip : NULL, .scissor = r->scissor};
+                              .clip_plane = clipped ? clip : NULL,
+                              .scissor = r->scissor};
     draw_scene(&view, ctx);
     glFrontFace(GL_CCW);
     glDisable(GL_CLIP_DISTANCE0);

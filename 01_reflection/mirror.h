@@ -48,10 +48,10 @@ typedef enum {
 
 typedef struct mirror_reflection {
     const mirror_plane *plane;
-    const float *eye;    /* 3: the viewer, who must be on the reflecting side */
+    const float *eye; /* 3: the viewer, who must be on the reflecting side */
     mirror_mask mask;
-    int stencil_ref;     /* the aperture's value in the stencil, for the stencil masks */
-    const int *scissor;  /* 4: the mirror's rectangle on the screen (x, y, w, h), or NULL */
+    int stencil_ref;    /* the aperture's value in the stencil, for the stencil masks */
+    const int *scissor; /* 4: the mirror's rectangle on the screen (x, y, w, h), or NULL */
 } mirror_reflection;
 
 /* What the caller's scene is drawn through: the mirror matrix (NULL for MIRROR_PREMIRRORED: the data
@@ -87,9 +87,9 @@ void mirror_draw_surfaces(const bl_lit *lit, const float view_projection[16], co
 enum { MIRROR_FLOOR, MIRROR_WALL, MIRROR_ROOM_COUNT };
 typedef struct mirror_room {
     mirror_plane plane[MIRROR_ROOM_COUNT];
-    int aperture[MIRROR_ROOM_COUNT];          /* the room part that is each mirror's surface */
+    int aperture[MIRROR_ROOM_COUNT];             /* the room part that is each mirror's surface */
     unsigned reflected_parts[MIRROR_ROOM_COUNT]; /* what each reflects: every part but its own plane */
-    float alpha[MIRROR_ROOM_COUNT];           /* each surface's alpha over its reflection */
+    float alpha[MIRROR_ROOM_COUNT];              /* each surface's alpha over its reflection */
 } mirror_room;
 /* parts: the room parts that stand in the scene (01's crossing case leaves out the pedestal). */
 void mirror_room_init(mirror_room *m, unsigned parts);

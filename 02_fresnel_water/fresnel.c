@@ -37,10 +37,7 @@ float fresnel_p(float cos_i, float n)
     return r * r;
 }
 
-float fresnel_exact(float cos_i, float n)
-{
-    return 0.5f * (fresnel_s(cos_i, n) + fresnel_p(cos_i, n));
-}
+float fresnel_exact(float cos_i, float n) { return 0.5f * (fresnel_s(cos_i, n) + fresnel_p(cos_i, n)); }
 
 float fresnel_schlick(float cos_i, float n)
 {

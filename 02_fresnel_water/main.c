@@ -38,10 +38,11 @@ static const bl_method_info methods[] = {
     [METHOD_REFERENCE] = {"reference", "exact Fresnel per pixel, F * reflection + (1 - F) * refraction, float",
                           .reference = true, .target_format = GL_RGBA32F},
 };
-static const water_fresnel fresnel_of[] = {WATER_VERTEX_EXACT, WATER_VERTEX_SCHLICK, WATER_PIXEL_SCHLICK, WATER_PIXEL_EXACT};
+static const water_fresnel fresnel_of[] = {WATER_VERTEX_EXACT, WATER_VERTEX_SCHLICK, WATER_PIXEL_SCHLICK,
+                                           WATER_PIXEL_EXACT};
 
 static struct {
-    int grid;          /* --grid: the water surface is grid x grid quads */
+    int grid; /* --grid: the water surface is grid x grid quads */
     bl_room room;
     bl_lit lit;
     water water;
@@ -66,8 +67,8 @@ static void update(const bl_frame *f)
 {
     /* The bench's grid sweep changes --grid between runs: rebuild the surface when it does. */
     if (state.grid != state.water.config.grid && !water_set_grid(&state.water, state.grid)) {
-        fprintf(stderr, "02_fresnel_water: out of memory for a %d x %d grid, keeping %d\n", state.grid,
-                state.grid, state.water.config.grid);
+        fprintf(stderr, "02_fresnel_water: out of memory for a %d x %d grid, keeping %d\n", state.grid, state.grid,
+                state.water.config.grid);
         state.grid = state.water.config.grid;
     }
     glm_translate_make(state.logo_model, state.room.logo_centre);
@@ -90,18 +91,12 @@ static void draw_pass(int pass, const bl_frame *f)
 {
     water *w = &state.water;
     /* water_draw_pass: the reflection (begin, the room, end), the surface, the refraction. */
-    const water_view view = {&state.main, &state.reflected, &state.lit, f->light, fresnel_of[f->method],
-                             f->method == METHOD_REFERENCE};
+    const water_view view = {&state.main, &state.reflected,      &state.lit,
+                             f->light,    fresnel_of[f->method], f->method == METHOD_REFERENCE};
     switch (pass) {
-    case PASS_REFLECTION:
-        water_draw_pass(w, WATER_PASS_REFLECTION, &view, draw_reflected_room);
-        break;
-    case PASS_WATER:
-        water_draw_pass(w, WATER_PASS_SURFACE, &view, NULL);
-        break;
-    case PASS_REFRACTION:
-        water_draw_pass(w, WATER_PASS_REFRACTION, &view, NULL);
-        break;
+    case PASS_REFLECTION: water_draw_pass(w, WATER_PASS_REFLECTION, &view, draw_reflected_room); break;
+    case PASS_WATER: water_draw_pass(w, WATER_PASS_SURFACE, &view, NULL); break;
+    case PASS_REFRACTION: water_draw_pass(w, WATER_PASS_REFRACTION, &view, NULL); break;
     case PASS_SCENE:
         bl_lit_begin(&state.lit, (float *)state.main.view_projection, f->light);
         bl_room_draw(&state.room, &state.lit, BL_ROOM_ALL_PARTS, (float *)state.logo_model);
@@ -144,19 +139,27 @@ static void bench_json(bl_text *json)
 
 int main(int argc, char **argv)
 {
-    static const bl_sweep grid_sweep = {"--grid", METHOD_VERTEX_FRESNEL, 6, {"2", "4", "8", "16", "32", "64"},
-                                        {2, 4, 8, 16, 32, 64}, sweep_grid};
+    static const bl_sweep grid_sweep = {
+        "--grid", METHOD_VERTEX_FRESNEL, 6, {"2", "4", "8", "16", "32", "64"}, {2, 4, 8, 16, 32, 64}, sweep_grid};
     static const bl_sample sample = {
         .name = "02_fresnel_water",
         .summary = "water that reflects by Fresnel's law, per vertex, with the bowl seen refracted",
-        .passes = passes, .pass_count = BL_COUNT(passes),
-        .methods = methods, .method_count = BL_COUNT(methods),
-        .options = options, .option_count = BL_COUNT(options),
+        .passes = passes,
+        .pass_count = BL_COUNT(passes),
+        .methods = methods,
+        .method_count = BL_COUNT(methods),
+        .options = options,
+        .option_count = BL_COUNT(options),
         .bench = {.sweep = &grid_sweep, .json = bench_json},
-        .eye = {2.45f, 1.4f, 2.45f}, .look = {0.2f, 0.75f, 0.2f},
-        .has_light = true, .light = {1.5f, 2.6f, 1.2f},
+        .eye = {2.45f, 1.4f, 2.45f},
+        .look = {0.2f, 0.75f, 0.2f},
+        .has_light = true,
+        .light = {1.5f, 2.6f, 1.2f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
-        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+        .init = init,
+        .update = update,
+        .draw_pass = draw_pass,
+        .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);
 }

@@ -36,8 +36,8 @@ static bl_mesh_data surface_mesh(const water_config *c, int grid)
         widest = span > widest ? span : widest;
     }
     const float radius = c->radius / cosf(0.5f * widest);
-    bl_mesh_data m = bl_mesh_grid((float[]){-1, 0, 1}, (float[]){2, 0, 0}, (float[]){0, 0, -2}, grid, grid,
-                                  (float[]){1, 1});
+    bl_mesh_data m =
+        bl_mesh_grid((float[]){-1, 0, 1}, (float[]){2, 0, 0}, (float[]){0, 0, -2}, grid, grid, (float[]){1, 1});
     for (int i = 0; i < m.vertex_count; i++) {
         float *p = m.vertices[i].position, d[2];
         disc_point(p[0], p[2], d);
@@ -59,10 +59,7 @@ static void fill_outer(bl_pixels *p)
 {
     bl_fill_marble(p, (float[]){0.55f, 0.55f, 0.58f, 1}, (float[]){0.85f, 0.85f, 0.82f, 1}, 3, 31);
 }
-static void fill_rim(bl_pixels *p)
-{
-    bl_fill_noise(p, (float[]){0.78f, 0.62f, 0.30f, 1}, 0.06f, 6, 37);
-}
+static void fill_rim(bl_pixels *p) { bl_fill_noise(p, (float[]){0.78f, 0.62f, 0.30f, 1}, 0.06f, 6, 37); }
 
 static bl_mesh upload_and_free(bl_mesh_data *m)
 {
@@ -124,10 +121,7 @@ void water_cleanup(water *w)
     memset(w, 0, sizeof *w);
 }
 
-bool water_seen_from_above(const water *w, const float eye[3])
-{
-    return mirror_faces(&w->plane, eye);
-}
+bool water_seen_from_above(const water *w, const float eye[3]) { return mirror_faces(&w->plane, eye); }
 
 void water_update_alpha(water *w, const float eye[3], water_fresnel fresnel)
 {
@@ -224,7 +218,8 @@ void water_apparent_depth_matrix(const water *w, float m[16])
     memcpy(m, t, sizeof t);
 }
 
-void water_draw_refraction(const water *w, const water_channel *main, const bl_lit *lit, const float light[3], bool weighted)
+void water_draw_refraction(const water *w, const water_channel *main, const bl_lit *lit, const float light[3],
+                           bool weighted)
 {
     set_viewport(main);
     glDepthFunc(GL_LESS);
@@ -233,7 +228,7 @@ void water_draw_refraction(const water *w, const water_channel *main, const bl_l
     glBlendEquation(GL_FUNC_ADD);
     if (weighted) /* refraction * (1 - F) + F * reflection; alpha back to opaque */
         glBlendFuncSeparate(GL_DST_ALPHA, GL_ONE, GL_ONE, GL_ZERO);
-    else          /* the original: added whole, never dimmed by the reflection term */
+    else /* the original: added whole, never dimmed by the reflection term */
         glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
     bl_lit_begin(lit, (const float *)main->view_projection, light);
     float raise[16];
@@ -260,14 +255,8 @@ void water_draw_pass(const water *w, water_pass pass, const water_view *v, void 
     if (!water_seen_from_above(w, v->main->eye))
         return; /* from below: no reflection to see, nothing to refract */
     switch (pass) {
-    case WATER_PASS_REFLECTION:
-        water_draw_reflection(w, v, draw_reflected_scene);
-        break;
-    case WATER_PASS_SURFACE:
-        water_draw_surface(w, v->main, v->fresnel, v->weighted);
-        break;
-    case WATER_PASS_REFRACTION:
-        water_draw_refraction(w, v->main, v->lit, v->light, v->weighted);
-        break;
+    case WATER_PASS_REFLECTION: water_draw_reflection(w, v, draw_reflected_scene); break;
+    case WATER_PASS_SURFACE: water_draw_surface(w, v->main, v->fresnel, v->weighted); break;
+    case WATER_PASS_REFRACTION: water_draw_refraction(w, v->main, v->lit, v->light, v->weighted); break;
     }
 }

@@ -31,13 +31,13 @@ typedef enum {
 typedef struct water_config {
     float centre[3]; /* of the water surface, which is the bowl's rim */
     float radius;
-    int grid;        /* the surface is grid x grid quads */
-    float n;         /* refractive index of the water */
+    int grid; /* the surface is grid x grid quads */
+    float n;  /* refractive index of the water */
 } water_config;
 
 typedef struct water {
     water_config config;
-    mirror_plane plane;       /* the surface, normal up */
+    mirror_plane plane;        /* the surface, normal up */
     bl_mesh_data surface_data; /* colour alpha = 1 - F, rewritten every frame */
     bl_hull surface_hull;      /* its box: where on the screen the reflection can show */
     bl_mesh surface, bowl_inner, bowl_outer, rim;
@@ -84,7 +84,8 @@ void water_draw_reflection(const water *w, const water_view *v, void (*draw_refl
 void water_draw_surface(const water *w, const water_channel *main, water_fresnel fresnel, bool keep_weight);
 /* Pass 3: the submerged bowl, scaled to its apparent depth, added; weighted: times the 1 - F that
  * pass 2 kept in the framebuffer's alpha (the physically weighted sum), else added whole. */
-void water_draw_refraction(const water *w, const water_channel *main, const bl_lit *lit, const float light[3], bool weighted);
+void water_draw_refraction(const water *w, const water_channel *main, const bl_lit *lit, const float light[3],
+                           bool weighted);
 /* Pass 4 (part of the caller's scene): the bowl's outside and rim; the inside too when the eye
  * is under the water, where no refraction pass draws it. */
 void water_draw_bowl(const water *w, const bl_lit *lit, const float eye[3]);

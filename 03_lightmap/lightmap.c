@@ -21,7 +21,7 @@ void lightmap_room_surface(int surface, lightmap_surface *out)
         [LIGHTMAP_WALL_BACK] = {{-1, 0, -1}, {2, 0, 0}, {0, 1, 0}, {0, 0, 1}},
         [LIGHTMAP_WALL_FRONT] = {{1, 0, 1}, {-2, 0, 0}, {0, 1, 0}, {0, 0, -1}},
     };
-    const float (*f)[3] = frames[surface];
+    const float(*f)[3] = frames[surface];
     for (int k = 0; k < 3; k++) {
         float scale = k == 1 ? H : L; /* y spans the height, x and z the half width */
         out->origin[k] = f[0][k] * scale;
@@ -200,7 +200,10 @@ static int side_chain(const border_point *pts, int n, int k, int *chain)
     return c;
 }
 
-static float side_fraction(const border_point *p, int k) { return p->along < 1e-4f && k == 3 ? 1.0f : p->along - (float)k; }
+static float side_fraction(const border_point *p, int k)
+{
+    return p->along < 1e-4f && k == 3 ? 1.0f : p->along - (float)k;
+}
 
 /* The ring between the outer border and a rectangular hole: on each side the strip between the two
  * parallel chains, zipped (a convex region, so any such triangulation is valid), counter-clockwise
@@ -221,8 +224,8 @@ static bool ring_mesh(const lightmap_surface *s, const border_point *outer, int 
         int na = side_chain(outer, no, k, a), nb = side_chain(inner, ni, k, b), i = 0, j = 0;
         while (ok && (i + 1 < na || j + 1 < nb)) {
             uint32_t *t = ring.indices + ring.index_count;
-            bool outer_next = j + 1 >= nb ||
-                              (i + 1 < na && side_fraction(&outer[a[i + 1]], k) <= side_fraction(&inner[b[j + 1]], k));
+            bool outer_next =
+                j + 1 >= nb || (i + 1 < na && side_fraction(&outer[a[i + 1]], k) <= side_fraction(&inner[b[j + 1]], k));
             t[0] = (uint32_t)a[i];
             t[1] = outer_next ? (uint32_t)a[i + 1] : (uint32_t)(no + b[j + 1]);
             t[2] = (uint32_t)(no + b[j]);
@@ -260,7 +263,8 @@ static bool outline_surface(int k, const bl_mesh_data *const *base, int count, c
     } else if (unique >= 3) {
         bl_mesh_data fan = {.vertices = calloc((size_t)unique + 1, sizeof(bl_vertex)),
                             .indices = malloc((size_t)unique * 3 * sizeof(uint32_t)),
-                            .vertex_count = unique + 1, .index_count = unique * 3};
+                            .vertex_count = unique + 1,
+                            .index_count = unique * 3};
         ok = fan.vertices && fan.indices;
         if (ok) {
             float centre[3];
@@ -330,10 +334,7 @@ void lightmap_set_surfaces(GLuint program)
     }
 }
 
-const char *lightmap_surface_source(void)
-{
-    return shader_surface;
-}
+const char *lightmap_surface_source(void) { return shader_surface; }
 
 GLuint lightmap_program(int mode)
 {
@@ -411,8 +412,8 @@ void lightmap_draw_multiply(const bl_mesh *light_set, bool doubled, lightmap_dep
     if (doubled)
         glBlendFunc(GL_DST_COLOR, GL_SRC_COLOR); /* dst src + src dst = 2 dst src */
     else
-        glBlendFunc(GL_DST_COLOR, GL_ZERO);      /* dst src: the light map multiplies the frame */
-    glDepthMask(GL_FALSE); /* the base pass's depth stays the one that counts */
+        glBlendFunc(GL_DST_COLOR, GL_ZERO); /* dst src: the light map multiplies the frame */
+    glDepthMask(GL_FALSE);                  /* the base pass's depth stays the one that counts */
     glDepthFunc(fix == LIGHTMAP_DEPTH_LESS ? GL_LESS : GL_LEQUAL);
     if (fix == LIGHTMAP_DEPTH_OFFSET) {
         /* Two tessellations of one plane round their depths differently, by a few units in the

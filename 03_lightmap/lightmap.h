@@ -13,8 +13,15 @@
 #include "mesh.h"
 #include "room.h"
 
-enum { LIGHTMAP_FLOOR, LIGHTMAP_CEILING, LIGHTMAP_WALL_WEST, LIGHTMAP_WALL_EAST, LIGHTMAP_WALL_BACK,
-       LIGHTMAP_WALL_FRONT, LIGHTMAP_SURFACES };
+enum {
+    LIGHTMAP_FLOOR,
+    LIGHTMAP_CEILING,
+    LIGHTMAP_WALL_WEST,
+    LIGHTMAP_WALL_EAST,
+    LIGHTMAP_WALL_BACK,
+    LIGHTMAP_WALL_FRONT,
+    LIGHTMAP_SURFACES
+};
 
 /* A surface: the points origin + s u + t v, s and t in [0, 1], facing normal (into the room). */
 typedef struct lightmap_surface {
@@ -67,8 +74,9 @@ bl_mesh_data lightmap_outline_mesh(const bl_mesh_data *const *base, int count);
 bl_mesh_data lightmap_quads_mesh(void);
 /* The room's surfaces of the base pass: floor, ceiling, walls and the picture; parts is a mask of
  * (1 << BL_ROOM_...) bits, LIGHTMAP_ROOM_ALL for all of them (99 light-maps the walls only). */
-#define LIGHTMAP_ROOM_ALL ((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_CEILING) | (1u << BL_ROOM_SIDE_WALLS) | \
-                           (1u << BL_ROOM_BACK_WALL) | (1u << BL_ROOM_OPENING))
+#define LIGHTMAP_ROOM_ALL                                                                                              \
+    ((1u << BL_ROOM_FLOOR) | (1u << BL_ROOM_CEILING) | (1u << BL_ROOM_SIDE_WALLS) | (1u << BL_ROOM_BACK_WALL) |        \
+     (1u << BL_ROOM_OPENING))
 /* That outline for those of the room's surfaces in parts. */
 bl_mesh_data lightmap_room_outline(const bl_room *room, unsigned parts);
 /* lightmap.glsl for one mode (LIGHTMAP_BASE ...) with its surface frames set; 0 on failure (the log

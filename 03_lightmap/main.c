@@ -35,18 +35,20 @@ static const bl_pass_info passes[] = {
 #define SINGLE ((1u << PASS_SINGLE) | (1u << PASS_OBJECTS))
 static const bl_method_info methods[] = {
     [METHOD_MULTIPASS] = {"multipass", "the light map multiplied into the frame by a second pass", .passes = MULTI},
-    [METHOD_MULTIPASS_2X] = {"multipass_2x", "the same, doubled: (dst_color, src_color) = min(1, 2 base light)", .passes = MULTI,
-                             .against = "singlepass_2x"},
-    [METHOD_SINGLEPASS] = {"singlepass", "one shader multiplies base and light map, same geometry", .reference = true, .passes = SINGLE},
-    [METHOD_SINGLEPASS_2X] = {"singlepass_2x", "one shader computes min(1, 2 base light): what multipass_2x must equal", .passes = SINGLE},
+    [METHOD_MULTIPASS_2X] = {"multipass_2x", "the same, doubled: (dst_color, src_color) = min(1, 2 base light)",
+                             .passes = MULTI, .against = "singlepass_2x"},
+    [METHOD_SINGLEPASS] = {"singlepass", "one shader multiplies base and light map, same geometry", .reference = true,
+                           .passes = SINGLE},
+    [METHOD_SINGLEPASS_2X] = {"singlepass_2x", "one shader computes min(1, 2 base light): what multipass_2x must equal",
+                              .passes = SINGLE},
 };
 
 static const char *const depth_fixes[] = {"offset", "lequal", "less", NULL};
 static const char *const sets[] = {"outline", "quads", NULL};
 
 static struct {
-    int depth_fix;   /* --depth-fix: lightmap_depth_fix */
-    int set;         /* --lightmap-set: 0 outline, 1 quads */
+    int depth_fix; /* --depth-fix: lightmap_depth_fix */
+    int set;       /* --lightmap-set: 0 outline, 1 quads */
     bl_room room;
     bl_lit lit;
     GLuint program[LIGHTMAP_MODES], lightmaps;
@@ -56,8 +58,10 @@ static struct {
 } state;
 
 static const bl_option options[] = {
-    BL_CHOICE("--depth-fix", "offset|lequal|less", "how the light-map pass passes the depth test (offset: the fix)", &state.depth_fix, depth_fixes),
-    BL_CHOICE("--lightmap-set", "outline|quads", "the light-map geometry: the base's outline (the fix) or one quad per surface", &state.set, sets),
+    BL_CHOICE("--depth-fix", "offset|lequal|less", "how the light-map pass passes the depth test (offset: the fix)",
+              &state.depth_fix, depth_fixes),
+    BL_CHOICE("--lightmap-set", "outline|quads",
+              "the light-map geometry: the base's outline (the fix) or one quad per surface", &state.set, sets),
 };
 
 static bool init(const bl_frame *f)
@@ -94,9 +98,7 @@ static void draw_pass(int pass, const bl_frame *f)
 {
     bool doubled = f->method == METHOD_MULTIPASS_2X || f->method == METHOD_SINGLEPASS_2X;
     switch (pass) {
-    case PASS_BASE:
-        lightmap_draw_room_surfaces(&state.room, use_program(LIGHTMAP_BASE, f), LIGHTMAP_ROOM_ALL);
-        break;
+    case PASS_BASE: lightmap_draw_room_surfaces(&state.room, use_program(LIGHTMAP_BASE, f), LIGHTMAP_ROOM_ALL); break;
     case PASS_LIGHTMAP:
         use_program(LIGHTMAP_LIGHT, f);
         lightmap_draw_multiply(&state.surfaces, doubled, (lightmap_depth_fix)state.depth_fix);
@@ -108,7 +110,8 @@ static void draw_pass(int pass, const bl_frame *f)
     case PASS_OBJECTS: /* lit by the picture's spot, as if it stood in its light */
         bl_lit_begin(&state.lit, (float *)f->camera->view_projection, state.spots[0].position);
         bl_lit_draw(&state.lit, &state.room.mesh[BL_ROOM_FRAME], state.room.texture[BL_ROOM_FRAME], NULL, NULL, 1);
-        bl_lit_draw(&state.lit, &state.room.mesh[BL_ROOM_PEDESTAL], state.room.texture[BL_ROOM_PEDESTAL], NULL, NULL, 1);
+        bl_lit_draw(&state.lit, &state.room.mesh[BL_ROOM_PEDESTAL], state.room.texture[BL_ROOM_PEDESTAL], NULL, NULL,
+                    1);
         bl_lit_draw(&state.lit, &state.room.mesh[BL_ROOM_LOGO], state.room.texture[BL_ROOM_LOGO],
                     (float *)state.logo_model, NULL, 1);
         break;
@@ -129,12 +132,19 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "03_lightmap",
         .summary = "light maps on a second, simpler geometry, multiplied into the frame (dst_color, zero)",
-        .passes = passes, .pass_count = BL_COUNT(passes),
-        .methods = methods, .method_count = BL_COUNT(methods),
-        .options = options, .option_count = BL_COUNT(options),
-        .eye = {2.8f, 1.7f, 3.2f}, .look = {-0.8f, 1.1f, -2.2f},
+        .passes = passes,
+        .pass_count = BL_COUNT(passes),
+        .methods = methods,
+        .method_count = BL_COUNT(methods),
+        .options = options,
+        .option_count = BL_COUNT(options),
+        .eye = {2.8f, 1.7f, 3.2f},
+        .look = {-0.8f, 1.1f, -2.2f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
-        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+        .init = init,
+        .update = update,
+        .draw_pass = draw_pass,
+        .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);
 }

@@ -128,7 +128,8 @@ void lobes_update(lobes *l, const float light[3])
     }
 }
 
-void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode, double t, float gain, unsigned portions)
+void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode, double t, float gain,
+                unsigned portions)
 {
     if (mode == LOBES_SINGLE || mode == LOBES_FLOAT) { /* one pass: the lit surface itself */
         glDisable(GL_BLEND);

@@ -28,17 +28,17 @@ float lobes_texel(int surface, int count, const float p[3], const float n[3]);
 
 /* --- GL --- */
 typedef enum {
-    LOBES_ADD,          /* min(1, vertex light + lobe * colour): GL_ADD, clamped */
-    LOBES_LOBE_ONLY,    /* lobe * colour (modulate_first's first multiply) */
-    LOBES_VERTEX_ONLY,  /* vertex light (modulate_first's second multiply) */
-    LOBES_SINGLE,       /* base texture * min(1, vertex light + lobe * colour) in one pass */
-    LOBES_FLOAT,        /* base texture * (vertex light + lobe * colour), no clamp, float lobes */
+    LOBES_ADD,         /* min(1, vertex light + lobe * colour): GL_ADD, clamped */
+    LOBES_LOBE_ONLY,   /* lobe * colour (modulate_first's first multiply) */
+    LOBES_VERTEX_ONLY, /* vertex light (modulate_first's second multiply) */
+    LOBES_SINGLE,      /* base texture * min(1, vertex light + lobe * colour) in one pass */
+    LOBES_FLOAT,       /* base texture * (vertex light + lobe * colour), no clamp, float lobes */
     LOBES_MODES
 } lobes_mode;
 
 typedef struct lobes {
     bl_mesh_data data[LOBE_PORTIONS];
-    bl_mesh mesh[LOBE_PORTIONS];     /* dynamic: the vertex light lives in the colours */
+    bl_mesh mesh[LOBE_PORTIONS]; /* dynamic: the vertex light lives in the colours */
     const bl_room *room;
     GLuint program[LOBES_MODES], texture8, texture_float; /* a program per lobes_mode */
 } lobes;
@@ -49,12 +49,12 @@ void lobes_cleanup(lobes *l);
 /* Per frame, on the CPU: every vertex's local light from the light's position. */
 void lobes_update(lobes *l, const float light[3]);
 
-
 /* Draws the portions in the mask (bit k: portion k; LOBES_ALL) with their colours at time t, with
  * the state mode needs, written there: LOBES_ADD, LOBE_ONLY and VERTEX_ONLY are multiplied into the
  * frame, glBlendFunc(GL_DST_COLOR, GL_ZERO), over the base's depth as 03's light map is (LEQUAL,
  * polygon offset); LOBES_SINGLE and LOBES_FLOAT replace, depth LESS with writes. */
 enum { LOBES_ALL = (1u << LOBE_PORTIONS) - 1, LOBES_CEILING = 1u << 1 };
-void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode, double t, float gain, unsigned portions);
+void lobes_draw(const lobes *l, const float view_projection[16], lobes_mode mode, double t, float gain,
+                unsigned portions);
 
 #endif

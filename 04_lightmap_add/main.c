@@ -36,20 +36,21 @@ static const bl_method_info methods[] = {
     [METHOD_MODULATE_FIRST] = {"modulate_first", "the wrong order: lobes multiplied, then the vertex light",
                                .passes = (1u << PASS_BASE) | (1u << PASS_LOBES_FIRST) | (1u << PASS_VERTEX_LIGHT)},
     [METHOD_SINGLEPASS] = {"singlepass", "one shader, clamping where GL_ADD clamps", .passes = 1u << PASS_SINGLE},
-    [METHOD_FLOAT] = {"float", "one float pass, float lobes, no clamp: what saturation loses",
-                      .reference = true, .passes = 1u << PASS_SINGLE, .target_format = GL_RGBA32F},
+    [METHOD_FLOAT] = {"float", "one float pass, float lobes, no clamp: what saturation loses", .reference = true,
+                      .passes = 1u << PASS_SINGLE, .target_format = GL_RGBA32F},
 };
 
 static struct {
-    float gain;      /* --lobe-gain: scales every portion's colour */
-    int count;       /* --lobe-count: lobes per surface */
+    float gain; /* --lobe-gain: scales every portion's colour */
+    int count;  /* --lobe-count: lobes per surface */
     bl_room room;
     GLuint base_program;
     lobes lobes;
 } state = {.gain = 1.0f, .count = 3};
 
 static const bl_option options[] = {
-    BL_FLOAT("--lobe-gain", "K", "scales every lobe colour (0: the vertex light alone; above 1: saturation)", &state.gain, 0, 16),
+    BL_FLOAT("--lobe-gain", "K", "scales every lobe colour (0: the vertex light alone; above 1: saturation)",
+             &state.gain, 0, 16),
     BL_INT("--lobe-count", "N", "lobes per surface (default 3; many overlap and saturate)", &state.count, 0, 256),
 };
 
@@ -88,9 +89,7 @@ static void draw_pass(int pass, const bl_frame *f)
     case PASS_VERTEX_LIGHT:
         draw_lobes(pass == PASS_LOBES ? LOBES_ADD : pass == PASS_LOBES_FIRST ? LOBES_LOBE_ONLY : LOBES_VERTEX_ONLY, f);
         break;
-    case PASS_SINGLE:
-        draw_lobes(f->method == METHOD_FLOAT ? LOBES_FLOAT : LOBES_SINGLE, f);
-        break;
+    case PASS_SINGLE: draw_lobes(f->method == METHOD_FLOAT ? LOBES_FLOAT : LOBES_SINGLE, f); break;
     }
 }
 
@@ -107,12 +106,19 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "04_lightmap_add",
         .summary = "GL_ADD: light lobes added to a moving per-vertex light, multiplied into the frame",
-        .passes = passes, .pass_count = BL_COUNT(passes),
-        .methods = methods, .method_count = BL_COUNT(methods),
-        .options = options, .option_count = BL_COUNT(options),
-        .eye = {2.8f, 1.7f, 3.2f}, .look = {-0.8f, 1.1f, -2.2f},
+        .passes = passes,
+        .pass_count = BL_COUNT(passes),
+        .methods = methods,
+        .method_count = BL_COUNT(methods),
+        .options = options,
+        .option_count = BL_COUNT(options),
+        .eye = {2.8f, 1.7f, 3.2f},
+        .look = {-0.8f, 1.1f, -2.2f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
-        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+        .init = init,
+        .update = update,
+        .draw_pass = draw_pass,
+        .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);
 }

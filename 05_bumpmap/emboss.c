@@ -74,7 +74,8 @@ float *emboss_heights(int size)
     const float radius = 0.42f * (float)cell;
     for (int y = 0; y < size; y++)
         for (int x = 0; x < size; x++) {
-            float dx = (float)(x % cell) + 0.5f - 0.5f * (float)cell, dy = (float)(y % cell) + 0.5f - 0.5f * (float)cell;
+            float dx = (float)(x % cell) + 0.5f - 0.5f * (float)cell,
+                  dy = (float)(y % cell) + 0.5f - 0.5f * (float)cell;
             float r2 = (dx * dx + dy * dy) / (radius * radius);
             float dome = r2 < 1 ? (1 - r2) * (1 - r2) : 0; /* smooth at the rim */
             h[y * size + x] = dome;
@@ -187,7 +188,7 @@ void emboss_draw_pass(const emboss_programs *p, emboss_pass pass, const emboss_v
         glDepthMask(GL_TRUE);
         mode = MODE_LZ;
         break;
-    case EMBOSS_PASS_BUMP: /* dst + k h */
+    case EMBOSS_PASS_BUMP:      /* dst + k h */
         glDepthFunc(GL_LEQUAL); /* the same triangles again */
         glDepthMask(GL_FALSE);
         glEnable(GL_BLEND);

@@ -31,7 +31,8 @@ static const bl_pass_info passes[] = {
 };
 
 static const bl_method_info methods[] = {
-    [METHOD_EMBOSS] = {"emboss", "the original: CPU shifts, RGBA8, clamps between passes", .passes = EMBOSS_PASSES_EMBOSS},
+    [METHOD_EMBOSS] = {"emboss", "the original: CPU shifts, RGBA8, clamps between passes",
+                       .passes = EMBOSS_PASSES_EMBOSS},
     [METHOD_EMBOSS_FLOAT] = {"emboss_float", "the same passes into RGBA16F: nothing clamps",
                              .passes = EMBOSS_PASSES_EMBOSS, .target_format = GL_RGBA16F},
     [METHOD_EMBOSS_GPU] = {"emboss_gpu", "the shift computed in the vertex shader", .passes = EMBOSS_PASSES_EMBOSS},
@@ -54,9 +55,13 @@ static struct {
 
 static const bl_option options[] = {
     BL_FLOAT("--bump-scale", "K", "height scale in texel widths (0: flat Lambert)", &state.bump_scale, 0, 8),
-    BL_FLOAT("--shift-texels", "K", "the emboss shift at grazing light, in texels (default 1)", &state.shift_texels, 0, 16),
-    BL_FLOAT("--light-elevation", "DEG", "the circling light's height above the tile, in degrees (without --light)", &state.elevation, -90, 90),
-    BL_CHOICE("--tile-texcoords", "fine|collinear|zero", "the tile's texture coordinates (collinear, zero: no tangent frame)", &state.tile_texcoords, tile_texcoords),
+    BL_FLOAT("--shift-texels", "K", "the emboss shift at grazing light, in texels (default 1)", &state.shift_texels, 0,
+             16),
+    BL_FLOAT("--light-elevation", "DEG", "the circling light's height above the tile, in degrees (without --light)",
+             &state.elevation, -90, 90),
+    BL_CHOICE("--tile-texcoords", "fine|collinear|zero",
+              "the tile's texture coordinates (collinear, zero: no tangent frame)", &state.tile_texcoords,
+              tile_texcoords),
 };
 
 static void scale_texcoords(bl_mesh_data *m, float s, float t)
@@ -66,9 +71,15 @@ static void scale_texcoords(bl_mesh_data *m, float s, float t)
     bl_mesh_compute_tangents(m);
 }
 
-static void fill_tile(bl_pixels *p) { bl_fill_marble(p, (float[]){0.55f, 0.50f, 0.45f, 1}, (float[]){0.85f, 0.80f, 0.72f, 1}, 2, 41); }
+static void fill_tile(bl_pixels *p)
+{
+    bl_fill_marble(p, (float[]){0.55f, 0.50f, 0.45f, 1}, (float[]){0.85f, 0.80f, 0.72f, 1}, 2, 41);
+}
 static void fill_sphere(bl_pixels *p) { bl_fill_noise(p, (float[]){0.45f, 0.60f, 0.75f, 1}, 0.05f, 4, 43); }
-static void fill_logo(bl_pixels *p) { bl_fill_stripes(p, 4, (float[]){0.85f, 0.20f, 0.12f, 1}, (float[]){0.95f, 0.80f, 0.30f, 1}); }
+static void fill_logo(bl_pixels *p)
+{
+    bl_fill_stripes(p, 4, (float[]){0.85f, 0.20f, 0.12f, 1}, (float[]){0.95f, 0.80f, 0.30f, 1});
+}
 
 static bool init(const bl_frame *f)
 {
@@ -94,7 +105,8 @@ static bool init(const bl_frame *f)
     free(heights), free(normals);
 
     bl_mesh_data mesh[OBJECTS];
-    mesh[TILE] = bl_mesh_grid((float[]){-0.8f, 0, 0.8f}, (float[]){1.6f, 0, 0}, (float[]){0, 0, -1.6f}, 8, 8, (float[]){1, 1});
+    mesh[TILE] =
+        bl_mesh_grid((float[]){-0.8f, 0, 0.8f}, (float[]){1.6f, 0, 0}, (float[]){0, 0, -1.6f}, 8, 8, (float[]){1, 1});
     for (int i = 0; state.tile_texcoords && i < mesh[TILE].vertex_count; i++) {
         float *uv = mesh[TILE].vertices[i].texcoord;
         uv[1] = state.tile_texcoords == 1 ? uv[0] : 0.0f; /* on a line, or all in one point */
@@ -125,7 +137,8 @@ static void update(const bl_frame *f)
         glm_vec3_copy((float *)f->light, state.light);
     } else { /* circling the objects at the chosen elevation above the tile */
         float el = glm_rad(state.elevation), az = 0.6f * (float)f->time;
-        state.light[0] = 3 * cosf(el) * cosf(az), state.light[1] = 3 * sinf(el), state.light[2] = 3 * cosf(el) * sinf(az);
+        state.light[0] = 3 * cosf(el) * cosf(az), state.light[1] = 3 * sinf(el),
+        state.light[2] = 3 * cosf(el) * sinf(az);
     }
     if (f->method == METHOD_EMBOSS || f->method == METHOD_EMBOSS_FLOAT) /* the CPU's per-frame work */
         for (int i = 0; i < OBJECTS; i++)
@@ -135,10 +148,14 @@ static void update(const bl_frame *f)
 /* Each pass of every object, its blend and depth written in emboss_draw_pass (emboss.c). */
 static void draw_pass(int pass, const bl_frame *f)
 {
-    const emboss_view view = {.view_projection = (float *)f->camera->view_projection, .light = state.light,
-                              .bump_scale = state.bump_scale, .texel = 1.0f / HEIGHT_SIZE,
-                              .shift_texels = state.shift_texels, .gpu = f->method == METHOD_EMBOSS_GPU,
-                              .blinn = f->method == METHOD_REFERENCE, .normals = state.normals,
+    const emboss_view view = {.view_projection = (float *)f->camera->view_projection,
+                              .light = state.light,
+                              .bump_scale = state.bump_scale,
+                              .texel = 1.0f / HEIGHT_SIZE,
+                              .shift_texels = state.shift_texels,
+                              .gpu = f->method == METHOD_EMBOSS_GPU,
+                              .blinn = f->method == METHOD_REFERENCE,
+                              .normals = state.normals,
                               .heights = f->method == METHOD_REFERENCE ? state.heights_float : state.heights8};
     emboss_draw_pass(&state.programs, (emboss_pass)pass, &view, state.surface, OBJECTS);
 }
@@ -147,7 +164,8 @@ static void cleanup(void)
 {
     for (int i = 0; i < OBJECTS; i++)
         emboss_surface_cleanup(&state.surface[i]);
-    GLuint t[] = {state.heights8, state.heights_float, state.normals, state.textures[0], state.textures[1], state.textures[2]};
+    GLuint t[] = {state.heights8,    state.heights_float, state.normals,
+                  state.textures[0], state.textures[1],   state.textures[2]};
     glDeleteTextures(6, t);
     emboss_programs_cleanup(&state.programs);
 }
@@ -157,13 +175,21 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "05_bumpmap",
         .summary = "emboss bump mapping: L.N + height - shifted height (reverse subtract), then 2x texture",
-        .passes = passes, .pass_count = BL_COUNT(passes),
-        .methods = methods, .method_count = BL_COUNT(methods),
-        .options = options, .option_count = BL_COUNT(options),
-        .eye = {0.0f, 1.55f, 2.35f}, .look = {0.0f, 0.45f, -0.1f},
-        .has_light = true, .light = {2.0f, 2.0f, 1.5f},
+        .passes = passes,
+        .pass_count = BL_COUNT(passes),
+        .methods = methods,
+        .method_count = BL_COUNT(methods),
+        .options = options,
+        .option_count = BL_COUNT(options),
+        .eye = {0.0f, 1.55f, 2.35f},
+        .look = {0.0f, 0.45f, -0.1f},
+        .has_light = true,
+        .light = {2.0f, 2.0f, 1.5f},
         .clear_color = {0.04f, 0.04f, 0.05f, 1.0f},
-        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+        .init = init,
+        .update = update,
+        .draw_pass = draw_pass,
+        .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);
 }

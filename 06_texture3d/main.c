@@ -31,7 +31,8 @@ static const bl_pass_info passes[] = {
 };
 
 static const bl_method_info methods[] = {
-    [METHOD_TEXTURE3D] = {"texture3d", "the technique: one pass through the 3D texture", .passes = 1u << PASS_TEXTURE3D},
+    [METHOD_TEXTURE3D] = {"texture3d", "the technique: one pass through the 3D texture",
+                          .passes = 1u << PASS_TEXTURE3D},
     [METHOD_MULTIPASS_2D] = {"multipass_2d", "without 3D textures: a pass per slice, per-vertex hat weights",
                              .passes = 0xfu << PASS_SLICE_1},
     [METHOD_REFERENCE] = {"reference", "r per fragment, float 3D texture, float target", .reference = true,
@@ -42,11 +43,11 @@ static const char *const wraps[] = {"repeat", "clamp", NULL};
 static const char *const guards[] = {"on", "off", NULL};
 
 static struct {
-    bl_paths slices;      /* --slices: the user's files, or none for the shipped ones */
-    int wrap, guard;      /* --wrap repeat|clamp, --guard on|off */
-    float plane[4];       /* --plane: the plane at time 0 */
-    float speed;          /* --speed: r per second */
-    int n;                /* slices loaded */
+    bl_paths slices; /* --slices: the user's files, or none for the shipped ones */
+    int wrap, guard; /* --wrap repeat|clamp, --guard on|off */
+    float plane[4];  /* --plane: the plane at time 0 */
+    float speed;     /* --speed: r per second */
+    int n;           /* slices loaded */
     texgen_programs programs;
     texgen_volume volume;
     GLuint slice[TEXGEN_MAX_SLICES];
@@ -56,9 +57,11 @@ static struct {
 
 static const bl_option options[] = {
     TEXGEN_SLICES_OPTION(&state.slices),
-    BL_CHOICE("--wrap", "repeat|clamp", "along r: repeat loops the cycle, clamp holds the end slices", &state.wrap, wraps),
+    BL_CHOICE("--wrap", "repeat|clamp", "along r: repeat loops the cycle, clamp holds the end slices", &state.wrap,
+              wraps),
     BL_FLOATS("--plane", "A,B,C,D", "the texgen plane at time 0 (default 0.2,0.6,0,0)", state.plane, 4, -1e6, 1e6),
-    BL_FLOAT("--speed", "S", "how fast the plane's offset runs, in r per second (default 0.1)", &state.speed, -100, 100),
+    BL_FLOAT("--speed", "S", "how fast the plane's offset runs, in r per second (default 0.1)", &state.speed, -100,
+             100),
     BL_CHOICE("--guard", "on|off", "keep the plane's offset wrapped into [0, 1) (repeat only)", &state.guard, guards),
 };
 
@@ -95,13 +98,18 @@ static void update(const bl_frame *f)
 
 static void draw_pass(int pass, const bl_frame *f)
 {
-    texgen_draw_mode mode = pass == PASS_TEXTURE3D ? TEXGEN_DRAW_3D : pass == PASS_REFERENCE ? TEXGEN_DRAW_REFERENCE
-                                                                                              : TEXGEN_DRAW_SLICE;
+    texgen_draw_mode mode = pass == PASS_TEXTURE3D   ? TEXGEN_DRAW_3D
+                            : pass == PASS_REFERENCE ? TEXGEN_DRAW_REFERENCE
+                                                     : TEXGEN_DRAW_SLICE;
     int k = pass - PASS_SLICE_1;
     if (mode == TEXGEN_DRAW_SLICE && k >= state.n)
         return; /* fewer slices than passes */
-    const texgen_view view = {.view_projection = (float *)f->camera->view_projection, .plane = state.shader_plane,
-                              .slice = k, .slices = state.n, .repeat = state.wrap == 0, .shaded = true};
+    const texgen_view view = {.view_projection = (float *)f->camera->view_projection,
+                              .plane = state.shader_plane,
+                              .slice = k,
+                              .slices = state.n,
+                              .repeat = state.wrap == 0,
+                              .shaded = true};
     texgen_draw_pass(&state.programs, mode, &view,
                      mode == TEXGEN_DRAW_REFERENCE ? state.volume.texture_float : state.volume.texture8,
                      mode == TEXGEN_DRAW_SLICE ? state.slice[k] : 0, &state.logo);
@@ -120,13 +128,20 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "06_texture3d",
         .summary = "four slices as one 3D texture, blended by an animated texgen plane in one pass",
-        .passes = passes, .pass_count = BL_COUNT(passes),
-        .methods = methods, .method_count = BL_COUNT(methods),
-        .options = options, .option_count = BL_COUNT(options),
-        .eye = {0.0f, 0.9f, 1.9f}, .look = {0.0f, -0.05f, 0.0f},
+        .passes = passes,
+        .pass_count = BL_COUNT(passes),
+        .methods = methods,
+        .method_count = BL_COUNT(methods),
+        .options = options,
+        .option_count = BL_COUNT(options),
+        .eye = {0.0f, 0.9f, 1.9f},
+        .look = {0.0f, -0.05f, 0.0f},
         .time = 4.0, /* every slice has weight somewhere on the logo (at 0, slice 3 almost none) */
         .clear_color = {0.04f, 0.04f, 0.05f, 1.0f},
-        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+        .init = init,
+        .update = update,
+        .draw_pass = draw_pass,
+        .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);
 }

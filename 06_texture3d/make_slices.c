@@ -18,8 +18,10 @@ static void fill(int k, bl_pixels *p)
 {
     switch (k) {
     case 0: bl_fill_marble(p, (float[]){0.55f, 0.08f, 0.05f, 1}, (float[]){0.98f, 0.62f, 0.25f, 1}, 2, 51); break;
-    case 1: bl_fill_tiles(p, 4, (float[]){0.10f, 0.25f, 0.70f, 1}, (float[]){0.45f, 0.70f, 0.95f, 1},
-                          (float[]){0.05f, 0.05f, 0.15f, 1}, 52); break;
+    case 1:
+        bl_fill_tiles(p, 4, (float[]){0.10f, 0.25f, 0.70f, 1}, (float[]){0.45f, 0.70f, 0.95f, 1},
+                      (float[]){0.05f, 0.05f, 0.15f, 1}, 52);
+        break;
     case 2: bl_fill_stripes(p, 4, (float[]){0.10f, 0.55f, 0.15f, 1}, (float[]){0.90f, 0.90f, 0.30f, 1}); break;
     default: bl_fill_noise(p, (float[]){0.55f, 0.25f, 0.65f, 1}, 0.15f, 4, 54); break;
     }

@@ -196,14 +196,13 @@ bool texgen_programs_init(texgen_programs *p)
     return bl_programs_by_mode(p->program, TEXGEN_DRAW_MODES, "06_texture3d/texture3d.glsl", shader_texture3d, NULL);
 }
 
-const char texgen_surface_glsl[] =
-    "#define SURFACE_TEXTURE\n"
-    "uniform sampler3D u_texture;\n"
-    "uniform vec4 u_plane; // r = dot(u_plane.xyz, world) + u_plane.w\n"
-    "vec3 surface_texture(vec2 st, vec3 world)\n"
-    "{\n"
-    "    return texture(u_texture, vec3(st, dot(u_plane.xyz, world) + u_plane.w)).rgb;\n"
-    "}\n";
+const char texgen_surface_glsl[] = "#define SURFACE_TEXTURE\n"
+                                   "uniform sampler3D u_texture;\n"
+                                   "uniform vec4 u_plane; // r = dot(u_plane.xyz, world) + u_plane.w\n"
+                                   "vec3 surface_texture(vec2 st, vec3 world)\n"
+                                   "{\n"
+                                   "    return texture(u_texture, vec3(st, dot(u_plane.xyz, world) + u_plane.w)).rgb;\n"
+                                   "}\n";
 
 void texgen_bind_surface(GLuint program, const float plane[4], GLuint volume)
 {

@@ -45,9 +45,11 @@ float *texgen_load_slices(const char *const *paths, int count, int *width, int *
                           size_t errlen);
 /* The --slices option of every sample that shows the slices (06, 99): the same words, the same
  * checks. value is a bl_paths. */
-#define TEXGEN_SLICES_OPTION(value)                                                                            \
-    BL_PATHS("--slices", "A [B C D]", "the slices, 1 to 4 PNG, EXR or JPEG images of one size and channel count " \
-             "(default: the shipped four)", value, TEXGEN_MAX_SLICES)
+#define TEXGEN_SLICES_OPTION(value)                                                                                    \
+    BL_PATHS("--slices", "A [B C D]",                                                                                  \
+             "the slices, 1 to 4 PNG, EXR or JPEG images of one size and channel count "                               \
+             "(default: the shipped four)",                                                                            \
+             value, TEXGEN_MAX_SLICES)
 
 /* --- GL --- */
 /* Checks the volume fits this context's 3D textures (GL_MAX_3D_TEXTURE_SIZE); false with a

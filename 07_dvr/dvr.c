@@ -40,8 +40,15 @@ bool dvr_controller_init(dvr_controller *c, float target_ms, float minimum, char
         snprintf(err, errlen, "the minimum factor must be in (0, 1]");
         return false;
     }
-    *c = (dvr_controller){.target_ms = target_ms, .minimum = minimum, .low = 0.85f, .high = 1.0f,
-                          .max_change = 0.1f, .quantum = 1.0f / 64, .smoothing = 0.3f, .load = 1, .factor = 1};
+    *c = (dvr_controller){.target_ms = target_ms,
+                          .minimum = minimum,
+                          .low = 0.85f,
+                          .high = 1.0f,
+                          .max_change = 0.1f,
+                          .quantum = 1.0f / 64,
+                          .smoothing = 0.3f,
+                          .load = 1,
+                          .factor = 1};
     return true;
 }
 
@@ -55,7 +62,8 @@ float dvr_controller_update(dvr_controller *c, float frame_ms)
         return c->factor; /* inside the band: hold, so it does not hunt */
     float want = c->factor / sqrtf(fmaxf(c->load, 1e-3f)), q = c->quantum;
     /* Quantised down (towards the safe side), and within the per-frame limit on the grid. */
-    float lo = q * ceilf((c->factor - c->max_change) / q - 1e-4f), hi = q * floorf((c->factor + c->max_change) / q + 1e-4f);
+    float lo = q * ceilf((c->factor - c->max_change) / q - 1e-4f),
+          hi = q * floorf((c->factor + c->max_change) / q + 1e-4f);
     want = fminf(fmaxf(q * floorf(want / q + 1e-4f), lo), hi);
     if (c->load < c->low && want <= c->factor)
         want = c->factor + q; /* always at least one step back up */

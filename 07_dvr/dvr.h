@@ -19,14 +19,14 @@ void dvr_viewport(float factor, int width, int height, int *out_width, int *out_
 void dvr_source_pixel(int w, int h, int out_width, int out_height, int x, int y, int *source_x, int *source_y);
 
 typedef struct dvr_controller {
-    float target_ms;      /* the frame time to hold */
-    float minimum;        /* the smallest factor, in (0, 1] */
-    float low, high;      /* hysteresis band on the load (frame / target): no change inside it */
-    float max_change;     /* the most F moves in one frame */
-    float quantum;        /* F is a multiple of this */
-    float smoothing;      /* 0: use each frame's load as it is; towards 1: average over more frames */
-    float load;           /* the filtered load */
-    float factor;         /* the current F */
+    float target_ms;  /* the frame time to hold */
+    float minimum;    /* the smallest factor, in (0, 1] */
+    float low, high;  /* hysteresis band on the load (frame / target): no change inside it */
+    float max_change; /* the most F moves in one frame */
+    float quantum;    /* F is a multiple of this */
+    float smoothing;  /* 0: use each frame's load as it is; towards 1: average over more frames */
+    float load;       /* the filtered load */
+    float factor;     /* the current F */
 } dvr_controller;
 
 /* The defaults: band [0.85, 1.0], 0.1 a frame at most, steps of 1/64, smoothing 0.3. False (with a
@@ -43,10 +43,10 @@ typedef enum { DVR_BILINEAR, DVR_BICUBIC } dvr_filter;
 enum { DVR_PROGRAM_BILINEAR, DVR_PROGRAM_BICUBIC, DVR_PROGRAM_FLAT, DVR_PROGRAM_LOAD, DVR_PROGRAMS };
 typedef struct dvr {
     GLuint program[DVR_PROGRAMS]; /* bilinear upscale, bicubic upscale, flat colour, textured load */
-    GLuint white;            /* the load passes' texture */
+    GLuint white;                 /* the load passes' texture */
     GLuint copy_fbo, copy_texture;
     int copy_width, copy_height;
-    GLuint vao, vbo;         /* scratch vertices for the cursor and the full-screen passes */
+    GLuint vao, vbo; /* scratch vertices for the cursor and the full-screen passes */
 } dvr;
 
 bool dvr_init(dvr *d);

@@ -24,7 +24,16 @@
 #include "room.h"
 #include "water.h"
 
-enum { PASS_REFLECTION, PASS_WATER, PASS_REFRACTION, PASS_SCENE, PASS_LOAD, PASS_CURSOR, PASS_UPSCALE, PASS_CURSOR_NATIVE };
+enum {
+    PASS_REFLECTION,
+    PASS_WATER,
+    PASS_REFRACTION,
+    PASS_SCENE,
+    PASS_LOAD,
+    PASS_CURSOR,
+    PASS_UPSCALE,
+    PASS_CURSOR_NATIVE
+};
 enum { METHOD_DVR, METHOD_REFERENCE };
 enum { DVR_OFF, DVR_FIXED, DVR_AUTO };
 
@@ -53,17 +62,17 @@ static const char *const filters[] = {"bilinear", "bicubic", NULL};
 static const char *const cursor_methods[] = {"resized", "native", NULL};
 
 static struct {
-    dvr_setting dvr;            /* --dvr */
-    float target_ms, minimum;   /* --target-ms, --min-factor */
+    dvr_setting dvr;          /* --dvr */
+    float target_ms, minimum; /* --target-ms, --min-factor */
     int filter, cursor_method, load;
-    float cursor[2];            /* --cursor X,Y in output pixels; negative: none */
+    float cursor[2]; /* --cursor X,Y in output pixels; negative: none */
     bl_room room;
     bl_lit lit;
     water water;
     dvr dvr_gl;
     dvr_controller control;
-    float factor;               /* this frame's F */
-    int vw, vh;                 /* this frame's resized viewport */
+    float factor; /* this frame's F */
+    int vw, vh;   /* this frame's resized viewport */
     water_channel main, reflected;
     mat4 logo_model;
     char hud[128];
@@ -87,7 +96,8 @@ static bool parse_dvr(const char *text, void *value, char *err, size_t errlen)
 }
 
 static const bl_option options[] = {
-    BL_CUSTOM("--dvr", "off|F|auto", "the resize factor: off (1), F in (0, 1], or auto (default 0.5)", &state.dvr, parse_dvr),
+    BL_CUSTOM("--dvr", "off|F|auto", "the resize factor: off (1), F in (0, 1], or auto (default 0.5)", &state.dvr,
+              parse_dvr),
     BL_FLOAT("--target-ms", "T", "the frame time auto holds (default 16.7)", &state.target_ms, 0.01, 10000),
     BL_FLOAT("--min-factor", "F", "the smallest factor auto goes to (default 0.25)", &state.minimum, 0.01, 1),
     BL_CHOICE("--filter", "bilinear|bicubic", "the upscale's filter", &state.filter, filters),
@@ -125,7 +135,10 @@ static void update(const bl_frame *f)
         state.factor = state.control.factor;
     dvr_viewport(state.factor, f->width, f->height, &state.vw, &state.vh);
     snprintf(state.hud, sizeof state.hud, "DVR F %.3f  %s  %dx%d (+/- F, A auto)", state.factor,
-             state.dvr.mode == DVR_AUTO ? "auto" : state.dvr.mode == DVR_OFF ? "off" : "fixed", state.vw, state.vh);
+             state.dvr.mode == DVR_AUTO  ? "auto"
+             : state.dvr.mode == DVR_OFF ? "off"
+                                         : "fixed",
+             state.vw, state.vh);
 
     glm_translate_make(state.logo_model, state.room.logo_centre);
     glm_rotate_y(state.logo_model, 0.4f * (float)f->time, state.logo_model);
@@ -247,7 +260,9 @@ static void cleanup(void)
 int main(int argc, char **argv)
 {
     static const bl_sweep sweep = {
-        "F", METHOD_DVR, 14,
+        "F",
+        METHOD_DVR,
+        14,
         {"1 bilinear", "1 bicubic", "0.875 bilinear", "0.875 bicubic", "0.75 bilinear", "0.75 bicubic",
          "0.625 bilinear", "0.625 bicubic", "0.5 bilinear", "0.5 bicubic", "0.375 bilinear", "0.375 bicubic",
          "0.25 bilinear", "0.25 bicubic"},
@@ -257,15 +272,25 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "07_dvr",
         .summary = "dynamic video resize: a smaller viewport for every channel, scaled up, a software cursor",
-        .passes = passes, .pass_count = BL_COUNT(passes),
-        .methods = methods, .method_count = BL_COUNT(methods),
-        .options = options, .option_count = BL_COUNT(options),
-        .bench = {.sweep = &sweep, .output_space = (1u << PASS_UPSCALE) | (1u << PASS_CURSOR_NATIVE)}, .key = key, .hud_text = hud_text,
+        .passes = passes,
+        .pass_count = BL_COUNT(passes),
+        .methods = methods,
+        .method_count = BL_COUNT(methods),
+        .options = options,
+        .option_count = BL_COUNT(options),
+        .bench = {.sweep = &sweep, .output_space = (1u << PASS_UPSCALE) | (1u << PASS_CURSOR_NATIVE)},
+        .key = key,
+        .hud_text = hud_text,
         .pixel_source = pixel_source,
-        .eye = {2.45f, 1.4f, 2.45f}, .look = {0.2f, 0.75f, 0.2f},
-        .has_light = true, .light = {1.5f, 2.6f, 1.2f},
+        .eye = {2.45f, 1.4f, 2.45f},
+        .look = {0.2f, 0.75f, 0.2f},
+        .has_light = true,
+        .light = {1.5f, 2.6f, 1.2f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
-        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+        .init = init,
+        .update = update,
+        .draw_pass = draw_pass,
+        .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);
 }

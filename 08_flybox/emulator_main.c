@@ -47,7 +47,9 @@ int main(int argc, char **argv)
             for (fault = 0; flybox_fault_names[fault] && strcmp(flybox_fault_names[fault], argv[i + 1]); fault++)
                 ;
             if (!flybox_fault_names[fault]) {
-                fprintf(stderr, "08_flybox_emulator: --fault: expected none, noise, drop, truncate, header, delay or silence\n");
+                fprintf(
+                    stderr,
+                    "08_flybox_emulator: --fault: expected none, noise, drop, truncate, header, delay or silence\n");
                 return 2;
             }
             i++;

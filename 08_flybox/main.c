@@ -25,9 +25,9 @@ static struct {
     bl_lit lit;
     bl_camera camera;
     float position[3], yaw, pitch;
-    float keys[5];          /* the keyboard's stand-in for the axes: W/S, A/D, Q/E, R/F, T/G */
+    float keys[5]; /* the keyboard's stand-in for the axes: W/S, A/D, Q/E, R/F, T/G */
     char hud[512];
-    double started, last_time;       /* for the achieved poll rate */
+    double started, last_time; /* for the achieved poll rate */
     unsigned long polls, dropped;
     bool device;
 } state = {.position = {2.6f, 1.6f, 3.2f}, .yaw = -2.3f, .keys = {0, 0, 0, BL_LEVER_REST, BL_LEVER_REST}};
@@ -62,8 +62,8 @@ static void update(const bl_frame *f)
     float lever2 = in->connected ? in->lever2 : state.keys[4];
     unsigned buttons = in->connected ? in->buttons : 0;
     if (state.print_state) { /* a line a frame, flushed: scripts read it as it comes */
-        printf("x=%+.4f y=%+.4f twist=%+.4f lever1=%+.4f lever2=%+.4f buttons=0x%04x eye=%.4f,%.4f,%.4f\n", x, y,
-               twist, lever1, lever2, buttons, state.camera.eye[0], state.camera.eye[1], state.camera.eye[2]);
+        printf("x=%+.4f y=%+.4f twist=%+.4f lever1=%+.4f lever2=%+.4f buttons=0x%04x eye=%.4f,%.4f,%.4f\n", x, y, twist,
+               lever1, lever2, buttons, state.camera.eye[0], state.camera.eye[1], state.camera.eye[2]);
         fflush(stdout);
     }
     if (in->active) { /* the achieved poll rate (wall clock), reported at the end */
@@ -137,8 +137,8 @@ static void cleanup(void)
 {
     if (state.device) { /* '#' so that scripts reading --print-state can skip it */
         double span = state.last_time - state.started;
-        printf("# flybox: %lu records, %lu dropped, %.1f polls a second\n", state.polls,
-               state.dropped, span > 0 ? (double)state.polls / span : 0.0);
+        printf("# flybox: %lu records, %lu dropped, %.1f polls a second\n", state.polls, state.dropped,
+               span > 0 ? (double)state.polls / span : 0.0);
     }
     bl_lit_cleanup(&state.lit);
     bl_room_cleanup(&state.room);
@@ -149,14 +149,24 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "08_flybox",
         .summary = "fly the room with a BG Systems Flybox over RS-232, its emulator, a gamepad or keys",
-        .passes = passes, .pass_count = BL_COUNT(passes),
-        .methods = methods, .method_count = BL_COUNT(methods),
-        .options = options, .option_count = BL_COUNT(options),
-        .own_input = true, .key = key, .hud_text = hud_text,
-        .eye = {2.6f, 1.6f, 3.2f}, .look = {0, 1, 0},
-        .has_light = true, .light = {0.5f, 2.7f, 0.5f},
+        .passes = passes,
+        .pass_count = BL_COUNT(passes),
+        .methods = methods,
+        .method_count = BL_COUNT(methods),
+        .options = options,
+        .option_count = BL_COUNT(options),
+        .own_input = true,
+        .key = key,
+        .hud_text = hud_text,
+        .eye = {2.6f, 1.6f, 3.2f},
+        .look = {0, 1, 0},
+        .has_light = true,
+        .light = {0.5f, 2.7f, 0.5f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
-        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+        .init = init,
+        .update = update,
+        .draw_pass = draw_pass,
+        .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);
 }

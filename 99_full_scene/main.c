@@ -28,14 +28,45 @@
 #include "texture.h"
 #include "water.h"
 
-enum { PASS_WATER_REFLECTION, PASS_WATER, PASS_REFRACTION, PASS_REFLECT_FLOOR, PASS_REFLECT_WALL, PASS_MIRRORS,
-       PASS_ROOM, PASS_LIGHTMAP, PASS_LOBES, PASS_LOGO_LZ, PASS_LOGO_BUMP, PASS_LOGO_SHIFTED, PASS_LOGO_TEXTURE,
-       PASS_LOGO_PER_PIXEL, PASS_UPSCALE, PASS_COUNT };
-enum { METHOD_FULL, METHOD_REFERENCE, METHOD_REF_MIRRORS, METHOD_REF_WATER, METHOD_REF_LIGHTMAP, METHOD_REF_LOBES,
-       METHOD_REF_LOGO, METHOD_REF_DVR, METHOD_COUNT };
+enum {
+    PASS_WATER_REFLECTION,
+    PASS_WATER,
+    PASS_REFRACTION,
+    PASS_REFLECT_FLOOR,
+    PASS_REFLECT_WALL,
+    PASS_MIRRORS,
+    PASS_ROOM,
+    PASS_LIGHTMAP,
+    PASS_LOBES,
+    PASS_LOGO_LZ,
+    PASS_LOGO_BUMP,
+    PASS_LOGO_SHIFTED,
+    PASS_LOGO_TEXTURE,
+    PASS_LOGO_PER_PIXEL,
+    PASS_UPSCALE,
+    PASS_COUNT
+};
+enum {
+    METHOD_FULL,
+    METHOD_REFERENCE,
+    METHOD_REF_MIRRORS,
+    METHOD_REF_WATER,
+    METHOD_REF_LIGHTMAP,
+    METHOD_REF_LOBES,
+    METHOD_REF_LOGO,
+    METHOD_REF_DVR,
+    METHOD_COUNT
+};
 /* The modules a method draws as their reference does. */
-enum { EXACT_MIRRORS = 1, EXACT_WATER = 2, EXACT_LIGHTMAP = 4, EXACT_LOBES = 8, EXACT_LOGO = 16, EXACT_SIZE = 32,
-       EXACT_ALL = 63 };
+enum {
+    EXACT_MIRRORS = 1,
+    EXACT_WATER = 2,
+    EXACT_LIGHTMAP = 4,
+    EXACT_LOBES = 8,
+    EXACT_LOGO = 16,
+    EXACT_SIZE = 32,
+    EXACT_ALL = 63
+};
 #define TOUR_SECONDS 48.0 /* one loop of the tour */
 
 static const bl_pass_info passes[] = {
@@ -70,24 +101,25 @@ static const bl_method_info methods[] = {
     [METHOD_REF_LIGHTMAP] = {"ref_lightmap", "full, 03's light maps in one pass with the base",
                              .passes = FULL & ~(1u << PASS_LIGHTMAP)},
     [METHOD_REF_LOBES] = {"ref_lobes", "full, 04's lobes in one unclamped pass", .passes = FULL & ~(1u << PASS_LOBES)},
-    [METHOD_REF_LOGO] = {"ref_logo", "full, 05 x 06's logo per pixel: Blinn's bump, r per fragment", .passes = REF_LOGO},
+    [METHOD_REF_LOGO] = {"ref_logo", "full, 05 x 06's logo per pixel: Blinn's bump, r per fragment",
+                         .passes = REF_LOGO},
     [METHOD_REF_DVR] = {"ref_dvr", "full, without 07's resize", .passes = FULL & ~(1u << PASS_UPSCALE)},
 };
 static const unsigned exact_modules[METHOD_COUNT] = {
-    [METHOD_REFERENCE] = EXACT_ALL, [METHOD_REF_MIRRORS] = EXACT_MIRRORS, [METHOD_REF_WATER] = EXACT_WATER,
-    [METHOD_REF_LIGHTMAP] = EXACT_LIGHTMAP, [METHOD_REF_LOBES] = EXACT_LOBES, [METHOD_REF_LOGO] = EXACT_LOGO,
+    [METHOD_REFERENCE] = EXACT_ALL,         [METHOD_REF_MIRRORS] = EXACT_MIRRORS, [METHOD_REF_WATER] = EXACT_WATER,
+    [METHOD_REF_LIGHTMAP] = EXACT_LIGHTMAP, [METHOD_REF_LOBES] = EXACT_LOBES,     [METHOD_REF_LOGO] = EXACT_LOGO,
     [METHOD_REF_DVR] = EXACT_SIZE};
 
 static struct {
-    float dvr;              /* --dvr F (1: off) */
-    bool tour;              /* --tour */
-    bl_paths slices;        /* --slices */
-    unsigned exact;         /* the frame's method's EXACT_ bits */
+    float dvr;       /* --dvr F (1: off) */
+    bool tour;       /* --tour */
+    bl_paths slices; /* --slices */
+    unsigned exact;  /* the frame's method's EXACT_ bits */
     bl_room room;
     bl_lit lit;
     water water;
     water_channel main, reflected;
-    mirror_room mirrors;    /* 01's two: the floor and the back wall's opening */
+    mirror_room mirrors; /* 01's two: the floor and the back wall's opening */
     GLuint lightmap_program[LIGHTMAP_MODES], lightmaps;
     bl_mesh wall_set;
     lobes lobes;
@@ -104,8 +136,10 @@ static struct {
 } state = {.dvr = 1.0f};
 
 static const bl_option options[] = {
-    BL_FLOAT("--dvr", "F", "dynamic video resize: render at F of the size, scale up (default 1: off)", &state.dvr, 0.05, 1),
-    BL_FLAG("--tour", "fly the scripted tour (the default headless; in a window the mouse or Flybox steers)", &state.tour),
+    BL_FLOAT("--dvr", "F", "dynamic video resize: render at F of the size, scale up (default 1: off)", &state.dvr, 0.05,
+             1),
+    BL_FLAG("--tour", "fly the scripted tour (the default headless; in a window the mouse or Flybox steers)",
+            &state.tour),
     TEXGEN_SLICES_OPTION(&state.slices),
 };
 
@@ -137,7 +171,8 @@ static bool init_logo(void)
         !emboss_programs_init(&state.bump, texgen_surface_glsl) || !texgen_programs_init(&state.slice_programs))
         return false;
     char err[1024];
-    bool loaded = texgen_volume_load(&state.volume, state.slices.path, state.slices.count, true, false, err, sizeof err);
+    bool loaded =
+        texgen_volume_load(&state.volume, state.slices.path, state.slices.count, true, false, err, sizeof err);
     if (!loaded)
         bl_error("%s", err);
     return loaded;
@@ -214,8 +249,12 @@ static void draw_reflected(unsigned parts, const float *view_projection, const f
 {
     unsigned seen = bl_room_parts_seen(&state.room, parts, view_projection, mirror, state.main.viewport, rect);
     if (seen & (1u << BL_ROOM_LOGO)) {
-        const texgen_view v = {.view_projection = view_projection, .mirror = mirror, .clip_plane = clip,
-                               .plane = state.plane, .light = state.key, .repeat = true};
+        const texgen_view v = {.view_projection = view_projection,
+                               .mirror = mirror,
+                               .clip_plane = clip,
+                               .plane = state.plane,
+                               .light = state.key,
+                               .repeat = true};
         texgen_use(&state.slice_programs, TEXGEN_DRAW_LIT, &v, state.volume.texture8, 0);
         bl_mesh_draw(&state.logo.mesh);
     }
@@ -262,8 +301,11 @@ static void draw_mirror(int m)
                         state.main.viewport, rect))
         return;
     bool exact = state.exact & EXACT_MIRRORS;
-    const mirror_reflection r = {.plane = &state.mirrors.plane[m], .eye = state.main.eye, .stencil_ref = 1 + m,
-                                 .mask = exact ? MIRROR_MASK_STENCIL_CLIPPED : MIRROR_MASK_DEPTH, .scissor = rect};
+    const mirror_reflection r = {.plane = &state.mirrors.plane[m],
+                                 .eye = state.main.eye,
+                                 .stencil_ref = 1 + m,
+                                 .mask = exact ? MIRROR_MASK_STENCIL_CLIPPED : MIRROR_MASK_DEPTH,
+                                 .scissor = rect};
     if (exact)
         mirror_mark_aperture(&r, draw_aperture, &m);
     mirror_draw_reflection(&r, draw_reflected_room, &m);
@@ -298,7 +340,8 @@ static void bind_slices(GLuint program, emboss_pass pass, const void *ctx)
 {
     (void)ctx;
     if (pass == EMBOSS_PASS_TEXTURE) {
-        const texgen_view v = {.view_projection = (float *)state.main.view_projection, .plane = state.plane, .repeat = true};
+        const texgen_view v = {
+            .view_projection = (float *)state.main.view_projection, .plane = state.plane, .repeat = true};
         texgen_use(&state.slice_programs, TEXGEN_DRAW_3D, &v, state.volume.texture8, 0);
     } else {
         texgen_bind_surface(program, state.plane, pass == EMBOSS_PASS_PER_PIXEL ? state.volume.texture_float : 0);
@@ -309,39 +352,44 @@ static void bind_slices(GLuint program, emboss_pass pass, const void *ctx)
 static void draw_logo(int pass)
 {
     bool blinn = pass == PASS_LOGO_PER_PIXEL;
-    const emboss_view view = {.view_projection = (float *)state.main.view_projection, .light = state.key,
-                              .bump_scale = 0.4f, .texel = 1.0f / 128, .shift_texels = 1, .blinn = blinn,
-                              .heights = blinn ? state.heights_float : state.heights8, .bind_texture = bind_slices};
+    const emboss_view view = {.view_projection = (float *)state.main.view_projection,
+                              .light = state.key,
+                              .bump_scale = 0.4f,
+                              .texel = 1.0f / 128,
+                              .shift_texels = 1,
+                              .blinn = blinn,
+                              .heights = blinn ? state.heights_float : state.heights8,
+                              .bind_texture = bind_slices};
     emboss_draw_pass(&state.bump, (emboss_pass)(pass - PASS_LOGO_LZ), &view, &state.logo, 1);
 }
 
 static void draw_pass(int pass, const bl_frame *f)
 {
     bool exact_water = state.exact & EXACT_WATER;
-    const water_view view = {&state.main, &state.reflected, &state.lit, state.lamp,
-                             exact_water ? WATER_PIXEL_EXACT : WATER_VERTEX_EXACT, exact_water};
+    const water_view view = {
+        &state.main, &state.reflected, &state.lit, state.lamp, exact_water ? WATER_PIXEL_EXACT : WATER_VERTEX_EXACT,
+        exact_water};
     const int *viewport = state.main.viewport; /* 07: every channel on the resized viewport */
     glViewport(0, 0, viewport[2], viewport[3]);
     switch (pass) {
-    case PASS_WATER_REFLECTION: case PASS_WATER: case PASS_REFRACTION: /* 02's three */
+    case PASS_WATER_REFLECTION:
+    case PASS_WATER:
+    case PASS_REFRACTION: /* 02's three */
         water_draw_pass(&state.water, (water_pass)(pass - PASS_WATER_REFLECTION), &view, draw_water_reflection);
         break;
     case PASS_REFLECT_FLOOR:
-    case PASS_REFLECT_WALL:
-        draw_mirror(pass == PASS_REFLECT_FLOOR ? MIRROR_FLOOR : MIRROR_WALL);
-        break;
+    case PASS_REFLECT_WALL: draw_mirror(pass == PASS_REFLECT_FLOOR ? MIRROR_FLOOR : MIRROR_WALL); break;
     case PASS_MIRRORS: { /* 01's surfaces; the glass is the opening's picture, tinted */
         const bl_room *room = &state.room;
         const mirror_surface surfaces[] = {
             {&room->mesh[BL_ROOM_FLOOR], room->texture[BL_ROOM_FLOOR], NULL, state.mirrors.alpha[MIRROR_FLOOR]},
-            {&room->mesh[BL_ROOM_OPENING], room->texture[BL_ROOM_OPENING], bl_room_glass, state.mirrors.alpha[MIRROR_WALL]},
+            {&room->mesh[BL_ROOM_OPENING], room->texture[BL_ROOM_OPENING], bl_room_glass,
+             state.mirrors.alpha[MIRROR_WALL]},
         };
         mirror_draw_surfaces(&state.lit, (float *)state.main.view_projection, state.lamp, surfaces, BL_COUNT(surfaces));
         break;
     }
-    case PASS_ROOM:
-        draw_room();
-        break;
+    case PASS_ROOM: draw_room(); break;
     case PASS_LIGHTMAP:
         use_lightmap_program(LIGHTMAP_LIGHT);
         lightmap_draw_multiply(&state.wall_set, false, LIGHTMAP_DEPTH_OFFSET);
@@ -350,11 +398,10 @@ static void draw_pass(int pass, const bl_frame *f)
         lobes_draw(&state.lobes, (float *)state.main.view_projection, LOBES_ADD, f->time, 1.0f, LOBES_CEILING);
         break;
     case PASS_UPSCALE:
-        dvr_upscale(&state.dvr_gl, f->source_fbo, f->target_fbo, viewport[2], viewport[3], f->width, f->height, DVR_BILINEAR);
+        dvr_upscale(&state.dvr_gl, f->source_fbo, f->target_fbo, viewport[2], viewport[3], f->width, f->height,
+                    DVR_BILINEAR);
         break;
-    default:
-        draw_logo(pass);
-        break;
+    default: draw_logo(pass); break;
     }
 }
 
@@ -388,12 +435,23 @@ int main(int argc, char **argv)
     static const bl_sample sample = {
         .name = "99_full_scene",
         .summary = "the whole bumplogo room: mirrors, water, light maps, lobes, emboss, 3D texture, DVR, Flybox",
-        .passes = passes, .pass_count = BL_COUNT(passes), .methods = methods, .method_count = BL_COUNT(methods),
-        .options = options, .option_count = BL_COUNT(options), .animation_period = animation_period,
-        .hud_text = hud_text, .bench = {.budget_baseline = "full", .output_space = 1u << PASS_UPSCALE}, .pixel_source = pixel_source,
-        .eye = {2.6f, 1.7f, 3.0f}, .look = {0, 0.9f, 0},
+        .passes = passes,
+        .pass_count = BL_COUNT(passes),
+        .methods = methods,
+        .method_count = BL_COUNT(methods),
+        .options = options,
+        .option_count = BL_COUNT(options),
+        .animation_period = animation_period,
+        .hud_text = hud_text,
+        .bench = {.budget_baseline = "full", .output_space = 1u << PASS_UPSCALE},
+        .pixel_source = pixel_source,
+        .eye = {2.6f, 1.7f, 3.0f},
+        .look = {0, 0.9f, 0},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
-        .init = init, .update = update, .draw_pass = draw_pass, .cleanup = cleanup,
+        .init = init,
+        .update = update,
+        .draw_pass = draw_pass,
+        .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);
 }

@@ -34,7 +34,7 @@
 #define QUANTIZE_EXCEPTION(image, exception) (exception)
 #define SET_DITHER(info) ((info)->dither_method = FloydSteinbergDitherMethod)
 typedef const Quantum *row_pixels;
-#define ROW_INDEX(image, row, x) ((size_t)GetPixelIndex(image, (row) + (size_t)(x) * GetPixelChannels(image)))
+#define ROW_INDEX(image, row, x) ((size_t)GetPixelIndex(image, (row) + (size_t)(x)*GetPixelChannels(image)))
 #define READ_ROW(image, y, width, exception) GetVirtualPixels(image, 0, y, width, 1, exception)
 #else
 #include <magick/MagickCore.h>
@@ -43,7 +43,7 @@ typedef const Quantum *row_pixels;
 #define SET_DITHER(info) ((info)->dither = MagickTrue, (info)->dither_method = FloydSteinbergDitherMethod)
 typedef const IndexPacket *row_pixels;
 #define ROW_INDEX(image, row, x) ((size_t)(row)[x])
-#define READ_ROW(image, y, width, exception) \
+#define READ_ROW(image, y, width, exception)                                                                           \
     (GetVirtualPixels(image, 0, y, width, 1, exception) ? GetVirtualIndexQueue(image) : NULL)
 #endif
 
@@ -86,10 +86,7 @@ static int gif_output(GifFileType *gif, const GifByteType *bytes, int n)
     return n >= 0 && write_all(a, bytes, (size_t)n) ? n : 0;
 }
 
-static const char *gif_why(const bl_anim *a, int code)
-{
-    return a->error ? strerror(a->error) : GifErrorString(code);
-}
+static const char *gif_why(const bl_anim *a, int code) { return a->error ? strerror(a->error) : GifErrorString(code); }
 
 /* ImageMagick's dithering allocates and clears a 128 MiB colour cache for every frame it quantises;
  * fresh pages each time made that 0.3 s a frame. Its aligned allocations come here, and the one
@@ -175,11 +172,12 @@ static bool gif_add(bl_anim *a, char *err, size_t errlen)
              image->colors >= 1 && image->colors <= 256;
     }
     if (!ok) { /* ImageMagick's own words: "cache resources exhausted", say */
-        const ExceptionInfo *said = image && QUANTIZE_EXCEPTION(image, exception)->reason
-                                        ? QUANTIZE_EXCEPTION(image, exception) : exception;
+        const ExceptionInfo *said =
+            image && QUANTIZE_EXCEPTION(image, exception)->reason ? QUANTIZE_EXCEPTION(image, exception) : exception;
         char why[400];
-        snprintf(why, sizeof why, "the colour quantiser failed: %s%s%s", said->reason ? said->reason : "no reason given",
-                 said->description ? ": " : "", said->description ? said->description : "");
+        snprintf(why, sizeof why, "the colour quantiser failed: %s%s%s",
+                 said->reason ? said->reason : "no reason given", said->description ? ": " : "",
+                 said->description ? said->description : "");
         say(err, errlen, a, why);
         if (image)
             DestroyImage(image);
@@ -195,7 +193,9 @@ static bool gif_add(bl_anim *a, char *err, size_t errlen)
     /* The delays are hundredths of a second: frame k ends at round(100 (k + 1) / fps), so 30 fps is
      * 3, 4, 3, ... and the animation keeps its length. */
     int delay = (int)lround(100.0 * (a->frames + 1) / a->fps) - (int)lround(100.0 * a->frames / a->fps);
-    GraphicsControlBlock control = {.DisposalMode = DISPOSE_DO_NOT, .UserInputFlag = false, .DelayTime = delay,
+    GraphicsControlBlock control = {.DisposalMode = DISPOSE_DO_NOT,
+                                    .UserInputFlag = false,
+                                    .DelayTime = delay,
                                     .TransparentColor = NO_TRANSPARENT_COLOR};
     GifByteType extension[4];
     size_t extension_size = EGifGCBToExtension(&control, extension);
@@ -236,10 +236,7 @@ static bool webp_begin(bl_anim *a, char *err, size_t errlen)
     return true;
 }
 
-static int webp_timestamp_ms(const bl_anim *a, int frame)
-{
-    return (int)lround(1000.0 * frame / a->fps);
-}
+static int webp_timestamp_ms(const bl_anim *a, int frame) { return (int)lround(1000.0 * frame / a->fps); }
 
 static bool webp_add(bl_anim *a, char *err, size_t errlen)
 {

@@ -11,11 +11,11 @@ typedef enum bl_anim_format { BL_ANIM_GIF, BL_ANIM_WEBP } bl_anim_format;
 
 typedef struct bl_anim bl_anim;
 
-#define BL_ANIM_FUNCTIONS(X)                                                                                   \
-    X(bl_anim *, bl_anim_begin, (const char *name, int fd, bl_anim_format format, int width, int height,      \
-                                 int fps, char *err, size_t errlen))                                          \
-    X(bool, bl_anim_add, (bl_anim * a, const bl_image *frame, char *err, size_t errlen))                       \
-    X(bool, bl_anim_end, (bl_anim * a, bool keep, char *err, size_t errlen))                                   \
+#define BL_ANIM_FUNCTIONS(X)                                                                                           \
+    X(bl_anim *, bl_anim_begin,                                                                                        \
+      (const char *name, int fd, bl_anim_format format, int width, int height, int fps, char *err, size_t errlen))     \
+    X(bool, bl_anim_add, (bl_anim * a, const bl_image *frame, char *err, size_t errlen))                               \
+    X(bool, bl_anim_end, (bl_anim * a, bool keep, char *err, size_t errlen))                                           \
     X(double, bl_anim_gif_pixel_limit, (void))
 
 #define X(ret, name, params) ret name params;

@@ -121,7 +121,8 @@ static int check_paths(bl_app *app)
         return out_status;
     }
     if ((c->bench_json && !bl_check_output_file(c->bench_json, err, sizeof err)) ||
-        (c->bench_csv && !bl_check_output_file(c->bench_csv, err, sizeof err)) || !paths_distinct(app, err, sizeof err) ||
+        (c->bench_csv && !bl_check_output_file(c->bench_csv, err, sizeof err)) ||
+        !paths_distinct(app, err, sizeof err) ||
         (c->step_dir && !(app->step_staging = bl_stage_directory(c->step_dir, err, sizeof err)))) {
         fprintf(stderr, "%s: %s\n", app->sample->name, err);
         return 2;
@@ -132,7 +133,8 @@ static int check_paths(bl_app *app)
 
 static const bl_backend *open_backend(bl_app *app)
 {
-    static const char *const names[] = {[BL_BACKEND_GLFW] = "glfw", [BL_BACKEND_OSMESA] = "osmesa", [BL_BACKEND_EGL] = "egl"};
+    static const char *const names[] = {
+        [BL_BACKEND_GLFW] = "glfw", [BL_BACKEND_OSMESA] = "osmesa", [BL_BACKEND_EGL] = "egl"};
     const bl_cli *c = &app->cli;
     char err[512] = "";
     const bl_backend *order[3];
@@ -165,7 +167,8 @@ static void begin_frames(bl_app *app)
     bl_frame_loop *loop = &app->loop;
     *loop = (bl_frame_loop){.frames = c->frames ? c->frames : window ? 0 : 1};
     /* An animated output of a looping animation spans the loop: its frames spread evenly over it. */
-    double period = !window && bl_image_is_animation(c->out) && app->sample->animation_period ? app->sample->animation_period() : 0;
+    double period =
+        !window && bl_image_is_animation(c->out) && app->sample->animation_period ? app->sample->animation_period() : 0;
     loop->step = period > 0 ? period / loop->frames : 1.0 / 60.0;
     /* A window shows the HUD unless H hides it; a page (its backend runs the loop) has the HUD's
      * facts beside the canvas, and draws it only with --hud. */
@@ -208,7 +211,9 @@ static bool frame_input(bl_app *app, int i, bl_input *in)
     double now = loop->paused ? loop->paused_at : bl_now();
     /* The first frame's step is the headless one too, so frame 0 is the same frame anywhere. */
     set_frame_time(app, i, i == 0 ? c->time : c->time + (now - loop->start - loop->paused_total),
-                   i == 0 ? 1.0 / 60.0 : loop->paused ? 0.0 : now - loop->last);
+                   i == 0         ? 1.0 / 60.0
+                   : loop->paused ? 0.0
+                                  : now - loop->last);
     return true;
 }
 

@@ -12,10 +12,10 @@ enum { BL_KEY_ESCAPE = 256, BL_KEY_F12, BL_KEY_MAX_QUEUED = 32 };
 typedef struct bl_input {
     int keys[BL_KEY_MAX_QUEUED]; /* keys pressed since the last poll: '1'..'9', 'M', ' ', ... */
     int key_count;
-    double mouse_x, mouse_y;     /* window pixels, origin top left */
-    double drag_dx, drag_dy;     /* motion with the left button held, since the last poll */
+    double mouse_x, mouse_y; /* window pixels, origin top left */
+    double drag_dx, drag_dy; /* motion with the left button held, since the last poll */
     double scroll;
-    bool pick;                   /* a Ctrl+click since the last poll, at pick_x, pick_y (window pixels, top left) */
+    bool pick; /* a Ctrl+click since the last poll, at pick_x, pick_y (window pixels, top left) */
     double pick_x, pick_y;
     bool close_requested;
     int window_width, window_height; /* framebuffer pixels; 0 when minimised */

@@ -45,8 +45,7 @@ static void find_display(void)
     PFNEGLGETPLATFORMDISPLAYEXTPROC get_platform_display =
         (PFNEGLGETPLATFORMDISPLAYEXTPROC)eglGetProcAddress("eglGetPlatformDisplayEXT");
     if (get_platform_display && has_extension(client, "EGL_EXT_platform_device")) {
-        PFNEGLQUERYDEVICESEXTPROC query_devices =
-            (PFNEGLQUERYDEVICESEXTPROC)eglGetProcAddress("eglQueryDevicesEXT");
+        PFNEGLQUERYDEVICESEXTPROC query_devices = (PFNEGLQUERYDEVICESEXTPROC)eglGetProcAddress("eglQueryDevicesEXT");
         EGLDeviceEXT devices[8];
         EGLint count = 0;
         if (query_devices && query_devices(8, devices, &count))
@@ -55,8 +54,7 @@ static void find_display(void)
                     return;
     }
     if (get_platform_display && has_extension(client, "EGL_MESA_platform_surfaceless") &&
-        try_display(get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL),
-                    "surfaceless"))
+        try_display(get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, NULL), "surfaceless"))
         return;
     try_display(eglGetDisplay(EGL_DEFAULT_DISPLAY), "default");
 }
@@ -77,11 +75,11 @@ static bool egl_open(int width, int height, const char *title, char *err, size_t
     EGLConfig config = NULL;
     EGLint nconfig = 0;
     bool have_config = eglChooseConfig(egl.display, config_attribs, &config, 1, &nconfig) && nconfig > 0;
-    const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-    egl.context = eglCreateContext(egl.display, have_config ? config : EGL_NO_CONFIG_KHR,
-                                   EGL_NO_CONTEXT, context_attribs);
+    const EGLint context_attribs[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    egl.context =
+        eglCreateContext(egl.display, have_config ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attribs);
     if (egl.context == EGL_NO_CONTEXT) {
         snprintf(err, errlen, "egl: could not create an OpenGL 3.3 core context (EGL error 0x%x)",
                  (unsigned)eglGetError());
@@ -117,10 +115,9 @@ static void egl_close(void)
 static const char *egl_describe(void)
 {
     const char *renderer = (const char *)glGetString(GL_RENDERER);
-    snprintf(egl.description, sizeof egl.description, "egl, %s platform (%s)", egl.platform,
-             renderer ? renderer : "?");
+    snprintf(egl.description, sizeof egl.description, "egl, %s platform (%s)", egl.platform, renderer ? renderer : "?");
     return egl.description;
 }
 
-const bl_backend bl_backend_egl = {"egl", false, egl_open, egl_getproc, egl_poll,
-                                   egl_present, egl_swap, egl_close, egl_describe, NULL, NULL, NULL, NULL};
+const bl_backend bl_backend_egl = {"egl",     false,        egl_open, egl_getproc, egl_poll, egl_present, egl_swap,
+                                   egl_close, egl_describe, NULL,     NULL,        NULL,     NULL};

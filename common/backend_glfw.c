@@ -102,7 +102,8 @@ static bool parse_faults(const char *text, char *err, size_t errlen)
         if (g.fault_count == FAULTS_MAX || sscanf(p, "%d:%dx%d%n", &f.frame, &f.width, &f.height, &used) != 3 ||
             f.frame < 0 || f.width < 0 || f.height < 0 || f.width > 16384 || f.height > 16384 ||
             (f.width == 0) != (f.height == 0) || (p[used] && p[used] != ',')) {
-            snprintf(err, errlen, "BL_FAULT_WINDOW: expected N:WxH[,N:WxH...] (at most %d), got '%s'", FAULTS_MAX, text);
+            snprintf(err, errlen, "BL_FAULT_WINDOW: expected N:WxH[,N:WxH...] (at most %d), got '%s'", FAULTS_MAX,
+                     text);
             return false;
         }
         g.faults[g.fault_count++] = f;
@@ -254,8 +255,7 @@ static void glfw_close(void)
 static const char *glfw_describe(void)
 {
     const char *renderer = (const char *)glGetString(GL_RENDERER);
-    snprintf(g.description, sizeof g.description, "glfw %s (%s)", glfwGetVersionString(),
-             renderer ? renderer : "?");
+    snprintf(g.description, sizeof g.description, "glfw %s (%s)", glfwGetVersionString(), renderer ? renderer : "?");
     return g.description;
 }
 
@@ -278,5 +278,6 @@ bool bl_display_available(void)
     return (x && *x) || (wl && *wl);
 }
 
-const bl_backend bl_backend_glfw = {"glfw", true, glfw_open, glfw_getproc, glfw_poll,
-                                    glfw_present, glfw_swap, glfw_close, glfw_describe, NULL, NULL, NULL, NULL};
+const bl_backend bl_backend_glfw = {"glfw",       true,      glfw_open,  glfw_getproc,  glfw_poll,
+                                    glfw_present, glfw_swap, glfw_close, glfw_describe, NULL,
+                                    NULL,         NULL,      NULL};

@@ -53,9 +53,19 @@ static bool osmesa_open(int width, int height, const char *title, char *err, siz
         snprintf(err, errlen, "osmesa: libOSMesa lacks OSMesaCreateContextAttribs (too old)");
         return false;
     }
-    const int attribs[] = {OSMESA_FORMAT, GL_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                           OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           GL_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           3,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           3,
+                           0};
     osm.ctx = osm.create(attribs, NULL);
     if (!osm.ctx) {
         snprintf(err, errlen, "osmesa: could not create an OpenGL 3.3 core context");
@@ -91,5 +101,6 @@ static const char *osmesa_describe(void)
     return osm.description;
 }
 
-const bl_backend bl_backend_osmesa = {"osmesa", false, osmesa_open, osmesa_getproc, osmesa_poll,
-                                      osmesa_present, osmesa_swap, osmesa_close, osmesa_describe, NULL, NULL, NULL, NULL};
+const bl_backend bl_backend_osmesa = {"osmesa",       false,       osmesa_open,  osmesa_getproc,  osmesa_poll,
+                                      osmesa_present, osmesa_swap, osmesa_close, osmesa_describe, NULL,
+                                      NULL,           NULL,        NULL};

@@ -162,10 +162,15 @@ static void *web_getproc(const char *name)
         const char *name;
         void *wrapper; /* NULL: none in WebGL, and none needed (debug output) */
     } wrapped[] = {
-        {"glEnable", (void *)enable}, {"glDisable", (void *)disable}, {"glClearDepth", (void *)clear_depth},
-        {"glDepthRange", (void *)depth_range}, {"glDrawBuffer", (void *)draw_buffer},
-        {"glGetQueryObjectiv", (void *)get_query_iv}, {"glGetQueryObjectui64v", (void *)get_query_ui64v},
-        {"glQueryCounter", (void *)query_counter}, {"glDebugMessageCallback", NULL},
+        {"glEnable", (void *)enable},
+        {"glDisable", (void *)disable},
+        {"glClearDepth", (void *)clear_depth},
+        {"glDepthRange", (void *)depth_range},
+        {"glDrawBuffer", (void *)draw_buffer},
+        {"glGetQueryObjectiv", (void *)get_query_iv},
+        {"glGetQueryObjectui64v", (void *)get_query_ui64v},
+        {"glQueryCounter", (void *)query_counter},
+        {"glDebugMessageCallback", NULL},
     };
     for (size_t i = 0; i < sizeof wrapped / sizeof wrapped[0]; i++)
         if (!strcmp(name, wrapped[i].name))
@@ -194,10 +199,8 @@ static void web_present(GLuint fbo, int width, int height)
 
 static void web_swap(void) {} /* the browser shows the canvas when the frame's callback returns */
 
-static void web_close(void)
-{
-    /* The context stays: the canvas keeps showing the last frame. */
-}
+/* The context stays: the canvas keeps showing the last frame. */
+static void web_close(void) {}
 
 static const char *web_describe(void)
 {
@@ -248,6 +251,6 @@ static bool web_allows(bool bench, char *err, size_t errlen)
     return !bench;
 }
 
-const bl_backend bl_backend_web = {"web", true, web_open, web_getproc, web_poll, web_present,
-                                   web_swap, web_close, web_describe, web_run_loop,
-                                   web_allows, bl_web_started, bl_web_finished};
+const bl_backend bl_backend_web = {"web",       true,           web_open,       web_getproc,  web_poll,
+                                   web_present, web_swap,       web_close,      web_describe, web_run_loop,
+                                   web_allows,  bl_web_started, bl_web_finished};

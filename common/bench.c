@@ -153,8 +153,8 @@ static calibration calibrate(bl_app *app)
 
 typedef struct method_result {
     int method, frames;
-    int against;       /* the method it was compared with */
-    int sweep;         /* the sweep's setting, or -1 */
+    int against; /* the method it was compared with */
+    int sweep;   /* the sweep's setting, or -1 */
     double min_ms, p5_ms, median_ms, p95_ms;
     double gpu_ms[BL_MAX_PASSES], wall_ms[BL_MAX_PASSES];
     unsigned long long samples[BL_MAX_PASSES];
@@ -163,7 +163,7 @@ typedef struct method_result {
     bl_metrics error;
     double fill_bound_ms, geometry_bound_ms;
     bl_geometry_count geometry[BL_MAX_PASSES]; /* what each pass submits a frame */
-    double update_ms;  /* the sample's update(): its CPU work a frame (per-vertex Fresnel, emboss shifts, ...) */
+    double update_ms; /* the sample's update(): its CPU work a frame (per-vertex Fresnel, emboss shifts, ...) */
 } method_result;
 
 static int compare_double(const void *a, const void *b)
@@ -350,12 +350,13 @@ static void write_reports(bl_app *app, const method_result *res, int count, cons
         bl_text_printf(&j, "{");
         bl_json_key_string(&j, "sample", s->name, true);
         bl_json_key_string(&j, "device", device, false); /* the driver's words: quotes and all */
-        bl_text_printf(&j, ", \"size\": [%d, %d], \"frames\": %d,\n"
-                           " \"fullscreen_pass_ms\": %.4f, \"calibration\": {\"ns_per_sample\": %.4f, \"ns_per_vertex\": %.3f, "
-                           "\"ns_per_triangle\": %.3f, \"ns_per_lit_sample\": %.4f},\n \"methods\": [\n",
-                       app->cli.width, app->cli.height, res[0].frames, cal->fullscreen_pass_ms,
-                       1e6 * cal->ms_per_sample, 1e6 * cal->ms_per_vertex, 1e6 * cal->ms_per_triangle,
-                       1e6 * cal->ms_per_lit_sample);
+        bl_text_printf(
+            &j,
+            ", \"size\": [%d, %d], \"frames\": %d,\n"
+            " \"fullscreen_pass_ms\": %.4f, \"calibration\": {\"ns_per_sample\": %.4f, \"ns_per_vertex\": %.3f, "
+            "\"ns_per_triangle\": %.3f, \"ns_per_lit_sample\": %.4f},\n \"methods\": [\n",
+            app->cli.width, app->cli.height, res[0].frames, cal->fullscreen_pass_ms, 1e6 * cal->ms_per_sample,
+            1e6 * cal->ms_per_vertex, 1e6 * cal->ms_per_triangle, 1e6 * cal->ms_per_lit_sample);
         for (int i = 0; i < count; i++) {
             const method_result *r = &res[i];
             bl_method_passes(s, r->method, passes);
@@ -368,18 +369,22 @@ static void write_reports(bl_app *app, const method_result *res, int count, cons
                 bl_json_key_string(&j, "label", s->bench.sweep->labels[r->sweep], false);
                 bl_text_printf(&j, ", \"value\": %.9g}, ", s->bench.sweep->values[r->sweep]);
             }
-            bl_text_printf(&j, "\"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"p5\": %.4f, \"median\": %.4f, \"p95\": %.4f}, "
-                               "\"fill_bound_ms\": %.4f, \"geometry_bound_ms\": %.4f, \"fullscreen_passes\": %.3f, "
-                               "\"lit_bound_ms\": %.4f, \"update_ms\": %.4f,\n   \"passes\": [",
-                           r->frames, r->min_ms, r->p5_ms, r->median_ms, r->p95_ms, r->fill_bound_ms, r->geometry_bound_ms,
-                           cal->fullscreen_pass_ms > 0 ? r->median_ms / cal->fullscreen_pass_ms : 0.0, lit_bound_ms(r, cal), r->update_ms);
+            bl_text_printf(
+                &j,
+                "\"frames\": %d, \"frame_ms\": {\"min\": %.4f, \"p5\": %.4f, \"median\": %.4f, \"p95\": %.4f}, "
+                "\"fill_bound_ms\": %.4f, \"geometry_bound_ms\": %.4f, \"fullscreen_passes\": %.3f, "
+                "\"lit_bound_ms\": %.4f, \"update_ms\": %.4f,\n   \"passes\": [",
+                r->frames, r->min_ms, r->p5_ms, r->median_ms, r->p95_ms, r->fill_bound_ms, r->geometry_bound_ms,
+                cal->fullscreen_pass_ms > 0 ? r->median_ms / cal->fullscreen_pass_ms : 0.0, lit_bound_ms(r, cal),
+                r->update_ms);
             for (int k = 0; k < r->pass_count; k++) {
                 bl_text_printf(&j, "%s\n    {", k ? "," : "");
                 bl_json_key_string(&j, "name", s->passes[passes[k]].name, true);
-                bl_text_printf(&j, ", \"output_space\": %s, \"gpu_ms\": %.4f, \"wall_ms\": %.4f, \"samples\": %llu, "
-                                   "\"vertices\": %llu, \"triangles\": %llu, \"fill_ms\": %.4f, \"geometry_ms\": %.4f}",
-                               s->bench.output_space & (1u << passes[k]) ? "true" : "false", r->gpu_ms[k], r->wall_ms[k], r->samples[k],
-                               r->geometry[k].vertices, r->geometry[k].triangles,
+                bl_text_printf(&j,
+                               ", \"output_space\": %s, \"gpu_ms\": %.4f, \"wall_ms\": %.4f, \"samples\": %llu, "
+                               "\"vertices\": %llu, \"triangles\": %llu, \"fill_ms\": %.4f, \"geometry_ms\": %.4f}",
+                               s->bench.output_space & (1u << passes[k]) ? "true" : "false", r->gpu_ms[k],
+                               r->wall_ms[k], r->samples[k], r->geometry[k].vertices, r->geometry[k].triangles,
                                (double)r->samples[k] * cal->ms_per_sample, pass_geometry_ms(r, k, cal));
             }
             bl_text_printf(&j, "],\n   \"error\": ");
@@ -430,7 +435,8 @@ static void write_reports(bl_app *app, const method_result *res, int count, cons
     }
     if (app->cli.bench_csv) {
         bl_text t = {0};
-        bl_text_printf(&t, "sample,method,sweep,pass,frames,frame_ms_min,frame_ms_median,frame_ms_p95,gpu_ms,samples,against,rmse,psnr,max_abs,pct_over_1lsb\n");
+        bl_text_printf(&t, "sample,method,sweep,pass,frames,frame_ms_min,frame_ms_median,frame_ms_p95,gpu_ms,samples,"
+                           "against,rmse,psnr,max_abs,pct_over_1lsb\n");
         for (int i = 0; i < count; i++) {
             const method_result *r = &res[i];
             bl_method_passes(s, r->method, passes);
@@ -524,8 +530,8 @@ int bl_bench_run(bl_app *app)
     }
 
     printf("%s  %dx%d  %s\n", s->name, app->cli.width, app->cli.height, app->backend->describe());
-    printf("%-24s %7s %9s %9s %9s %8s %9s   %-26s\n", "method", "frames", "min ms", "median", "p95", "fps",
-           "Mpix/s", "error vs reference");
+    printf("%-24s %7s %9s %9s %9s %8s %9s   %-26s\n", "method", "frames", "min ms", "median", "p95", "fps", "Mpix/s",
+           "error vs reference");
     for (int i = 0; i < count; i++) {
         const method_result *r = &res[i];
         char error[96] = "-";
@@ -533,26 +539,29 @@ int bl_bench_run(bl_app *app)
             snprintf(error, sizeof error, "(reference)");
         else if (r->has_error && r->against != reference)
             snprintf(error, sizeof error, "vs %s: psnr %.2f rmse %.5f max %.4f >1lsb %.3f%%",
-                     s->methods[r->against].name, r->error.psnr, r->error.rmse, r->error.max_abs, r->error.pct_over_1lsb);
+                     s->methods[r->against].name, r->error.psnr, r->error.rmse, r->error.max_abs,
+                     r->error.pct_over_1lsb);
         else if (r->has_error)
-            snprintf(error, sizeof error, "psnr %.2f rmse %.5f max %.4f >1lsb %.3f%%", r->error.psnr,
-                     r->error.rmse, r->error.max_abs, r->error.pct_over_1lsb);
+            snprintf(error, sizeof error, "psnr %.2f rmse %.5f max %.4f >1lsb %.3f%%", r->error.psnr, r->error.rmse,
+                     r->error.max_abs, r->error.pct_over_1lsb);
         char name[96];
-        printf("%-24s %7d %9.3f %9.3f %9.3f %8.1f %9.1f   %s\n", label(s, r, name, sizeof name), r->frames,
-               r->min_ms, r->median_ms, r->p95_ms, 1000.0 / r->median_ms,
+        printf("%-24s %7d %9.3f %9.3f %9.3f %8.1f %9.1f   %s\n", label(s, r, name, sizeof name), r->frames, r->min_ms,
+               r->median_ms, r->p95_ms, 1000.0 / r->median_ms,
                (double)app->cli.width * app->cli.height / (1000.0 * r->median_ms), error);
         int passes[BL_MAX_PASSES];
         bl_method_passes(s, r->method, passes);
         for (int k = 0; k < r->pass_count; k++)
             printf("    %-18s gpu %7.3f ms  wall %7.3f ms = fill %6.3f + geometry %6.3f + other %6.3f  %8llu samples "
-                   "%6llu vertices %6llu triangles\n", s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k],
-                   (double)r->samples[k] * cal.ms_per_sample, pass_geometry_ms(r, k, &cal),
-                   r->wall_ms[k] - (double)r->samples[k] * cal.ms_per_sample - pass_geometry_ms(r, k, &cal), r->samples[k],
-                   r->geometry[k].vertices, r->geometry[k].triangles);
+                   "%6llu vertices %6llu triangles\n",
+                   s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k], (double)r->samples[k] * cal.ms_per_sample,
+                   pass_geometry_ms(r, k, &cal),
+                   r->wall_ms[k] - (double)r->samples[k] * cal.ms_per_sample - pass_geometry_ms(r, k, &cal),
+                   r->samples[k], r->geometry[k].vertices, r->geometry[k].triangles);
         printf("    update (the CPU's per-frame work) %.3f ms a frame\n", r->update_ms);
         printf("    fill-rate bound %.3f ms (%.3f ns a sample): the median frame is %.2fx it\n", r->fill_bound_ms,
                1e6 * cal.ms_per_sample, r->fill_bound_ms > 0 ? r->median_ms / r->fill_bound_ms : 0.0);
-        printf("    geometry bound %.3f ms (%.1f ns a vertex, %.1f ns a triangle); fill + geometry %.3f ms, the rest %.3f ms\n",
+        printf("    geometry bound %.3f ms (%.1f ns a vertex, %.1f ns a triangle); fill + geometry %.3f ms, the rest "
+               "%.3f ms\n",
                r->geometry_bound_ms, 1e6 * cal.ms_per_vertex, 1e6 * cal.ms_per_triangle,
                r->fill_bound_ms + r->geometry_bound_ms, r->median_ms - r->fill_bound_ms - r->geometry_bound_ms);
         printf("    the median frame is %.2f full-screen passes (one: %.3f ms); its samples through the room's lit "
@@ -563,7 +572,8 @@ int bl_bench_run(bl_app *app)
     }
     int base = budget_row(s, res, count);
     if (base >= 0) {
-        printf("\nError budget (against %s; errors against %s):\n", s->bench.budget_baseline, s->methods[reference].name);
+        printf("\nError budget (against %s; errors against %s):\n", s->bench.budget_baseline,
+               s->methods[reference].name);
         printf("%-16s %10s %10s %10s %10s %14s\n", "method", "median ms", "vs base", "PSNR dB", "RMSE", "RMSE removed");
         for (int i = 0; i < count; i++) {
             const method_result *r = &res[i];

@@ -114,5 +114,6 @@ bool bl_hull_can_land(const float view_projection[16], const float *model, const
     if (model)
         bl_hull_transform(hull, model, moved);
     int at[4];
-    return bl_screen_rect(view_projection, model ? (const float(*)[3])moved : hull, viewport, at) && bl_rects_overlap(at, rect);
+    return bl_screen_rect(view_projection, model ? (const float(*)[3])moved : hull, viewport, at) &&
+           bl_rects_overlap(at, rect);
 }

@@ -9,8 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static bl_cli_status fail(char *err, size_t errlen, const char *format, ...)
-    __attribute__((format(printf, 3, 4)));
+static bl_cli_status fail(char *err, size_t errlen, const char *format, ...) __attribute__((format(printf, 3, 4)));
 static bl_cli_status fail(char *err, size_t errlen, const char *format, ...)
 {
     va_list args;
@@ -146,15 +145,26 @@ static void list_names(char *buf, size_t size, const char *const *names, int cou
 }
 
 /* The common options: name, takes a value. */
-static const struct { const char *name; bool value; } common_options[] = {
-    {"--headless", false}, {"--backend", true}, {"--size", true}, {"--frames", true},
-    {"--time", true}, {"--eye", true}, {"--look", true}, {"--light", true},
-    {"--method", true}, {"--pass", true}, {"--out", true}, {"--step", true},
-    {"--bench", false}, {"--bench-frames", true}, {"--bench-seconds", true},
-    {"--bench-warmup", true}, {"--bench-json", true}, {"--bench-csv", true},
-    {"--compare", true}, {"--hud", false}, {"--verbose", false}, {"-v", false},
-    {"--list-methods", false}, {"--list-passes", false}, {"--help", false}, {"-h", false},
-    {"--version", false}, {"--pixel", true}, {"--flybox", true}, {"--flybox-rate", true}, {"--deadzone", true}, {"--gamepad", false},
+static const struct {
+    const char *name;
+    bool value;
+} common_options[] = {
+    {"--headless", false},     {"--backend", true},
+    {"--size", true},          {"--frames", true},
+    {"--time", true},          {"--eye", true},
+    {"--look", true},          {"--light", true},
+    {"--method", true},        {"--pass", true},
+    {"--out", true},           {"--step", true},
+    {"--bench", false},        {"--bench-frames", true},
+    {"--bench-seconds", true}, {"--bench-warmup", true},
+    {"--bench-json", true},    {"--bench-csv", true},
+    {"--compare", true},       {"--hud", false},
+    {"--verbose", false},      {"-v", false},
+    {"--list-methods", false}, {"--list-passes", false},
+    {"--help", false},         {"-h", false},
+    {"--version", false},      {"--pixel", true},
+    {"--flybox", true},        {"--flybox-rate", true},
+    {"--deadzone", true},      {"--gamepad", false},
 };
 enum { COMMON_COUNT = sizeof common_options / sizeof common_options[0] };
 
@@ -163,9 +173,7 @@ bl_cli_status bl_option_parse(const bl_option *o, const char *v, char *err, size
     long iv;
     double dv;
     switch (o->type) {
-    case BL_OPTION_FLAG:
-        *(bool *)o->value = true;
-        return BL_CLI_RUN;
+    case BL_OPTION_FLAG: *(bool *)o->value = true; return BL_CLI_RUN;
     case BL_OPTION_INT:
         if (!parse_long(v, &iv) || iv < o->min || iv > o->max)
             return fail(err, errlen, "%s: expected an integer in %.0f..%.0f, got '%s'", o->name, o->min, o->max, v);
@@ -234,8 +242,15 @@ bl_cli_status bl_option_parse(const bl_option *o, const char *v, char *err, size
 
 bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cli, char *err, size_t errlen)
 {
-    *cli = (bl_cli){.width = 1280, .height = 720, .method = 0, .stop_pass = -1, .flybox_rate = 19200, .deadzone = 0.1f,
-                    .bench_seconds = 5.0, .bench_warmup = 1.0, .time = s->time};
+    *cli = (bl_cli){.width = 1280,
+                    .height = 720,
+                    .method = 0,
+                    .stop_pass = -1,
+                    .flybox_rate = 19200,
+                    .deadzone = 0.1f,
+                    .bench_seconds = 5.0,
+                    .bench_warmup = 1.0,
+                    .time = s->time};
     bool seen_common[COMMON_COUNT] = {0}, seen_sample[BL_MAX_OPTIONS] = {0};
     const char *method_name = NULL, *pass_arg = NULL;
     bool bench_detail = false; /* an option that only --bench reads */
@@ -282,7 +297,8 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
         /* A file's name that is the next option is a missing value (--slices --out x.png), not a file. */
         bool takes_file = sample >= 0 ? s->options[sample].type == BL_OPTION_PATHS : is_path_option(name);
         if (takes_file && !eq && !strncmp(value, "--", 2))
-            return fail(err, errlen, "%s needs a file name, got the option '%s' (a file named so: ./%s)", name, value, value);
+            return fail(err, errlen, "%s needs a file name, got the option '%s' (a file named so: ./%s)", name, value,
+                        value);
         if (common >= 0 && !strncmp(name, "--bench-", 8))
             bench_detail = true;
         if (sample >= 0) {
@@ -321,7 +337,8 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
             cli->flybox = value;
         } else if (!strcmp(name, "--flybox-rate")) {
             if (!parse_long(value, &iv) || !bl_serial_rate_valid((int)iv))
-                return fail(err, errlen, "--flybox-rate: expected 2400, 4800, 9600, 19200, 38400, 57600 or 115200, got '%s'", value);
+                return fail(err, errlen,
+                            "--flybox-rate: expected 2400, 4800, 9600, 19200, 38400, 57600 or 115200, got '%s'", value);
             cli->flybox_rate = (int)iv;
         } else if (!strcmp(name, "--deadzone")) {
             if (!bl_parse_decimal(value, &dv) || dv < 0 || dv >= 1)
@@ -335,7 +352,8 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
             cli->frames = (int)iv;
         } else if (!strcmp(name, "--time")) {
             if (!bl_parse_decimal(value, &dv) || fabs(dv) > BL_TIME_LIMIT)
-                return fail(err, errlen, "--time: expected seconds in [-%g, %g], got '%s'", BL_TIME_LIMIT, BL_TIME_LIMIT, value);
+                return fail(err, errlen, "--time: expected seconds in [-%g, %g], got '%s'", BL_TIME_LIMIT,
+                            BL_TIME_LIMIT, value);
             cli->time = dv;
         } else if (!strcmp(name, "--eye") || !strcmp(name, "--look") || !strcmp(name, "--light")) {
             bool light = !strcmp(name, "--light");
@@ -343,7 +361,8 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
                 return fail(err, errlen, "--light: %s has no movable light", s->name);
             float *dst = light ? cli->light : !strcmp(name, "--eye") ? cli->eye : cli->look;
             if (!parse_vec3(value, dst))
-                return fail(err, errlen, "%s: expected X,Y,Z with each in [-%g, %g], got '%s'", name, BL_COORD_LIMIT, BL_COORD_LIMIT, value);
+                return fail(err, errlen, "%s: expected X,Y,Z with each in [-%g, %g], got '%s'", name, BL_COORD_LIMIT,
+                            BL_COORD_LIMIT, value);
             *(light ? &cli->has_light : !strcmp(name, "--eye") ? &cli->has_eye : &cli->has_look) = true;
         } else if (!strcmp(name, "--pixel")) {
             if (!parse_pair(value, ',', 0, BL_SIZE_MAX, cli->pixel))
@@ -356,21 +375,25 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
         } else if (is_path_option(name)) {
             if (!*value)
                 return fail(err, errlen, "%s: empty path", name);
-            const char **dst = !strcmp(name, "--out") ? &cli->out : !strcmp(name, "--step") ? &cli->step_dir
-                             : !strcmp(name, "--compare") ? &cli->compare : !strcmp(name, "--bench-json") ? &cli->bench_json
-                             : &cli->bench_csv;
+            const char **dst = !strcmp(name, "--out")          ? &cli->out
+                               : !strcmp(name, "--step")       ? &cli->step_dir
+                               : !strcmp(name, "--compare")    ? &cli->compare
+                               : !strcmp(name, "--bench-json") ? &cli->bench_json
+                                                               : &cli->bench_csv;
             *dst = value;
         } else if (!strcmp(name, "--bench")) {
             cli->bench = true;
         } else if (!strcmp(name, "--bench-frames")) {
             if (!parse_long(value, &iv) || iv < 1 || iv > BL_FRAMES_MAX)
-                return fail(err, errlen, "--bench-frames: expected an integer in 1..%d, got '%s'", BL_FRAMES_MAX, value);
+                return fail(err, errlen, "--bench-frames: expected an integer in 1..%d, got '%s'", BL_FRAMES_MAX,
+                            value);
             cli->bench_frames = (int)iv;
             bench_frames_given = true;
         } else if (!strcmp(name, "--bench-seconds") || !strcmp(name, "--bench-warmup")) {
             bool warmup = !strcmp(name, "--bench-warmup");
             if (!bl_parse_decimal(value, &dv) || dv > 3600 || dv < 0 || (!warmup && dv == 0))
-                return fail(err, errlen, "%s: expected seconds in %s0, 3600], got '%s'", name, warmup ? "[" : "(", value);
+                return fail(err, errlen, "%s: expected seconds in %s0, 3600], got '%s'", name, warmup ? "[" : "(",
+                            value);
             *(warmup ? &cli->bench_warmup : &cli->bench_seconds) = dv;
             bench_seconds_given = bench_seconds_given || !warmup;
         } else if (!strcmp(name, "--hud")) {
@@ -411,8 +434,10 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
             for (int k = 0; k < n; k++)
                 found |= !strcmp(s->passes[passes[k]].name, pass_arg);
             if (!found)
-                return fail(err, errlen, "--pass with --method all needs the name of a pass every method has; "
-                                         "'%s' is not a pass of %s", pass_arg, s->methods[m].name);
+                return fail(err, errlen,
+                            "--pass with --method all needs the name of a pass every method has; "
+                            "'%s' is not a pass of %s",
+                            pass_arg, s->methods[m].name);
         }
         cli->stop_pass_name = pass_arg;
     } else if (pass_arg) {
@@ -441,7 +466,8 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
         cli->eye[2] == cli->look[2])
         return fail(err, errlen, "--eye and --look must differ (the view direction would be undefined)");
     if (bench_detail && !cli->bench)
-        return fail(err, errlen, "--bench-frames, --bench-seconds, --bench-warmup, --bench-json and --bench-csv need --bench");
+        return fail(err, errlen,
+                    "--bench-frames, --bench-seconds, --bench-warmup, --bench-json and --bench-csv need --bench");
     if (cli->bench && (cli->out || cli->step_dir || cli->compare || cli->has_pixel))
         return fail(err, errlen, "--bench cannot be combined with --out, --step, --pixel or --compare");
     if (cli->has_pixel && (cli->pixel[0] >= cli->width || cli->pixel[1] >= cli->height))
@@ -462,7 +488,8 @@ void bl_cli_print_help(const bl_sample *s, const char *program)
            "  --size WxH               output size, W and H in 1..%d (default 1280x720)\n"
            "  --frames N               frames to render, then exit (headless default 1)\n"
            "  --time T                 animation time of the first frame, seconds (step 1/60 after; default %g)\n"
-           "  --eye X,Y,Z --look X,Y,Z camera position and target\n", BL_SIZE_MAX, s->time);
+           "  --eye X,Y,Z --look X,Y,Z camera position and target\n",
+           BL_SIZE_MAX, s->time);
     if (s->has_light)
         printf("  --light X,Y,Z            light position\n");
     printf("  --method NAME            technique variant (--list-methods); 'all' with --bench\n"
@@ -522,31 +549,20 @@ void bl_option_step(const bl_option *o, int dir)
         *v = ((*v + dir) % n + n) % n;
         break;
     }
-    case BL_OPTION_FLAG:
-        *(bool *)o->value = !*(bool *)o->value;
-        break;
-    default:
-        break;
+    case BL_OPTION_FLAG: *(bool *)o->value = !*(bool *)o->value; break;
+    default: break;
     }
 }
 
 void bl_option_text(const bl_option *o, char *out, size_t size)
 {
     switch (o->type) {
-    case BL_OPTION_INT:
-        snprintf(out, size, "%s %d in [%g, %g]", o->name, *(int *)o->value, o->min, o->max);
-        break;
+    case BL_OPTION_INT: snprintf(out, size, "%s %d in [%g, %g]", o->name, *(int *)o->value, o->min, o->max); break;
     case BL_OPTION_FLOAT:
         snprintf(out, size, "%s %.4g in [%g, %g]", o->name, *(float *)o->value, o->min, o->max);
         break;
-    case BL_OPTION_CHOICE:
-        snprintf(out, size, "%s %s", o->name, o->choices[*(int *)o->value]);
-        break;
-    case BL_OPTION_FLAG:
-        snprintf(out, size, "%s %s", o->name, *(bool *)o->value ? "on" : "off");
-        break;
-    default:
-        snprintf(out, size, "%s", o->name);
-        break;
+    case BL_OPTION_CHOICE: snprintf(out, size, "%s %s", o->name, o->choices[*(int *)o->value]); break;
+    case BL_OPTION_FLAG: snprintf(out, size, "%s %s", o->name, *(bool *)o->value ? "on" : "off"); break;
+    default: snprintf(out, size, "%s", o->name); break;
     }
 }

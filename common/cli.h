@@ -18,24 +18,24 @@ typedef struct bl_cli {
     bool headless, verbose, hud, bench;
     bl_backend_choice backend;
     int width, height;
-    int frames;            /* 0: the default (1 headless, until closed in a window) */
+    int frames; /* 0: the default (1 headless, until closed in a window) */
     double time;
     bool has_eye, has_look, has_light;
     float eye[3], look[3], light[3];
-    int method;            /* index, or -1 for "all" */
-    int stop_pass;         /* index into the method's pass list (0-based), or -1 for all */
+    int method;                 /* index, or -1 for "all" */
+    int stop_pass;              /* index into the method's pass list (0-based), or -1 for all */
     const char *stop_pass_name; /* --pass NAME with --method all: resolved per method by the bench */
-    int stop_pass_number;  /* --pass N (1-based), 0 if a name or none */
+    int stop_pass_number;       /* --pass N (1-based), 0 if a name or none */
     const char *out, *step_dir, *compare, *bench_json, *bench_csv;
-    bool has_pixel;        /* --pixel X,Y: the last frame's history at that output pixel */
-    int pixel[2];          /* x, y from the top left */
-    int bench_frames;      /* 0: by time */
+    bool has_pixel;   /* --pixel X,Y: the last frame's history at that output pixel */
+    int pixel[2];     /* x, y from the top left */
+    int bench_frames; /* 0: by time */
     double bench_seconds, bench_warmup;
     bool list_methods, list_passes, help, version;
-    const char *flybox;    /* --flybox DEV|sim, or NULL */
-    int flybox_rate;       /* --flybox-rate, default 19200 */
-    float deadzone;        /* --deadzone, default 0.1 */
-    bool gamepad;          /* --gamepad */
+    const char *flybox; /* --flybox DEV|sim, or NULL */
+    int flybox_rate;    /* --flybox-rate, default 19200 */
+    float deadzone;     /* --deadzone, default 0.1 */
+    bool gamepad;       /* --gamepad */
 } bl_cli;
 
 /* Parses argv into cli and the sample's own option values. On a usage error, a one-line message

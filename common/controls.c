@@ -64,7 +64,8 @@ typedef union option_value {
 static size_t option_size(const bl_option *o)
 {
     switch (o->type) {
-    case BL_OPTION_INT: case BL_OPTION_CHOICE: return sizeof(int);
+    case BL_OPTION_INT:
+    case BL_OPTION_CHOICE: return sizeof(int);
     case BL_OPTION_FLOAT: return sizeof(float);
     case BL_OPTION_FLOATS: return sizeof(float) * (size_t)(o->count < 16 ? o->count : 16);
     case BL_OPTION_FLAG: return sizeof(bool);
@@ -85,7 +86,8 @@ bool bl_app_set_option(bl_app *app, const char *text)
         if (strlen(s->options[i].name) == name_len && !strncmp(s->options[i].name, text, name_len))
             o = &s->options[i];
     if (!o || !option_size(o)) {
-        fprintf(stderr, "%s: %.*s: not an option the page can change (give it in the query)\n", s->name, (int)name_len, text);
+        fprintf(stderr, "%s: %.*s: not an option the page can change (give it in the query)\n", s->name, (int)name_len,
+                text);
         return true;
     }
     /* Parsed into a copy first: a bad value changes nothing, and the sample is taken down with the
@@ -183,10 +185,18 @@ bool bl_controls_view(bl_run_view *v)
     else if (app->stop >= 0)
         snprintf(blend, sizeof blend, "(drew nothing here)");
     const char *own = s->hud_text ? s->hud_text() : app->frame.input.warning;
-    *v = (bl_run_view){.sample = s, .width = app->cli.width, .height = app->cli.height, .method = app->frame.method,
-                       .stop = app->stop, .show_term = app->show_term, .time = app->frame.time,
-                       .frame_ms = app->frame.frame_ms, .blend = blend, .mixed = app->shown_blend_states > 1,
-                       .status = own ? own : "", .picked = app->picked,
+    *v = (bl_run_view){.sample = s,
+                       .width = app->cli.width,
+                       .height = app->cli.height,
+                       .method = app->frame.method,
+                       .stop = app->stop,
+                       .show_term = app->show_term,
+                       .time = app->frame.time,
+                       .frame_ms = app->frame.frame_ms,
+                       .blend = blend,
+                       .mixed = app->shown_blend_states > 1,
+                       .status = own ? own : "",
+                       .picked = app->picked,
                        .pixel = {app->pick_pixel[0], app->pick_pixel[1]},
                        .history = app->picked && app->pick_full.data ? app->pick_full.data : ""};
     return true;

@@ -9,17 +9,17 @@
 
 typedef struct bl_run_view {
     const bl_sample *sample;
-    int width, height;     /* the output */
+    int width, height; /* the output */
     int method;
-    int stop;              /* the pass the frame stops after, an index into the method's passes; -1 all */
-    bool show_term;        /* the pass shown alone (its term), not the total so far */
+    int stop;       /* the pass the frame stops after, an index into the method's passes; -1 all */
+    bool show_term; /* the pass shown alone (its term), not the total so far */
     double time, frame_ms;
-    const char *blend;     /* the shown pass's blend as the contact sheet writes it; "" for all passes */
-    bool mixed;            /* the pass draws with more than one blend state (the first is shown) */
-    const char *status;    /* the sample's own HUD line, or the input's warning, or "" */
-    bool picked;           /* a clicked pixel is marked: */
+    const char *blend;  /* the shown pass's blend as the contact sheet writes it; "" for all passes */
+    bool mixed;         /* the pass draws with more than one blend state (the first is shown) */
+    const char *status; /* the sample's own HUD line, or the input's warning, or "" */
+    bool picked;        /* a clicked pixel is marked: */
     int pixel[2];
-    const char *history;   /* its history, every line as printed */
+    const char *history; /* its history, every line as printed */
 } bl_run_view;
 
 /* The run as it is now; false when no run has started its frames. */

@@ -1,5 +1,5 @@
 #define _XOPEN_SOURCE 700 /* realpath */
-#define _DEFAULT_SOURCE    /* syscall: renameat2's exchange */
+#define _DEFAULT_SOURCE   /* syscall: renameat2's exchange */
 #include "files.h"
 
 #include <dirent.h>
@@ -251,10 +251,7 @@ static struct {
     char staging[4096], target[4096]; /* one staged directory: --step's */
 } held;
 
-void bl_outputs_hold(bool on)
-{
-    held.on = on;
-}
+void bl_outputs_hold(bool on) { held.on = on; }
 
 /* A step run's own names: NN_NAME_{total,term,mask}.{png,exr}, steps.json, contact.png, pixel.json. */
 static bool step_file_name(const char *name)
@@ -299,8 +296,10 @@ const char *bl_stage_directory(const char *given, char *err, size_t errlen)
                 snprintf(foreign, sizeof foreign, "%s", e->d_name);
         closedir(d);
         if (foreign[0]) { /* the directory is replaced whole: nothing of anyone else's may be in it */
-            snprintf(err, errlen, "%s: holds '%s', which no step run writes: --step replaces its directory whole, "
-                     "so name an empty or a step directory", path, foreign);
+            snprintf(err, errlen,
+                     "%s: holds '%s', which no step run writes: --step replaces its directory whole, "
+                     "so name an empty or a step directory",
+                     path, foreign);
             return NULL;
         }
     }

@@ -81,9 +81,9 @@ bool flybox_setup_command(int baud, char out[4])
     default: return false;
     }
     out[0] = 's';
-    out[1] = (char)(OFFSET + (code | 0x0F)); /* analog channels 1-4 */
+    out[1] = (char)(OFFSET + (code | 0x0F));        /* analog channels 1-4 */
     out[2] = (char)(OFFSET + (0x10 | 0x20 | 0x01)); /* banks 1 and 2, analog channel 5 */
-    out[3] = (char)(OFFSET + 0);             /* no outputs */
+    out[3] = (char)(OFFSET + 0);                    /* no outputs */
     return true;
 }
 
@@ -109,7 +109,8 @@ bool flybox_open(flybox *f, const char *path, int baud, char *err, size_t errlen
         goto fail;
     }
     if (n == 0) { /* no reply to 'T': revision 1.x, which this does not drive */
-        snprintf(err, errlen, "flybox: %s: no reply to the identify command within 1 s (no box, or firmware 1.x)", path);
+        snprintf(err, errlen, "flybox: %s: no reply to the identify command within 1 s (no box, or firmware 1.x)",
+                 path);
         goto fail;
     }
     if (n < 44 || strncmp(reply, "Copyright (c), BG Systems", 25) != 0) {
@@ -179,7 +180,4 @@ int flybox_read(flybox *f, flybox_raw *out, char *err, size_t errlen)
     return 0;
 }
 
-void flybox_close(flybox *f)
-{
-    bl_serial_close(&f->port);
-}
+void flybox_close(flybox *f) { bl_serial_close(&f->port); }

@@ -43,9 +43,9 @@ bool flybox_setup_command(int baud, char out[4]);
 /* --- the device --- */
 typedef struct flybox {
     bl_serial port;
-    int major, minor, bug;       /* firmware revision from 'T' (major 1: no reply) */
-    char board;                  /* 'e', 'f', 'g' */
-    int poll_timeout_ms;         /* for a record (default 200) */
+    int major, minor, bug; /* firmware revision from 'T' (major 1: no reply) */
+    char board;            /* 'e', 'f', 'g' */
+    int poll_timeout_ms;   /* for a record (default 200) */
     unsigned long records, dropped;
 } flybox;
 

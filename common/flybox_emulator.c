@@ -14,8 +14,8 @@
 #include <time.h>
 #include <unistd.h>
 
-const char *const flybox_fault_names[FLYBOX_FAULT_COUNT + 1] = {"none", "noise", "drop", "truncate", "header",
-                                                                 "delay", "silence", NULL};
+const char *const flybox_fault_names[FLYBOX_FAULT_COUNT + 1] = {"none",   "noise", "drop",    "truncate",
+                                                                "header", "delay", "silence", NULL};
 
 struct flybox_emulator {
     int master;
@@ -102,22 +102,12 @@ static void send_record(flybox_emulator *e, bool checksum)
         send_all(e, noise, sizeof noise);
         break;
     }
-    case FLYBOX_FAULT_DROP:
-        memmove(rec + 5, rec + 6, n - 6), n--;
-        break;
-    case FLYBOX_FAULT_TRUNCATE:
-        n = 9;
-        break;
-    case FLYBOX_FAULT_HEADER:
-        rec[0] = 'C';
-        break;
-    case FLYBOX_FAULT_DELAY:
-        sleep_ms(500);
-        break;
-    case FLYBOX_FAULT_SILENCE:
-        return;
-    default:
-        break;
+    case FLYBOX_FAULT_DROP: memmove(rec + 5, rec + 6, n - 6), n--; break;
+    case FLYBOX_FAULT_TRUNCATE: n = 9; break;
+    case FLYBOX_FAULT_HEADER: rec[0] = 'C'; break;
+    case FLYBOX_FAULT_DELAY: sleep_ms(500); break;
+    case FLYBOX_FAULT_SILENCE: return;
+    default: break;
     }
     send_all(e, rec, n);
 }
@@ -226,7 +216,8 @@ flybox_emulator *flybox_emulator_start(const char *script, char *path, size_t pa
         return NULL;
     }
     e->master = posix_openpt(O_RDWR | O_NOCTTY);
-    const char *name = e->master >= 0 && grantpt(e->master) == 0 && unlockpt(e->master) == 0 ? ptsname(e->master) : NULL;
+    const char *name =
+        e->master >= 0 && grantpt(e->master) == 0 && unlockpt(e->master) == 0 ? ptsname(e->master) : NULL;
     if (!name || strlen(name) + 1 > path_size) {
         snprintf(err, errlen, "cannot open a pseudo-terminal: %s", strerror(errno));
         if (e->master >= 0)

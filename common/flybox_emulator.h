@@ -11,12 +11,12 @@
 
 typedef enum {
     FLYBOX_FAULT_NONE,
-    FLYBOX_FAULT_NOISE,      /* random bytes (with a '\n') before the record */
-    FLYBOX_FAULT_DROP,       /* a byte of the record left out */
-    FLYBOX_FAULT_TRUNCATE,   /* the record cut short, no '\n' */
-    FLYBOX_FAULT_HEADER,     /* a wrong first byte */
-    FLYBOX_FAULT_DELAY,      /* the record 500 ms late */
-    FLYBOX_FAULT_SILENCE,    /* no reply at all */
+    FLYBOX_FAULT_NOISE,    /* random bytes (with a '\n') before the record */
+    FLYBOX_FAULT_DROP,     /* a byte of the record left out */
+    FLYBOX_FAULT_TRUNCATE, /* the record cut short, no '\n' */
+    FLYBOX_FAULT_HEADER,   /* a wrong first byte */
+    FLYBOX_FAULT_DELAY,    /* the record 500 ms late */
+    FLYBOX_FAULT_SILENCE,  /* no reply at all */
     FLYBOX_FAULT_COUNT
 } flybox_fault;
 

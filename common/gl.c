@@ -20,11 +20,11 @@ static void APIENTRY debug_message(GLenum source, GLenum type, GLuint id, GLenum
 
 bool bl_gl_load(bl_gl_getproc getproc, char *err, size_t errlen)
 {
-#define X(type, name, required)                                                  \
-    bl_##name = (type)getproc(#name);                                            \
-    if (!bl_##name && (required)) {                                              \
-        snprintf(err, errlen, "the GL driver does not provide %s", #name);       \
-        return false;                                                            \
+#define X(type, name, required)                                                                                        \
+    bl_##name = (type)getproc(#name);                                                                                  \
+    if (!bl_##name && (required)) {                                                                                    \
+        snprintf(err, errlen, "the GL driver does not provide %s", #name);                                             \
+        return false;                                                                                                  \
     }
     BL_GL_FUNCTIONS(X)
 #undef X
@@ -81,8 +81,8 @@ static bool same_blend(const bl_blend_state *a, const bl_blend_state *b)
     if (!a->enabled)
         return true;
     return a->equation == b->equation && a->src == b->src && a->dst == b->dst &&
-           a->equation_alpha == b->equation_alpha && a->src_alpha == b->src_alpha &&
-           a->dst_alpha == b->dst_alpha && memcmp(a->constant, b->constant, sizeof a->constant) == 0;
+           a->equation_alpha == b->equation_alpha && a->src_alpha == b->src_alpha && a->dst_alpha == b->dst_alpha &&
+           memcmp(a->constant, b->constant, sizeof a->constant) == 0;
 }
 
 static void record_draw(void)
@@ -138,8 +138,13 @@ void bl_gl_capture_begin(bool suppress_blend)
     capture.suppress = suppress_blend;
     capture.states = 0;
     /* A pass that draws nothing (a blit, a clear) reports replace, not the last pass's blend. */
-    capture.first = (bl_blend_state){.enabled = false, .equation = GL_FUNC_ADD, .src = GL_ONE, .dst = GL_ZERO,
-                                     .equation_alpha = GL_FUNC_ADD, .src_alpha = GL_ONE, .dst_alpha = GL_ZERO};
+    capture.first = (bl_blend_state){.enabled = false,
+                                     .equation = GL_FUNC_ADD,
+                                     .src = GL_ONE,
+                                     .dst = GL_ZERO,
+                                     .equation_alpha = GL_FUNC_ADD,
+                                     .src_alpha = GL_ONE,
+                                     .dst_alpha = GL_ZERO};
     capture.blend_enabled = bl_glIsEnabled(GL_BLEND);
     if (suppress_blend)
         bl_glDisable(GL_BLEND);

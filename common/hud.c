@@ -57,8 +57,8 @@ static int layout_text(float x, float y, float scale, const char *text)
     return quads;
 }
 
-void bl_hud_draw(int viewport_width, int viewport_height, float x, float y, float scale,
-                 const float rgba[4], const char *text)
+void bl_hud_draw(int viewport_width, int viewport_height, float x, float y, float scale, const float rgba[4],
+                 const char *text)
 {
     if (!hud.program || viewport_width <= 0 || viewport_height <= 0)
         return;
@@ -93,8 +93,8 @@ void bl_hud_cleanup(void)
     hud.program = 0;
 }
 
-void bl_hud_rasterize(float *rgba, int width, int height, int x, int y, int scale,
-                      const float colour[4], const char *text)
+void bl_hud_rasterize(float *rgba, int width, int height, int x, int y, int scale, const float colour[4],
+                      const char *text)
 {
     int quads = layout_text((float)x, (float)y, (float)scale, text);
     for (int q = 0; q < quads; q++) {
@@ -107,7 +107,4 @@ void bl_hud_rasterize(float *rgba, int width, int height, int x, int y, int scal
     }
 }
 
-int bl_hud_text_width(const char *text)
-{
-    return stb_easy_font_width((char *)text);
-}
+int bl_hud_text_width(const char *text) { return stb_easy_font_width((char *)text); }

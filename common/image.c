@@ -71,7 +71,8 @@ static bool load_module(bl_module *m, bool (*look_up)(void *lib), char *err, siz
 {
 #ifdef __EMSCRIPTEN__
     (void)look_up; /* a page loads no modules: PNG alone, through stb */
-    snprintf(err, errlen, "a web page has no %s module: PNG only here (the native build reads and writes the rest)", m->what);
+    snprintf(err, errlen, "a web page has no %s module: PNG only here (the native build reads and writes the rest)",
+             m->what);
     return false;
 #endif
     if (!m->tried) {
@@ -90,11 +91,12 @@ static bool load_module(bl_module *m, bool (*look_up)(void *lib), char *err, siz
         }
         m->lib = path[0] && ours ? dlopen(path, RTLD_NOW | RTLD_LOCAL) : NULL;
         if (!ours) {
-            snprintf(m->error, sizeof m->error, "%s=%.300s: not a file of this build (%.200s): not loaded", m->env, path,
-                     prefix);
+            snprintf(m->error, sizeof m->error, "%s=%.300s: not a file of this build (%.200s): not loaded", m->env,
+                     path, prefix);
         } else if (!m->lib) {
             const char *why = dlerror();
-            snprintf(m->error, sizeof m->error, "cannot load the %s module %.300s: %.200s", m->what, path, why ? why : "?");
+            snprintf(m->error, sizeof m->error, "cannot load the %s module %.300s: %.200s", m->what, path,
+                     why ? why : "?");
         } else if (!look_up(m->lib)) {
             snprintf(m->error, sizeof m->error, "%.400s: not the %s module", path, m->what);
             m->lib = NULL;
@@ -109,7 +111,9 @@ static bool load_module(bl_module *m, bool (*look_up)(void *lib), char *err, siz
 #define BL_POINTER(ret, name, params) ret(*name) params;
 #define BL_LOOK_UP(ret, name, params) *(void **)&table.name = dlsym(lib, #name), all = all && table.name;
 
-static struct { BL_OIIO_FUNCTIONS(BL_POINTER) } oiio;
+static struct {
+    BL_OIIO_FUNCTIONS(BL_POINTER)
+} oiio;
 static bool look_up_oiio(void *lib)
 {
     bool all = true;
@@ -119,7 +123,9 @@ static bool look_up_oiio(void *lib)
     return all;
 }
 
-static struct { BL_ANIM_FUNCTIONS(BL_POINTER) } anim;
+static struct {
+    BL_ANIM_FUNCTIONS(BL_POINTER)
+} anim;
 static bool look_up_anim(void *lib)
 {
     bool all = true;
@@ -189,7 +195,8 @@ static bool write_png(const char *path, const bl_image *img, char *err, size_t e
     png_sink sink = {0};
     stbi_write_png_compression_level = 6;
     bool ok = stbi_write_png_to_func(append_bytes, &sink, img->width, img->height, img->channels, bytes,
-                                     img->width * img->channels) != 0 && !sink.failed && sink.bytes.data;
+                                     img->width * img->channels) != 0 &&
+              !sink.failed && sink.bytes.data;
     free(bytes);
     if (!ok)
         snprintf(err, errlen, "%s: cannot encode PNG (out of memory)", path);
@@ -213,8 +220,14 @@ enum {
 };
 #define FILE_MAX ((size_t)3 << 29) /* 1.5 GiB: the largest float EXR a side of BL_IMAGE_SIDE_MAX makes */
 
-static uint32_t be32(const unsigned char *b) { return (uint32_t)b[0] << 24 | (uint32_t)b[1] << 16 | (uint32_t)b[2] << 8 | b[3]; }
-static uint32_t le32(const unsigned char *b) { return (uint32_t)b[3] << 24 | (uint32_t)b[2] << 16 | (uint32_t)b[1] << 8 | b[0]; }
+static uint32_t be32(const unsigned char *b)
+{
+    return (uint32_t)b[0] << 24 | (uint32_t)b[1] << 16 | (uint32_t)b[2] << 8 | b[3];
+}
+static uint32_t le32(const unsigned char *b)
+{
+    return (uint32_t)b[3] << 24 | (uint32_t)b[2] << 16 | (uint32_t)b[1] << 8 | b[0];
+}
 
 static bool side_ok(int64_t w, int64_t h, char *why, size_t whylen)
 {
@@ -253,7 +266,8 @@ static bool exr_header_ok(const unsigned char *b, size_t n, int64_t size_out[2],
             return side_ok(w, h, why, whylen);
         }
         size_t type_at = (size_t)(end - b) + 1;
-        const unsigned char *tend = type_at < n ? memchr(b + type_at, '\0', n - type_at < 256 ? n - type_at : 256) : NULL;
+        const unsigned char *tend =
+            type_at < n ? memchr(b + type_at, '\0', n - type_at < 256 ? n - type_at : 256) : NULL;
         if (!tend || (size_t)(tend - b) + 5 > n)
             break;
         size_t size_at = (size_t)(tend - b) + 1;
@@ -320,7 +334,8 @@ static bool jpeg_header_ok(const unsigned char *b, size_t n, int64_t size_out[2]
             if (w < 0)
                 break; /* scan data before any frame header */
             if (++scans > JPEG_SCANS_MAX) {
-                snprintf(why, whylen, "a JPEG of more than %d scans (a progressive JPEG has ten or so)", JPEG_SCANS_MAX);
+                snprintf(why, whylen, "a JPEG of more than %d scans (a progressive JPEG has ten or so)",
+                         JPEG_SCANS_MAX);
                 return false;
             }
             at = skip_entropy_data(b, n, at);
@@ -429,8 +444,10 @@ static bool png_data_ok(const unsigned char *b, size_t n, char *why, size_t whyl
         /* One byte of room past the size: data that inflates further fails to fit, and stops there. */
         ok = stbi_zlib_decode_buffer(inflated, (int)expected + 1, data, (int)idat) == (int)expected;
         if (!ok)
-            snprintf(why, whylen, "a PNG whose image data does not inflate to the %llu bytes its %ux%u header gives "
-                     "(corrupt, or a decompression bomb)", (unsigned long long)expected, be32(b + 16), be32(b + 20));
+            snprintf(why, whylen,
+                     "a PNG whose image data does not inflate to the %llu bytes its %ux%u header gives "
+                     "(corrupt, or a decompression bomb)",
+                     (unsigned long long)expected, be32(b + 16), be32(b + 20));
     } else {
         snprintf(why, whylen, "out of memory for the PNG's image data");
     }
@@ -540,8 +557,8 @@ bool bl_image_read_sized(const char *path, int width, int height, bl_image *img,
     if (!format)
         snprintf(err, errlen, "%s: %s", path, why);
     else if (width > 0 && (size[0] != width || size[1] != height))
-        snprintf(err, errlen, "%s is %lldx%lld, the frame is %dx%d", path, (long long)size[0], (long long)size[1], width,
-                 height);
+        snprintf(err, errlen, "%s is %lldx%lld, the frame is %dx%d", path, (long long)size[0], (long long)size[1],
+                 width, height);
     else if (!strcmp(format, "png") && !png_data_ok(data, n, why, sizeof why))
         snprintf(err, errlen, "%s: %s", path, why);
     else if (!strcmp(format, "png"))
@@ -561,8 +578,10 @@ bool bl_image_read(const char *path, bl_image *img, char *err, size_t errlen)
  * their writers do not all report a failed write (a full disk leaves holes that even read back). */
 static void refuse_unchecked_writer(const char *path, char *err, size_t errlen)
 {
-    snprintf(err, errlen, "%s: this format's writer cannot report a failed write: use .png, .exr, .tif, .jpg, .bmp, "
-             ".tga, .webp, ...", path);
+    snprintf(err, errlen,
+             "%s: this format's writer cannot report a failed write: use .png, .exr, .tif, .jpg, .bmp, "
+             ".tga, .webp, ...",
+             path);
 }
 
 bool bl_image_write(const char *path, const bl_image *img, char *err, size_t errlen)
@@ -614,7 +633,8 @@ bl_animation *bl_animation_begin(const char *path, int width, int height, int fp
         free(a);
         return NULL;
     }
-    if (!(a->encoder = anim.bl_anim_begin(path, fileno(a->file.file), animation_format(path), width, height, fps, err, errlen))) {
+    if (!(a->encoder = anim.bl_anim_begin(path, fileno(a->file.file), animation_format(path), width, height, fps, err,
+                                          errlen))) {
         bl_output_abandon(&a->file);
         free(a);
         return NULL;
@@ -662,18 +682,21 @@ int bl_image_check_output(const char *path, int width, int height, int frames, c
             return 2;
         }
         if (webp && frames * pixels * WEBP_BYTES_PER_PIXEL > WEBP_BUDGET) {
-            snprintf(err, errlen, "%s: %d frames of %dx%d would hold some %.1f GiB until the WebP is written, more than "
-                     "the %.0f GiB allowed: fewer --frames, a smaller --size, or a GIF (written as it goes)", path, frames,
-                     width, height, frames * pixels * WEBP_BYTES_PER_PIXEL / WEBP_BUDGET, WEBP_BUDGET / (1 << 30));
+            snprintf(err, errlen,
+                     "%s: %d frames of %dx%d would hold some %.1f GiB until the WebP is written, more than "
+                     "the %.0f GiB allowed: fewer --frames, a smaller --size, or a GIF (written as it goes)",
+                     path, frames, width, height, frames * pixels * WEBP_BYTES_PER_PIXEL / WEBP_BUDGET,
+                     WEBP_BUDGET / (1 << 30));
             return 2;
         }
         if (!load_anim(err, errlen))
             return 1;
         double limit = webp ? INFINITY : anim.bl_anim_gif_pixel_limit();
         if (pixels > limit) {
-            snprintf(err, errlen, "%s: a GIF frame of %dx%d is more than ImageMagick's memory limit quantises (%.0f "
-                     "megapixels, %.0fx%.0f): a smaller --size, or --out x.webp", path, width, height, limit / 1e6,
-                     floor(sqrt(limit)), floor(sqrt(limit)));
+            snprintf(err, errlen,
+                     "%s: a GIF frame of %dx%d is more than ImageMagick's memory limit quantises (%.0f "
+                     "megapixels, %.0fx%.0f): a smaller --size, or --out x.webp",
+                     path, width, height, limit / 1e6, floor(sqrt(limit)), floor(sqrt(limit)));
             return 2;
         }
         return 0;

@@ -80,8 +80,9 @@ static void free_image(bl_image *img)
 // first failure kept: the libraries are told every byte went out, because some of them end the
 // process on a write error (libjpeg's default error_exit) and others ignore it (the GIF writer),
 // so the failure is reported once, by the caller, after the close.
-class checked_fd : public Filesystem::IOProxy {
-public:
+class checked_fd : public Filesystem::IOProxy
+{
+  public:
     explicit checked_fd(int fd) : IOProxy("", Write), m_fd(fd) {}
     const char *proxytype() const override { return "bumplogo-checked-fd"; }
     size_t pwrite(const void *buf, size_t size, int64_t offset) override
@@ -121,7 +122,7 @@ public:
     size_t size() const override { return (size_t)m_end; }
     int failed() const { return m_failed; }
 
-private:
+  private:
     int m_fd, m_failed = 0;
     int64_t m_end = 0;
 };
@@ -183,9 +184,9 @@ extern "C" bool bl_oiio_read(const char *name, const char *format, const void *d
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth != 1 ||
         spec.width > BL_IMAGE_SIDE_MAX || spec.height > BL_IMAGE_SIDE_MAX) {
         quiet.restore();
-        set_error(err, errlen, std::string(name) + ": unsupported image size " + std::to_string(spec.width) + "x" +
-                                   std::to_string(spec.height) + " (at most " + std::to_string(BL_IMAGE_SIDE_MAX) +
-                                   " a side)");
+        set_error(err, errlen,
+                  std::string(name) + ": unsupported image size " + std::to_string(spec.width) + "x" +
+                      std::to_string(spec.height) + " (at most " + std::to_string(BL_IMAGE_SIDE_MAX) + " a side)");
         return false;
     }
     int pick[4], channels;
@@ -223,7 +224,8 @@ extern "C" bool bl_oiio_read(const char *name, const char *format, const void *d
 static std::string extension_of(const std::string &path)
 {
     size_t dot = path.find_last_of('.'), slash = path.find_last_of('/');
-    std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot + 1);
+    std::string ext =
+        dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot + 1);
     for (char &c : ext)
         c = (char)std::tolower((unsigned char)c);
     return ext;
@@ -238,8 +240,7 @@ static bool is_float_format(const std::string &path)
 // The largest side a format holds where OpenImageIO finds out only when writing.
 static int max_side(const std::string &format)
 {
-    return format == "gif" || format == "jpeg" || format == "targa" ? 65535 :
-           format == "webp" ? 16383 : 1 << 30;
+    return format == "gif" || format == "jpeg" || format == "targa" ? 65535 : format == "webp" ? 16383 : 1 << 30;
 }
 
 extern "C" bool bl_oiio_output_format(const char *path, int width, int height, bl_oiio_format *out, char *err,
@@ -255,8 +256,9 @@ extern "C" bool bl_oiio_output_format(const char *path, int width, int height, b
     std::string format = o->format_name();
     int side = max_side(format);
     if (width > side || height > side) {
-        set_error(err, errlen, p + ": " + format + " images are at most " + std::to_string(side) + " pixels a side, the frame is " +
-                                   std::to_string(width) + "x" + std::to_string(height));
+        set_error(err, errlen,
+                  p + ": " + format + " images are at most " + std::to_string(side) + " pixels a side, the frame is " +
+                      std::to_string(width) + "x" + std::to_string(height));
         return false;
     }
     out->through_fd = o->supports("ioproxy");
@@ -316,13 +318,12 @@ static ImageBuf rgb_of(const bl_image *img)
     return out;
 }
 
-extern "C" bool bl_oiio_compare(const bl_image *a, const bl_image *b, bl_metrics *m, char *err,
-                                 size_t errlen)
+extern "C" bool bl_oiio_compare(const bl_image *a, const bl_image *b, bl_metrics *m, char *err, size_t errlen)
 {
     if (a->width != b->width || a->height != b->height) {
-        set_error(err, errlen, "images differ in size (" + std::to_string(a->width) + "x" +
-                                   std::to_string(a->height) + " against " + std::to_string(b->width) +
-                                   "x" + std::to_string(b->height) + ")");
+        set_error(err, errlen,
+                  "images differ in size (" + std::to_string(a->width) + "x" + std::to_string(a->height) + " against " +
+                      std::to_string(b->width) + "x" + std::to_string(b->height) + ")");
         return false;
     }
     // Over RGB in [0, 1]: a float target's values beyond the displayable range count as the display

@@ -12,17 +12,17 @@ extern "C" {
 
 /* What a format can take, for checking an output before anything is rendered. */
 typedef struct bl_oiio_format {
-    bool through_fd;  /* written through a file descriptor of ours (OpenImageIO's I/O proxy) */
-    bool alpha;       /* holds an alpha channel (else the frame's RGB is written) */
-    bool floats;      /* holds float values (else 8 bits) */
+    bool through_fd; /* written through a file descriptor of ours (OpenImageIO's I/O proxy) */
+    bool alpha;      /* holds an alpha channel (else the frame's RGB is written) */
+    bool floats;     /* holds float values (else 8 bits) */
 } bl_oiio_format;
 
-#define BL_OIIO_FUNCTIONS(X)                                                                                   \
-    X(bool, bl_oiio_read, (const char *name, const char *format, const void *data, size_t size, bl_image *img, \
-                           char *err, size_t errlen))                                                          \
-    X(bool, bl_oiio_output_format, (const char *path, int width, int height, bl_oiio_format *out, char *err,   \
-                                    size_t errlen))                                                            \
-    X(bool, bl_oiio_write, (const char *name, int fd, const bl_image *img, char *err, size_t errlen))           \
+#define BL_OIIO_FUNCTIONS(X)                                                                                           \
+    X(bool, bl_oiio_read,                                                                                              \
+      (const char *name, const char *format, const void *data, size_t size, bl_image *img, char *err, size_t errlen))  \
+    X(bool, bl_oiio_output_format,                                                                                     \
+      (const char *path, int width, int height, bl_oiio_format *out, char *err, size_t errlen))                        \
+    X(bool, bl_oiio_write, (const char *name, int fd, const bl_image *img, char *err, size_t errlen))                  \
     X(bool, bl_oiio_compare, (const bl_image *a, const bl_image *b, bl_metrics *m, char *err, size_t errlen))
 
 #define X(ret, name, params) ret name params;

@@ -13,9 +13,8 @@
  * one that is not a number (a confused driver) reads as centred. */
 void bl_gamepad_record(const float axes[6], const unsigned char buttons[15], flybox_raw *raw)
 {
-    const float v[5] = {axes[BL_GAMEPAD_AXIS_LEFT_X], -axes[BL_GAMEPAD_AXIS_LEFT_Y],
-                        axes[BL_GAMEPAD_AXIS_RIGHT_X], axes[BL_GAMEPAD_AXIS_LEFT_TRIGGER],
-                        axes[BL_GAMEPAD_AXIS_RIGHT_TRIGGER]};
+    const float v[5] = {axes[BL_GAMEPAD_AXIS_LEFT_X], -axes[BL_GAMEPAD_AXIS_LEFT_Y], axes[BL_GAMEPAD_AXIS_RIGHT_X],
+                        axes[BL_GAMEPAD_AXIS_LEFT_TRIGGER], axes[BL_GAMEPAD_AXIS_RIGHT_TRIGGER]};
     *raw = (flybox_raw){0};
     for (int c = 0; c < 5; c++) {
         float a = v[c] != v[c] ? 0.0f : v[c] < -1 ? -1.0f : v[c] > 1 ? 1.0f : v[c];

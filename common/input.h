@@ -15,12 +15,12 @@
 static inline float bl_lever_throttle(float lever) { return 0.5f * (lever - BL_LEVER_REST); }
 
 typedef struct bl_input_state {
-    bool active;            /* a device was asked for */
-    bool connected;         /* and answers now (otherwise the state is neutral: see BL_LEVER_REST) */
+    bool active;    /* a device was asked for */
+    bool connected; /* and answers now (otherwise the state is neutral: see BL_LEVER_REST) */
     float x, y, twist, lever1, lever2;
     uint16_t buttons;
-    char warning[256];      /* why it is not connected, for the HUD */
-    double poll_ms;         /* the last poll's round trip */
+    char warning[256]; /* why it is not connected, for the HUD */
+    double poll_ms;    /* the last poll's round trip */
     unsigned long polls, dropped;
 } bl_input_state;
 
@@ -40,8 +40,14 @@ void bl_input_close(void);
 
 /* A gamepad's state (GLFW's 6 axes and 15 buttons, in GLFW's order and values) as the Flybox record
  * it stands for. */
-enum { BL_GAMEPAD_AXIS_LEFT_X, BL_GAMEPAD_AXIS_LEFT_Y, BL_GAMEPAD_AXIS_RIGHT_X, BL_GAMEPAD_AXIS_RIGHT_Y,
-       BL_GAMEPAD_AXIS_LEFT_TRIGGER, BL_GAMEPAD_AXIS_RIGHT_TRIGGER };
+enum {
+    BL_GAMEPAD_AXIS_LEFT_X,
+    BL_GAMEPAD_AXIS_LEFT_Y,
+    BL_GAMEPAD_AXIS_RIGHT_X,
+    BL_GAMEPAD_AXIS_RIGHT_Y,
+    BL_GAMEPAD_AXIS_LEFT_TRIGGER,
+    BL_GAMEPAD_AXIS_RIGHT_TRIGGER
+};
 enum { BL_GAMEPAD_PRESS = 1, BL_GAMEPAD_BUTTON_LAST = 14 };
 struct flybox_raw;
 void bl_gamepad_record(const float axes[6], const unsigned char buttons[15], struct flybox_raw *raw);

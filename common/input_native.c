@@ -28,22 +28,22 @@
 enum { POLL_TIMEOUT_MS = 100 };
 
 static struct {
-    const char *device;       /* the path opened (the emulator's, for sim) */
+    const char *device; /* the path opened (the emulator's, for sim) */
     char sim_path[128];
     flybox_emulator *emulator;
     bool gamepad, glfw, warned;
     int rate;
     float deadzone;
-    pthread_t reader;         /* the reader thread; what follows is shared with the frames, under lock */
+    pthread_t reader; /* the reader thread; what follows is shared with the frames, under lock */
     bool reader_running;
     flybox box;
     bool open, stop;
     double retry_at;
-    flybox_raw last;          /* the latest good record */
-    double last_at;           /* when it came */
-    int bad_polls;            /* polls since it that gave no good record */
-    bool lost;                /* said so on stderr; waiting for the device to answer again */
-    char why[256];            /* why there is no state, for the HUD */
+    flybox_raw last; /* the latest good record */
+    double last_at;  /* when it came */
+    int bad_polls;   /* polls since it that gave no good record */
+    bool lost;       /* said so on stderr; waiting for the device to answer again */
+    char why[256];   /* why there is no state, for the HUD */
     double poll_ms;
     unsigned long polls, dropped;
 } in;

@@ -15,7 +15,7 @@ static struct {
     const char *device; /* "sim", or NULL */
     bool gamepad;
     float deadzone;
-    double last_at;     /* when the emulated box started: its motion's time 0 */
+    double last_at; /* when the emulated box started: its motion's time 0 */
     unsigned long polls;
 } in;
 
@@ -44,7 +44,8 @@ bool bl_input_open(const bl_input_config *cli, char *err, size_t errlen)
 
 void bl_input_poll(bl_input_state *s)
 {
-    *s = (bl_input_state){.active = in.device || in.gamepad, .lever1 = BL_LEVER_REST, .lever2 = BL_LEVER_REST, .polls = s->polls};
+    *s = (bl_input_state){
+        .active = in.device || in.gamepad, .lever1 = BL_LEVER_REST, .lever2 = BL_LEVER_REST, .polls = s->polls};
     flybox_raw raw;
     if (in.gamepad) {
         EmscriptenGamepadEvent g;
@@ -54,8 +55,12 @@ void bl_input_poll(bl_input_state *s)
             return;
         }
         /* The browser's standard layout in GLFW's order: triggers are buttons 6 and 7 there. */
-        float axes[6] = {(float)g.axis[0], (float)g.axis[1], (float)g.axis[2], (float)g.axis[3],
-                         (float)(2 * g.analogButton[6] - 1), (float)(2 * g.analogButton[7] - 1)};
+        float axes[6] = {(float)g.axis[0],
+                         (float)g.axis[1],
+                         (float)g.axis[2],
+                         (float)g.axis[3],
+                         (float)(2 * g.analogButton[6] - 1),
+                         (float)(2 * g.analogButton[7] - 1)};
         static const int from[15] = {0, 1, 2, 3, 4, 5, 8, 9, 16, 10, 11, 12, 15, 13, 14};
         unsigned char buttons[15];
         for (int b = 0; b < 15; b++)

@@ -61,8 +61,8 @@ bl_mesh_data bl_mesh_grid(const float origin[3], const float u[3], const float v
     return m;
 }
 
-bl_mesh_data bl_mesh_lattice(const float origin[3], const float u[3], const float v[3], const float *s_breaks,
-                             int ns, const float *t_breaks, int nt, const float uv_scale[2], const float hole[4])
+bl_mesh_data bl_mesh_lattice(const float origin[3], const float u[3], const float v[3], const float *s_breaks, int ns,
+                             const float *t_breaks, int nt, const float uv_scale[2], const float hole[4])
 {
     if (ns < 2 || nt < 2)
         return (bl_mesh_data){0};
@@ -107,12 +107,12 @@ bl_mesh_data bl_mesh_box(const float lo[3], const float hi[3], unsigned skip)
     const float size[3] = {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]};
     /* Each face: origin and two edges whose cross product points outwards. */
     const float faces[6][9] = {
-        {hi[0], lo[1], hi[2], 0, 0, -size[2], 0, size[1], 0},   /* +x */
-        {lo[0], lo[1], lo[2], 0, 0, size[2], 0, size[1], 0},    /* -x */
-        {lo[0], hi[1], hi[2], size[0], 0, 0, 0, 0, -size[2]},   /* +y */
-        {lo[0], lo[1], lo[2], size[0], 0, 0, 0, 0, size[2]},    /* -y */
-        {lo[0], lo[1], hi[2], size[0], 0, 0, 0, size[1], 0},    /* +z */
-        {hi[0], lo[1], lo[2], -size[0], 0, 0, 0, size[1], 0},   /* -z */
+        {hi[0], lo[1], hi[2], 0, 0, -size[2], 0, size[1], 0}, /* +x */
+        {lo[0], lo[1], lo[2], 0, 0, size[2], 0, size[1], 0},  /* -x */
+        {lo[0], hi[1], hi[2], size[0], 0, 0, 0, 0, -size[2]}, /* +y */
+        {lo[0], lo[1], lo[2], size[0], 0, 0, 0, 0, size[2]},  /* -y */
+        {lo[0], lo[1], hi[2], size[0], 0, 0, 0, size[1], 0},  /* +z */
+        {hi[0], lo[1], lo[2], -size[0], 0, 0, 0, size[1], 0}, /* -z */
     };
     const float one[2] = {1, 1};
     for (int f = 0; f < 6; f++) {
@@ -130,8 +130,8 @@ bl_mesh_data bl_mesh_sphere(const float centre[3], float radius, int slices, int
     return bl_mesh_sphere_band(centre, radius, slices, stacks, -90.0f, 90.0f);
 }
 
-bl_mesh_data bl_mesh_sphere_band(const float centre[3], float radius, int slices, int stacks,
-                                 float latitude0, float latitude1)
+bl_mesh_data bl_mesh_sphere_band(const float centre[3], float radius, int slices, int stacks, float latitude0,
+                                 float latitude1)
 {
     slices = slices < 3 ? 3 : slices, stacks = stacks < 1 ? 1 : stacks;
     bl_mesh_data m = mesh_new((slices + 1) * (stacks + 1), slices * stacks * 6);
@@ -305,8 +305,8 @@ static void orthonormal_tangent(const float n[3], float out[4])
 
 void bl_mesh_compute_tangents(bl_mesh_data *m)
 {
-    float (*sdir)[3] = calloc((size_t)m->vertex_count, sizeof *sdir);
-    float (*tdir)[3] = calloc((size_t)m->vertex_count, sizeof *tdir);
+    float(*sdir)[3] = calloc((size_t)m->vertex_count, sizeof *sdir);
+    float(*tdir)[3] = calloc((size_t)m->vertex_count, sizeof *tdir);
     if (!sdir || !tdir) {
         free(sdir), free(tdir);
         return;
@@ -360,21 +360,22 @@ bl_mesh bl_mesh_upload(const bl_mesh_data *data, bool dynamic)
     glBindVertexArray(mesh.vao);
     glGenBuffers(1, &mesh.vbo);
     glBindBuffer(GL_ARRAY_BUFFER, mesh.vbo);
-    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((size_t)data->vertex_count * sizeof(bl_vertex)),
-                 data->vertices, dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((size_t)data->vertex_count * sizeof(bl_vertex)), data->vertices,
+                 dynamic ? GL_DYNAMIC_DRAW : GL_STATIC_DRAW);
     glGenBuffers(1, &mesh.ibo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.ibo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)((size_t)data->index_count * sizeof(uint32_t)),
-                 data->indices, GL_STATIC_DRAW);
-    const struct { int size; size_t offset; } attrs[] = {
-        {3, offsetof(bl_vertex, position)}, {3, offsetof(bl_vertex, normal)},
-        {4, offsetof(bl_vertex, tangent)},  {2, offsetof(bl_vertex, texcoord)},
-        {4, offsetof(bl_vertex, color)},
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)((size_t)data->index_count * sizeof(uint32_t)), data->indices,
+                 GL_STATIC_DRAW);
+    const struct {
+        int size;
+        size_t offset;
+    } attrs[] = {
+        {3, offsetof(bl_vertex, position)}, {3, offsetof(bl_vertex, normal)}, {4, offsetof(bl_vertex, tangent)},
+        {2, offsetof(bl_vertex, texcoord)}, {4, offsetof(bl_vertex, color)},
     };
     for (GLuint i = 0; i < 5; i++) {
         glEnableVertexAttribArray(i);
-        glVertexAttribPointer(i, attrs[i].size, GL_FLOAT, GL_FALSE, sizeof(bl_vertex),
-                              (const void *)attrs[i].offset);
+        glVertexAttribPointer(i, attrs[i].size, GL_FLOAT, GL_FALSE, sizeof(bl_vertex), (const void *)attrs[i].offset);
     }
     glBindVertexArray(0);
     return mesh;
@@ -383,16 +384,12 @@ bl_mesh bl_mesh_upload(const bl_mesh_data *data, bool dynamic)
 void bl_mesh_update_vertices(bl_mesh *mesh, const bl_mesh_data *data)
 {
     glBindBuffer(GL_ARRAY_BUFFER, mesh->vbo);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)((size_t)data->vertex_count * sizeof(bl_vertex)),
-                    data->vertices);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)((size_t)data->vertex_count * sizeof(bl_vertex)), data->vertices);
 }
 
 static bl_geometry_count submitted;
 
-bl_geometry_count bl_mesh_submitted(void)
-{
-    return submitted;
-}
+bl_geometry_count bl_mesh_submitted(void) { return submitted; }
 
 void bl_mesh_draw(const bl_mesh *mesh)
 {

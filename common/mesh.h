@@ -35,16 +35,16 @@ bl_mesh_data bl_mesh_grid(const float origin[3], const float u[3], const float v
  * in [0, 1]), less the cells inside hole (s0, s1, t0, t1; or NULL). Surfaces that meet build
  * their common edge from the same breakpoints, so they share its vertices: no T-junctions, and no
  * pixel along it is drawn twice or not at all. */
-bl_mesh_data bl_mesh_lattice(const float origin[3], const float u[3], const float v[3], const float *s_breaks,
-                             int ns, const float *t_breaks, int nt, const float uv_scale[2], const float hole[4]);
+bl_mesh_data bl_mesh_lattice(const float origin[3], const float u[3], const float v[3], const float *s_breaks, int ns,
+                             const float *t_breaks, int nt, const float uv_scale[2], const float hole[4]);
 /* An axis-aligned box, faces outwards, less the faces named in skip (a face resting on a mirror
  * would otherwise reflect into the mirror's own plane and fight it for depth). */
 enum { BL_BOX_POS_X = 1, BL_BOX_NEG_X = 2, BL_BOX_POS_Y = 4, BL_BOX_NEG_Y = 8, BL_BOX_POS_Z = 16, BL_BOX_NEG_Z = 32 };
 bl_mesh_data bl_mesh_box(const float lo[3], const float hi[3], unsigned skip);
 bl_mesh_data bl_mesh_sphere(const float centre[3], float radius, int slices, int stacks);
 /* The part of that sphere between two latitudes in degrees (-90 the south pole): a bowl, a dome. */
-bl_mesh_data bl_mesh_sphere_band(const float centre[3], float radius, int slices, int stacks,
-                                 float latitude0, float latitude1);
+bl_mesh_data bl_mesh_sphere_band(const float centre[3], float radius, int slices, int stacks, float latitude0,
+                                 float latitude1);
 /* A (p, q) torus knot of radius R swept by a tube of radius r. */
 bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, int sides);
 

@@ -38,8 +38,7 @@ void bl_overlay_draw(bl_app *app, GLuint fbo, int width, int height)
                      blend[0] ? ", blend: " : "", blend);
         snprintf(pass, sizeof pass, "pass %d/%d %s %s\n  %s%s", app->stop + 1, n, s->passes[passes[app->stop]].name,
                  keys, s->passes[passes[app->stop]].summary, view);
-    }
-    else
+    } else
         snprintf(pass, sizeof pass, "pass all %d %s", n, keys);
     char option[256] = "";
     if (app->option >= 0) {
@@ -52,8 +51,8 @@ void bl_overlay_draw(bl_app *app, GLuint fbo, int width, int height)
     char text[1536];
     const char *own = s->hud_text ? s->hud_text() : app->frame.input.warning[0] ? app->frame.input.warning : NULL;
     snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   %s%s\n%s%s%s", s->name, app->loop.frame_ms,
-             app->loop.paused ? "  [paused]" : "", s->methods[app->frame.method].name, pass, option, app->backend->describe(),
-             own ? "\n" : "", own ? own : "");
+             app->loop.paused ? "  [paused]" : "", s->methods[app->frame.method].name, pass, option,
+             app->backend->describe(), own ? "\n" : "", own ? own : "");
     bl_app_reset_state(fbo, width, height);
     bl_hud_draw(width, height, 9, 9, 2, (float[]){0, 0, 0, 0.8f}, text);
     bl_hud_draw(width, height, 8, 8, 2, (float[]){1, 1, 0.6f, 1}, text);
@@ -71,4 +70,3 @@ void bl_overlay_draw(bl_app *app, GLuint fbo, int width, int height)
         bl_hud_draw(width, height, 8, (float)height * 0.55f + 12, 1, (float[]){0.6f, 1, 1, 1}, app->pick_text.data);
     }
 }
-

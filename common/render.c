@@ -13,10 +13,7 @@ double bl_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static int format_slot(GLenum format)
-{
-    return format == GL_RGBA16F ? 1 : format == GL_RGBA32F ? 2 : 0;
-}
+static int format_slot(GLenum format) { return format == GL_RGBA16F ? 1 : format == GL_RGBA32F ? 2 : 0; }
 
 bl_target *bl_app_target(bl_app *app, int method)
 {
@@ -71,15 +68,9 @@ void bl_app_clear(const bl_app *app, GLuint fbo)
 
 static bool render(bl_app *app, bl_pass_timing *timing, double *pass_ms);
 
-bool bl_app_render(bl_app *app, bl_pass_timing *timing)
-{
-    return render(app, timing, NULL);
-}
+bool bl_app_render(bl_app *app, bl_pass_timing *timing) { return render(app, timing, NULL); }
 
-bool bl_app_render_timed(bl_app *app, double pass_ms[BL_MAX_PASSES])
-{
-    return render(app, NULL, pass_ms);
-}
+bool bl_app_render_timed(bl_app *app, double pass_ms[BL_MAX_PASSES]) { return render(app, NULL, pass_ms); }
 
 static bool render(bl_app *app, bl_pass_timing *timing, double *pass_ms)
 {
@@ -111,7 +102,8 @@ static bool render(bl_app *app, bl_pass_timing *timing, double *pass_ms)
             glEndQuery(GL_SAMPLES_PASSED);
             glEndQuery(GL_TIME_ELAPSED);
             bl_geometry_count after = bl_mesh_submitted();
-            timing->geometry[i] = (bl_geometry_count){after.vertices - before.vertices, after.triangles - before.triangles};
+            timing->geometry[i] =
+                (bl_geometry_count){after.vertices - before.vertices, after.triangles - before.triangles};
         }
         if (pass_ms) {
             glFinish();
@@ -120,4 +112,3 @@ static bool render(bl_app *app, bl_pass_timing *timing, double *pass_ms)
     }
     return bl_gl_check(app->sample->name);
 }
-

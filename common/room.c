@@ -41,7 +41,8 @@ static breaks make_breaks(float lo, float hi, int n, const float *cuts, int cut_
         float x = lo + (hi - lo) * (float)i / (float)n;
         bool near_or_inside = false;
         for (int c = 0; c + 1 < cut_count; c += 2)
-            near_or_inside |= x > cuts[c] - 0.25f * (hi - lo) / (float)n && x < cuts[c + 1] + 0.25f * (hi - lo) / (float)n;
+            near_or_inside |=
+                x > cuts[c] - 0.25f * (hi - lo) / (float)n && x < cuts[c + 1] + 0.25f * (hi - lo) / (float)n;
         if (!near_or_inside || i == 0 || i == n)
             add_break(&b, x);
     }
@@ -82,20 +83,13 @@ static void box(bl_mesh_data *dst, float x0, float y0, float z0, float x1, float
     bl_mesh_data_free(&part);
 }
 
-
 static void fill_floor(bl_pixels *p)
 {
     bl_fill_tiles(p, 2, (float[]){0.86f, 0.84f, 0.80f, 1}, (float[]){0.45f, 0.42f, 0.40f, 1},
                   (float[]){0.25f, 0.24f, 0.23f, 1}, 3);
 }
-static void fill_wall(bl_pixels *p)
-{
-    bl_fill_noise(p, (float[]){0.72f, 0.62f, 0.50f, 1}, 0.08f, 8, 5);
-}
-static void fill_ceiling(bl_pixels *p)
-{
-    bl_fill_noise(p, (float[]){0.82f, 0.82f, 0.80f, 1}, 0.05f, 4, 9);
-}
+static void fill_wall(bl_pixels *p) { bl_fill_noise(p, (float[]){0.72f, 0.62f, 0.50f, 1}, 0.08f, 8, 5); }
+static void fill_ceiling(bl_pixels *p) { bl_fill_noise(p, (float[]){0.82f, 0.82f, 0.80f, 1}, 0.05f, 4, 9); }
 static void fill_frame(bl_pixels *p)
 {
     bl_fill_marble(p, (float[]){0.30f, 0.18f, 0.10f, 1}, (float[]){0.55f, 0.36f, 0.20f, 1}, 2, 11);
@@ -108,10 +102,7 @@ static void fill_logo(bl_pixels *p)
 {
     bl_fill_stripes(p, 4, (float[]){0.85f, 0.15f, 0.10f, 1}, (float[]){0.95f, 0.80f, 0.25f, 1});
 }
-static void fill_opening(bl_pixels *p)
-{
-    bl_fill_noise(p, (float[]){0.70f, 0.75f, 0.80f, 1}, 0.04f, 2, 23);
-}
+static void fill_opening(bl_pixels *p) { bl_fill_noise(p, (float[]){0.70f, 0.75f, 0.80f, 1}, 0.04f, 2, 23); }
 
 const float bl_room_glass[4] = {0.75f, 0.82f, 0.88f, 1}, bl_room_silver[4] = {0.55f, 0.58f, 0.62f, 1};
 
@@ -128,20 +119,20 @@ bool bl_room_init(bl_room *room, const bl_room_config *config)
     const breaks bx = make_breaks(-L, L, 8, (float[]){o[0], o[1]}, 2, 4);
     const breaks bz = make_breaks(-L, L, 8, NULL, 0, 0);
     const breaks by = make_breaks(0, H, 1, (float[]){o[2], o[3]}, 2, 3);
-    lattice(&room->data[BL_ROOM_FLOOR], (float[]){-L, 0, L}, (float[]){2 * L, 0, 0}, (float[]){0, 0, -2 * L},
-            &bx, -L, L, &bz, L, -L, (float[]){4, 4}, NULL);
-    lattice(&room->data[BL_ROOM_CEILING], (float[]){-L, H, -L}, (float[]){2 * L, 0, 0}, (float[]){0, 0, 2 * L},
-            &bx, -L, L, &bz, -L, L, (float[]){2, 2}, NULL);
-    lattice(&room->data[BL_ROOM_SIDE_WALLS], (float[]){-L, 0, L}, (float[]){0, 0, -2 * L}, (float[]){0, H, 0},
-            &bz, L, -L, &by, 0, H, (float[]){3, 1}, NULL);
-    lattice(&room->data[BL_ROOM_SIDE_WALLS], (float[]){L, 0, -L}, (float[]){0, 0, 2 * L}, (float[]){0, H, 0},
-            &bz, -L, L, &by, 0, H, (float[]){3, 1}, NULL);
-    lattice(&room->data[BL_ROOM_SIDE_WALLS], (float[]){L, 0, L}, (float[]){-2 * L, 0, 0}, (float[]){0, H, 0},
-            &bx, L, -L, &by, 0, H, (float[]){3, 1}, NULL);
+    lattice(&room->data[BL_ROOM_FLOOR], (float[]){-L, 0, L}, (float[]){2 * L, 0, 0}, (float[]){0, 0, -2 * L}, &bx, -L,
+            L, &bz, L, -L, (float[]){4, 4}, NULL);
+    lattice(&room->data[BL_ROOM_CEILING], (float[]){-L, H, -L}, (float[]){2 * L, 0, 0}, (float[]){0, 0, 2 * L}, &bx, -L,
+            L, &bz, -L, L, (float[]){2, 2}, NULL);
+    lattice(&room->data[BL_ROOM_SIDE_WALLS], (float[]){-L, 0, L}, (float[]){0, 0, -2 * L}, (float[]){0, H, 0}, &bz, L,
+            -L, &by, 0, H, (float[]){3, 1}, NULL);
+    lattice(&room->data[BL_ROOM_SIDE_WALLS], (float[]){L, 0, -L}, (float[]){0, 0, 2 * L}, (float[]){0, H, 0}, &bz, -L,
+            L, &by, 0, H, (float[]){3, 1}, NULL);
+    lattice(&room->data[BL_ROOM_SIDE_WALLS], (float[]){L, 0, L}, (float[]){-2 * L, 0, 0}, (float[]){0, H, 0}, &bx, L,
+            -L, &by, 0, H, (float[]){3, 1}, NULL);
     const float hole[4] = {(o[0] + L) / (2 * L), (o[1] + L) / (2 * L), o[2] / H, o[3] / H};
     if (!config->no_back_wall) {
-        lattice(&room->data[BL_ROOM_BACK_WALL], (float[]){-L, 0, -L}, (float[]){2 * L, 0, 0}, (float[]){0, H, 0},
-                &bx, -L, L, &by, 0, H, (float[]){3, 1}, hole);
+        lattice(&room->data[BL_ROOM_BACK_WALL], (float[]){-L, 0, -L}, (float[]){2 * L, 0, 0}, (float[]){0, H, 0}, &bx,
+                -L, L, &by, 0, H, (float[]){3, 1}, hole);
         const float t = 0.08f, depth = 0.06f;
         box(&room->data[BL_ROOM_FRAME], o[0] - t, o[2] - t, -L, o[1] + t, o[2], -L + depth, BL_BOX_NEG_Z);
         box(&room->data[BL_ROOM_FRAME], o[0] - t, o[3], -L, o[1] + t, o[3] + t, -L + depth, BL_BOX_NEG_Z);
@@ -162,8 +153,8 @@ bool bl_room_init(bl_room *room, const bl_room_config *config)
         bl_box_hull(min, max, room->hull[part]);
     }
 
-    void (*fills[BL_ROOM_PART_COUNT])(bl_pixels *) = {
-        fill_floor, fill_ceiling, fill_wall, fill_wall, fill_opening, fill_frame, fill_pedestal, fill_logo};
+    void (*fills[BL_ROOM_PART_COUNT])(bl_pixels *) = {fill_floor,   fill_ceiling, fill_wall,     fill_wall,
+                                                      fill_opening, fill_frame,   fill_pedestal, fill_logo};
     for (int i = 0; i < BL_ROOM_PART_COUNT; i++) {
         if (room->data[i].vertex_count == 0 && !(i == BL_ROOM_BACK_WALL || i == BL_ROOM_FRAME))
             return false; /* out of memory */
@@ -209,23 +200,17 @@ void bl_lit_begin(const bl_lit *lit, const float view_projection[16], const floa
     bl_uniform_vec4(lit->program, "u_clip_plane", (float[]){0, 0, 0, 0});
 }
 
-void bl_lit_set_mirror(const bl_lit *lit, const float matrix[16])
-{
-    bl_uniform_mat4(lit->program, "u_mirror", matrix);
-}
+void bl_lit_set_mirror(const bl_lit *lit, const float matrix[16]) { bl_uniform_mat4(lit->program, "u_mirror", matrix); }
 
 void bl_lit_set_clip_plane(const bl_lit *lit, const float plane[4])
 {
     bl_uniform_vec4(lit->program, "u_clip_plane", plane);
 }
 
-void bl_lit_set_light(const bl_lit *lit, const float light[3])
-{
-    bl_uniform_vec3(lit->program, "u_light", light);
-}
+void bl_lit_set_light(const bl_lit *lit, const float light[3]) { bl_uniform_vec3(lit->program, "u_light", light); }
 
-void bl_lit_draw(const bl_lit *lit, const bl_mesh *mesh, GLuint texture, const float model[16],
-                 const float tint[4], float alpha)
+void bl_lit_draw(const bl_lit *lit, const bl_mesh *mesh, GLuint texture, const float model[16], const float tint[4],
+                 float alpha)
 {
     mat4 identity = GLM_MAT4_IDENTITY_INIT;
     glUseProgram(lit->program); /* bound again: a draw of another program may come between */

@@ -15,10 +15,10 @@
 typedef enum {
     BL_ROOM_FLOOR,
     BL_ROOM_CEILING,
-    BL_ROOM_SIDE_WALLS,   /* x = -4, x = +4, z = +4 */
-    BL_ROOM_BACK_WALL,    /* z = -4, around the opening */
-    BL_ROOM_OPENING,      /* the quad that fills the opening, in the plane of the wall */
-    BL_ROOM_FRAME,        /* a frame around the opening, standing out of the wall */
+    BL_ROOM_SIDE_WALLS, /* x = -4, x = +4, z = +4 */
+    BL_ROOM_BACK_WALL,  /* z = -4, around the opening */
+    BL_ROOM_OPENING,    /* the quad that fills the opening, in the plane of the wall */
+    BL_ROOM_FRAME,      /* a frame around the opening, standing out of the wall */
     BL_ROOM_PEDESTAL,
     BL_ROOM_LOGO,
     BL_ROOM_PART_COUNT
@@ -26,9 +26,9 @@ typedef enum {
 #define BL_ROOM_ALL_PARTS ((1u << BL_ROOM_PART_COUNT) - 1) /* a mask with a bit per part */
 
 typedef struct bl_room_config {
-    float logo_height;      /* centre of the logo above the floor (default 1.3) */
-    bool no_back_wall;      /* leave out the back wall and frame (the opening hangs in the open) */
-    float opening[4];       /* x0, x1, y0, y1 of the opening in the back wall */
+    float logo_height; /* centre of the logo above the floor (default 1.3) */
+    bool no_back_wall; /* leave out the back wall and frame (the opening hangs in the open) */
+    float opening[4];  /* x0, x1, y0, y1 of the opening in the back wall */
 } bl_room_config;
 
 typedef struct bl_room {
@@ -62,8 +62,8 @@ void bl_lit_set_clip_plane(const bl_lit *lit, const float plane[4]);
 void bl_lit_set_light(const bl_lit *lit, const float light[3]);
 /* Draws one mesh with the view of the last bl_lit_begin (the program is bound again, so draws of
  * other programs may come between); model NULL means identity; tint multiplies the texture (NULL: white). */
-void bl_lit_draw(const bl_lit *lit, const bl_mesh *mesh, GLuint texture, const float model[16],
-                 const float tint[4], float alpha);
+void bl_lit_draw(const bl_lit *lit, const bl_mesh *mesh, GLuint texture, const float model[16], const float tint[4],
+                 float alpha);
 /* Draws the room's parts whose bits are set in parts (bl_lit_begin first), each with its texture;
  * the logo with logo_model, or where it stands on the pedestal when that is NULL. */
 void bl_room_draw(const bl_room *room, const bl_lit *lit, unsigned parts, const float logo_model[16]);

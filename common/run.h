@@ -30,8 +30,8 @@ typedef struct bl_frame_loop {
 
 /* What the page (or any panel) asked for since the last frame: applied with the keys. */
 typedef struct bl_requests {
-    int method;        /* 1 + the method picked (0: none) */
-    char option[160];  /* "--name value" ("" none) */
+    int method;       /* 1 + the method picked (0: none) */
+    char option[160]; /* "--name value" ("" none) */
 } bl_requests;
 
 typedef struct bl_app {
@@ -41,23 +41,23 @@ typedef struct bl_app {
     bl_target targets[3]; /* by format: RGBA8, RGBA16F, RGBA32F, created when first used */
     bl_camera camera;
     bl_frame frame;
-    int stop;             /* last pass to draw, as an index into the method's pass list; -1 all */
-    int option;           /* the sample's option the window's + and - step (O picks it); -1 none */
+    int stop;                /* last pass to draw, as an index into the method's pass list; -1 all */
+    int option;              /* the sample's option the window's + and - step (O picks it); -1 none */
     bl_animation *animation; /* --out x.gif: the frames so far, encoded */
     bool picked;             /* a Ctrl+click's pixel is marked, its history in pick_text (Esc clears) */
     bl_text pick_text;
-    bl_text pick_full;       /* the whole history, as printed (the web page shows it) */
-    int pick_pixel[2];       /* the marked pixel, in output pixels */
-    bool show_term;          /* T: the pass shown alone (its term), not the total so far */
+    bl_text pick_full;         /* the whole history, as printed (the web page shows it) */
+    int pick_pixel[2];         /* the marked pixel, in output pixels */
+    bool show_term;            /* T: the pass shown alone (its term), not the total so far */
     bl_target term_targets[2]; /* for it: the frame before the pass, the pass alone */
-    bool capture_blend;      /* record the blend of the last pass drawn (in a window: HUD, page) */
+    bool capture_blend;        /* record the blend of the last pass drawn (in a window: HUD, page) */
     bl_blend_state shown_blend;
-    int shown_blend_states;  /* 0: the pass drew nothing; more than 1: mixed */
+    int shown_blend_states;   /* 0: the pass drew nothing; more than 1: mixed */
     const char *step_staging; /* --step DIR's files are written here, beside DIR, until the run's end */
     bl_frame_loop loop;
     bl_requests requests;
-    bl_image reference;      /* --compare's, read before the frames */
-    bool initialised;        /* the sample's init succeeded: its cleanup is due */
+    bl_image reference; /* --compare's, read before the frames */
+    bool initialised;   /* the sample's init succeeded: its cleanup is due */
 } bl_app;
 
 /* controls.c: the window's keys and the page's requests, applied once a frame (false: quit). */

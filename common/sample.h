@@ -21,15 +21,18 @@ typedef struct bl_pass_info {
 
 typedef struct bl_method_info {
     const char *name, *summary;
-    bool reference;        /* the accuracy reference the bench compares against */
-    unsigned passes;       /* bit k: the method runs pass k; 0: every pass */
-    GLenum target_format;  /* 0 (GL_RGBA8), GL_RGBA16F or GL_RGBA32F */
-    const char *against;   /* the method the bench compares it with: NULL for the reference */
+    bool reference;       /* the accuracy reference the bench compares against */
+    unsigned passes;      /* bit k: the method runs pass k; 0: every pass */
+    GLenum target_format; /* 0 (GL_RGBA8), GL_RGBA16F or GL_RGBA32F */
+    const char *against;  /* the method the bench compares it with: NULL for the reference */
 } bl_method_info;
 
 /* Options of one sample, parsed and range-checked like the common ones. */
 typedef enum {
-    BL_OPTION_INT, BL_OPTION_FLOAT, BL_OPTION_CHOICE, BL_OPTION_FLAG,
+    BL_OPTION_INT,
+    BL_OPTION_FLOAT,
+    BL_OPTION_CHOICE,
+    BL_OPTION_FLAG,
     BL_OPTION_FLOATS, /* count comma-separated numbers, each in [min, max], into float[count] */
     BL_OPTION_PATHS,  /* 1 to count file names, the arguments that follow up to the next option */
     BL_OPTION_CUSTOM, /* parsed by the option's own parse(): for values like "off|F|auto" */
@@ -41,14 +44,14 @@ typedef struct bl_paths {
     const char *path[BL_MAX_PATHS];
 } bl_paths;
 typedef struct bl_option {
-    const char *name;  /* "--grid" */
-    const char *arg;   /* "N", shown in --help */
+    const char *name; /* "--grid" */
+    const char *arg;  /* "N", shown in --help */
     const char *help;
     bl_option_type type;
-    void *value;       /* int *, float *, int * (index into choices), bool *, float[count], bl_paths * */
-    double min, max;   /* inclusive, for INT, FLOAT and FLOATS */
+    void *value;                /* int *, float *, int * (index into choices), bool *, float[count], bl_paths * */
+    double min, max;            /* inclusive, for INT, FLOAT and FLOATS */
     const char *const *choices; /* NULL-terminated, for CHOICE */
-    int count;         /* FLOATS: how many numbers; PATHS: at most how many files */
+    int count;                  /* FLOATS: how many numbers; PATHS: at most how many files */
     /* CUSTOM: stores the value, or writes a one-line reason (with the allowed values) and fails. */
     bool (*parse)(const char *text, void *value, char *err, size_t errlen);
 } bl_option;
@@ -59,22 +62,43 @@ typedef struct bl_option {
  * same setting. */
 enum { BL_MAX_SWEEP = 16 };
 typedef struct bl_sweep {
-    const char *name;                   /* what is swept, "--grid" */
+    const char *name; /* what is swept, "--grid" */
     int method;
     int count;
-    const char *labels[BL_MAX_SWEEP];   /* "8", "0.5 bicubic" */
-    double values[BL_MAX_SWEEP];        /* the number in the reports */
+    const char *labels[BL_MAX_SWEEP]; /* "8", "0.5 bicubic" */
+    double values[BL_MAX_SWEEP];      /* the number in the reports */
     void (*apply)(int setting);
 } bl_sweep;
 
 /* Option table entries, e.g. BL_INT("--grid", "N", "the surface is N x N quads", &state.grid, 1, 1024). */
-#define BL_INT(name, arg, help, ptr, lo, hi) {name, arg, help, BL_OPTION_INT, ptr, lo, hi, NULL, 0, NULL}
-#define BL_FLOAT(name, arg, help, ptr, lo, hi) {name, arg, help, BL_OPTION_FLOAT, ptr, lo, hi, NULL, 0, NULL}
-#define BL_CHOICE(name, arg, help, ptr, choices) {name, arg, help, BL_OPTION_CHOICE, ptr, 0, 0, choices, 0, NULL}
-#define BL_FLAG(name, help, ptr) {name, NULL, help, BL_OPTION_FLAG, ptr, 0, 0, NULL, 0, NULL}
-#define BL_FLOATS(name, arg, help, ptr, n, lo, hi) {name, arg, help, BL_OPTION_FLOATS, ptr, lo, hi, NULL, n, NULL}
-#define BL_PATHS(name, arg, help, ptr, n) {name, arg, help, BL_OPTION_PATHS, ptr, 0, 0, NULL, n, NULL}
-#define BL_CUSTOM(name, arg, help, ptr, parse) {name, arg, help, BL_OPTION_CUSTOM, ptr, 0, 0, NULL, 0, parse}
+#define BL_INT(name, arg, help, ptr, lo, hi)                                                                           \
+    {                                                                                                                  \
+        name, arg, help, BL_OPTION_INT, ptr, lo, hi, NULL, 0, NULL                                                     \
+    }
+#define BL_FLOAT(name, arg, help, ptr, lo, hi)                                                                         \
+    {                                                                                                                  \
+        name, arg, help, BL_OPTION_FLOAT, ptr, lo, hi, NULL, 0, NULL                                                   \
+    }
+#define BL_CHOICE(name, arg, help, ptr, choices)                                                                       \
+    {                                                                                                                  \
+        name, arg, help, BL_OPTION_CHOICE, ptr, 0, 0, choices, 0, NULL                                                 \
+    }
+#define BL_FLAG(name, help, ptr)                                                                                       \
+    {                                                                                                                  \
+        name, NULL, help, BL_OPTION_FLAG, ptr, 0, 0, NULL, 0, NULL                                                     \
+    }
+#define BL_FLOATS(name, arg, help, ptr, n, lo, hi)                                                                     \
+    {                                                                                                                  \
+        name, arg, help, BL_OPTION_FLOATS, ptr, lo, hi, NULL, n, NULL                                                  \
+    }
+#define BL_PATHS(name, arg, help, ptr, n)                                                                              \
+    {                                                                                                                  \
+        name, arg, help, BL_OPTION_PATHS, ptr, 0, 0, NULL, n, NULL                                                     \
+    }
+#define BL_CUSTOM(name, arg, help, ptr, parse)                                                                         \
+    {                                                                                                                  \
+        name, arg, help, BL_OPTION_CUSTOM, ptr, 0, 0, NULL, 0, parse                                                   \
+    }
 
 struct bl_text; /* files.h */
 
@@ -95,20 +119,20 @@ typedef struct bl_sample_bench {
 } bl_sample_bench;
 
 typedef struct bl_frame {
-    int index;             /* frame number, from 0 */
-    double time, dt;       /* animation time in seconds */
-    int width, height;     /* the render target */
-    int method;            /* index into the sample's methods */
+    int index;         /* frame number, from 0 */
+    double time, dt;   /* animation time in seconds */
+    int width, height; /* the render target */
+    int method;        /* index into the sample's methods */
     const bl_camera *camera;
     float light[3];
-    bool light_given;      /* --light was on the command line (a sample may animate it otherwise) */
-    bool in_window;        /* shown in a window (false: headless) */
-    double frame_ms;       /* the wall time of the previous frame (0 on the first) */
-    bool has_cursor;       /* in a window: the mouse is over it */
-    float cursor[2];       /* the mouse in output pixels, origin top left */
-    bl_input_state input;  /* --flybox / --gamepad, polled once a frame */
-    GLuint target_fbo;     /* the framebuffer a pass draws into (bound when it starts) */
-    GLuint source_fbo;     /* the frame as it was before this pass, for a pass that reads it back
+    bool light_given;     /* --light was on the command line (a sample may animate it otherwise) */
+    bool in_window;       /* shown in a window (false: headless) */
+    double frame_ms;      /* the wall time of the previous frame (0 on the first) */
+    bool has_cursor;      /* in a window: the mouse is over it */
+    float cursor[2];      /* the mouse in output pixels, origin top left */
+    bl_input_state input; /* --flybox / --gamepad, polled once a frame */
+    GLuint target_fbo;    /* the framebuffer a pass draws into (bound when it starts) */
+    GLuint source_fbo;    /* the frame as it was before this pass, for a pass that reads it back
                             * (a post-process): the same as target_fbo, except in --step */
 } bl_frame;
 
@@ -137,7 +161,7 @@ typedef struct bl_sample {
     float eye[3], look[3]; /* default camera */
     double time;           /* default --time: a moment that shows what the sample teaches (0 if unset) */
     bool has_light;
-    float light[3];        /* default light position, if has_light */
+    float light[3]; /* default light position, if has_light */
     float clear_color[4];
     /* After GL is up, for every method at once. False: run-time failure (it said why). */
     bool (*init)(const bl_frame *f);

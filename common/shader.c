@@ -58,7 +58,8 @@ static void print_log(const char *file, const char *stage, const char *log)
         size_t len = end ? (size_t)(end - line) : strlen(line);
         int source = 0, lineno = 0, used = 0;
         if ((sscanf(line, "%d:%d(%*d): %n", &source, &lineno, &used) == 2 ||
-             sscanf(line, "%d(%d) : %n", &source, &lineno, &used) == 2) && used > 0 && (size_t)used <= len)
+             sscanf(line, "%d(%d) : %n", &source, &lineno, &used) == 2) &&
+            used > 0 && (size_t)used <= len)
             fprintf(stderr, "%s:%d: %s: %.*s\n", file, lineno, stage, (int)(len - (size_t)used), line + used);
         else if (len)
             fprintf(stderr, "%s: %s: %.*s\n", file, stage, (int)len, line);
@@ -89,8 +90,10 @@ static const char dialect[] =
 static GLuint compile(const char *file, GLenum type, const char *source, const char *defines)
 {
     const char *stage = type == GL_VERTEX_SHADER ? "vertex" : "fragment";
-    const char *parts[] = {version_line, type == GL_VERTEX_SHADER ? "#define VERTEX_SHADER\n" : "#define FRAGMENT_SHADER\n",
-                           dialect, defines ? defines : "", "\n#line 1\n", source};
+    const char *parts[] = {
+        version_line,  type == GL_VERTEX_SHADER ? "#define VERTEX_SHADER\n" : "#define FRAGMENT_SHADER\n",
+        dialect,       defines ? defines : "",
+        "\n#line 1\n", source};
     GLuint shader = glCreateShader(type);
     glShaderSource(shader, 6, parts, NULL);
     glCompileShader(shader);
@@ -312,4 +315,7 @@ void bl_uniform_float(GLuint p, const char *name, float v) { glUniform1f(locatio
 void bl_uniform_vec2(GLuint p, const char *name, const float *v) { glUniform2f(location(p, name), v[0], v[1]); }
 void bl_uniform_vec3(GLuint p, const char *name, const float *v) { glUniform3fv(location(p, name), 1, v); }
 void bl_uniform_vec4(GLuint p, const char *name, const float *v) { glUniform4fv(location(p, name), 1, v); }
-void bl_uniform_mat4(GLuint p, const char *name, const float *m) { glUniformMatrix4fv(location(p, name), 1, GL_FALSE, m); }
+void bl_uniform_mat4(GLuint p, const char *name, const float *m)
+{
+    glUniformMatrix4fv(location(p, name), 1, GL_FALSE, m);
+}

@@ -23,10 +23,10 @@ typedef struct step_record {
     bl_blend_state blend;
     int blend_states;
     bl_image term_img, total_img;
-    bool touched;            /* at --pixel: the pass wrote a fragment there */
-    float before[4], at[4];  /* at --pixel: the total before the pass, and the term */
-    float raw[4];            /* at --pixel: the term as the shader wrote it, before an 8-bit target clamps it */
-    int xy[2];               /* at --pixel: where the pass wrote what the pixel shows (pixel_source) */
+    bool touched;           /* at --pixel: the pass wrote a fragment there */
+    float before[4], at[4]; /* at --pixel: the total before the pass, and the term */
+    float raw[4];           /* at --pixel: the term as the shader wrote it, before an 8-bit target clamps it */
+    int xy[2];              /* at --pixel: where the pass wrote what the pixel shows (pixel_source) */
 } step_record;
 
 /* dir/name into out; false if it does not fit. */
@@ -143,9 +143,11 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
     bl_method_passes(s, app->frame.method, passes);
     const int *px = app->cli.pixel;
     bl_text j = {0};
-    bl_text_printf(&j, "{\"pixel\": [%d, %d], \"format\": \"%s\", \"passes\": [", px[0], px[1], fixed_point ? "rgba8" : "float");
-    say(full, "%s: pixel %d,%d (from the top left) of %s, %s\n", s->name, px[0], px[1], s->methods[app->frame.method].name,
-           fixed_point ? "8-bit target: every value in [0, 1]" : "float target: values unclamped");
+    bl_text_printf(&j, "{\"pixel\": [%d, %d], \"format\": \"%s\", \"passes\": [", px[0], px[1],
+                   fixed_point ? "rgba8" : "float");
+    say(full, "%s: pixel %d,%d (from the top left) of %s, %s\n", s->name, px[0], px[1],
+        s->methods[app->frame.method].name,
+        fixed_point ? "8-bit target: every value in [0, 1]" : "float target: values unclamped");
     for (int i = 0; i < n; i++) {
         const step_record *r = &rec[i];
         const float *after = bl_image_at(&r->total_img, r->xy[0], r->xy[1]);
@@ -165,7 +167,8 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
         for (int c = 0; c < 4; c++)
             raw_outside = raw_outside || r->raw[c] < -1e-6f || r->raw[c] > 1 + 1e-6f;
         if (fixed_point && r->touched && raw_outside)
-            snprintf(raw, sizeof raw, " (the shader's %.3f %.3f %.3f %.3f, clamped)", r->raw[0], r->raw[1], r->raw[2], r->raw[3]);
+            snprintf(raw, sizeof raw, " (the shader's %.3f %.3f %.3f %.3f, clamped)", r->raw[0], r->raw[1], r->raw[2],
+                     r->raw[3]);
         const char *name = s->passes[passes[i]].name;
         if (hud_history && r->touched) { /* the red channel's arithmetic: the HUD is narrow */
             const char *cut = strstr(blend, ", G ");
@@ -177,17 +180,21 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
             say(full, "  %2d %-18s left the pixel alone%s   total %.3f %.3f %.3f %.3f\n", i + 1, name, where, after[0],
                 after[1], after[2], after[3]);
         else
-            say(full, "  %2d %-18s%s term %.3f %.3f %.3f %.3f%s   %s%s%s   before %.3f %.3f %.3f %.3f -> after %.3f %.3f %.3f %.3f%s%s\n",
-                   i + 1, name, where, r->at[0], r->at[1], r->at[2], r->at[3], raw, r->blend.enabled ? bl_gl_enum_name(r->blend.equation) : "replace",
-                   r->blend.enabled ? ": " : "", blend, r->before[0], r->before[1], r->before[2], r->before[3], after[0],
-                   after[1], after[2], after[3], clamped ? "   CLAMPED" : "",
-                   r->blend_states > 1 ? "   (the pass draws with more than one blend state: the first shown)" : "");
+            say(full,
+                "  %2d %-18s%s term %.3f %.3f %.3f %.3f%s   %s%s%s   before %.3f %.3f %.3f %.3f -> after %.3f %.3f "
+                "%.3f %.3f%s%s\n",
+                i + 1, name, where, r->at[0], r->at[1], r->at[2], r->at[3], raw,
+                r->blend.enabled ? bl_gl_enum_name(r->blend.equation) : "replace", r->blend.enabled ? ": " : "", blend,
+                r->before[0], r->before[1], r->before[2], r->before[3], after[0], after[1], after[2], after[3],
+                clamped ? "   CLAMPED" : "",
+                r->blend_states > 1 ? "   (the pass draws with more than one blend state: the first shown)" : "");
         bl_text_printf(&j, "%s\n  {", i ? "," : "");
         bl_json_key_string(&j, "name", name, true);
-        bl_text_printf(&j, ", \"at\": [%d, %d], \"touched\": %s, \"term\": [%.6f, %.6f, %.6f, %.6f], "
-                           "\"before\": [%.6f, %.6f, %.6f, %.6f], \"after\": [%.6f, %.6f, %.6f, %.6f], "
-                           "\"computed\": [%.6f, %.6f, %.6f, %.6f], \"term_unclamped\": [%.6f, %.6f, %.6f, %.6f], "
-                           "\"clamped\": %s, \"blend_states\": %d}",
+        bl_text_printf(&j,
+                       ", \"at\": [%d, %d], \"touched\": %s, \"term\": [%.6f, %.6f, %.6f, %.6f], "
+                       "\"before\": [%.6f, %.6f, %.6f, %.6f], \"after\": [%.6f, %.6f, %.6f, %.6f], "
+                       "\"computed\": [%.6f, %.6f, %.6f, %.6f], \"term_unclamped\": [%.6f, %.6f, %.6f, %.6f], "
+                       "\"clamped\": %s, \"blend_states\": %d}",
                        r->xy[0], r->xy[1], r->touched ? "true" : "false", r->at[0], r->at[1], r->at[2], r->at[3],
                        r->before[0], r->before[1], r->before[2], r->before[3], after[0], after[1], after[2], after[3],
                        computed[0], computed[1], computed[2], computed[3], r->raw[0], r->raw[1], r->raw[2], r->raw[3],
@@ -239,7 +246,8 @@ static bool draw_term(bl_app *app, int pass, const bl_target *saved, bl_target *
 
 const bl_target *bl_step_term(bl_app *app)
 {
-    bl_target *frame = bl_app_target(app, app->frame.method), *saved = &app->term_targets[0], *term = &app->term_targets[1];
+    bl_target *frame = bl_app_target(app, app->frame.method), *saved = &app->term_targets[0],
+              *term = &app->term_targets[1];
     int passes[BL_MAX_PASSES], n = bl_method_passes(app->sample, app->frame.method, passes);
     if (!frame || app->stop < 0 || app->stop >= n)
         return NULL;
@@ -327,12 +335,13 @@ static bool write_contact_sheet(const bl_app *app, const char *dir, step_record 
         memcpy(sheet.pixels + 4 * i, (float[]){0.12f, 0.12f, 0.13f, 1}, 4 * sizeof(float));
     const float white[4] = {1, 1, 1, 1}, grey[4] = {0.7f, 0.7f, 0.7f, 1}, yellow[4] = {1, 0.9f, 0.5f, 1};
     char title[256];
-    snprintf(title, sizeof title, "%s  method %s  %dx%d", s->name, s->methods[app->frame.method].name,
-             app->cli.width, app->cli.height);
+    snprintf(title, sizeof title, "%s  method %s  %dx%d", s->name, s->methods[app->frame.method].name, app->cli.width,
+             app->cli.height);
     bl_hud_rasterize(sheet.pixels, width, height, pad, 6, 2, white, title);
     bl_hud_rasterize(sheet.pixels, width, height, label_w, header - 12, 1, grey, "term (the pass alone)");
     bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + pad + 6, header - 12, 1, grey, "operation");
-    bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + 2 * pad + op_w, header - 12, 1, grey, "total (after the pass)");
+    bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + 2 * pad + op_w, header - 12, 1, grey,
+                     "total (after the pass)");
     for (int i = 0; i < n; i++) {
         int y = header + i * row_h;
         char label[160], op[160];
@@ -350,9 +359,10 @@ static bool write_contact_sheet(const bl_app *app, const char *dir, step_record 
 
 static void json_blend(bl_text *j, const bl_blend_state *b, int states)
 {
-    bl_text_printf(j, "{\"enabled\": %s, \"equation\": \"%s\", \"src\": \"%s\", \"dst\": \"%s\", "
-                      "\"equation_alpha\": \"%s\", \"src_alpha\": \"%s\", \"dst_alpha\": \"%s\", "
-                      "\"constant\": [%.9g, %.9g, %.9g, %.9g]%s}",
+    bl_text_printf(j,
+                   "{\"enabled\": %s, \"equation\": \"%s\", \"src\": \"%s\", \"dst\": \"%s\", "
+                   "\"equation_alpha\": \"%s\", \"src_alpha\": \"%s\", \"dst_alpha\": \"%s\", "
+                   "\"constant\": [%.9g, %.9g, %.9g, %.9g]%s}",
                    b->enabled ? "true" : "false", bl_gl_enum_name(b->equation), bl_gl_enum_name(b->src),
                    bl_gl_enum_name(b->dst), bl_gl_enum_name(b->equation_alpha), bl_gl_enum_name(b->src_alpha),
                    bl_gl_enum_name(b->dst_alpha), b->constant[0], b->constant[1], b->constant[2], b->constant[3],
@@ -387,8 +397,9 @@ int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full)
     /* An 8-bit frame's term once more into a float target, where nothing clamps it: what the shader
      * wrote (a float frame's term is that already). */
     bl_target raw_term = {0};
-    if (pixel && (!bl_target_read(frame, &cleared) ||
-                  (fixed_point && !bl_target_create(&raw_term, frame->width, frame->height, GL_RGBA32F, err, sizeof err)))) {
+    if (pixel &&
+        (!bl_target_read(frame, &cleared) ||
+         (fixed_point && !bl_target_create(&raw_term, frame->width, frame->height, GL_RGBA32F, err, sizeof err)))) {
         fprintf(stderr, "%s: --pixel: %s\n", s->name, cleared.pixels ? err : "cannot read the frame back");
         status = 1;
     }
@@ -458,10 +469,13 @@ int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full)
         bl_text_printf(&j, "{");
         bl_json_key_string(&j, "sample", s->name, true);
         bl_json_key_string(&j, "method", s->methods[app->frame.method].name, false);
-        bl_text_printf(&j, ", \"size\": [%d, %d], \"format\": \"%s\",\n"
-                           " \"clear\": [%.9g, %.9g, %.9g, %.9g],\n \"passes\": [\n",
+        bl_text_printf(&j,
+                       ", \"size\": [%d, %d], \"format\": \"%s\",\n"
+                       " \"clear\": [%.9g, %.9g, %.9g, %.9g],\n \"passes\": [\n",
                        frame->width, frame->height,
-                       frame->format == GL_RGBA8 ? "rgba8" : frame->format == GL_RGBA16F ? "rgba16f" : "rgba32f",
+                       frame->format == GL_RGBA8     ? "rgba8"
+                       : frame->format == GL_RGBA16F ? "rgba16f"
+                                                     : "rgba32f",
                        c[0], c[1], c[2], c[3]);
         for (int i = 0; i < n; i++) {
             bl_text_printf(&j, "  {\"index\": %d", i + 1);

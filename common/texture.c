@@ -58,7 +58,9 @@ void bl_tex_image_floats(GLenum target, int level, GLenum format, int width, int
         for (int c = 0; c < 4; c++) {
             float v = source == GL_RED ? (c == 3 ? 1.0f : values[i]) : values[4 * i + (size_t)c];
             if (bytes)
-                ((unsigned char *)texels)[4 * i + (size_t)c] = (unsigned char)lrintf(255.0f * (v < 0 ? 0 : v > 1 ? 1 : v));
+                ((unsigned char *)texels)[4 * i + (size_t)c] = (unsigned char)lrintf(255.0f * (v < 0   ? 0
+                                                                                               : v > 1 ? 1
+                                                                                                       : v));
             else
                 ((float *)texels)[4 * i + (size_t)c] = v;
         }
@@ -109,9 +111,10 @@ static void upload_mipmaps(GLenum target, GLenum format, GLenum source, int widt
                     for (int c = 0; c < channels; c++) {
                         int x0 = 2 * x < width ? 2 * x : width - 1, x1 = 2 * x + 1 < width ? 2 * x + 1 : width - 1;
                         int y0 = 2 * y < height ? 2 * y : height - 1, y1 = 2 * y + 1 < height ? 2 * y + 1 : height - 1;
-#define AT(xx, yy) above[((((size_t)l * (size_t)height) + (size_t)(yy)) * (size_t)width + (size_t)(xx)) * (size_t)channels + (size_t)c]
-                        below[(((size_t)l * (size_t)h + (size_t)y) * (size_t)w + (size_t)x) * (size_t)channels + (size_t)c] =
-                            0.25f * (AT(x0, y0) + AT(x1, y0) + AT(x0, y1) + AT(x1, y1));
+#define AT(xx, yy)                                                                                                     \
+    above[((((size_t)l * (size_t)height) + (size_t)(yy)) * (size_t)width + (size_t)(xx)) * (size_t)channels + (size_t)c]
+                        below[(((size_t)l * (size_t)h + (size_t)y) * (size_t)w + (size_t)x) * (size_t)channels +
+                              (size_t)c] = 0.25f * (AT(x0, y0) + AT(x1, y0) + AT(x0, y1) + AT(x1, y1));
 #undef AT
                     }
         bl_tex_image_floats(target, level, format, w, h, layers, source, below);
@@ -139,7 +142,8 @@ static GLuint texture_2d(int width, int height, const void *texels, GLenum forma
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_2D, tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    float *bytes_as_floats = type == GL_UNSIGNED_BYTE ? floats_of_bytes(texels, (size_t)width * (size_t)height * 4) : NULL;
+    float *bytes_as_floats =
+        type == GL_UNSIGNED_BYTE ? floats_of_bytes(texels, (size_t)width * (size_t)height * 4) : NULL;
     if (type == GL_UNSIGNED_BYTE)
         glTexImage2D(GL_TEXTURE_2D, 0, (GLint)format, width, height, 0, source, type, texels);
     else

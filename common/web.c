@@ -53,8 +53,8 @@ EMSCRIPTEN_KEEPALIVE const char *bl_web_describe(void)
         bl_json_string(j, s->methods[m].name);
         bl_text_printf(j, ", \"summary\": ");
         bl_json_string(j, s->methods[m].summary);
-        bl_text_printf(j, ", \"reference\": %s, \"float\": %s, \"passes\": [", s->methods[m].reference ? "true" : "false",
-                       s->methods[m].target_format ? "true" : "false");
+        bl_text_printf(j, ", \"reference\": %s, \"float\": %s, \"passes\": [",
+                       s->methods[m].reference ? "true" : "false", s->methods[m].target_format ? "true" : "false");
         for (int i = 0; i < n; i++) {
             bl_text_printf(j, "%s{\"name\": ", i ? ", " : "");
             bl_json_string(j, s->passes[passes[i]].name);

@@ -32,14 +32,16 @@ static void test_record_format(void)
     flybox_raw raw = {{4095, 0, 2048, 65, 1}, 0x01a5}, back;
     char rec[FLYBOX_RECORD];
     flybox_encode_record(&raw, rec);
-    const char expected[FLYBOX_RECORD] = {'B', 0x21 + 0x0, 0x21 + 0x1, 0x21 + 0xa, 0x21 + 0x5, 0x21 + 63, 0x21 + 63,
-                                          0x21, 0x21, 0x21 + 32, 0x21 + 0, 0x21 + 1, 0x21 + 1, 0x21, 0x21 + 1, '\n'};
+    const char expected[FLYBOX_RECORD] = {'B',       0x21 + 0x0, 0x21 + 0x1, 0x21 + 0xa, 0x21 + 0x5, 0x21 + 63,
+                                          0x21 + 63, 0x21,       0x21,       0x21 + 32,  0x21 + 0,   0x21 + 1,
+                                          0x21 + 1,  0x21,       0x21 + 1,   '\n'};
     CHECK(memcmp(rec, expected, FLYBOX_RECORD) == 0);
     CHECK(flybox_parse_record(rec, FLYBOX_RECORD, &back) && memcmp(&back, &raw, sizeof raw) == 0);
     /* Every value on every channel, every button word. */
     int bad = 0;
     for (int v = 0; v < 4096; v++) {
-        flybox_raw r = {{(uint16_t)v, (uint16_t)(4095 - v), (uint16_t)v, (uint16_t)(v ^ 0x555), (uint16_t)(v ^ 0xaaa)}, 0};
+        flybox_raw r = {{(uint16_t)v, (uint16_t)(4095 - v), (uint16_t)v, (uint16_t)(v ^ 0x555), (uint16_t)(v ^ 0xaaa)},
+                        0};
         flybox_encode_record(&r, rec);
         bad += !flybox_parse_record(rec, FLYBOX_RECORD, &back) || memcmp(&back, &r, sizeof r) != 0;
     }
@@ -76,7 +78,8 @@ static void test_record_format(void)
     CHECK_NEAR(flybox_normalise(0, 0.1f), -1, 1e-6);
     char setup[4];
     const unsigned char *u = (const unsigned char *)setup;
-    CHECK(flybox_setup_command(19200, setup) && u[0] == 's' && u[1] == 0x21 + 0x5f && u[2] == 0x21 + 0x31 && u[3] == 0x21);
+    CHECK(flybox_setup_command(19200, setup) && u[0] == 's' && u[1] == 0x21 + 0x5f && u[2] == 0x21 + 0x31 &&
+          u[3] == 0x21);
     CHECK(flybox_setup_command(115200, setup) && u[1] == 0x21 + 0x1f);
     CHECK(!flybox_setup_command(300, setup));
 }

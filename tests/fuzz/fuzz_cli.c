@@ -41,8 +41,14 @@ static const bl_option options[] = {
 };
 static const bl_pass_info passes[] = {{"one", ""}, {"two", ""}};
 static const bl_method_info methods[] = {{"m1", "", .passes = 1}, {"m2", "", .reference = true}};
-static const bl_sample sample = {.name = "fuzz", .passes = passes, .pass_count = 2, .methods = methods,
-                                 .method_count = 2, .options = options, .option_count = 7, .has_light = true,
+static const bl_sample sample = {.name = "fuzz",
+                                 .passes = passes,
+                                 .pass_count = 2,
+                                 .methods = methods,
+                                 .method_count = 2,
+                                 .options = options,
+                                 .option_count = 7,
+                                 .has_light = true,
                                  .eye = {0, 0, 1}};
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);

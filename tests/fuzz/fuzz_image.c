@@ -43,7 +43,7 @@ static void check_metrics(const bl_metrics *m)
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static const char *const names[] = {"in.png", "in.exr", "in.tif", "in.jpg", "in.gif", "in.bmp",
-                                        "in.ppm", "in.pfm", "in.hdr", "in.tga", "in", "in.txt"};
+                                        "in.ppm", "in.pfm", "in.hdr", "in.tga", "in",     "in.txt"};
     if (size < 1 || size > (1 << 20))
         return 0;
     if (!dir[0]) {

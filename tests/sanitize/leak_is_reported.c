@@ -12,7 +12,8 @@ static void *volatile kept; /* volatile: the compiler may not drop the allocatio
 __attribute__((noinline)) static void leak_on_purpose(void)
 {
     kept = malloc(4242);
-    if (kept) memset(kept, 1, 4242);
+    if (kept)
+        memset(kept, 1, 4242);
     kept = NULL; /* the only pointer to it is gone */
 }
 

@@ -7,10 +7,7 @@
 #include "dvr.h"
 
 /* Frame time at factor f: fixed + fill * f^2, in units of the target. */
-static float cost(float target, float fixed, float fill, float f)
-{
-    return target * (fixed + fill * f * f);
-}
+static float cost(float target, float fixed, float fill, float f) { return target * (fixed + fill * f * f); }
 
 int main(void)
 {
@@ -20,7 +17,7 @@ int main(void)
     dvr_viewport(0.333f, 1280, 720, &w, &h);
     CHECK(w == 426 && h == 240); /* round(426.24), round(239.76) */
     dvr_viewport(1e-9f, 1280, 720, &w, &h);
-    CHECK(w == 1 && h == 1);     /* clamped to one pixel */
+    CHECK(w == 1 && h == 1); /* clamped to one pixel */
     dvr_viewport(NAN, 64, 64, &w, &h);
     CHECK(w == 1 && h == 1);
     dvr_viewport(7, 64, 48, &w, &h);
@@ -30,15 +27,15 @@ int main(void)
      * (0, 0, w, h) sits at GL's bottom left, i.e. in the bottom rows of the output. */
     int sx, sy;
     dvr_source_pixel(4, 2, 8, 4, 0, 0, &sx, &sy);
-    CHECK(sx == 0 && sy == 2);  /* the output's top left: the region's top row, row 2 of 4 */
+    CHECK(sx == 0 && sy == 2); /* the output's top left: the region's top row, row 2 of 4 */
     dvr_source_pixel(4, 2, 8, 4, 7, 3, &sx, &sy);
-    CHECK(sx == 3 && sy == 3);  /* the bottom right: the region's bottom right */
+    CHECK(sx == 3 && sy == 3); /* the bottom right: the region's bottom right */
     dvr_source_pixel(4, 2, 8, 4, 3, 1, &sx, &sy);
-    CHECK(sx == 1 && sy == 2);  /* 3.5 x 0.5 = 1.75: column 1; GL row 2: 2.5 x 0.5 = 1.25: region row 1 */
+    CHECK(sx == 1 && sy == 2); /* 3.5 x 0.5 = 1.75: column 1; GL row 2: 2.5 x 0.5 = 1.25: region row 1 */
     dvr_source_pixel(64, 48, 64, 48, 17, 29, &sx, &sy);
     CHECK(sx == 17 && sy == 29); /* F = 1: the same pixel */
     dvr_source_pixel(1, 1, 1280, 720, 1279, 719, &sx, &sy);
-    CHECK(sx == 0 && sy == 719); /* a one-pixel region: every output pixel comes from it */
+    CHECK(sx == 0 && sy == 719);    /* a one-pixel region: every output pixel comes from it */
     for (int x = 0; x < 640; x++) { /* never outside the region, whatever the rounding */
         dvr_source_pixel(213, 120, 640, 360, x, x % 360, &sx, &sy);
         CHECK(sx >= 0 && sx < 213 && sy >= 360 - 120 && sy < 360);

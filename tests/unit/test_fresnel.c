@@ -26,7 +26,7 @@ int main(void)
     /* The numbers the issue names. */
     CHECK_NEAR(fresnel_r0(FRESNEL_WATER), 0.0204, 5e-5);
     CHECK_NEAR(fresnel_exact(1.0f, FRESNEL_WATER), 0.0204, 5e-5);
-    CHECK_NEAR(fresnel_exact(0.0f, FRESNEL_WATER), 1.0, 1e-6);  /* grazing: all reflected */
+    CHECK_NEAR(fresnel_exact(0.0f, FRESNEL_WATER), 1.0, 1e-6); /* grazing: all reflected */
     CHECK_NEAR(fresnel_schlick(0.0f, FRESNEL_WATER), 1.0, 1e-6);
     double brewster = atan(n);
     CHECK_NEAR(brewster * 180 / pi, 53.1, 0.05);
@@ -74,7 +74,7 @@ int main(void)
     CHECK_NEAR(seen, FRESNEL_WATER, 0);
     CHECK_NEAR(fresnel_view_cosine((float[]){3, 0.8f, 1}, p, normal, FRESNEL_WATER, &seen), 0.0, 1e-6);
     CHECK_NEAR(fresnel_view_cosine((float[]){2, -0.2f, 1}, p, normal, FRESNEL_WATER, &seen), cos(pi / 4), 1e-6);
-    CHECK_NEAR(seen, 1.0 / FRESNEL_WATER, 1e-6); /* from below: water to air */
+    CHECK_NEAR(seen, 1.0 / FRESNEL_WATER, 1e-6);                                 /* from below: water to air */
     CHECK_NEAR(fresnel_view_cosine(p, p, normal, FRESNEL_WATER, &seen), 1.0, 0); /* eye at the vertex */
     float big = fresnel_view_cosine((float[]){3e38f, 3e38f, 3e38f}, p, normal, FRESNEL_WATER, &seen);
     CHECK(isfinite(big) && big >= 0 && big <= 1);

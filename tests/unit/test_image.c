@@ -68,7 +68,9 @@ int main(int argc, char **argv)
     bl_image_free(&img);
 
     /* Refusals: one line, naming the file, no pixels left behind. */
-    const struct { const char *seed, *as, *why; } refused[] = {
+    const struct {
+        const char *seed, *as, *why;
+    } refused[] = {
         {"text_named_png", "text.png", "not a PNG, EXR or JPEG image"},
         {"grey.tif", "grey.tif", "not a PNG, EXR or JPEG image"},
         {"checker.gif", "checker.gif", "not a PNG, EXR or JPEG image"},

@@ -5,14 +5,14 @@
 #include "run.h"
 
 static int failed, checked;
-#define CHECK(cond, ...)                                                                                     \
-    do {                                                                                                     \
-        checked++;                                                                                           \
-        if (!(cond)) {                                                                                       \
-            failed++;                                                                                        \
-            printf("FAIL: " __VA_ARGS__);                                                                    \
-            printf("\n");                                                                                    \
-        }                                                                                                    \
+#define CHECK(cond, ...)                                                                                               \
+    do {                                                                                                               \
+        checked++;                                                                                                     \
+        if (!(cond)) {                                                                                                 \
+            failed++;                                                                                                  \
+            printf("FAIL: " __VA_ARGS__);                                                                              \
+            printf("\n");                                                                                              \
+        }                                                                                                              \
     } while (0)
 
 int main(void)

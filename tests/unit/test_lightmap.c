@@ -53,9 +53,9 @@ static void test_spots(void)
     /* Halfway between the cones' cosines the smoothstep gives one half. */
     double ch = 0.5 * (cos(10 * GLM_PI / 180) + cos(30 * GLM_PI / 180)), ah = acos(ch), xh = 2 * tan(ah);
     CHECK_NEAR(lightmap_spot_irradiance(&s, (float[]){(float)xh, 0, 0}, up), 0.5 * 5 * ch / (4 + xh * xh + 0.25), 1e-4);
-    CHECK(lightmap_spot_irradiance(&s, (float[]){2, 0, 0}, up) == 0.0f);        /* 45 deg: outside */
+    CHECK(lightmap_spot_irradiance(&s, (float[]){2, 0, 0}, up) == 0.0f);                  /* 45 deg: outside */
     CHECK(lightmap_spot_irradiance(&s, (float[]){0, 0, 0}, (float[]){0, -1, 0}) == 0.0f); /* facing away */
-    CHECK(lightmap_spot_irradiance(&s, (float[]){0, 2, 0}, up) == 0.0f);        /* at the lamp */
+    CHECK(lightmap_spot_irradiance(&s, (float[]){0, 2, 0}, up) == 0.0f);                  /* at the lamp */
     CHECK_NEAR(lightmap_irradiance(0.25f, &s, 1, (float[]){2, 0, 0}, up), 0.25, 0);
     /* Refused: no direction, angles out of order, not finite. */
     CHECK(!lightmap_spot_aim(&s, (float[]){1, 1, 1}, (float[]){1, 1, 1}, 30, 10, 1));
@@ -85,15 +85,15 @@ static void test_outline(void)
     const float hole[4] = {0.3f, 0.7f, 0.2f, 0.8f};
     bl_mesh_data floor = bl_mesh_lattice((float[]){-4, 0, 4}, (float[]){8, 0, 0}, (float[]){0, 0, -8}, s, 6, t, 5,
                                          (float[]){1, 1}, hole);
-    bl_mesh_data patch = bl_mesh_grid((float[]){-1.6f, 0, 2.4f}, (float[]){3.2f, 0, 0}, (float[]){0, 0, -4.8f}, 3, 3,
-                                      (float[]){1, 1});
+    bl_mesh_data patch =
+        bl_mesh_grid((float[]){-1.6f, 0, 2.4f}, (float[]){3.2f, 0, 0}, (float[]){0, 0, -4.8f}, 3, 3, (float[]){1, 1});
     const bl_mesh_data *base[] = {&floor, &patch};
     bl_mesh_data outline = lightmap_outline_mesh(base, 2);
     /* The floor's border vertices: 6 along each s edge and 5 along each t edge, corners shared. */
     int border = 2 * 6 + 2 * 5 - 4;
-    CHECK(outline.vertex_count == border + 1);      /* plus the centre */
-    CHECK(outline.index_count == 3 * border);       /* one triangle per border edge */
-    CHECK_NEAR(area(&outline), 64.0, 1e-3);          /* covers the floor, once */
+    CHECK(outline.vertex_count == border + 1); /* plus the centre */
+    CHECK(outline.index_count == 3 * border);  /* one triangle per border edge */
+    CHECK_NEAR(area(&outline), 64.0, 1e-3);    /* covers the floor, once */
     CHECK(outline.index_count < floor.index_count + patch.index_count);
     /* Every border vertex is one of the base's, at exactly its position. */
     int exact = 0;
@@ -108,8 +108,10 @@ static void test_outline(void)
     int up = 0;
     for (int i = 0; i < outline.index_count; i += 3) {
         vec3 e1, e2, c;
-        glm_vec3_sub(outline.vertices[outline.indices[i + 1]].position, outline.vertices[outline.indices[i]].position, e1);
-        glm_vec3_sub(outline.vertices[outline.indices[i + 2]].position, outline.vertices[outline.indices[i]].position, e2);
+        glm_vec3_sub(outline.vertices[outline.indices[i + 1]].position, outline.vertices[outline.indices[i]].position,
+                     e1);
+        glm_vec3_sub(outline.vertices[outline.indices[i + 2]].position, outline.vertices[outline.indices[i]].position,
+                     e2);
         glm_vec3_cross(e1, e2, c);
         up += c[1] > 0;
     }
@@ -134,18 +136,18 @@ static void test_lobes(void)
     CHECK_NEAR(out[0], 0.15 + 0.9 * 2 / (1 + 0.12 * 9), 1e-6);
     lobes_vertex_light((float[]){0, 0, 0}, n, (float[]){0, -1, 0}, out); /* from behind: ambient */
     CHECK_NEAR(out[1], 0.15, 1e-7);
-    lobes_vertex_light((float[]){1, 2, 3}, n, (float[]){1, 2, 3}, out);  /* at the light: ambient */
+    lobes_vertex_light((float[]){1, 2, 3}, n, (float[]){1, 2, 3}, out); /* at the light: ambient */
     CHECK_NEAR(out[1], 0.15, 1e-7);
     CHECK(isfinite(out[0]) && isfinite(out[1]) && isfinite(out[2]));
     /* The portions fade in phases: a full cycle in 4 s, offsets of a fifth of a cycle. */
     float c0[3], c1[3], c2[3];
-    lobes_portion_colour(4, 0.0, 1, c0);      /* the picture: white, sin(2 pi 4/5) */
+    lobes_portion_colour(4, 0.0, 1, c0); /* the picture: white, sin(2 pi 4/5) */
     CHECK_NEAR(c0[0], 0.5 + 0.5 * sin(2 * GLM_PI * 4 / 5), 1e-6);
-    lobes_portion_colour(0, 1.0, 1, c1);      /* floor at a quarter cycle: the peak */
+    lobes_portion_colour(0, 1.0, 1, c1); /* floor at a quarter cycle: the peak */
     CHECK_NEAR(c1[0], 1.0, 1e-6);
-    lobes_portion_colour(0, 3.0, 1, c2);      /* and at three quarters: out */
+    lobes_portion_colour(0, 3.0, 1, c2); /* and at three quarters: out */
     CHECK_NEAR(c2[0], 0.0, 1e-6);
-    lobes_portion_colour(0, 1.0, 0, c2);      /* gain 0: no lobes at all */
+    lobes_portion_colour(0, 1.0, 0, c2); /* gain 0: no lobes at all */
     CHECK(c2[0] == 0 && c2[1] == 0 && c2[2] == 0);
     /* The lobe texture: zero lobes give zero; more lobes only add; never negative. */
     lightmap_surface s;

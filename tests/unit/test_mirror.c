@@ -38,7 +38,10 @@ static void check_involution(const mirror_plane *p)
     for (int c = 0; c < 4; c++)
         for (int r = 0; r < 4; r++)
             CHECK_NEAR(mm[c][r], c == r ? 1.0 : 0.0, 1e-6);
-    CHECK_NEAR(m[3], 0, 0); CHECK_NEAR(m[7], 0, 0); CHECK_NEAR(m[11], 0, 0); CHECK_NEAR(m[15], 1, 0);
+    CHECK_NEAR(m[3], 0, 0);
+    CHECK_NEAR(m[7], 0, 0);
+    CHECK_NEAR(m[11], 0, 0);
+    CHECK_NEAR(m[15], 1, 0);
 }
 
 static void test_floor(void)
@@ -53,7 +56,9 @@ static void test_floor(void)
     check_involution(&p);
     float q[3];
     apply(m, (float[]){1.5f, 2.0f, -3.0f}, q);
-    CHECK_NEAR(q[0], 1.5, 1e-7); CHECK_NEAR(q[1], -2.0, 1e-7); CHECK_NEAR(q[2], -3.0, 1e-7);
+    CHECK_NEAR(q[0], 1.5, 1e-7);
+    CHECK_NEAR(q[1], -2.0, 1e-7);
+    CHECK_NEAR(q[2], -3.0, 1e-7);
 }
 
 static void test_wall_non_unit_normal(void)
@@ -67,7 +72,9 @@ static void test_wall_non_unit_normal(void)
     mirror_matrix(&p, m);
     CHECK_NEAR(m[14], -8.0, 1e-6);
     apply(m, (float[]){0.5f, 1.0f, -3.0f}, q); /* 1 in front of the wall: 1 behind it */
-    CHECK_NEAR(q[0], 0.5, 1e-6); CHECK_NEAR(q[1], 1.0, 1e-6); CHECK_NEAR(q[2], -5.0, 1e-6);
+    CHECK_NEAR(q[0], 0.5, 1e-6);
+    CHECK_NEAR(q[1], 1.0, 1e-6);
+    CHECK_NEAR(q[2], -5.0, 1e-6);
     check_involution(&p);
 }
 
@@ -82,17 +89,26 @@ static void test_oblique(void)
     float m[16], q[3];
     mirror_matrix(&p, m);
     apply(m, (float[]){1, 2, 3}, q); /* on the plane: fixed */
-    CHECK_NEAR(q[0], 1, 1e-6); CHECK_NEAR(q[1], 2, 1e-6); CHECK_NEAR(q[2], 3, 1e-6);
+    CHECK_NEAR(q[0], 1, 1e-6);
+    CHECK_NEAR(q[1], 2, 1e-6);
+    CHECK_NEAR(q[2], 3, 1e-6);
     apply(m, (float[]){0, 0, 0}, q); /* the origin is at distance -6/sqrt 3: goes to 4 * (1, 1, 1) */
-    CHECK_NEAR(q[0], 4, 1e-5); CHECK_NEAR(q[1], 4, 1e-5); CHECK_NEAR(q[2], 4, 1e-5);
+    CHECK_NEAR(q[0], 4, 1e-5);
+    CHECK_NEAR(q[1], 4, 1e-5);
+    CHECK_NEAR(q[2], 4, 1e-5);
     float r[3];
     mirror_point(&p, (float[]){0, 0, 0}, r);
-    CHECK_NEAR(r[0], 4, 1e-5); CHECK_NEAR(r[1], 4, 1e-5); CHECK_NEAR(r[2], 4, 1e-5);
+    CHECK_NEAR(r[0], 4, 1e-5);
+    CHECK_NEAR(r[1], 4, 1e-5);
+    CHECK_NEAR(r[2], 4, 1e-5);
     /* the plane through the origin with the same normal has no translation */
     CHECK(mirror_plane_from_equation(2, 2, 2, 0, &p));
     mirror_matrix(&p, m);
-    CHECK_NEAR(m[12], 0, 0); CHECK_NEAR(m[13], 0, 0); CHECK_NEAR(m[14], 0, 0);
-    CHECK_NEAR(m[0], 1 - 2.0 / 3.0, 1e-6); CHECK_NEAR(m[4], -2.0 / 3.0, 1e-6);
+    CHECK_NEAR(m[12], 0, 0);
+    CHECK_NEAR(m[13], 0, 0);
+    CHECK_NEAR(m[14], 0, 0);
+    CHECK_NEAR(m[0], 1 - 2.0 / 3.0, 1e-6);
+    CHECK_NEAR(m[4], -2.0 / 3.0, 1e-6);
     check_involution(&p);
 }
 
@@ -105,9 +121,11 @@ static void test_refused(void)
     CHECK(!mirror_plane_from_equation(0, 0, 0, 1, &p));
     CHECK(!mirror_plane_from_equation(1e-30f, 0, 0, 1, &p));
     CHECK(!mirror_plane_from_equation(1, 0, 0, NAN, &p));
-    CHECK(p.n[0] == 9 && p.d == 9); /* a refused plane leaves the output alone */
+    CHECK(p.n[0] == 9 && p.d == 9);                                   /* a refused plane leaves the output alone */
     CHECK(mirror_plane_from_equation(3e-10f, 4e-10f, 0, 1e-10f, &p)); /* tiny but valid */
-    CHECK_NEAR(p.n[0], 0.6, 1e-6); CHECK_NEAR(p.n[1], 0.8, 1e-6); CHECK_NEAR(p.d, 0.2, 1e-6);
+    CHECK_NEAR(p.n[0], 0.6, 1e-6);
+    CHECK_NEAR(p.n[1], 0.8, 1e-6);
+    CHECK_NEAR(p.d, 0.2, 1e-6);
 }
 
 /* The reflected view is view * M; it must stay finite and turned over wherever the eye is. */
@@ -132,7 +150,9 @@ static void test_eye_on_and_behind(void)
     CHECK(mirror_faces(&p, front));
     float r[3];
     mirror_point(&p, on, r); /* an eye in the plane is its own reflection */
-    CHECK_NEAR(r[0], 1, 0); CHECK_NEAR(r[1], 0, 0); CHECK_NEAR(r[2], 2, 0);
+    CHECK_NEAR(r[0], 1, 0);
+    CHECK_NEAR(r[1], 0, 0);
+    CHECK_NEAR(r[2], 2, 0);
     mirror_point(&p, behind, r);
     CHECK_NEAR(r[1], 2, 1e-6);
     check_reflected_view(&p, on, look);

@@ -9,14 +9,14 @@
 #include "shader.h"
 
 static int failed, checked;
-#define CHECK(cond, ...)                                                                                     \
-    do {                                                                                                     \
-        checked++;                                                                                           \
-        if (!(cond)) {                                                                                       \
-            failed++;                                                                                        \
-            printf("FAIL: " __VA_ARGS__);                                                                    \
-            printf("\n");                                                                                    \
-        }                                                                                                    \
+#define CHECK(cond, ...)                                                                                               \
+    do {                                                                                                               \
+        checked++;                                                                                                     \
+        if (!(cond)) {                                                                                                 \
+            failed++;                                                                                                  \
+            printf("FAIL: " __VA_ARGS__);                                                                              \
+            printf("\n");                                                                                              \
+        }                                                                                                              \
     } while (0)
 
 static const char source[] =

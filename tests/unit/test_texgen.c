@@ -28,11 +28,11 @@ int main(void)
     const double zero[4] = {0, 0, 0, 0};
     texgen_animate(zero, 0, 0.1, false, out);
     CHECK_NEAR(out[3], -0.1, 1e-12);
-    texgen_animate(zero, 12, 0.1, false, out);  /* phase 1.2: the top */
+    texgen_animate(zero, 12, 0.1, false, out); /* phase 1.2: the top */
     CHECK_NEAR(out[3], 1.1, 1e-12);
-    texgen_animate(zero, 18, 0.1, false, out);  /* phase 1.8: halfway back */
+    texgen_animate(zero, 18, 0.1, false, out); /* phase 1.8: halfway back */
     CHECK_NEAR(out[3], 0.5, 1e-12);
-    texgen_animate(zero, 24, 0.1, false, out);  /* a round trip */
+    texgen_animate(zero, 24, 0.1, false, out); /* a round trip */
     CHECK_NEAR(out[3], -0.1, 1e-9);
 
     /* The guard: an offset of 1e5 + 0.3 reaches the shader as 0.3; a float would hold 1e5 + 0.296875. */
@@ -43,20 +43,20 @@ int main(void)
     CHECK(s[0] == 0.2f && s[1] == 0.6f);
     texgen_shader_plane(far_plane, false, true, s);
     CHECK(fabs(fmod((double)s[3], 1.0) - 0.3) > 1e-3); /* what the guard saves */
-    texgen_shader_plane(far_plane, true, false, s);     /* clamp: wrapping would change the image */
+    texgen_shader_plane(far_plane, true, false, s);    /* clamp: wrapping would change the image */
     CHECK_NEAR(s[3], 100000.3, 0.01);
     const double negative[4] = {0, 0, 0, -2.75};
     texgen_shader_plane(negative, true, true, s);
     CHECK_NEAR(s[3], 0.25, 1e-7);
 
     /* Slice weights: the hat of linear filtering. */
-    CHECK_NEAR(texgen_slice_weight(0.375f, 1, 4, true), 1, 1e-6);  /* slice 2's centre */
+    CHECK_NEAR(texgen_slice_weight(0.375f, 1, 4, true), 1, 1e-6); /* slice 2's centre */
     CHECK_NEAR(texgen_slice_weight(0.375f, 0, 4, true), 0, 1e-6);
-    CHECK_NEAR(texgen_slice_weight(0.5f, 1, 4, true), 0.5, 1e-6);  /* between 2 and 3 */
+    CHECK_NEAR(texgen_slice_weight(0.5f, 1, 4, true), 0.5, 1e-6); /* between 2 and 3 */
     CHECK_NEAR(texgen_slice_weight(0.5f, 2, 4, true), 0.5, 1e-6);
-    CHECK_NEAR(texgen_slice_weight(0.0f, 0, 4, true), 0.5, 1e-6);  /* repeat: 1 and 4 meet at r = 0 */
+    CHECK_NEAR(texgen_slice_weight(0.0f, 0, 4, true), 0.5, 1e-6); /* repeat: 1 and 4 meet at r = 0 */
     CHECK_NEAR(texgen_slice_weight(0.0f, 3, 4, true), 0.5, 1e-6);
-    CHECK_NEAR(texgen_slice_weight(0.0f, 0, 4, false), 1, 1e-6);   /* clamp: slice 1 held */
+    CHECK_NEAR(texgen_slice_weight(0.0f, 0, 4, false), 1, 1e-6); /* clamp: slice 1 held */
     CHECK_NEAR(texgen_slice_weight(0.0f, 3, 4, false), 0, 1e-6);
     CHECK_NEAR(texgen_slice_weight(7.0f, 3, 4, false), 1, 1e-6);   /* far past the end: slice 4 */
     CHECK_NEAR(texgen_slice_weight(-3.0f, 0, 4, true), 0.5, 1e-6); /* repeat is periodic */
