@@ -240,6 +240,199 @@ bl_cli_status bl_option_parse(const bl_option *o, const char *v, char *err, size
     return BL_CLI_RUN;
 }
 
+/* What the loop over argv gathers for the checks after it. */
+typedef struct parse_state {
+    const char *method_name, *pass_arg; /* resolved once every option is known (--bench, the method) */
+    bool bench_detail;                  /* an option that only --bench reads */
+    bool bench_frames_given, bench_seconds_given;
+} parse_state;
+
+/* One common option's value, checked and stored. */
+static bl_cli_status set_common(const bl_sample *s, const char *name, const char *value, bl_cli *cli, parse_state *ps,
+                                char *err, size_t errlen)
+{
+    long iv;
+    double dv;
+    if (!strcmp(name, "--headless")) {
+        cli->headless = true;
+    } else if (!strcmp(name, "--backend")) {
+        static const char *const names[] = {"auto", "glfw", "osmesa", "egl"};
+        int found = -1;
+        for (int k = 0; k < 4; k++)
+            if (!strcmp(value, names[k]))
+                found = k;
+        if (found < 0)
+            return fail(err, errlen, "--backend: expected one of auto, glfw, osmesa, egl, got '%s'", value);
+        cli->backend = (bl_backend_choice)found;
+    } else if (!strcmp(name, "--size")) {
+        int size[2];
+        if (!parse_pair(value, 'x', 1, BL_SIZE_MAX, size))
+            return fail(err, errlen, "--size: expected WxH with W and H in 1..%d, got '%s'", BL_SIZE_MAX, value);
+        cli->width = size[0], cli->height = size[1];
+    } else if (!strcmp(name, "--flybox")) {
+        if (!*value)
+            return fail(err, errlen, "--flybox: expected a serial device or 'sim'");
+        cli->flybox = value;
+    } else if (!strcmp(name, "--flybox-rate")) {
+        if (!parse_long(value, &iv) || !bl_serial_rate_valid((int)iv))
+            return fail(err, errlen,
+                        "--flybox-rate: expected 2400, 4800, 9600, 19200, 38400, 57600 or 115200, got '%s'", value);
+        cli->flybox_rate = (int)iv;
+    } else if (!strcmp(name, "--deadzone")) {
+        if (!bl_parse_decimal(value, &dv) || dv < 0 || dv >= 1)
+            return fail(err, errlen, "--deadzone: expected a number in [0, 1), got '%s'", value);
+        cli->deadzone = (float)dv;
+    } else if (!strcmp(name, "--gamepad")) {
+        cli->gamepad = true;
+    } else if (!strcmp(name, "--frames")) {
+        if (!parse_long(value, &iv) || iv < 1 || iv > BL_FRAMES_MAX)
+            return fail(err, errlen, "--frames: expected an integer in 1..%d, got '%s'", BL_FRAMES_MAX, value);
+        cli->frames = (int)iv;
+    } else if (!strcmp(name, "--time")) {
+        if (!bl_parse_decimal(value, &dv) || fabs(dv) > BL_TIME_LIMIT)
+            return fail(err, errlen, "--time: expected seconds in [-%g, %g], got '%s'", BL_TIME_LIMIT, BL_TIME_LIMIT,
+                        value);
+        cli->time = dv;
+    } else if (!strcmp(name, "--eye") || !strcmp(name, "--look") || !strcmp(name, "--light")) {
+        bool light = !strcmp(name, "--light");
+        if (light && !s->has_light)
+            return fail(err, errlen, "--light: %s has no movable light", s->name);
+        float *dst = light ? cli->light : !strcmp(name, "--eye") ? cli->eye : cli->look;
+        if (!parse_vec3(value, dst))
+            return fail(err, errlen, "%s: expected X,Y,Z with each in [-%g, %g], got '%s'", name, BL_COORD_LIMIT,
+                        BL_COORD_LIMIT, value);
+        *(light ? &cli->has_light : !strcmp(name, "--eye") ? &cli->has_eye : &cli->has_look) = true;
+    } else if (!strcmp(name, "--pixel")) {
+        if (!parse_pair(value, ',', 0, BL_SIZE_MAX, cli->pixel))
+            return fail(err, errlen, "--pixel: expected X,Y, whole pixels from the top left, got '%s'", value);
+        cli->has_pixel = true;
+    } else if (!strcmp(name, "--method")) {
+        ps->method_name = value;
+    } else if (!strcmp(name, "--pass")) {
+        ps->pass_arg = value;
+    } else if (is_path_option(name)) {
+        if (!*value)
+            return fail(err, errlen, "%s: empty path", name);
+        const char **dst = !strcmp(name, "--out")          ? &cli->out
+                           : !strcmp(name, "--step")       ? &cli->step_dir
+                           : !strcmp(name, "--compare")    ? &cli->compare
+                           : !strcmp(name, "--bench-json") ? &cli->bench_json
+                                                           : &cli->bench_csv;
+        *dst = value;
+    } else if (!strcmp(name, "--bench")) {
+        cli->bench = true;
+    } else if (!strcmp(name, "--bench-frames")) {
+        if (!parse_long(value, &iv) || iv < 1 || iv > BL_FRAMES_MAX)
+            return fail(err, errlen, "--bench-frames: expected an integer in 1..%d, got '%s'", BL_FRAMES_MAX, value);
+        cli->bench_frames = (int)iv;
+        ps->bench_frames_given = true;
+    } else if (!strcmp(name, "--bench-seconds") || !strcmp(name, "--bench-warmup")) {
+        bool warmup = !strcmp(name, "--bench-warmup");
+        if (!bl_parse_decimal(value, &dv) || dv > 3600 || dv < 0 || (!warmup && dv == 0))
+            return fail(err, errlen, "%s: expected seconds in %s0, 3600], got '%s'", name, warmup ? "[" : "(", value);
+        *(warmup ? &cli->bench_warmup : &cli->bench_seconds) = dv;
+        ps->bench_seconds_given = ps->bench_seconds_given || !warmup;
+    } else if (!strcmp(name, "--hud")) {
+        cli->hud = true;
+    } else if (!strcmp(name, "--verbose") || !strcmp(name, "-v")) {
+        cli->verbose = true;
+    } else if (!strcmp(name, "--list-methods")) {
+        cli->list_methods = true;
+    } else if (!strcmp(name, "--list-passes")) {
+        cli->list_passes = true;
+    } else if (!strcmp(name, "--help") || !strcmp(name, "-h")) {
+        cli->help = true;
+    } else if (!strcmp(name, "--version")) {
+        cli->version = true;
+    }
+    return BL_CLI_RUN;
+}
+
+/* --method NAME, or all (with --bench only). */
+static bl_cli_status resolve_method(const bl_sample *s, const char *method_name, bl_cli *cli, char *err, size_t errlen)
+{
+    if (!method_name)
+        return BL_CLI_RUN;
+    if (!strcmp(method_name, "all")) {
+        if (!cli->bench)
+            return fail(err, errlen, "--method all needs --bench (it times and compares every method)");
+        cli->method = -1;
+    } else if ((cli->method = find_method(s, method_name)) < 0) {
+        const char *names[BL_MAX_METHODS];
+        for (int k = 0; k < s->method_count; k++)
+            names[k] = s->methods[k].name;
+        char list[512];
+        list_names(list, sizeof list, names, s->method_count, cli->bench ? "all" : NULL);
+        return fail(err, errlen, "--method: unknown method '%s' (one of: %s)", method_name, list);
+    }
+    return BL_CLI_RUN;
+}
+
+/* --pass N|NAME within the method's passes; with --method all a name every method has. */
+static bl_cli_status resolve_pass(const bl_sample *s, const char *pass_arg, bl_cli *cli, char *err, size_t errlen)
+{
+    if (!pass_arg)
+        return BL_CLI_RUN;
+    if (cli->method < 0) {
+        /* --method all: the bench stops every method after the pass of that name (bench.c). */
+        for (int m = 0; m < s->method_count; m++) {
+            int passes[BL_MAX_PASSES], n = bl_method_passes(s, m, passes), found = 0;
+            for (int k = 0; k < n; k++)
+                found |= !strcmp(s->passes[passes[k]].name, pass_arg);
+            if (!found)
+                return fail(err, errlen,
+                            "--pass with --method all needs the name of a pass every method has; "
+                            "'%s' is not a pass of %s",
+                            pass_arg, s->methods[m].name);
+        }
+        cli->stop_pass_name = pass_arg;
+    } else {
+        long iv;
+        int passes[BL_MAX_PASSES];
+        int n = bl_method_passes(s, cli->method, passes);
+        if (parse_long(pass_arg, &iv)) {
+            if (iv < 1 || iv > n)
+                return fail(err, errlen, "--pass: expected a pass number in 1..%d or a name, got '%s'", n, pass_arg);
+            cli->stop_pass = (int)iv - 1;
+        } else {
+            const char *names[BL_MAX_PASSES];
+            for (int k = 0; k < n; k++) {
+                names[k] = s->passes[passes[k]].name;
+                if (!strcmp(names[k], pass_arg))
+                    cli->stop_pass = k;
+            }
+            if (cli->stop_pass < 0) {
+                char list[512];
+                list_names(list, sizeof list, names, n, NULL);
+                return fail(err, errlen, "--pass: unknown pass '%s' (one of: %s, or 1..%d)", pass_arg, list, n);
+            }
+        }
+    }
+    return BL_CLI_RUN;
+}
+
+/* Options that make no sense together. */
+static bl_cli_status check_combinations(const bl_cli *cli, const parse_state *ps, char *err, size_t errlen)
+{
+    if (cli->has_eye && cli->has_look && cli->eye[0] == cli->look[0] && cli->eye[1] == cli->look[1] &&
+        cli->eye[2] == cli->look[2])
+        return fail(err, errlen, "--eye and --look must differ (the view direction would be undefined)");
+    if (ps->bench_detail && !cli->bench)
+        return fail(err, errlen,
+                    "--bench-frames, --bench-seconds, --bench-warmup, --bench-json and --bench-csv need --bench");
+    if (cli->bench && (cli->out || cli->step_dir || cli->compare || cli->has_pixel))
+        return fail(err, errlen, "--bench cannot be combined with --out, --step, --pixel or --compare");
+    if (cli->has_pixel && (cli->pixel[0] >= cli->width || cli->pixel[1] >= cli->height))
+        return fail(err, errlen, "--pixel: %d,%d is outside the %dx%d frame (x in 0..%d, y in 0..%d from the top left)",
+                    cli->pixel[0], cli->pixel[1], cli->width, cli->height, cli->width - 1, cli->height - 1);
+    if (cli->bench && cli->frames)
+        return fail(err, errlen, "--bench times its own frames: --bench-frames N (or --bench-seconds S), not --frames");
+    if (ps->bench_frames_given && ps->bench_seconds_given)
+        return fail(err, errlen, "--bench-frames and --bench-seconds both say how long to time: give one of them");
+    return BL_CLI_RUN;
+    return BL_CLI_RUN;
+}
+
 bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cli, char *err, size_t errlen)
 {
     *cli = (bl_cli){.width = 1280,
@@ -252,9 +445,7 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
                     .bench_warmup = 1.0,
                     .time = s->time};
     bool seen_common[COMMON_COUNT] = {0}, seen_sample[BL_MAX_OPTIONS] = {0};
-    const char *method_name = NULL, *pass_arg = NULL;
-    bool bench_detail = false; /* an option that only --bench reads */
-    bool bench_frames_given = false, bench_seconds_given = false;
+    parse_state ps = {0};
 
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i];
@@ -300,7 +491,7 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
             return fail(err, errlen, "%s needs a file name, got the option '%s' (a file named so: ./%s)", name, value,
                         value);
         if (common >= 0 && !strncmp(name, "--bench-", 8))
-            bench_detail = true;
+            ps.bench_detail = true;
         if (sample >= 0) {
             const bl_option *o = &s->options[sample];
             if (o->type == BL_OPTION_PATHS)
@@ -313,171 +504,16 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
                 return st;
             continue;
         }
-        long iv;
-        double dv;
-        if (!strcmp(name, "--headless")) {
-            cli->headless = true;
-        } else if (!strcmp(name, "--backend")) {
-            static const char *const names[] = {"auto", "glfw", "osmesa", "egl"};
-            int found = -1;
-            for (int k = 0; k < 4; k++)
-                if (!strcmp(value, names[k]))
-                    found = k;
-            if (found < 0)
-                return fail(err, errlen, "--backend: expected one of auto, glfw, osmesa, egl, got '%s'", value);
-            cli->backend = (bl_backend_choice)found;
-        } else if (!strcmp(name, "--size")) {
-            int size[2];
-            if (!parse_pair(value, 'x', 1, BL_SIZE_MAX, size))
-                return fail(err, errlen, "--size: expected WxH with W and H in 1..%d, got '%s'", BL_SIZE_MAX, value);
-            cli->width = size[0], cli->height = size[1];
-        } else if (!strcmp(name, "--flybox")) {
-            if (!*value)
-                return fail(err, errlen, "--flybox: expected a serial device or 'sim'");
-            cli->flybox = value;
-        } else if (!strcmp(name, "--flybox-rate")) {
-            if (!parse_long(value, &iv) || !bl_serial_rate_valid((int)iv))
-                return fail(err, errlen,
-                            "--flybox-rate: expected 2400, 4800, 9600, 19200, 38400, 57600 or 115200, got '%s'", value);
-            cli->flybox_rate = (int)iv;
-        } else if (!strcmp(name, "--deadzone")) {
-            if (!bl_parse_decimal(value, &dv) || dv < 0 || dv >= 1)
-                return fail(err, errlen, "--deadzone: expected a number in [0, 1), got '%s'", value);
-            cli->deadzone = (float)dv;
-        } else if (!strcmp(name, "--gamepad")) {
-            cli->gamepad = true;
-        } else if (!strcmp(name, "--frames")) {
-            if (!parse_long(value, &iv) || iv < 1 || iv > BL_FRAMES_MAX)
-                return fail(err, errlen, "--frames: expected an integer in 1..%d, got '%s'", BL_FRAMES_MAX, value);
-            cli->frames = (int)iv;
-        } else if (!strcmp(name, "--time")) {
-            if (!bl_parse_decimal(value, &dv) || fabs(dv) > BL_TIME_LIMIT)
-                return fail(err, errlen, "--time: expected seconds in [-%g, %g], got '%s'", BL_TIME_LIMIT,
-                            BL_TIME_LIMIT, value);
-            cli->time = dv;
-        } else if (!strcmp(name, "--eye") || !strcmp(name, "--look") || !strcmp(name, "--light")) {
-            bool light = !strcmp(name, "--light");
-            if (light && !s->has_light)
-                return fail(err, errlen, "--light: %s has no movable light", s->name);
-            float *dst = light ? cli->light : !strcmp(name, "--eye") ? cli->eye : cli->look;
-            if (!parse_vec3(value, dst))
-                return fail(err, errlen, "%s: expected X,Y,Z with each in [-%g, %g], got '%s'", name, BL_COORD_LIMIT,
-                            BL_COORD_LIMIT, value);
-            *(light ? &cli->has_light : !strcmp(name, "--eye") ? &cli->has_eye : &cli->has_look) = true;
-        } else if (!strcmp(name, "--pixel")) {
-            if (!parse_pair(value, ',', 0, BL_SIZE_MAX, cli->pixel))
-                return fail(err, errlen, "--pixel: expected X,Y, whole pixels from the top left, got '%s'", value);
-            cli->has_pixel = true;
-        } else if (!strcmp(name, "--method")) {
-            method_name = value;
-        } else if (!strcmp(name, "--pass")) {
-            pass_arg = value;
-        } else if (is_path_option(name)) {
-            if (!*value)
-                return fail(err, errlen, "%s: empty path", name);
-            const char **dst = !strcmp(name, "--out")          ? &cli->out
-                               : !strcmp(name, "--step")       ? &cli->step_dir
-                               : !strcmp(name, "--compare")    ? &cli->compare
-                               : !strcmp(name, "--bench-json") ? &cli->bench_json
-                                                               : &cli->bench_csv;
-            *dst = value;
-        } else if (!strcmp(name, "--bench")) {
-            cli->bench = true;
-        } else if (!strcmp(name, "--bench-frames")) {
-            if (!parse_long(value, &iv) || iv < 1 || iv > BL_FRAMES_MAX)
-                return fail(err, errlen, "--bench-frames: expected an integer in 1..%d, got '%s'", BL_FRAMES_MAX,
-                            value);
-            cli->bench_frames = (int)iv;
-            bench_frames_given = true;
-        } else if (!strcmp(name, "--bench-seconds") || !strcmp(name, "--bench-warmup")) {
-            bool warmup = !strcmp(name, "--bench-warmup");
-            if (!bl_parse_decimal(value, &dv) || dv > 3600 || dv < 0 || (!warmup && dv == 0))
-                return fail(err, errlen, "%s: expected seconds in %s0, 3600], got '%s'", name, warmup ? "[" : "(",
-                            value);
-            *(warmup ? &cli->bench_warmup : &cli->bench_seconds) = dv;
-            bench_seconds_given = bench_seconds_given || !warmup;
-        } else if (!strcmp(name, "--hud")) {
-            cli->hud = true;
-        } else if (!strcmp(name, "--verbose") || !strcmp(name, "-v")) {
-            cli->verbose = true;
-        } else if (!strcmp(name, "--list-methods")) {
-            cli->list_methods = true;
-        } else if (!strcmp(name, "--list-passes")) {
-            cli->list_passes = true;
-        } else if (!strcmp(name, "--help") || !strcmp(name, "-h")) {
-            cli->help = true;
-        } else if (!strcmp(name, "--version")) {
-            cli->version = true;
-        }
+        bl_cli_status st = set_common(s, name, value, cli, &ps, err, errlen);
+        if (st != BL_CLI_RUN)
+            return st;
     }
     if (cli->help || cli->version)
         return BL_CLI_EXIT_OK;
-
-    if (method_name) {
-        if (!strcmp(method_name, "all")) {
-            if (!cli->bench)
-                return fail(err, errlen, "--method all needs --bench (it times and compares every method)");
-            cli->method = -1;
-        } else if ((cli->method = find_method(s, method_name)) < 0) {
-            const char *names[BL_MAX_METHODS];
-            for (int k = 0; k < s->method_count; k++)
-                names[k] = s->methods[k].name;
-            char list[512];
-            list_names(list, sizeof list, names, s->method_count, cli->bench ? "all" : NULL);
-            return fail(err, errlen, "--method: unknown method '%s' (one of: %s)", method_name, list);
-        }
-    }
-    if (pass_arg && cli->method < 0) {
-        /* --method all: the bench stops every method after the pass of that name (bench.c). */
-        for (int m = 0; m < s->method_count; m++) {
-            int passes[BL_MAX_PASSES], n = bl_method_passes(s, m, passes), found = 0;
-            for (int k = 0; k < n; k++)
-                found |= !strcmp(s->passes[passes[k]].name, pass_arg);
-            if (!found)
-                return fail(err, errlen,
-                            "--pass with --method all needs the name of a pass every method has; "
-                            "'%s' is not a pass of %s",
-                            pass_arg, s->methods[m].name);
-        }
-        cli->stop_pass_name = pass_arg;
-    } else if (pass_arg) {
-        long iv;
-        int passes[BL_MAX_PASSES];
-        int n = bl_method_passes(s, cli->method, passes);
-        if (parse_long(pass_arg, &iv)) {
-            if (iv < 1 || iv > n)
-                return fail(err, errlen, "--pass: expected a pass number in 1..%d or a name, got '%s'", n, pass_arg);
-            cli->stop_pass = (int)iv - 1;
-        } else {
-            const char *names[BL_MAX_PASSES];
-            for (int k = 0; k < n; k++) {
-                names[k] = s->passes[passes[k]].name;
-                if (!strcmp(names[k], pass_arg))
-                    cli->stop_pass = k;
-            }
-            if (cli->stop_pass < 0) {
-                char list[512];
-                list_names(list, sizeof list, names, n, NULL);
-                return fail(err, errlen, "--pass: unknown pass '%s' (one of: %s, or 1..%d)", pass_arg, list, n);
-            }
-        }
-    }
-    if (cli->has_eye && cli->has_look && cli->eye[0] == cli->look[0] && cli->eye[1] == cli->look[1] &&
-        cli->eye[2] == cli->look[2])
-        return fail(err, errlen, "--eye and --look must differ (the view direction would be undefined)");
-    if (bench_detail && !cli->bench)
-        return fail(err, errlen,
-                    "--bench-frames, --bench-seconds, --bench-warmup, --bench-json and --bench-csv need --bench");
-    if (cli->bench && (cli->out || cli->step_dir || cli->compare || cli->has_pixel))
-        return fail(err, errlen, "--bench cannot be combined with --out, --step, --pixel or --compare");
-    if (cli->has_pixel && (cli->pixel[0] >= cli->width || cli->pixel[1] >= cli->height))
-        return fail(err, errlen, "--pixel: %d,%d is outside the %dx%d frame (x in 0..%d, y in 0..%d from the top left)",
-                    cli->pixel[0], cli->pixel[1], cli->width, cli->height, cli->width - 1, cli->height - 1);
-    if (cli->bench && cli->frames)
-        return fail(err, errlen, "--bench times its own frames: --bench-frames N (or --bench-seconds S), not --frames");
-    if (bench_frames_given && bench_seconds_given)
-        return fail(err, errlen, "--bench-frames and --bench-seconds both say how long to time: give one of them");
-    return BL_CLI_RUN;
+    bl_cli_status st = resolve_method(s, ps.method_name, cli, err, errlen);
+    if (st == BL_CLI_RUN)
+        st = resolve_pass(s, ps.pass_arg, cli, err, errlen);
+    return st == BL_CLI_RUN ? check_combinations(cli, &ps, err, errlen) : st;
 }
 
 void bl_cli_print_help(const bl_sample *s, const char *program)
