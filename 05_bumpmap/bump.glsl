@@ -1,6 +1,12 @@
 // 05_bumpmap. u_mode 0: Lz, the diffuse term (pass lz); 1: k h(s, t) (pass bump); 2: k h at the
 // shifted coordinates (pass bump_shifted); 3: the texture (pass texture); 4: per-pixel Lambert
 // with the normal map (normalmap); 5: Blinn's bump mapping from the float heights (reference).
+// The article's variants, each drawn from the CPU's copy (Lz in a_color.r, the shift in a_color.gb,
+// the shifted coordinates in a_texcoord): 6: Lz + k h, the texture environment's GL_ADD, clamped as
+// it clamps (emboss_two_pass); 7: Lz + k h - k h' on two texture units, GL_COMBINE's add then its
+// GL_SUBTRACT, each stage clamped to [0, 1] (emboss_multitexture); emboss_no_subtract, additive
+// blends only: 8: (1 - k + k h) / 2, 9: k (1 - h') / 2, the inverted shifted height, which sum to
+// (1 + k (h - h')) / 2, and 10: the lit texture min(1, 2 T Lz) that multiplies it, doubled.
 // u_gpu: the emboss shift computed here (emboss_gpu) instead of arriving from the CPU.
 // MODE is defined when the program is built, one program per mode: a constant lets the compiler
 // drop the other modes' work, which a uniform would not (llvmpipe runs the whole shader).
@@ -31,6 +37,7 @@ out vec3 v_world;
 out vec3 v_normal;
 out vec4 v_tangent;
 out vec2 v_texcoord;
+out vec2 v_shifted;
 out float v_lz;
 
 // emboss_vertex() of emboss.c, the same steps in the same order.
@@ -66,7 +73,10 @@ void main()
     v_normal = a_normal;
     v_tangent = a_tangent;
     v_texcoord = a_texcoord;
+    v_shifted = a_texcoord;
     v_lz = a_color.r;
+    if (u_mode == 6 || u_mode == 7 || u_mode == 8 || u_mode == 10) // the vertex's own coordinates back
+        v_texcoord = a_texcoord - a_color.gb;
     if (u_gpu) {
         vec2 shift;
         emboss(v_lz, shift);
@@ -82,6 +92,7 @@ in vec3 v_world;
 in vec3 v_normal;
 in vec4 v_tangent;
 in vec2 v_texcoord;
+in vec2 v_shifted;
 in float v_lz;
 out vec4 frag_color;
 
@@ -112,6 +123,17 @@ void main()
         c = vec3(u_bump_scale * texture(u_heights, v_texcoord).r);
     } else if (u_mode == 3) {
         c = texel;
+    } else if (u_mode == 6) {
+        c = vec3(min(1.0, v_lz + u_bump_scale * texture(u_heights, v_texcoord).r));
+    } else if (u_mode == 7) {
+        float stage0 = min(1.0, v_lz + u_bump_scale * texture(u_heights, v_texcoord).r);
+        c = vec3(max(0.0, stage0 - u_bump_scale * texture(u_heights, v_shifted).r));
+    } else if (u_mode == 8) {
+        c = vec3(0.5 * (1.0 - u_bump_scale + u_bump_scale * texture(u_heights, v_texcoord).r));
+    } else if (u_mode == 9) {
+        c = vec3(0.5 * u_bump_scale * (1.0 - texture(u_heights, v_shifted).r));
+    } else if (u_mode == 10) {
+        c = min(vec3(1.0), 2.0 * texel * v_lz);
     } else if (u_mode == 4) {
         vec3 tn = texture(u_normals, v_texcoord).xyz * 2.0 - 1.0; // filtered: renormalised below
         c = 2.0 * texel * diffuse(to_world(tn));

@@ -124,7 +124,8 @@ void emboss_surface_update(emboss_surface *s, const float light[3], float texel,
         bl_vertex *out = &s->shifted_data.vertices[i];
         emboss_shift e;
         emboss_vertex(v->position, v->normal, v->tangent, light, texel, texels, &e);
-        out->color[0] = out->color[1] = out->color[2] = e.lz, out->color[3] = 1;
+        /* Lz, and the shift itself for the variants that read h at both coordinates in one pass. */
+        out->color[0] = e.lz, out->color[1] = e.shift[0], out->color[2] = e.shift[1], out->color[3] = 1;
         out->texcoord[0] = v->texcoord[0] + e.shift[0];
         out->texcoord[1] = v->texcoord[1] + e.shift[1];
     }
@@ -141,7 +142,19 @@ void emboss_surface_cleanup(emboss_surface *s)
 }
 
 /* The shader's modes (bump.glsl's MODE): what a program draws. */
-enum { MODE_LZ, MODE_HEIGHT, MODE_HEIGHT_SHIFTED, MODE_TEXTURE, MODE_NORMALMAP, MODE_BLINN };
+enum {
+    MODE_LZ,
+    MODE_HEIGHT,
+    MODE_HEIGHT_SHIFTED,
+    MODE_TEXTURE,
+    MODE_NORMALMAP,
+    MODE_BLINN,
+    MODE_LZ_PLUS_HEIGHT,
+    MODE_COMBINE,
+    MODE_HALF_HEIGHT,
+    MODE_HALF_INVERTED_SHIFTED,
+    MODE_LIT_TEXTURE
+};
 
 bool emboss_programs_init(emboss_programs *p, const char *surface_glsl)
 {
@@ -196,6 +209,32 @@ void emboss_draw_pass(const emboss_programs *p, emboss_pass pass, const emboss_v
         glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE); /* colour only: alpha stays 1 */
         mode = MODE_HEIGHT;
         break;
+    case EMBOSS_PASS_LZ_PLUS_BUMP: /* the article's "first two passes ... in a single pass using a GL_ADD" */
+        glDisable(GL_BLEND);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        mode = MODE_LZ_PLUS_HEIGHT;
+        break;
+    case EMBOSS_PASS_COMBINE: /* NeHe 22's single pass: the whole difference in the texture stages */
+        glDisable(GL_BLEND);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        mode = MODE_COMBINE;
+        break;
+    case EMBOSS_PASS_HALF_BUMP: /* the neutral 1/2 plus half the bump: room for the add that follows */
+        glDisable(GL_BLEND);
+        glDepthFunc(GL_LESS);
+        glDepthMask(GL_TRUE);
+        mode = MODE_HALF_HEIGHT;
+        break;
+    case EMBOSS_PASS_HALF_INVERTED_SHIFTED: /* dst + k (1 - h') / 2: the subtract as an add of 1 - h' */
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
+        mode = MODE_HALF_INVERTED_SHIFTED;
+        break;
     case EMBOSS_PASS_BUMP_SHIFTED: /* dst - k h(shifted): EXT_blend_subtract's reverse subtract */
         glDepthFunc(GL_LEQUAL);
         glDepthMask(GL_FALSE);
@@ -212,6 +251,14 @@ void emboss_draw_pass(const emboss_programs *p, emboss_pass pass, const emboss_v
         glBlendFuncSeparate(GL_DST_COLOR, GL_SRC_COLOR, GL_ZERO, GL_ONE);
         mode = MODE_TEXTURE;
         break;
+    case EMBOSS_PASS_LIT_TEXTURE: /* dst lit + lit dst = lit (1 + k (h - h')): the bump multiplies */
+        glDepthFunc(GL_LEQUAL);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFuncSeparate(GL_DST_COLOR, GL_SRC_COLOR, GL_ZERO, GL_ONE);
+        mode = MODE_LIT_TEXTURE;
+        break;
     case EMBOSS_PASS_PER_PIXEL: /* one pass: replace, depth LESS with writes */
     case EMBOSS_PASS_COUNT:
         glDisable(GL_BLEND);
@@ -222,7 +269,10 @@ void emboss_draw_pass(const emboss_programs *p, emboss_pass pass, const emboss_v
     }
     /* Lz and the shifted coordinates come from the CPU's per-frame copy of each mesh, unless the
      * vertex shader computes them (gpu) from the mesh as built. */
-    bool per_frame_copy = !v->gpu && (pass == EMBOSS_PASS_LZ || pass == EMBOSS_PASS_BUMP_SHIFTED);
+    bool per_frame_copy =
+        !v->gpu && (pass == EMBOSS_PASS_LZ || pass == EMBOSS_PASS_BUMP_SHIFTED || pass == EMBOSS_PASS_LZ_PLUS_BUMP ||
+                    pass == EMBOSS_PASS_COMBINE || pass == EMBOSS_PASS_HALF_BUMP ||
+                    pass == EMBOSS_PASS_HALF_INVERTED_SHIFTED || pass == EMBOSS_PASS_LIT_TEXTURE);
     for (int i = 0; i < count; i++) {
         use_program(p, mode, pass, v, &surfaces[i]);
         bl_mesh_draw(per_frame_copy ? &surfaces[i].shifted : &surfaces[i].mesh);

@@ -39,7 +39,8 @@ float *emboss_heights(int size);
 void emboss_tangent_normal(const float *heights, int size, float scale, int x, int y, float out[3]);
 
 /* --- GL --- */
-/* One bump-mapped surface: its mesh as built, and a copy whose colours (Lz) and texture
+/* One bump-mapped surface: its mesh as built, and a copy whose colours (Lz, and in green and blue
+ * the shift itself, for the variants that read h at both coordinates in one pass) and texture
  * coordinates (shifted) the CPU rewrites every frame, the way the original sent them. */
 typedef struct emboss_surface {
     bl_mesh_data data, shifted_data;
@@ -53,22 +54,38 @@ bool emboss_height_textures(int size, GLuint *heights8, GLuint *heights_float);
 void emboss_surface_update(emboss_surface *s, const float light[3], float texel, float texels);
 void emboss_surface_cleanup(emboss_surface *s);
 
-/* The passes, in the order they run; the emboss is the first four, the per-pixel methods the last. */
+/* The passes, in the order they run (a method runs some of them, in this order): the emboss is
+ * lz, bump, bump_shifted, texture; the article's variants replace its first passes. */
 typedef enum {
-    EMBOSS_PASS_LZ,           /* Lz as the vertex colour: replace, depth LESS with writes */
-    EMBOSS_PASS_BUMP,         /* + k h(s, t): (one, one) */
-    EMBOSS_PASS_BUMP_SHIFTED, /* - k h(s + Ls, t + Lt): (one, one), reverse subtract */
-    EMBOSS_PASS_TEXTURE,      /* x 2 T: (dst_color, src_color) */
-    EMBOSS_PASS_PER_PIXEL,    /* 2 T max(0, L.N') per pixel, one pass: the normal map or Blinn's */
+    EMBOSS_PASS_LZ,                    /* Lz as the vertex colour: replace, depth LESS with writes */
+    EMBOSS_PASS_BUMP,                  /* + k h(s, t): (one, one) */
+    EMBOSS_PASS_LZ_PLUS_BUMP,          /* two_pass: Lz + k h in one pass, the texture environment's add: replace */
+    EMBOSS_PASS_COMBINE,               /* multitexture: Lz + k h - k h' on two texture units (GL_COMBINE): replace */
+    EMBOSS_PASS_HALF_BUMP,             /* no_subtract: (1 - k + k h) / 2: replace */
+    EMBOSS_PASS_HALF_INVERTED_SHIFTED, /* no_subtract: + k (1 - h') / 2, the inverted height: (one, one) */
+    EMBOSS_PASS_BUMP_SHIFTED,          /* - k h(s + Ls, t + Lt): (one, one), reverse subtract */
+    EMBOSS_PASS_TEXTURE,               /* x 2 T: (dst_color, src_color) */
+    EMBOSS_PASS_LIT_TEXTURE,           /* no_subtract: x 2 min(1, 2 T Lz): (dst_color, src_color) */
+    EMBOSS_PASS_PER_PIXEL,             /* 2 T max(0, L.N') per pixel, one pass: the normal map or Blinn's */
     EMBOSS_PASS_COUNT
 } emboss_pass;
-#define EMBOSS_PASSES_EMBOSS 0xfu /* the four emboss passes, as a bl_method_info mask */
+/* Each method's passes, as bl_method_info masks. */
+#define EMBOSS_BIT(pass) (1u << (pass))
+#define EMBOSS_PASSES_EMBOSS                                                                                           \
+    (EMBOSS_BIT(EMBOSS_PASS_LZ) | EMBOSS_BIT(EMBOSS_PASS_BUMP) | EMBOSS_BIT(EMBOSS_PASS_BUMP_SHIFTED) |                \
+     EMBOSS_BIT(EMBOSS_PASS_TEXTURE))
+#define EMBOSS_PASSES_TWO_PASS                                                                                         \
+    (EMBOSS_BIT(EMBOSS_PASS_LZ_PLUS_BUMP) | EMBOSS_BIT(EMBOSS_PASS_BUMP_SHIFTED) | EMBOSS_BIT(EMBOSS_PASS_TEXTURE))
+#define EMBOSS_PASSES_MULTITEXTURE (EMBOSS_BIT(EMBOSS_PASS_COMBINE) | EMBOSS_BIT(EMBOSS_PASS_TEXTURE))
+#define EMBOSS_PASSES_NO_SUBTRACT                                                                                      \
+    (EMBOSS_BIT(EMBOSS_PASS_HALF_BUMP) | EMBOSS_BIT(EMBOSS_PASS_HALF_INVERTED_SHIFTED) |                               \
+     EMBOSS_BIT(EMBOSS_PASS_LIT_TEXTURE))
 
 /* The programs of bump.glsl, one per mode. surface_glsl: where T comes from, or NULL for a 2D
  * texture at (s, t). Another module's T (06's slices) defines
  * `vec3 surface_texture(vec2 st, vec3 world)` with its uniforms, T on unit 0, and binds it in the
  * view's bind_texture. */
-enum { EMBOSS_PROGRAMS = 6 };
+enum { EMBOSS_PROGRAMS = 11 };
 typedef struct emboss_programs {
     GLuint program[EMBOSS_PROGRAMS];
 } emboss_programs;

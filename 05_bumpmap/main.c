@@ -9,7 +9,13 @@
  *
  * Passes 2 and 3 leave the slope of the bumps along the light: the sides that face it come out
  * brighter. The shift (Ls, Lt) is L projected onto the surface, in the tangent frame, wound down as
- * Lz goes to 0 (emboss_vertex). The per-pixel methods (pass 5) are what it approximates. */
+ * Lz goes to 0 (emboss_vertex). The per-pixel methods (per_pixel) are what it approximates.
+ *
+ * The article's variants replace the first passes: emboss_two_pass draws Lz + k h in one pass (the
+ * texture environment's add), emboss_multitexture the whole difference on two texture units (NeHe
+ * 22), and emboss_no_subtract, for hardware without EXT_blend_subtract, the subtract as an add of
+ * the inverted height about a neutral 1/2 (halved to stay in [0, 1]), which then multiplies the lit
+ * texture: lit (1 + k (h - h')). */
 #include <cglm/cglm.h>
 #include <math.h>
 #include <stdio.h>
@@ -19,14 +25,29 @@
 #include "emboss.h"
 #include "texture.h"
 
-enum { METHOD_EMBOSS, METHOD_EMBOSS_FLOAT, METHOD_EMBOSS_GPU, METHOD_NORMALMAP, METHOD_REFERENCE };
+enum {
+    METHOD_EMBOSS,
+    METHOD_EMBOSS_FLOAT,
+    METHOD_EMBOSS_GPU,
+    METHOD_EMBOSS_TWO_PASS,
+    METHOD_EMBOSS_MULTITEXTURE,
+    METHOD_EMBOSS_NO_SUBTRACT,
+    METHOD_NORMALMAP,
+    METHOD_REFERENCE
+};
 enum { TILE, SPHERE, LOGO, OBJECTS, HEIGHT_SIZE = 128 };
 
 static const bl_pass_info passes[] = {
     [EMBOSS_PASS_LZ] = {"lz", "the diffuse term L.N, a per-vertex colour from the CPU"},
     [EMBOSS_PASS_BUMP] = {"bump", "+ the height map: (one, one)"},
+    [EMBOSS_PASS_LZ_PLUS_BUMP] = {"lz_bump", "L.N + the height map in one pass: the texture environment's GL_ADD"},
+    [EMBOSS_PASS_COMBINE] = {"combine", "L.N + h - shifted h on two texture units (GL_COMBINE), one pass"},
+    [EMBOSS_PASS_HALF_BUMP] = {"half_bump", "1/2 + (h - 1) / 2: the neutral grey, halved to leave room"},
+    [EMBOSS_PASS_HALF_INVERTED_SHIFTED] = {"half_inverted_shifted", "+ (1 - shifted h) / 2: the subtract as an add"},
     [EMBOSS_PASS_BUMP_SHIFTED] = {"bump_shifted", "- the height map shifted towards the light: reverse subtract"},
     [EMBOSS_PASS_TEXTURE] = {"texture", "x 2 texture: (dst_color, src_color)"},
+    [EMBOSS_PASS_LIT_TEXTURE] = {"lit_texture",
+                                 "x 2 the lit texture 2 T L.N: (dst_color, src_color), the bump multiplies"},
     [EMBOSS_PASS_PER_PIXEL] = {"per_pixel", "2 texture max(0, L.N') with a per-pixel normal, one pass"},
 };
 
@@ -36,6 +57,12 @@ static const bl_method_info methods[] = {
     [METHOD_EMBOSS_FLOAT] = {"emboss_float", "the same passes into RGBA16F: nothing clamps",
                              .passes = EMBOSS_PASSES_EMBOSS, .target_format = GL_RGBA16F},
     [METHOD_EMBOSS_GPU] = {"emboss_gpu", "the shift computed in the vertex shader", .passes = EMBOSS_PASSES_EMBOSS},
+    [METHOD_EMBOSS_TWO_PASS] = {"emboss_two_pass", "the article's two: L.N + h by GL_ADD in one pass, then the rest",
+                                .passes = EMBOSS_PASSES_TWO_PASS},
+    [METHOD_EMBOSS_MULTITEXTURE] = {"emboss_multitexture", "NeHe 22: the difference on two texture units, one pass",
+                                    .passes = EMBOSS_PASSES_MULTITEXTURE},
+    [METHOD_EMBOSS_NO_SUBTRACT] = {"emboss_no_subtract", "without EXT_blend_subtract: 1 - h' added, halved",
+                                   .passes = EMBOSS_PASSES_NO_SUBTRACT},
     [METHOD_NORMALMAP] = {"normalmap", "the modern way: a normal map from the same heights, per pixel",
                           .passes = 1u << EMBOSS_PASS_PER_PIXEL},
     [METHOD_REFERENCE] = {"reference", "Blinn exactly: the normal from the float heights per pixel, renormalised",
@@ -140,7 +167,8 @@ static void update(const bl_frame *f)
         state.light[0] = 3 * cosf(el) * cosf(az), state.light[1] = 3 * sinf(el),
         state.light[2] = 3 * cosf(el) * sinf(az);
     }
-    if (f->method == METHOD_EMBOSS || f->method == METHOD_EMBOSS_FLOAT) /* the CPU's per-frame work */
+    bool cpu_shifts = f->method != METHOD_EMBOSS_GPU && f->method != METHOD_NORMALMAP && f->method != METHOD_REFERENCE;
+    if (cpu_shifts) /* the CPU's per-frame work */
         for (int i = 0; i < OBJECTS; i++)
             emboss_surface_update(&state.surface[i], state.light, 1.0f / HEIGHT_SIZE, state.shift_texels);
 }

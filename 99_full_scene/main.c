@@ -360,7 +360,9 @@ static void draw_logo(int pass)
                               .blinn = blinn,
                               .heights = blinn ? state.heights_float : state.heights8,
                               .bind_texture = bind_slices};
-    emboss_draw_pass(&state.bump, (emboss_pass)(pass - PASS_LOGO_LZ), &view, &state.logo, 1);
+    static const emboss_pass logo_passes[] = {EMBOSS_PASS_LZ, EMBOSS_PASS_BUMP, EMBOSS_PASS_BUMP_SHIFTED,
+                                              EMBOSS_PASS_TEXTURE, EMBOSS_PASS_PER_PIXEL}; /* PASS_LOGO_LZ .. */
+    emboss_draw_pass(&state.bump, logo_passes[pass - PASS_LOGO_LZ], &view, &state.logo, 1);
 }
 
 static void draw_pass(int pass, const bl_frame *f)

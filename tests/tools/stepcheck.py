@@ -61,6 +61,8 @@ def main():
     ap.add_argument("--expect-passes", type=int, help="the number of passes steps.json must list")
     ap.add_argument("--expect-blend", action="append", default=[],
                     help="NAME=EQUATION:SRC:DST, a pass that must use that blend (repeatable)")
+    ap.add_argument("--forbid-equation", action="append", default=[],
+                    help="EQUATION no pass may blend with (reverse_subtract: a method for hardware without it)")
     a = ap.parse_args()
 
     with open(os.path.join(a.dir, "steps.json")) as f:
@@ -78,6 +80,11 @@ def main():
         b = p and p["blend"]
         if not b or not b["enabled"] or (b["equation"], b["src"], b["dst"]) != (eq, src, dst):
             failures.append(f"pass {name}: expected blend {want}, steps.json says {b}")
+    for eq in a.forbid_equation:
+        for p in passes:
+            b = p["blend"]
+            if b["enabled"] and eq in (b["equation"], b["equation_alpha"]):
+                failures.append(f"pass {p['name']}: blends with {eq}, which this method must do without")
     if not os.path.exists(os.path.join(a.dir, "contact.png")):
         failures.append("contact.png is missing")
 

@@ -3,6 +3,11 @@ set(args --size 256x144 --time 1.0)
 bl_image_test(05_bumpmap.emboss 05_bumpmap 05_bumpmap/emboss.png 0.1 0.02 ${args} --method emboss)
 bl_image_test(05_bumpmap.emboss_float 05_bumpmap 05_bumpmap/emboss_float.png 0.1 0.02 ${args} --method emboss_float)
 bl_image_test(05_bumpmap.emboss_gpu 05_bumpmap 05_bumpmap/emboss_gpu.png 0.1 0.02 ${args} --method emboss_gpu)
+bl_image_test(05_bumpmap.emboss_two_pass 05_bumpmap 05_bumpmap/emboss_two_pass.png 0.1 0.02 ${args} --method emboss_two_pass)
+bl_image_test(05_bumpmap.emboss_multitexture 05_bumpmap 05_bumpmap/emboss_multitexture.png 0.1 0.02 ${args}
+              --method emboss_multitexture)
+bl_image_test(05_bumpmap.emboss_no_subtract 05_bumpmap 05_bumpmap/emboss_no_subtract.png 0.1 0.02 ${args}
+              --method emboss_no_subtract)
 bl_image_test(05_bumpmap.normalmap 05_bumpmap 05_bumpmap/normalmap.png 0.1 0.02 ${args} --method normalmap)
 bl_image_test(05_bumpmap.reference 05_bumpmap 05_bumpmap/reference.png 0.1 0.02 ${args} --method reference)
 # The error sources made visible: grazing light (5 degrees), clamping at a large bump scale, and
@@ -19,4 +24,14 @@ foreach(method emboss emboss_float emboss_gpu)
                --expect-blend bump_shifted=reverse_subtract:one:one --expect-blend texture=add:dst_color:src_color
                -- --size 128x72 --method ${method})
 endforeach()
+# The article's variants: one pass fewer (the first two as one GL_ADD), two passes (the difference on
+# two texture units), and no subtractive equation at all (the inverted height added).
+bl_step_test(05_bumpmap.emboss_two_pass 05_bumpmap --expect-passes 3
+             --expect-blend bump_shifted=reverse_subtract:one:one --expect-blend texture=add:dst_color:src_color
+             -- --size 128x72 --method emboss_two_pass)
+bl_step_test(05_bumpmap.emboss_multitexture 05_bumpmap --expect-passes 2 --expect-blend texture=add:dst_color:src_color
+             -- --size 128x72 --method emboss_multitexture)
+bl_step_test(05_bumpmap.emboss_no_subtract 05_bumpmap --expect-passes 3 --forbid-equation reverse_subtract
+             --forbid-equation subtract --expect-blend half_inverted_shifted=add:one:one
+             --expect-blend lit_texture=add:dst_color:src_color -- --size 128x72 --method emboss_no_subtract)
 bl_step_test(05_bumpmap.reference 05_bumpmap --expect-passes 1 -- --size 128x72 --method reference)
