@@ -1,5 +1,6 @@
 // 04_lightmap_add's lobe passes (lobes.h, lobes_mode): the GL_ADD texture environment
-// min(1, vertex light + lobe texel * lobe colour), its parts alone, and the one-pass versions.
+// min(1, vertex light + lobe texel * lobe colour), its parts alone, the one-pass versions, and (mode
+// 5) Performer 2.1's GL_BLEND environment, whose constant colour was the only fade it honoured.
 // MODE: one program per lobes_mode, built with it defined (see lightmap.glsl).
 const int u_mode = MODE;
 uniform mat4 u_view_projection;
@@ -44,6 +45,8 @@ void main()
         c = min(vec3(1.0), lobe);
     else if (u_mode == 2)
         c = min(vec3(1.0), v_light);
+    else if (u_mode == 5) // GL_BLEND: Cv = Cf (1 - Ct) + Cc Ct, the environment colour Cc the fade
+        c = min(vec3(1.0), v_light * (1.0 - texture(u_lobes, vec3(v_lobe, v_layer)).r) + lobe);
     else if (u_mode == 3)
         c = base * min(vec3(1.0), v_light + lobe);
     else

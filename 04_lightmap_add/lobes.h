@@ -33,6 +33,7 @@ typedef enum {
     LOBES_VERTEX_ONLY, /* vertex light (modulate_first's second multiply) */
     LOBES_SINGLE,      /* base texture * min(1, vertex light + lobe * colour) in one pass */
     LOBES_FLOAT,       /* base texture * (vertex light + lobe * colour), no clamp, float lobes */
+    LOBES_BLEND_ENV,   /* vertex light (1 - lobe) + colour * lobe: GL_BLEND's environment, the fade its colour */
     LOBES_MODES
 } lobes_mode;
 

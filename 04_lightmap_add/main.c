@@ -10,7 +10,9 @@
  * The order matters: the lights must be added before the sum multiplies the frame. modulate_first
  * multiplies the lobes in first and the vertex light after (passes 3 and 4): each light then dims
  * the other, and a lobe where the lamp does not reach goes black. singlepass does pass 2's
- * arithmetic in one shader; float drops the clamp (the reference for what saturation loses). */
+ * arithmetic in one shader; float drops the clamp (the reference for what saturation loses).
+ * blend_env is what Performer 2.1 could do: the fade as the constant of a GL_BLEND environment,
+ * light (1 - lobe) + colour lobe, which darkens the lamp's light under a lobe that fades down. */
 #include <cglm/cglm.h>
 
 #include "app.h"
@@ -19,12 +21,14 @@
 #include "room.h"
 #include "shader.h"
 
-enum { PASS_BASE, PASS_LOBES, PASS_LOBES_FIRST, PASS_VERTEX_LIGHT, PASS_SINGLE };
-enum { METHOD_ADD_MULTIPASS, METHOD_MODULATE_FIRST, METHOD_SINGLEPASS, METHOD_FLOAT };
+enum { PASS_BASE, PASS_LOBES, PASS_LOBES_BLEND_ENV, PASS_LOBES_FIRST, PASS_VERTEX_LIGHT, PASS_SINGLE };
+enum { METHOD_ADD_MULTIPASS, METHOD_BLEND_ENV, METHOD_MODULATE_FIRST, METHOD_SINGLEPASS, METHOD_FLOAT };
 
 static const bl_pass_info passes[] = {
     [PASS_BASE] = {"base", "the room's surfaces, textured, unlit"},
     [PASS_LOBES] = {"lobes", "min(1, vertex light + lobe * colour) multiplied in: (dst_color, zero)"},
+    [PASS_LOBES_BLEND_ENV] = {"lobes_blend_env",
+                              "blend_env: light (1 - lobe) + colour * lobe (GL_BLEND's environment), multiplied in"},
     [PASS_LOBES_FIRST] = {"lobes_first", "modulate_first: the lobes alone multiplied in first"},
     [PASS_VERTEX_LIGHT] = {"vertex_light", "modulate_first: then the vertex light multiplied in"},
     [PASS_SINGLE] = {"single", "base * (vertex light + lobe * colour) in one shader"},
@@ -33,6 +37,8 @@ static const bl_pass_info passes[] = {
 static const bl_method_info methods[] = {
     [METHOD_ADD_MULTIPASS] = {"add_multipass", "GL_ADD of lobe and vertex light, then one multiply",
                               .passes = (1u << PASS_BASE) | (1u << PASS_LOBES)},
+    [METHOD_BLEND_ENV] = {"blend_env", "Performer 2.1's way: the fade as a GL_BLEND environment's constant",
+                          .passes = (1u << PASS_BASE) | (1u << PASS_LOBES_BLEND_ENV)},
     [METHOD_MODULATE_FIRST] = {"modulate_first", "the wrong order: lobes multiplied, then the vertex light",
                                .passes = (1u << PASS_BASE) | (1u << PASS_LOBES_FIRST) | (1u << PASS_VERTEX_LIGHT)},
     [METHOD_SINGLEPASS] = {"singlepass", "one shader, clamping where GL_ADD clamps", .passes = 1u << PASS_SINGLE},
@@ -84,6 +90,7 @@ static void draw_pass(int pass, const bl_frame *f)
         bl_uniform_int(state.base_program, "u_lightmap", 1); /* unused here, but not on unit 0 with a 2D sampler */
         lightmap_draw_room_surfaces(&state.room, state.base_program, LIGHTMAP_ROOM_ALL);
         break;
+    case PASS_LOBES_BLEND_ENV: draw_lobes(LOBES_BLEND_ENV, f); break;
     case PASS_LOBES:
     case PASS_LOBES_FIRST:
     case PASS_VERTEX_LIGHT:

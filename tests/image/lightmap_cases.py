@@ -9,7 +9,9 @@
                              view; lobe gain 0 is exactly the vertex-light-only image (no lobes);
                              saturation: the clamped methods still agree, the float reference
                              parts from them, and more when more lobes overlap; modulate_first is
-                             far off."""
+                             far off; blend_env with every lobe faded out (gain 0) is never brighter
+                             than the lamp alone and darkens it under every lobe (GL_BLEND's
+                             light (1 - lobe) + colour lobe), while at full colour it is close."""
 import os
 import re
 import subprocess
@@ -18,6 +20,7 @@ import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
 from caselib import finish, report  # noqa: E402
+from pngio import read_image  # noqa: E402
 
 which, exe = sys.argv[1], sys.argv[2]
 tmp = tempfile.mkdtemp(prefix="bl-lightmap-")
@@ -89,6 +92,15 @@ elif which == "04":
     report(lost[(4, 3)][1] > 2 * lost[(1, 3)][1] and lost[(4, 3)][0] > 0.3,
            "saturation (gain 4) loses far more against float than gain 1")
     report(lost[(1, 48)][1] > 2 * lost[(1, 3)][1], "48 overlapping lobes lose more than 3")
+    # GL_BLEND's environment: a lobe faded out leaves a hole in the lamp's light.
+    faded_add = render(["--lobe-gain", "0"], "faded-add")
+    faded_blend = render(["--lobe-gain", "0", "--method", "blend_env"], "faded-blend")
+    a, b = read_image(faded_add)[3], read_image(faded_blend)[3]
+    brighter = max(y - x for x, y in zip(a, b))
+    darker = sum(1 for x, y in zip(a[0::4], b[0::4]) if x - y > 8 / 255) / (len(a) // 4)
+    report(brighter <= 1 / 255 + 1e-6 and darker > 0.01,
+           f"blend_env, lobes faded out: never brighter than the lamp alone ({brighter * 255:.2f}/255), darker by over "
+           f"8/255 on {100 * darker:.1f}% of the pixels (the holes under the lobes)")
     ref = render(["--method", "float"], "float")
     worst, pct = error(["--method", "modulate_first"], ref)
     report(worst > 0.3 and pct > 50, f"modulate_first is far off: max {worst:.3f}, {pct:.1f}% of pixels")

@@ -1,6 +1,7 @@
 # 04_lightmap_add image tests: 256x144 frames against the goldens beside this file (thresholds as for 01).
 set(args --size 256x144 --time 1.0)
 bl_image_test(04_lightmap_add.add_multipass 04_lightmap_add 04_lightmap_add/add_multipass.png 1.1 0.02 ${args} --method add_multipass)
+bl_image_test(04_lightmap_add.blend_env 04_lightmap_add 04_lightmap_add/blend_env.png 1.1 0.02 ${args} --method blend_env)
 bl_image_test(04_lightmap_add.modulate_first 04_lightmap_add 04_lightmap_add/modulate_first.png 0.1 0.02 ${args} --method modulate_first)
 bl_image_test(04_lightmap_add.singlepass 04_lightmap_add 04_lightmap_add/singlepass.png 1.1 0.02 ${args} --method singlepass)
 bl_image_test(04_lightmap_add.float 04_lightmap_add 04_lightmap_add/float.png 1.15 0.02 ${args} --method float)
@@ -11,6 +12,8 @@ bl_image_test(04_lightmap_add.phase 04_lightmap_add 04_lightmap_add/phase.png 0.
 add_test(NAME image.04_lightmap_add.equalities COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../lightmap_cases.py 04 $<TARGET_FILE:04_lightmap_add>)
 
 bl_step_test(04_lightmap_add.add_multipass 04_lightmap_add --expect-passes 2 --expect-blend lobes=add:dst_color:zero -- --size 128x72 --method add_multipass)
+bl_step_test(04_lightmap_add.blend_env 04_lightmap_add --expect-passes 2 --expect-blend lobes_blend_env=add:dst_color:zero
+             -- --size 128x72 --method blend_env)
 bl_step_test(04_lightmap_add.modulate_first 04_lightmap_add --expect-passes 3 --expect-blend lobes_first=add:dst_color:zero
              --expect-blend vertex_light=add:dst_color:zero -- --size 128x72 --method modulate_first)
 bl_step_test(04_lightmap_add.float 04_lightmap_add --expect-passes 1 -- --size 128x72 --method float)
