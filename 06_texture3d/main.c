@@ -6,8 +6,10 @@
  *                      the 3D texture's linear filter mixes the two slices nearest r
  *
  * multipass_2d shows what it takes without 3D textures: one additive pass per slice, each a 2D
- * texture weighted per vertex by the hat function of r (passes 2 to 5). The reference computes r
- * per fragment into a float 3D texture (pass 6). */
+ * texture weighted per vertex by the hat function of r (passes 2 to 5). array2d is the modern way:
+ * the slices as a 2D array texture, mipmapped slice by slice, two fetches blended by r in the shader
+ * (a 3D texture has no mipmaps here: each of its levels would halve r too and mix the slices). The
+ * reference computes r per fragment into a float 3D texture. */
 #include <cglm/cglm.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -18,8 +20,8 @@
 #include "mesh.h"
 #include "texgen.h"
 
-enum { PASS_TEXTURE3D, PASS_SLICE_1, PASS_SLICE_2, PASS_SLICE_3, PASS_SLICE_4, PASS_REFERENCE };
-enum { METHOD_TEXTURE3D, METHOD_MULTIPASS_2D, METHOD_REFERENCE };
+enum { PASS_TEXTURE3D, PASS_SLICE_1, PASS_SLICE_2, PASS_SLICE_3, PASS_SLICE_4, PASS_ARRAY, PASS_REFERENCE };
+enum { METHOD_TEXTURE3D, METHOD_MULTIPASS_2D, METHOD_ARRAY2D, METHOD_REFERENCE };
 
 static const bl_pass_info passes[] = {
     [PASS_TEXTURE3D] = {"texture3d", "one pass: the 3D texture at (s, t, r), r from the texgen plane"},
@@ -27,6 +29,7 @@ static const bl_pass_info passes[] = {
     [PASS_SLICE_2] = {"slice_2", "+ slice 2 times its weight: (one, one)"},
     [PASS_SLICE_3] = {"slice_3", "+ slice 3 times its weight"},
     [PASS_SLICE_4] = {"slice_4", "+ slice 4 times its weight"},
+    [PASS_ARRAY] = {"array", "one pass: a 2D array texture, mipmapped per slice, the two slices nearest r blended"},
     [PASS_REFERENCE] = {"reference", "r per fragment into a float 3D texture"},
 };
 
@@ -35,6 +38,8 @@ static const bl_method_info methods[] = {
                           .passes = 1u << PASS_TEXTURE3D},
     [METHOD_MULTIPASS_2D] = {"multipass_2d", "without 3D textures: a pass per slice, per-vertex hat weights",
                              .passes = 0xfu << PASS_SLICE_1},
+    [METHOD_ARRAY2D] = {"array2d", "the modern way: a 2D array texture, two fetches blended by r, mipmaps per slice",
+                        .passes = 1u << PASS_ARRAY},
     [METHOD_REFERENCE] = {"reference", "r per fragment, float 3D texture, float target", .reference = true,
                           .passes = 1u << PASS_REFERENCE, .target_format = GL_RGBA32F},
 };
@@ -43,14 +48,16 @@ static const char *const wraps[] = {"repeat", "clamp", NULL};
 static const char *const guards[] = {"on", "off", NULL};
 
 static struct {
-    bl_paths slices; /* --slices: the user's files, or none for the shipped ones */
-    int wrap, guard; /* --wrap repeat|clamp, --guard on|off */
-    float plane[4];  /* --plane: the plane at time 0 */
-    float speed;     /* --speed: r per second */
-    int n;           /* slices loaded */
+    bl_paths slices;   /* --slices: the user's files, or none for the shipped ones */
+    int wrap, guard;   /* --wrap repeat|clamp, --guard on|off */
+    int array_mipmaps; /* --array-mipmaps on|off (array2d) */
+    float plane[4];    /* --plane: the plane at time 0 */
+    float speed;       /* --speed: r per second */
+    int n;             /* slices loaded */
     texgen_programs programs;
     texgen_volume volume;
     GLuint slice[TEXGEN_MAX_SLICES];
+    GLuint array; /* the slices as a 2D array texture, for array2d */
     bl_mesh logo;
     float shader_plane[4];
 } state = {.plane = {0.2f, 0.6f, 0.0f, 0.0f}, .speed = 0.1f};
@@ -63,6 +70,8 @@ static const bl_option options[] = {
     BL_FLOAT("--speed", "S", "how fast the plane's offset runs, in r per second (default 0.1)", &state.speed, -100,
              100),
     BL_CHOICE("--guard", "on|off", "keep the plane's offset wrapped into [0, 1) (repeat only)", &state.guard, guards),
+    BL_CHOICE("--array-mipmaps", "on|off", "array2d: mipmaps per slice (off: level 0 alone, as the 3D texture)",
+              &state.array_mipmaps, guards),
 };
 
 static bool init(const bl_frame *f)
@@ -77,6 +86,7 @@ static bool init(const bl_frame *f)
     state.n = v->slices;
     for (int k = 0; k < state.n; k++) /* the multipass method's 2D slices */
         state.slice[k] = texgen_texture_slice(v->data, v->width, v->height, k);
+    state.array = texgen_texture_array(v->data, v->width, v->height, v->slices, state.array_mipmaps == 0);
     if (!texgen_programs_init(&state.programs))
         return false;
     bl_mesh_data logo = bl_mesh_torus_knot(2, 3, 0.75f, 0.2f, 240, 20);
@@ -99,6 +109,7 @@ static void update(const bl_frame *f)
 static void draw_pass(int pass, const bl_frame *f)
 {
     texgen_draw_mode mode = pass == PASS_TEXTURE3D   ? TEXGEN_DRAW_3D
+                            : pass == PASS_ARRAY     ? TEXGEN_DRAW_ARRAY
                             : pass == PASS_REFERENCE ? TEXGEN_DRAW_REFERENCE
                                                      : TEXGEN_DRAW_SLICE;
     int k = pass - PASS_SLICE_1;
@@ -110,9 +121,11 @@ static void draw_pass(int pass, const bl_frame *f)
                               .slices = state.n,
                               .repeat = state.wrap == 0,
                               .shaded = true};
-    texgen_draw_pass(&state.programs, mode, &view,
-                     mode == TEXGEN_DRAW_REFERENCE ? state.volume.texture_float : state.volume.texture8,
-                     mode == TEXGEN_DRAW_SLICE ? state.slice[k] : 0, &state.logo);
+    GLuint texture = mode == TEXGEN_DRAW_REFERENCE ? state.volume.texture_float
+                     : mode == TEXGEN_DRAW_ARRAY   ? state.array
+                                                   : state.volume.texture8;
+    texgen_draw_pass(&state.programs, mode, &view, texture, mode == TEXGEN_DRAW_SLICE ? state.slice[k] : 0,
+                     &state.logo);
 }
 
 static void cleanup(void)
@@ -120,6 +133,7 @@ static void cleanup(void)
     bl_mesh_destroy(&state.logo);
     texgen_programs_cleanup(&state.programs);
     glDeleteTextures(TEXGEN_MAX_SLICES, state.slice);
+    glDeleteTextures(1, &state.array);
     texgen_volume_cleanup(&state.volume);
 }
 

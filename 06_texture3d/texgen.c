@@ -139,6 +139,14 @@ GLuint texgen_texture_3d(const float *volume, int width, int height, int depth, 
     return tex;
 }
 
+GLuint texgen_texture_array(const float *volume, int width, int height, int depth, bool mipmaps)
+{
+    GLuint texture = bl_texture_array_rgba(width, height, depth, volume, GL_RGBA8, GL_REPEAT);
+    if (!mipmaps)
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR); /* still bound */
+    return texture;
+}
+
 GLuint texgen_texture_slice(const float *volume, int width, int height, int k)
 {
     GLuint tex;
@@ -230,10 +238,12 @@ void texgen_use(const texgen_programs *p, texgen_draw_mode mode, const texgen_vi
     bl_uniform_int(program, "u_shaded", v->shaded);
     bl_uniform_int(program, "u_volume", 0);
     bl_uniform_int(program, "u_slice_texture", 1);
+    bl_uniform_int(program, "u_array", 2);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, slice);
+    glActiveTexture(mode == TEXGEN_DRAW_ARRAY ? GL_TEXTURE2 : GL_TEXTURE0);
+    glBindTexture(mode == TEXGEN_DRAW_ARRAY ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_3D, volume);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_3D, volume);
 }
 
 void texgen_draw_pass(const texgen_programs *p, texgen_draw_mode mode, const texgen_view *v, GLuint volume,

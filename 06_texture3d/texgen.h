@@ -58,6 +58,11 @@ bool texgen_check_size(int width, int height, int depth, char *err, size_t errle
 /* A 3D texture of the volume: RGBA8 or RGBA32F, linear, no mipmaps (they would average the slices
  * too), s and t repeating, r repeating or clamped. */
 GLuint texgen_texture_3d(const float *volume, int width, int height, int depth, GLenum format, bool repeat);
+/* The slices as a 2D array texture (RGBA8, s and t repeating), each slice mipmapped on its own, which
+ * a 3D texture cannot be without mixing the slices (each of its levels halves r as well): the
+ * modern way, two fetches blended by r in the shader (TEXGEN_DRAW_ARRAY). mipmaps false: level 0
+ * alone (GL_LINEAR), filtered as the 3D texture is. */
+GLuint texgen_texture_array(const float *volume, int width, int height, int depth, bool mipmaps);
 /* Slice k of the volume as a 2D texture (RGBA8, linear, repeating), for the multipass method. */
 GLuint texgen_texture_slice(const float *volume, int width, int height, int k);
 
@@ -81,6 +86,7 @@ typedef enum {
     TEXGEN_DRAW_SLICE,     /* one slice of the multipass method, times its per-vertex hat weight */
     TEXGEN_DRAW_REFERENCE, /* r per fragment (bind a float volume) */
     TEXGEN_DRAW_LIT,       /* TEXGEN_DRAW_3D times 2 (ambient + diffuse), clamped: a reflected embossed copy */
+    TEXGEN_DRAW_ARRAY,     /* the 2D array texture: the two slices nearest r, blended by the hat of r */
     TEXGEN_DRAW_MODES
 } texgen_draw_mode;
 typedef struct texgen_programs {
@@ -105,7 +111,8 @@ typedef struct texgen_view {
 extern const char texgen_surface_glsl[];
 void texgen_bind_surface(GLuint program, const float plane[4], GLuint volume);
 
-/* Binds mode's program with every uniform set, the volume on unit 0 and a slice on unit 1. */
+/* Binds mode's program with every uniform set, the volume on unit 0 (for TEXGEN_DRAW_ARRAY: the array
+ * texture, on unit 2) and a slice on unit 1. */
 void texgen_use(const texgen_programs *p, texgen_draw_mode mode, const texgen_view *v, GLuint volume, GLuint slice);
 /* 06's passes: the mesh drawn through mode's program (texgen_use) with the state the pass needs,
  * written there: the one-pass methods and the first slice replace (depth LESS with writes); every

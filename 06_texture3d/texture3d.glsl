@@ -3,7 +3,8 @@
 // weighted by the hat of r per vertex; 2: the reference, r per fragment into a float 3D texture;
 // 3: mode 0 lit by a point light, min(1, 2 T (a + (1 - a) max(0, L.N))) with the room's ambient a:
 // the emboss's mean without its bumps, for the copies of an embossed object seen in a mirror (99),
-// which mostly show the side the emboss (no ambient term) would leave black.
+// which mostly show the side the emboss (no ambient term) would leave black; 4: the slices as a 2D
+// array texture, mipmapped per slice: the two nearest r fetched and blended by r's hat weights.
 const int mode = MODE;
 uniform mat4 u_view_projection;
 uniform mat4 u_mirror;       // applied after texgen and lighting: a reflection keeps r and light
@@ -15,6 +16,7 @@ uniform bool u_shaded;       // a fixed light, so the shape reads (99 uses the t
 uniform vec3 u_light;        // mode 3's light
 uniform sampler3D u_volume;
 uniform sampler2D u_slice_texture;
+uniform sampler2DArray u_array;
 
 BL_CLIP_VARYING // the clip distance, where the GLSL has no gl_ClipDistance (shader.c)
 #ifdef VERTEX_SHADER
@@ -76,12 +78,21 @@ void main()
         frag_color = vec4(min(vec3(1.0), 2.0 * c.rgb * (ambient + (1.0 - ambient) * lambert)), c.a);
         return;
     }
-    if (mode == 0)
+    if (mode == 0) {
         c = texture(u_volume, vec3(v_texcoord, v_r));
-    else if (mode == 1)
+    } else if (mode == 4) { // slice k centred at r = (k + 1/2) / n, as in the 3D texture
+        float n = float(u_slices), u = v_r * n - 0.5;
+        u = u_repeat ? u : clamp(u, 0.0, n - 1.0);
+        float k0 = floor(u), f = u - k0;
+        float k1 = k0 + 1.0;
+        k0 = u_repeat ? mod(k0, n) : k0;
+        k1 = u_repeat ? mod(k1, n) : min(k1, n - 1.0);
+        c = mix(texture(u_array, vec3(v_texcoord, k0)), texture(u_array, vec3(v_texcoord, k1)), f);
+    } else if (mode == 1) {
         c = v_weight * texture(u_slice_texture, v_texcoord);
-    else
+    } else {
         c = texture(u_volume, vec3(v_texcoord, dot(u_plane.xyz, v_object) + u_plane.w));
+    }
     frag_color = vec4(c.rgb * v_shade, c.a);
 }
 #endif

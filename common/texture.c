@@ -176,22 +176,35 @@ GLuint bl_texture_rgba_floats(int width, int height, const float *values, GLenum
     return texture_2d(width, height, values, format, GL_RGBA, GL_FLOAT, wrap);
 }
 
-GLuint bl_texture_array_gray(int width, int height, int layers, const float *values, GLenum format)
+/* A mipmapped, trilinear 2D array texture of float texels (source GL_RED or GL_RGBA). */
+static GLuint texture_array(int width, int height, int layers, const float *values, GLenum format, GLenum source,
+                            GLenum wrap)
 {
     GLuint tex;
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_2D_ARRAY, tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     /* Floats go in as they are; GL converts to the internal format (clamping and rounding for R8). */
-    bl_tex_image_floats(GL_TEXTURE_2D_ARRAY, 0, format, width, height, layers, GL_RED, values);
+    bl_tex_image_floats(GL_TEXTURE_2D_ARRAY, 0, format, width, height, layers, source, values);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
-    upload_mipmaps(GL_TEXTURE_2D_ARRAY, format, GL_RED, width, height, layers, values);
+    upload_mipmaps(GL_TEXTURE_2D_ARRAY, format, source, width, height, layers, values); /* each layer its own */
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, (GLint)wrap);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, (GLint)wrap);
+    return tex;
+}
+
+GLuint bl_texture_array_gray(int width, int height, int layers, const float *values, GLenum format)
+{
+    GLuint tex = texture_array(width, height, layers, values, format, GL_RED, GL_CLAMP_TO_EDGE);
     swizzle_gray(GL_TEXTURE_2D_ARRAY);
     return tex;
+}
+
+GLuint bl_texture_array_rgba(int width, int height, int layers, const float *values, GLenum format, GLenum wrap)
+{
+    return texture_array(width, height, layers, values, format, GL_RGBA, wrap);
 }
 
 GLuint bl_texture_procedural(void (*fill)(bl_pixels *))

@@ -35,6 +35,8 @@ GLuint bl_texture_rgba_floats(int width, int height, const float *values, GLenum
  * format (GL_R8, GL_R16F or GL_R32F; R8 clamps to [0, 1] and rounds), read as (r, r, r, 1):
  * mipmapped, trilinear, clamped to the edge. */
 GLuint bl_texture_array_gray(int width, int height, int layers, const float *values, GLenum format);
+/* The same of RGBA floats (4 per texel, layer after layer), each layer mipmapped on its own. */
+GLuint bl_texture_array_rgba(int width, int height, int layers, const float *values, GLenum format, GLenum wrap);
 
 /* Perlin turbulence veins between two colours ("marble"); scale = features across the image. */
 void bl_fill_marble(bl_pixels *p, const float a[4], const float b[4], float scale, int seed);

@@ -6,7 +6,10 @@
 - the guard: 1e5 seconds on (the offset 1e4) renders as time 0 does; without it r loses its bits;
 - a zero plane gives one constant r: at slice 2's centre, exactly slice 2; clamp past the end holds
   slice 4; one slice only equals four copies of it; non-power-of-two slices work; slices with alpha
-  keep it; texture3d is within 8-bit rounding of the reference."""
+  keep it; texture3d is within 8-bit rounding of the reference;
+- array2d: without its mipmaps it is the 3D texture within 1/255 (the same level 0, the same hat
+  weights, blended in the shader); far away, where the slices are minified, its mipmaps bring it
+  closer than the 3D texture to a supersampled reference (4x4 samples a pixel)."""
 import os
 import re
 import subprocess
@@ -119,5 +122,37 @@ worst3d, _ = error(["--time", "1"], ref)
 worst2d, _ = error(["--method", "multipass_2d", "--time", "1"], ref)
 report(worst3d <= 2 / 255 + 1e-6, f"texture3d within {worst3d * 255:.2f}/255 of the reference")
 report(worst2d > worst3d, f"multipass_2d's per-vertex weights are further off: max {worst2d * 255:.1f}/255")
+
+# array2d: the slices as a 2D array texture.
+for name, view in [("default", []), ("far", ["--eye", "0,0.5,12", "--look", "0,0,0"])]:
+    plain = render([*view, "--time", "1"], f"array-{name}-3d")
+    worst, pct = error([*view, "--time", "1", "--method", "array2d", "--array-mipmaps", "off"], plain)
+    report(worst <= 1 / 255 + 1e-6, f"{name} view: array2d without mipmaps = texture3d within {worst * 255:.2f}/255")
+FAR = ["--headless", "--eye", "0,0.5,8", "--look", "0,0,0", "--time", "1"]
+big = os.path.join(tmp, "far-supersampled.png")
+subprocess.run([exe, *FAR, "--size", "960x540", "--method", "reference", "--out", big], check=True, capture_output=True)
+W, H = 240, 135
+bw, bh, bc, bpx = read_image(big)
+ss = [[sum(bpx[((4 * y + j) * bw + 4 * x + i) * bc + ch] for j in range(4) for i in range(4)) / 16 for ch in range(3)]
+      for y in range(H) for x in range(W)]  # the reference, a box of 4x4 samples a pixel
+
+
+def far_error(method):
+    out = os.path.join(tmp, f"far-{method}.png")
+    subprocess.run([exe, *FAR, "--size", f"{W}x{H}", "--method", method, "--out", out], check=True, capture_output=True)
+    w, h, c, px = read_image(out)
+    rgb = [px[i * c:i * c + 3] for i in range(w * h)]
+    bg = rgb[0]
+    logo = [any(abs(a - b) > 3 / 255 for a, b in zip(p, bg)) for p in rgb]
+    inside = [i for i in range(w * h) if all(logo[min(max(i // w + dy, 0), h - 1) * w + min(max(i % w + dx, 0), w - 1)]
+                                             for dy in (-1, 0, 1) for dx in (-1, 0, 1))]
+    se = sum((a - b) ** 2 for i in inside for a, b in zip(rgb[i], ss[i]))
+    return (se / (3 * max(1, len(inside)))) ** 0.5, len(inside)
+
+
+e3d, n = far_error("texture3d")
+earr, _ = far_error("array2d")
+report(n > 50 and earr < 0.8 * e3d, f"far away ({n} pixels inside the logo): against 4x4 supersampling, array2d's "
+       f"mipmaps give RMSE {earr:.4f}, the 3D texture {e3d:.4f}")
 
 finish()

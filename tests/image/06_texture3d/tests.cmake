@@ -2,6 +2,7 @@
 set(args --size 256x144 --time 1.0)
 bl_image_test(06_texture3d.texture3d 06_texture3d 06_texture3d/texture3d.png 0.45 0.15 ${args} --method texture3d)
 bl_image_test(06_texture3d.multipass_2d 06_texture3d 06_texture3d/multipass_2d.png 0.1 0.02 ${args} --method multipass_2d)
+bl_image_test(06_texture3d.array2d 06_texture3d 06_texture3d/array2d.png 0.45 0.15 ${args} --method array2d)
 bl_image_test(06_texture3d.reference 06_texture3d 06_texture3d/reference.png 0.45 0.15 ${args} --method reference)
 # Both wrap modes where they part (r past the last slice), and later in the cycle.
 bl_image_test(06_texture3d.repeat_late 06_texture3d 06_texture3d/repeat_late.png 0.3 0.09 --size 256x144 --time 9.0)
@@ -13,4 +14,5 @@ add_test(NAME image.06_texture3d.cases COMMAND Python3::Interpreter ${CMAKE_CURR
 bl_step_test(06_texture3d.texture3d 06_texture3d --expect-passes 1 -- --size 128x72 --method texture3d)
 bl_step_test(06_texture3d.multipass_2d 06_texture3d --expect-passes 4 --expect-blend slice_2=add:one:one
              --expect-blend slice_4=add:one:one -- --size 128x72 --method multipass_2d)
+bl_step_test(06_texture3d.array2d 06_texture3d --expect-passes 1 -- --size 128x72 --method array2d)
 bl_step_test(06_texture3d.reference 06_texture3d --expect-passes 1 -- --size 128x72 --method reference)
