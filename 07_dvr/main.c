@@ -11,7 +11,12 @@
  *   pass 8 cursor_native  --cursor-method native: the cursor drawn after the upscale instead (sharp)
  *
  * F is fixed (--dvr F), off (--dvr off: F = 1) or automatic (--dvr auto): a controller holds
- * --target-ms from the measured frame time (dvr_controller_update). */
+ * --target-ms from the measured frame time (dvr_controller_update).
+ *
+ * The failures the article warns of, on purpose: --cursor-method hardware draws the cursor at its
+ * full-size place and size before the resize, so it lands at 1 / F of its place and size;
+ * --resize-channels one resizes the main channel alone, so the reflection's viewport no longer
+ * matches the one the upscale reads. */
 #include <cglm/cglm.h>
 #include <math.h>
 #include <stdio.h>
@@ -59,13 +64,17 @@ typedef struct dvr_setting {
 } dvr_setting;
 
 static const char *const filters[] = {"bilinear", "bicubic", NULL};
-static const char *const cursor_methods[] = {"resized", "native", NULL};
+static const char *const cursor_methods[] = {"resized", "native", "hardware", NULL};
+static const char *const channel_choices[] = {"all", "one", NULL};
+enum { CURSOR_RESIZED, CURSOR_NATIVE, CURSOR_HARDWARE };
+enum { CHANNELS_ALL, CHANNELS_ONE };
 
 static struct {
     dvr_setting dvr;          /* --dvr */
     float target_ms, minimum; /* --target-ms, --min-factor */
     int filter, cursor_method, load;
-    float cursor[2]; /* --cursor X,Y in output pixels; negative: none */
+    int resize_channels; /* --resize-channels all|one */
+    float cursor[2];     /* --cursor X,Y in output pixels; negative: none */
     bl_room room;
     bl_lit lit;
     water water;
@@ -103,8 +112,13 @@ static const bl_option options[] = {
     BL_CHOICE("--filter", "bilinear|bicubic", "the upscale's filter", &state.filter, filters),
     BL_FLOATS("--cursor", "X,Y", "the cursor's place in output pixels (default the centre; in a window the mouse's)",
               state.cursor, 2, 0, 100000),
-    BL_CHOICE("--cursor-method", "resized|native", "draw the cursor before the upscale (resized) or after it",
+    BL_CHOICE("--cursor-method", "resized|native|hardware",
+              "the cursor before the upscale, scaled (resized); after it (native); or at its full-size place and size "
+              "before it, as a cursor plane the resize knows nothing of (hardware: the failure)",
               &state.cursor_method, cursor_methods),
+    BL_CHOICE("--resize-channels", "all|one",
+              "all: every overlapping channel resized; one: the main alone, the reflection's not (the failure)",
+              &state.resize_channels, channel_choices),
     BL_INT("--load", "N", "extra full-viewport passes, to watch auto hold the target", &state.load, 0, 64),
 };
 
@@ -146,6 +160,8 @@ static void update(const bl_frame *f)
     memcpy(state.main.eye, f->camera->eye, sizeof state.main.eye);
     memcpy(state.main.viewport, (int[]){0, 0, state.vw, state.vh}, sizeof state.main.viewport); /* both channels */
     water_reflection_channel(&state.water, &state.main, &state.reflected);
+    if (state.resize_channels == CHANNELS_ONE) /* the reflection forgotten: it keeps the full viewport */
+        memcpy(state.reflected.viewport, (int[]){0, 0, f->width, f->height}, sizeof state.reflected.viewport);
     water_update_alpha(&state.water, state.main.eye, WATER_VERTEX_EXACT);
 }
 
@@ -189,8 +205,14 @@ static void draw_pass(int pass, const bl_frame *f)
         dvr_draw_load(&state.dvr_gl, state.load);
         break;
     case PASS_CURSOR: /* in the resized space: the upscale will scale it like the scene */
-        if (cursor_wanted(f, at) && (state.cursor_method == 0 || f->method == METHOD_REFERENCE)) {
-            glViewport(0, 0, state.vw, state.vh);
+        if (!cursor_wanted(f, at) || (state.cursor_method == CURSOR_NATIVE && f->method != METHOD_REFERENCE))
+            break;
+        glViewport(0, 0, state.vw, state.vh);
+        if (state.cursor_method == CURSOR_HARDWARE && f->method != METHOD_REFERENCE) {
+            /* A cursor plane in the full-size space, scanned out before the resize: its place and
+             * size in output pixels, which the upscale then multiplies by 1 / F. */
+            dvr_draw_cursor(&state.dvr_gl, state.vw, state.vh, at[0], at[1], 1);
+        } else {
             float sx = (float)state.vw / (float)f->width, sy = (float)state.vh / (float)f->height;
             dvr_draw_cursor(&state.dvr_gl, state.vw, state.vh, at[0] * sx, at[1] * sy, sx);
         }
@@ -200,7 +222,7 @@ static void draw_pass(int pass, const bl_frame *f)
                     (dvr_filter)state.filter);
         break;
     case PASS_CURSOR_NATIVE:
-        if (cursor_wanted(f, at) && state.cursor_method == 1)
+        if (cursor_wanted(f, at) && state.cursor_method == CURSOR_NATIVE)
             dvr_draw_cursor(&state.dvr_gl, f->width, f->height, at[0], at[1], 1);
         break;
     }

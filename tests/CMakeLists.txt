@@ -194,7 +194,7 @@ bl_bad_usage_test(06_texture3d "2 --wrap mirror" "2 --plane 1,2,3" "2 --plane 1,
                   "2 --method texture3d --pass slice_2" "2 --slices --out sl.png")
 bl_bad_usage_test(07_dvr "2 --dvr 0" "2 --dvr 1.5" "2 --dvr -0.5" "2 --dvr fast" "2 --dvr" "2 --target-ms 0" "2 --target-ms -3"
                   "2 --min-factor 0" "2 --min-factor 2" "2 --filter nearest" "2 --cursor 10" "2 --cursor -5,5"
-                  "2 --cursor-method hardware" "2 --load 65" "2 --method reference --pass upscale" "2 --dvr 0x.8" "2 --dvr 0X1"
+                  "2 --cursor-method software" "2 --resize-channels two" "2 --load 65" "2 --method reference --pass upscale" "2 --dvr 0x.8" "2 --dvr 0X1"
                   "2 --dvr +0x1p-1")
 bl_bad_usage_test(08_flybox "1 --flybox /dev/no-such-flybox" "1 --flybox /dev/null" "2 --flybox-rate 300" "2 --deadzone 1"
                   "2 --deadzone nan" "2 --print-state=yes" "2 --flybox")

@@ -4,7 +4,10 @@
   only inside the lower-left round(F W) x round(F H) region;
 - F = 1 (either filter) is the reference exactly; a tiny F renders into 1 x 1 without errors;
 - the upscale against OpenImageIO's: the same small render scaled by oiiotool --resize;
-- the cursor lands where it was asked for with both methods; auto runs."""
+- the cursor lands where it was asked for with both methods; auto runs;
+- the failures: the hardware cursor lands at 1 / F of its place and size; with one channel
+  resized the reflection's pass writes outside the region the upscale reads, and the frame is
+  further from the reference than with both resized."""
 import os
 import re
 import subprocess
@@ -93,6 +96,42 @@ for method in ["resized", "native"]:
     outside = px[((Y + 9) * w + X - 8) * c:((Y + 9) * w + X - 8) * c + 3]
     before = base[((Y + 9) * w + X - 8) * c:((Y + 9) * w + X - 8) * c + 3]
     report(max(abs(a - b) for a, b in zip(outside, before)) < 0.05, f"cursor {method}: nothing left of the arrow")
+
+# The failures the article warns of. The hardware cursor: drawn at its full-size place and size
+# before the resize, it lands at 1 / F of both (found as the pixels it changes).
+def cursor_box(method, x, y):
+    out = render(["--dvr", "0.5", "--cursor", f"{x},{y}", "--cursor-method", method], f"box-{method}")
+    none = render(["--dvr", "0.5", "--cursor", "99999,99999", "--cursor-method", method], f"box-{method}-none")
+    w, h, c, a = read_image(out)
+    b = read_image(none)[3]
+    changed = [i for i in range(w * h) if max(abs(a[i * c + k] - b[i * c + k]) for k in range(3)) > 0.1]
+    xs, ys = [i % w for i in changed], [i // w for i in changed]
+    return (min(xs), min(ys), max(xs) - min(xs) + 1, max(ys) - min(ys) + 1) if changed else None
+
+
+native, hardware = cursor_box("native", 30, 20), cursor_box("hardware", 30, 20)
+ok = native and hardware and abs(hardware[0] - 2 * native[0]) <= 3 and abs(hardware[1] - 2 * native[1]) <= 3
+ok = ok and abs(hardware[3] - 2 * native[3]) <= 4
+report(bool(ok), f"hardware cursor at F = 0.5: asked for 30,20, the arrow's box {hardware} against native's {native}: "
+       "twice the place and the size")
+
+# One channel resized: the reflection keeps the full viewport the upscale does not read.
+d1 = os.path.join(tmp, "step-one")
+run(["--dvr", "0.5", "--resize-channels", "one", "--step", d1])
+w, h, c, mask = read_image(os.path.join(d1, "01_reflection_mask.png"))
+outside = sum(1 for i, m in enumerate(mask) if m and not (i % w < vw and i // w >= h - vh))
+report(outside > 100, f"--resize-channels one: the reflection writes {outside} pixels outside the {vw}x{vh} region")
+
+
+def rmse(args, ref):
+    r = run([*args, "--compare", ref])
+    m = re.search(r"rmse=([0-9.]+)", r.stdout)
+    return float(m.group(1)) if m else 1.0
+
+
+both, one = rmse(["--dvr", "0.5"], ref), rmse(["--dvr", "0.5", "--resize-channels", "one"], ref)
+report(one > 1.5 * both, f"against the reference at F = 0.5: RMSE {both:.4f} with both channels resized, {one:.4f} "
+       "with one")
 
 r = run(["--dvr", "auto", "--target-ms", "5", "--frames", "20", "--load", "2"])
 report(r.returncode == 0, "auto: 20 frames with a 5 ms target and --load 2")

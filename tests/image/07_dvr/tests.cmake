@@ -7,6 +7,10 @@ bl_image_test(07_dvr.bilinear_0.5 07_dvr 07_dvr/bilinear_0.5.png 1.35 0.43 ${arg
 bl_image_test(07_dvr.bilinear_0.25 07_dvr 07_dvr/bilinear_0.25.png 1.85 0.8 ${args} --dvr 0.25)
 bl_image_test(07_dvr.bicubic_0.5 07_dvr 07_dvr/bicubic_0.5.png 1.65 0.44 ${args} --dvr 0.5 --filter bicubic)
 bl_image_test(07_dvr.native_cursor 07_dvr 07_dvr/native_cursor.png 0.45 0.16 ${args} --dvr 0.5 --cursor-method native)
+# The failures the article warns of: a cursor the resize knows nothing of, a channel not resized.
+bl_image_test(07_dvr.hardware_cursor 07_dvr 07_dvr/hardware_cursor.png 1.35 0.43 --size 256x144 --time 1.0
+              --cursor 60,30 --dvr 0.5 --cursor-method hardware)
+bl_image_test(07_dvr.one_channel 07_dvr 07_dvr/one_channel.png 1.35 0.43 ${args} --dvr 0.5 --resize-channels one)
 
 add_test(NAME image.07_dvr.cases COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../dvr_cases.py $<TARGET_FILE:07_dvr>)
 
