@@ -6,6 +6,8 @@
 #ifndef FRESNEL_H
 #define FRESNEL_H
 
+#include <stdbool.h>
+
 #define FRESNEL_WATER 1.333f
 
 /* Reflectance at normal incidence, ((n - 1) / (n + 1))^2: 0.0204 for water. */
@@ -23,5 +25,18 @@ float fresnel_schlick(float cos_i, float n);
  * the index ratio that applies on the eye's side: n from above (the normal's side), 1 / n from
  * below. An eye exactly at p (no direction) counts as looking along the normal: cos 1. */
 float fresnel_view_cosine(const float eye[3], const float p[3], const float normal[3], float n, float *n_seen);
+
+/* Refraction by Snell's law exactly, for a point under a flat horizontal surface (y = surface_y)
+ * seen from an eye above it: the point where the ray from point to eye crosses the surface, bending
+ * so that n sin(angle in the water) = sin(angle in the air), solved by bisection (in double; the
+ * condition is monotonic along the line between the two feet). An eye straight above the point
+ * sees it through the surface point straight above it; a point at or above the surface is its own
+ * crossing. False (out left as the point itself) when the eye is not above the surface or an input
+ * is not finite. */
+bool fresnel_refraction_point(const float eye[3], const float point[3], float surface_y, float n, float out[3]);
+/* Where the eye sees point: on the ray from the eye through the crossing (its place on the screen is
+ * exact), 1 / n as far beyond it as the point is (the apparent depth of a point seen straight down,
+ * which keeps the order of points along each ray for the depth test). */
+bool fresnel_apparent_point(const float eye[3], const float point[3], float surface_y, float n, float out[3]);
 
 #endif

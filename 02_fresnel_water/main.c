@@ -10,7 +10,9 @@
  *   pass 4 scene       the room and the bowl's outside, which cover the reflection elsewhere
  *
  * The reference computes exact Fresnel per pixel and weights the refraction by 1 - F, which pass 2
- * leaves in the framebuffer's alpha for pass 3's GL_DST_ALPHA, in a float target. */
+ * leaves in the framebuffer's alpha for pass 3's GL_DST_ALPHA, in a float target. snell is the
+ * reference with the refraction by Snell's law per vertex: its difference from the reference is
+ * the error of the 1 / n squash, which both the article and the reference use. */
 #include <cglm/cglm.h>
 #include <stdio.h>
 #include <string.h>
@@ -22,7 +24,7 @@
 #include "water.h"
 
 enum { PASS_REFLECTION, PASS_WATER, PASS_REFRACTION, PASS_SCENE };
-enum { METHOD_VERTEX_FRESNEL, METHOD_VERTEX_SCHLICK, METHOD_PIXEL_SCHLICK, METHOD_REFERENCE };
+enum { METHOD_VERTEX_FRESNEL, METHOD_VERTEX_SCHLICK, METHOD_PIXEL_SCHLICK, METHOD_REFERENCE, METHOD_SNELL };
 
 static const bl_pass_info passes[] = {
     [PASS_REFLECTION] = {"reflection", "the room from the reflected view, clipped at the water, winding reversed"},
@@ -37,9 +39,11 @@ static const bl_method_info methods[] = {
     [METHOD_PIXEL_SCHLICK] = {.name = "pixel_schlick", .summary = "the modern way: Schlick per pixel in the shader"},
     [METHOD_REFERENCE] = {"reference", "exact Fresnel per pixel, F * reflection + (1 - F) * refraction, float",
                           .reference = true, .target_format = GL_RGBA32F},
+    [METHOD_SNELL] = {"snell", "the reference with the refraction by Snell's law per vertex, not the 1/n squash",
+                      .target_format = GL_RGBA32F},
 };
 static const water_fresnel fresnel_of[] = {WATER_VERTEX_EXACT, WATER_VERTEX_SCHLICK, WATER_PIXEL_SCHLICK,
-                                           WATER_PIXEL_EXACT};
+                                           WATER_PIXEL_EXACT, WATER_PIXEL_EXACT};
 
 static struct {
     int grid; /* --grid: the water surface is grid x grid quads */
@@ -80,6 +84,8 @@ static void update(const bl_frame *f)
     water_reflection_channel(&state.water, &state.main, &state.reflected);
     if (fresnel_of[f->method] == WATER_VERTEX_EXACT || fresnel_of[f->method] == WATER_VERTEX_SCHLICK)
         water_update_alpha(&state.water, state.main.eye, fresnel_of[f->method]); /* the CPU's per-frame work */
+    if (f->method == METHOD_SNELL) /* where each vertex of the bowl is seen through the surface */
+        water_update_snell(&state.water, state.main.eye);
 }
 
 static void draw_reflected_room(void)
@@ -91,8 +97,13 @@ static void draw_pass(int pass, const bl_frame *f)
 {
     water *w = &state.water;
     /* water_draw_pass: the reflection (begin, the room, end), the surface, the refraction. */
-    const water_view view = {&state.main, &state.reflected,      &state.lit,
-                             f->light,    fresnel_of[f->method], f->method == METHOD_REFERENCE};
+    const water_view view = {&state.main,
+                             &state.reflected,
+                             &state.lit,
+                             f->light,
+                             fresnel_of[f->method],
+                             f->method == METHOD_REFERENCE || f->method == METHOD_SNELL,
+                             f->method == METHOD_SNELL};
     switch (pass) {
     case PASS_REFLECTION: water_draw_pass(w, WATER_PASS_REFLECTION, &view, draw_reflected_room); break;
     case PASS_WATER: water_draw_pass(w, WATER_PASS_SURFACE, &view, NULL); break;

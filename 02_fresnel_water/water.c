@@ -82,6 +82,10 @@ bool water_init(water *w, const water_config *config)
     bl_mesh_turn_inside_out(&inner);
     bl_mesh_transform(&rim, (float *)(mat4){{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {c[0], c[1], c[2], 1}});
     bool ok = inner.vertex_count && outer.vertex_count && rim.vertex_count;
+    w->inner_data = bl_mesh_copy(&inner);
+    w->snell_data = bl_mesh_copy(&inner);
+    ok = ok && w->inner_data.vertex_count && w->snell_data.vertex_count;
+    w->bowl_snell = bl_mesh_upload(&w->snell_data, true);
     w->bowl_inner = upload_and_free(&inner);
     w->bowl_outer = upload_and_free(&outer);
     w->rim = upload_and_free(&rim);
@@ -110,10 +114,12 @@ bool water_set_grid(water *w, int grid)
 
 void water_cleanup(water *w)
 {
-    bl_mesh *meshes[] = {&w->surface, &w->bowl_inner, &w->bowl_outer, &w->rim};
-    for (int i = 0; i < 4; i++)
+    bl_mesh *meshes[] = {&w->surface, &w->bowl_inner, &w->bowl_outer, &w->rim, &w->bowl_snell};
+    for (int i = 0; i < 5; i++)
         bl_mesh_destroy(meshes[i]);
     bl_mesh_data_free(&w->surface_data);
+    bl_mesh_data_free(&w->inner_data);
+    bl_mesh_data_free(&w->snell_data);
     GLuint textures[] = {w->inner_texture, w->outer_texture, w->rim_texture};
     glDeleteTextures(3, textures);
     if (w->program)
@@ -133,6 +139,14 @@ void water_update_alpha(water *w, const float eye[3], water_fresnel fresnel)
         v->color[3] = 1.0f - f;
     }
     bl_mesh_update_vertices(&w->surface, &w->surface_data);
+}
+
+void water_update_snell(water *w, const float eye[3])
+{
+    for (int i = 0; i < w->inner_data.vertex_count; i++)
+        fresnel_apparent_point(eye, w->inner_data.vertices[i].position, w->config.centre[1], w->config.n,
+                               w->snell_data.vertices[i].position);
+    bl_mesh_update_vertices(&w->bowl_snell, &w->snell_data);
 }
 
 void water_reflection_channel(const water *w, const water_channel *main, water_channel *reflected)
@@ -219,7 +233,7 @@ void water_apparent_depth_matrix(const water *w, float m[16])
 }
 
 void water_draw_refraction(const water *w, const water_channel *main, const bl_lit *lit, const float light[3],
-                           bool weighted)
+                           bool weighted, bool snell)
 {
     set_viewport(main);
     glDepthFunc(GL_LESS);
@@ -233,6 +247,10 @@ void water_draw_refraction(const water *w, const water_channel *main, const bl_l
     bl_lit_begin(lit, (const float *)main->view_projection, light);
     float raise[16];
     water_apparent_depth_matrix(w, raise); /* after lighting: lit where it is, seen where it seems */
+    if (snell) {                           /* each vertex where the ray to the eye bends it: no matrix */
+        bl_lit_draw(lit, &w->bowl_snell, w->inner_texture, NULL, NULL, 1.0f);
+        return;
+    }
     bl_lit_set_mirror(lit, raise);
     bl_lit_draw(lit, &w->bowl_inner, w->inner_texture, NULL, NULL, 1.0f);
 }
@@ -257,6 +275,6 @@ void water_draw_pass(const water *w, water_pass pass, const water_view *v, void 
     switch (pass) {
     case WATER_PASS_REFLECTION: water_draw_reflection(w, v, draw_reflected_scene); break;
     case WATER_PASS_SURFACE: water_draw_surface(w, v->main, v->fresnel, v->weighted); break;
-    case WATER_PASS_REFRACTION: water_draw_refraction(w, v->main, v->lit, v->light, v->weighted); break;
+    case WATER_PASS_REFRACTION: water_draw_refraction(w, v->main, v->lit, v->light, v->weighted, v->snell); break;
     }
 }

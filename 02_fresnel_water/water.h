@@ -41,6 +41,8 @@ typedef struct water {
     bl_mesh_data surface_data; /* colour alpha = 1 - F, rewritten every frame */
     bl_hull surface_hull;      /* its box: where on the screen the reflection can show */
     bl_mesh surface, bowl_inner, bowl_outer, rim;
+    bl_mesh_data inner_data, snell_data; /* the bowl's inside as built, and where Snell's law shows it */
+    bl_mesh bowl_snell;                  /* snell_data, rewritten every frame by water_update_snell */
     GLuint program, inner_texture, outer_texture, rim_texture;
 } water;
 
@@ -54,6 +56,9 @@ void water_cleanup(water *w);
 bool water_seen_from_above(const water *w, const float eye[3]);
 /* Per frame, on the CPU: every surface vertex's alpha from the eye's angle of incidence there. */
 void water_update_alpha(water *w, const float eye[3], water_fresnel fresnel);
+/* Per frame, on the CPU, for the refraction's reference: every vertex of the bowl's inside moved to
+ * where the eye sees it through the surface by Snell's law exactly (fresnel_apparent_point). */
+void water_update_snell(water *w, const float eye[3]);
 /* The reflected channel: the main one seen through the water plane (view-projection times the
  * mirror matrix, the eye mirrored), on the same viewport. */
 void water_reflection_channel(const water *w, const water_channel *main, water_channel *reflected);
@@ -71,6 +76,7 @@ typedef struct water_view {
     const float *light;
     water_fresnel fresnel;
     bool weighted; /* the reference's physically weighted sum: pass 2 keeps 1 - F in the alpha */
+    bool snell;    /* the refraction by Snell's law per vertex (water_update_snell), not the 1 / n squash */
 } water_view;
 void water_draw_pass(const water *w, water_pass pass, const water_view *v, void (*draw_reflected_scene)(void));
 
@@ -83,9 +89,11 @@ void water_draw_reflection(const water *w, const water_view *v, void (*draw_refl
  * leaves F times the reflection. keep_weight stores 1 - F in the framebuffer's alpha for pass 3. */
 void water_draw_surface(const water *w, const water_channel *main, water_fresnel fresnel, bool keep_weight);
 /* Pass 3: the submerged bowl, scaled to its apparent depth, added; weighted: times the 1 - F that
- * pass 2 kept in the framebuffer's alpha (the physically weighted sum), else added whole. */
+ * pass 2 kept in the framebuffer's alpha (the physically weighted sum), else added whole. snell:
+ * the bowl where Snell's law puts each vertex instead (lit there: the lit program lights where it
+ * draws, where the squash lights each point where it is). */
 void water_draw_refraction(const water *w, const water_channel *main, const bl_lit *lit, const float light[3],
-                           bool weighted);
+                           bool weighted, bool snell);
 /* Pass 4 (part of the caller's scene): the bowl's outside and rim; the inside too when the eye
  * is under the water, where no refraction pass draws it. */
 void water_draw_bowl(const water *w, const bl_lit *lit, const float eye[3]);

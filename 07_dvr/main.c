@@ -186,7 +186,7 @@ static bool cursor_wanted(const bl_frame *f, float at[2])
 static void draw_pass(int pass, const bl_frame *f)
 {
     water *w = &state.water;
-    const water_view view = {&state.main, &state.reflected, &state.lit, f->light, WATER_VERTEX_EXACT, false};
+    const water_view view = {&state.main, &state.reflected, &state.lit, f->light, WATER_VERTEX_EXACT, false, false};
     float at[2];
     switch (pass) {
     case PASS_REFLECTION:

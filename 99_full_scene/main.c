@@ -368,9 +368,13 @@ static void draw_logo(int pass)
 static void draw_pass(int pass, const bl_frame *f)
 {
     bool exact_water = state.exact & EXACT_WATER;
-    const water_view view = {
-        &state.main, &state.reflected, &state.lit, state.lamp, exact_water ? WATER_PIXEL_EXACT : WATER_VERTEX_EXACT,
-        exact_water};
+    const water_view view = {&state.main,
+                             &state.reflected,
+                             &state.lit,
+                             state.lamp,
+                             exact_water ? WATER_PIXEL_EXACT : WATER_VERTEX_EXACT,
+                             exact_water,
+                             false};
     const int *viewport = state.main.viewport; /* 07: every channel on the resized viewport */
     glViewport(0, 0, viewport[2], viewport[3]);
     switch (pass) {

@@ -3,9 +3,12 @@
 eye on the water plane, below it, at a surface vertex, a 512 x 512 grid, the eye a hair above the
 plane); under the water the reflection, water and refraction passes write nothing; and the water
 pass leaves exactly F of the reflection, F computed here independently (the Fresnel equations in
-their sine/tangent form), straight down (about 2 %) and at a grazing view."""
+their sine/tangent form), straight down (about 2 %) and at a grazing view; the refraction by Snell's
+law (snell) agrees with the 1 / n squash looking straight down and measures the squash's error
+oblique."""
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -19,7 +22,7 @@ tmp = tempfile.mkdtemp(prefix="bl-water-")
 BASE = ["--headless", "--size", "96x54"]
 CENTRE = (1.25, 0.8, 1.25)  # the water's centre (water_default_config)
 # vertex_schlick shares every code path of vertex_fresnel but the formula the unit test covers.
-METHODS = ["vertex_fresnel", "pixel_schlick", "reference"]
+METHODS = ["vertex_fresnel", "pixel_schlick", "reference", "snell"]
 CASES = {
     "eye_on_plane": ["--eye", "2.4,0.8,2.4", "--look", "0,0.8,0"],
     "eye_below": ["--eye", "2.4,0.5,2.4", "--look", "1.25,0.6,1.25"],
@@ -97,5 +100,26 @@ for label, eye in [("straight down", (1.25, 2.5, 1.25)), ("grazing", (1.25, 1.0,
     got = sum(ratios) / len(ratios)
     report(abs(got - want) < 0.01 * want + 0.002,
            f"{label}: the water pass keeps {got:.4f} of the reflection, Fresnel says {want:.4f}")
+
+# The refraction's reference (snell): each vertex of the bowl where Snell's law shows it. Looking
+# straight down the squash by 1 / n is right, and the two agree; oblique, the squash misplaces the
+# bowl's inside and the difference is its error.
+def snell_against_reference(eye):
+    args = ["--eye", ",".join(map(str, eye)), "--look", ",".join(map(str, CENTRE)), "--size", "240x135"]
+    ref = os.path.join(tmp, f"snell-ref-{eye[1]}.exr")
+    subprocess.run([exe, "--headless", *args, "--method", "reference", "--out", ref], check=True, capture_output=True)
+    r = subprocess.run([exe, "--headless", *args, "--method", "snell", "--compare", ref], check=True,
+                       capture_output=True, text=True)
+    return float(re.search(r"rmse=([0-9.]+)", r.stdout).group(1)), float(re.search(r"max_abs=([0-9.]+)", r.stdout).group(1))
+
+
+above = snell_against_reference((1.25, 4.0, 1.2501))
+oblique = snell_against_reference((2.45, 1.4, 2.45))
+# (Not exactly: snell's bowl is lit where it is drawn, a few millimetres from where the squash
+# lights it, which moves a shade by a few steps at most.)
+report(above[1] <= 4 / 255, f"straight down: snell = the squash within {above[1] * 255:.2f}/255 (rmse {above[0]:.4f})")
+report(oblique[1] > 0.1 and oblique[0] > 4 * above[0],
+       f"oblique: the squash is off by up to {oblique[1]:.3f} (rmse {oblique[0]:.4f}, {oblique[0] / above[0]:.0f} times the "
+       "straight-down difference)")
 
 finish()

@@ -79,5 +79,42 @@ int main(void)
     float big = fresnel_view_cosine((float[]){3e38f, 3e38f, 3e38f}, p, normal, FRESNEL_WATER, &seen);
     CHECK(isfinite(big) && big >= 0 && big <= 1);
 
+    /* Snell's refraction point: the law holds, in double, over a spread of eyes and points, grazing
+     * eyes included; straight above, on the surface, and bad inputs as documented. */
+    const float y0 = 0.8f;
+    for (int i = 0; i < 400; i++) {
+        float eye[3] = {-3 + 0.015f * (float)i, y0 + 1e-3f + 0.01f * (float)(i % 97), 1 + 0.002f * (float)i};
+        float point[3] = {0.5f + 0.001f * (float)i, y0 - 0.01f - 0.001f * (float)(i % 53), 0.7f};
+        float sp[3];
+        CHECK(fresnel_refraction_point(eye, point, y0, FRESNEL_WATER, sp));
+        double wx = sp[0] - point[0], wz = sp[2] - point[2], wh = y0 - point[1];
+        double ax = eye[0] - sp[0], az = eye[2] - sp[2], ah = eye[1] - y0;
+        double sin_w = sqrt(wx * wx + wz * wz) / sqrt(wx * wx + wz * wz + wh * wh);
+        double sin_a = sqrt(ax * ax + az * az) / sqrt(ax * ax + az * az + ah * ah);
+        CHECK_NEAR(FRESNEL_WATER * sin_w, sin_a, 2e-5);
+        CHECK_NEAR(sp[1], y0, 0);
+        CHECK(wx * ax + wz * az >= -1e-9); /* the crossing lies between the two feet */
+    }
+    float sp[3], ap[3];
+    CHECK(fresnel_refraction_point((float[]){1, 3, 1}, (float[]){1, 0.3f, 1}, y0, FRESNEL_WATER, sp)); /* above */
+    CHECK_NEAR(sp[0], 1, 0);
+    CHECK_NEAR(sp[2], 1, 0);
+    CHECK(fresnel_apparent_point((float[]){1, 3, 1}, (float[]){1, 0.3f, 1}, y0, FRESNEL_WATER, ap));
+    CHECK_NEAR(ap[1], y0 - 0.5 / FRESNEL_WATER, 1e-6); /* straight down: the apparent depth is depth / n */
+    CHECK(fresnel_refraction_point((float[]){2, 3, 1}, (float[]){1, y0, 1}, y0, FRESNEL_WATER, sp)); /* on it */
+    CHECK_NEAR(sp[0], 1, 0);
+    CHECK(!fresnel_refraction_point((float[]){2, 0.5f, 1}, (float[]){1, 0.3f, 1}, y0, FRESNEL_WATER, sp));
+    CHECK(!fresnel_refraction_point((float[]){NAN, 3, 1}, (float[]){1, 0.3f, 1}, y0, FRESNEL_WATER, sp));
+    CHECK(fresnel_refraction_point((float[]){1e6f, y0 + 1e-6f, 0}, (float[]){0, 0.3f, 0}, y0, FRESNEL_WATER, sp));
+    CHECK(isfinite(sp[0]) && sp[0] >= 0 && sp[0] <= 1e6f); /* grazing from far away: still between */
+    /* Oblique, the squash by 1 / n is off: the eye 60 degrees from vertical sees a point 0.5 deep
+     * through a crossing the squash misplaces by centimetres. */
+    float eye[3] = {1 + 2.0f * 1.7320508f, y0 + 2.0f, 1}, deep[3] = {1, y0 - 0.5f, 1},
+          squashed[3] = {1, y0 - 0.5f / FRESNEL_WATER, 1};
+    fresnel_refraction_point(eye, deep, y0, FRESNEL_WATER, sp);
+    double t = (eye[1] - y0) / (eye[1] - squashed[1]); /* where the ray to the squashed point crosses */
+    double squash_x = eye[0] + (squashed[0] - eye[0]) * t;
+    CHECK(fabs(squash_x - sp[0]) > 0.05);
+
     return check_report();
 }

@@ -4,6 +4,7 @@ set(args --size 256x144 --time 1.0)
 bl_image_test(02_fresnel_water.vertex_fresnel 02_fresnel_water 02_fresnel_water/vertex_fresnel.png 0.3 0.02 ${args} --method vertex_fresnel)
 bl_image_test(02_fresnel_water.vertex_schlick 02_fresnel_water 02_fresnel_water/vertex_schlick.png 0.3 0.02 ${args} --method vertex_schlick)
 bl_image_test(02_fresnel_water.pixel_schlick 02_fresnel_water 02_fresnel_water/pixel_schlick.png 0.3 0.02 ${args} --method pixel_schlick)
+bl_image_test(02_fresnel_water.snell 02_fresnel_water 02_fresnel_water/snell.png 0.3 0.02 ${args} --method snell)
 bl_image_test(02_fresnel_water.reference 02_fresnel_water 02_fresnel_water/reference.png 0.3 0.02 ${args} --method reference)
 # Grazing, where F climbs fastest and the coarse grid's interpolation shows; and from below the water.
 set(grazing --eye 2.6,0.95,2.6 --look 0.6,0.8,0.6)
@@ -27,5 +28,5 @@ bl_step_test(02_fresnel_water.reference 02_fresnel_water --expect-passes 4
 # The bench writes every method and the grid sweep, each compared with the reference.
 add_test(NAME bench.smoke.02_fresnel_water
   COMMAND sh -c "\"$0\" --headless --size 64x36 --bench --method all --bench-warmup 0 --bench-frames 2 --bench-json '${TEST_OUT}/bench-02.json' && \
-                 '${Python3_EXECUTABLE}' -c 'import json,sys; m=json.load(open(sys.argv[1]))[\"methods\"]; s=[x[\"sweep\"][\"value\"] for x in m if \"sweep\" in x]; assert len(m)==10 and s==[2,4,8,16,32,64] and all(x[\"error\"][\"against\"]==\"reference\" for x in m), m; print(\"bench json ok\")' '${TEST_OUT}/bench-02.json'"
+                 '${Python3_EXECUTABLE}' -c 'import json,sys; m=json.load(open(sys.argv[1]))[\"methods\"]; s=[x[\"sweep\"][\"value\"] for x in m if \"sweep\" in x]; assert len(m)==11 and s==[2,4,8,16,32,64] and all(x[\"error\"][\"against\"]==\"reference\" for x in m), m; print(\"bench json ok\")' '${TEST_OUT}/bench-02.json'"
           $<TARGET_FILE:02_fresnel_water>)
