@@ -12,7 +12,10 @@
  *   pass 3 mirrors        floor and mirror glass, textured, alpha-blended over the reflections
  *   pass 4 scene          the real room, which covers every reflected pixel outside the mirrors
  *
- * The stencil methods add pass 0 (mask), which writes each mirror's aperture into the stencil. */
+ * The stencil methods add pass 0 (mask), which writes each mirror's aperture into the stencil.
+ * render_to_texture, the way most engines do it, draws each reflection into a texture of its own
+ * (texture_floor, texture_wall), clipped at its plane, then the mirrors with those textures by
+ * projective texturing (project), before the same surfaces and scene. */
 #include <cglm/cglm.h>
 #include <stdlib.h>
 
@@ -21,28 +24,48 @@
 #include "room.h"
 #include "texture.h"
 
-enum { PASS_MASK, PASS_REFLECT_FLOOR, PASS_REFLECT_WALL, PASS_MIRRORS, PASS_SCENE };
-enum { METHOD_DEPTH, METHOD_PREMIRRORED, METHOD_STENCIL, METHOD_REFERENCE };
+enum {
+    PASS_MASK,
+    PASS_REFLECT_FLOOR,
+    PASS_REFLECT_WALL,
+    PASS_TEXTURE_FLOOR,
+    PASS_TEXTURE_WALL,
+    PASS_PROJECT,
+    PASS_MIRRORS,
+    PASS_SCENE
+};
+enum { METHOD_DEPTH, METHOD_PREMIRRORED, METHOD_STENCIL, METHOD_RENDER_TO_TEXTURE, METHOD_REFERENCE };
 enum { CASE_NONE, CASE_CROSSING, CASE_OPEN };
 
 static const bl_pass_info passes[] = {
     [PASS_MASK] = {"mask", "each mirror's aperture into the stencil buffer (stencil methods only)"},
     [PASS_REFLECT_FLOOR] = {"reflect_floor", "the room reflected through the floor, front faces clockwise"},
     [PASS_REFLECT_WALL] = {"reflect_wall", "the room reflected through the wall mirror"},
+    [PASS_TEXTURE_FLOOR] = {"texture_floor", "the floor's reflection into a texture of its own (nothing drawn here)"},
+    [PASS_TEXTURE_WALL] = {"texture_wall", "the wall mirror's reflection into its texture"},
+    [PASS_PROJECT] = {"project", "both mirrors drawn with their textures, by projective texturing"},
     [PASS_MIRRORS] = {"mirrors", "floor and glass textured, partial alpha over the reflections"},
     [PASS_SCENE] = {"scene", "the real room: covers the reflections outside the mirrors"},
 };
 
 #define REFLECTION_PASSES                                                                                              \
     ((1u << PASS_REFLECT_FLOOR) | (1u << PASS_REFLECT_WALL) | (1u << PASS_MIRRORS) | (1u << PASS_SCENE))
+#define STENCIL_PASSES ((1u << PASS_MASK) | REFLECTION_PASSES)
+#define TEXTURE_PASSES                                                                                                 \
+    ((1u << PASS_TEXTURE_FLOOR) | (1u << PASS_TEXTURE_WALL) | (1u << PASS_PROJECT) | (1u << PASS_MIRRORS) |            \
+     (1u << PASS_SCENE))
 static const bl_method_info methods[] = {
     [METHOD_DEPTH] = {"depth", "mirror matrix at draw time, culling reversed, masked by depth alone",
                       .passes = REFLECTION_PASSES},
     [METHOD_PREMIRRORED] = {"premirrored", "reflected geometry built once as data: no matrix, no cull change",
                             .passes = REFLECTION_PASSES},
-    [METHOD_STENCIL] = {.name = "stencil", .summary = "the textbook way: apertures masked in the stencil buffer"},
+    [METHOD_STENCIL] = {"stencil", "the textbook way: apertures masked in the stencil buffer",
+                        .passes = STENCIL_PASSES},
+    [METHOD_RENDER_TO_TEXTURE] = {"render_to_texture",
+                                  "each reflection into a texture, the mirror drawn with it by projective texturing",
+                                  .passes = TEXTURE_PASSES},
     [METHOD_REFERENCE] = {"reference", "stencil mask plus a clip plane at each mirror: nothing leaks",
-                          .reference = true},
+                          .reference = true, .passes = STENCIL_PASSES},
 };
 
 static const char *const hard_cases[] = {"none", "crossing", "open", NULL};
@@ -52,6 +75,7 @@ static const mirror_mask masks[] = {
     [METHOD_DEPTH] = MIRROR_MASK_DEPTH,
     [METHOD_PREMIRRORED] = MIRROR_PREMIRRORED,
     [METHOD_STENCIL] = MIRROR_MASK_STENCIL,
+    [METHOD_RENDER_TO_TEXTURE] = MIRROR_MASK_STENCIL_CLIPPED, /* clipped at the plane, into a texture */
     [METHOD_REFERENCE] = MIRROR_MASK_STENCIL_CLIPPED,
 };
 
@@ -65,12 +89,19 @@ static struct {
     GLuint glass; /* the wall mirror's surface */
     mat4 logo_model;
     const bl_frame *frame; /* the frame being drawn, for the mirror module's callbacks */
+    int texture_size;      /* --mirror-texture full|half (render_to_texture) */
+    mirror_texture textures[MIRROR_ROOM_COUNT];
 } state;
+
+static const char *const texture_sizes[] = {"full", "half", NULL};
 
 static const bl_option options[] = {
     BL_CHOICE("--hard-case", "none|crossing|open",
               "crossing: the logo dips through the floor; open: no wall around the mirror", &state.hard_case,
               hard_cases),
+    BL_CHOICE("--mirror-texture", "full|half",
+              "render_to_texture: the texture as large as the mirror's screen rectangle, or half as wide and high",
+              &state.texture_size, texture_sizes),
 };
 
 static bool init(const bl_frame *f)
@@ -98,7 +129,7 @@ static bool init(const bl_frame *f)
             bl_mesh_data_free(&mirrored);
         }
     state.glass = bl_texture_solid(bl_room_glass);
-    return true;
+    return mirror_texture_init(&state.textures[MIRROR_FLOOR]) && mirror_texture_init(&state.textures[MIRROR_WALL]);
 }
 
 static void update(const bl_frame *f)
@@ -176,6 +207,25 @@ static void draw_pass(int pass, const bl_frame *f)
     case PASS_REFLECT_WALL:
         mirror_draw_reflection(&reflection[MIRROR_WALL], draw_reflected_room, (void *)&wall_mirror);
         break;
+    case PASS_TEXTURE_FLOOR:
+    case PASS_TEXTURE_WALL: { /* into the mirror's own texture, over the mirror's screen rectangle */
+        int m = pass == PASS_TEXTURE_FLOOR ? MIRROR_FLOOR : MIRROR_WALL, rect[4];
+        if (bl_screen_rect((float *)f->camera->view_projection, room->hull[state.mirrors.aperture[m]],
+                           (int[]){0, 0, f->width, f->height}, rect)) {
+            reflection[m].scissor = rect;
+            mirror_draw_reflection_to_texture(&reflection[m], &state.textures[m], state.texture_size ? 0.5f : 1.0f,
+                                              f->target_fbo, f->width, f->height, draw_reflected_room,
+                                              m == MIRROR_FLOOR ? (void *)&floor_mirror : (void *)&wall_mirror);
+        } else {
+            state.textures[m].drawn = false;
+        }
+        break;
+    }
+    case PASS_PROJECT: /* each mirror's surface with its reflection's texture */
+        for (int m = 0; m < MIRROR_ROOM_COUNT; m++)
+            mirror_draw_textured(&state.textures[m], &room->mesh[state.mirrors.aperture[m]],
+                                 (float *)f->camera->view_projection, f->width, f->height);
+        break;
     case PASS_MIRRORS: { /* the mirrors' own surfaces, so the planes look lit; alpha kept opaque */
         const mirror_surface surfaces[] = {
             {&room->mesh[BL_ROOM_FLOOR], room->texture[BL_ROOM_FLOOR], NULL, state.mirrors.alpha[MIRROR_FLOOR]},
@@ -202,6 +252,8 @@ static void cleanup(void)
         for (int part = 0; part < BL_ROOM_PART_COUNT; part++)
             bl_mesh_destroy(&state.premirrored[m][part]);
     glDeleteTextures(1, &state.glass);
+    mirror_texture_cleanup(&state.textures[MIRROR_FLOOR]);
+    mirror_texture_cleanup(&state.textures[MIRROR_WALL]);
     bl_lit_cleanup(&state.lit);
     bl_room_cleanup(&state.room);
 }

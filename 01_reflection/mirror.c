@@ -4,6 +4,8 @@
 #include <string.h>
 
 #include "gl.h"
+#include "mirror_shaders.h"
+#include "shader.h"
 
 bool mirror_plane_from_equation(float a, float b, float c, float d, mirror_plane *out)
 {
@@ -156,4 +158,87 @@ void mirror_room_init(mirror_room *m, unsigned parts)
     m->reflected_parts[MIRROR_FLOOR] = parts & ~(1u << BL_ROOM_FLOOR);
     /* The wall mirror reflects neither the wall it hangs in nor its own glass. */
     m->reflected_parts[MIRROR_WALL] = parts & ~((1u << BL_ROOM_BACK_WALL) | (1u << BL_ROOM_OPENING));
+}
+
+bool mirror_texture_init(mirror_texture *t)
+{
+    *t = (mirror_texture){0};
+    t->program = bl_program("01_reflection/mirror.glsl", shader_mirror, NULL);
+    return t->program != 0;
+}
+
+void mirror_texture_cleanup(mirror_texture *t)
+{
+    bl_target_destroy(&t->target);
+    if (t->program)
+        glDeleteProgram(t->program);
+    *t = (mirror_texture){0};
+}
+
+bool mirror_draw_reflection_to_texture(const mirror_reflection *r, mirror_texture *t, float scale, GLuint target_fbo,
+                                       int output_width, int output_height, mirror_draw_fn *draw_scene, void *ctx)
+{
+    t->drawn = false;
+    if (!r->scissor || !mirror_faces(r->plane, r->eye))
+        return false;
+    int w = (int)ceilf(scale * (float)r->scissor[2]), h = (int)ceilf(scale * (float)r->scissor[3]);
+    if (w < 1 || h < 1)
+        return false;
+    if (t->target.width != w || t->target.height != h) { /* the rectangle changed size: a texture to fit */
+        char err[256];
+        bl_target_destroy(&t->target);
+        if (!bl_target_create(&t->target, w, h, GL_RGBA8, err, sizeof err))
+            return false;
+        glBindTexture(GL_TEXTURE_2D, t->target.color); /* the edge texel at the rectangle's edge, not wrapped */
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    }
+    memcpy(t->rect, r->scissor, sizeof t->rect);
+    float matrix[16], clip[4];
+    mirror_matrix(r->plane, matrix);
+    mirror_clip_plane(r->plane, clip);
+    glBindFramebuffer(GL_FRAMEBUFFER, t->target.fbo);
+    /* The camera's own projection, shifted and scaled so that the rectangle fills the texture. */
+    glViewport((int)lroundf(-scale * (float)r->scissor[0]), (int)lroundf(-scale * (float)r->scissor[1]),
+               (int)lroundf(scale * (float)output_width), (int)lroundf(scale * (float)output_height));
+    glDisable(GL_SCISSOR_TEST);
+    /* With the frame's own clear colour (GL's clear colour is still the run loop's): where nothing is
+     * reflected, the mirror shows the background, as a reflection drawn into the frame would. */
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_BLEND);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_CLIP_DISTANCE0); /* behind the mirror nothing may come through: no room masks a texture */
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glFrontFace(GL_CW); /* the reflection turns every triangle over */
+    const mirror_view view = {.matrix = matrix, .clip_plane = clip, .scissor = r->scissor};
+    draw_scene(&view, ctx);
+    glFrontFace(GL_CCW);
+    glDisable(GL_CLIP_DISTANCE0);
+    glBindFramebuffer(GL_FRAMEBUFFER, target_fbo);
+    glViewport(0, 0, output_width, output_height);
+    t->drawn = true;
+    return true;
+}
+
+void mirror_draw_textured(const mirror_texture *t, const bl_mesh *aperture, const float view_projection[16],
+                          int output_width, int output_height)
+{
+    if (!t->drawn)
+        return;           /* no reflection this frame (the mirror faced away, or was off the screen) */
+    glDisable(GL_BLEND);  /* the reflection itself: replace, depth tested but not written, so that the */
+    glDepthFunc(GL_LESS); /* mirror's own surface, at this same depth, still passes LESS after it */
+    glDepthMask(GL_FALSE);
+    glUseProgram(t->program);
+    bl_uniform_mat4(t->program, "u_view_projection", view_projection);
+    bl_uniform_vec2(t->program, "u_output", (float[]){(float)output_width, (float)output_height});
+    bl_uniform_vec4(t->program, "u_rect",
+                    (float[]){(float)t->rect[0], (float)t->rect[1], (float)t->rect[2], (float)t->rect[3]});
+    bl_uniform_int(t->program, "u_reflection", 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, t->target.color);
+    bl_mesh_draw(aperture);
+    glDepthMask(GL_TRUE);
 }

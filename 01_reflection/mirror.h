@@ -8,6 +8,7 @@
 #include "gl.h"
 #include "mesh.h"
 #include "room.h"
+#include "target.h"
 
 /* The plane n.x + d = 0 with |n| = 1; the mirror's reflecting side is where n.x + d > 0. */
 typedef struct mirror_plane {
@@ -71,6 +72,29 @@ bool mirror_mark_aperture(const mirror_reflection *r, void (*draw_aperture)(void
  * turns every triangle over), masked as r->mask says. False, drawing nothing, when the eye is not on
  * the reflecting side: from behind, or in its plane, a mirror shows nothing. */
 bool mirror_draw_reflection(const mirror_reflection *r, mirror_draw_fn *draw_scene, void *ctx);
+
+/* render_to_texture, the way most engines do it: the reflection drawn into a texture of its own,
+ * then the mirror's surface drawn with that texture by projective texturing. The texture covers
+ * the mirror's screen rectangle, at scale times its size (1, or 0.5 for a texture of a quarter of
+ * the texels). */
+typedef struct mirror_texture {
+    bl_target target; /* its colour texture (linear) and depth, made or remade as the rectangle needs */
+    int rect[4];      /* the rectangle it covers, in output pixels (x, y from the bottom left) */
+    bool drawn;       /* the reflection of this frame is in it */
+    GLuint program;   /* mirror.glsl */
+} mirror_texture;
+bool mirror_texture_init(mirror_texture *t);
+void mirror_texture_cleanup(mirror_texture *t);
+/* The reflection into t: r's plane and eye (r->scissor: the mirror's screen rectangle, required),
+ * the scene through the mirror matrix, clipped at the plane (nothing masks it in a texture of its
+ * own), winding reversed; then target_fbo and its whole output_width x output_height viewport are
+ * bound again. False, drawing nothing, when the mirror faces away or is not on the screen. */
+bool mirror_draw_reflection_to_texture(const mirror_reflection *r, mirror_texture *t, float scale, GLuint target_fbo,
+                                       int output_width, int output_height, mirror_draw_fn *draw_scene, void *ctx);
+/* The mirror's surface (its aperture's mesh) with t's texture, replacing what is there; depth tested,
+ * not written (the mirror's own surface, drawn next at the same depth, writes it). */
+void mirror_draw_textured(const mirror_texture *t, const bl_mesh *aperture, const float view_projection[16],
+                          int output_width, int output_height);
 
 /* The mirrors' own surfaces over their reflections, blended by their alpha (the glass's sheen, the
  * floor's polish), the frame's alpha kept as it is. */

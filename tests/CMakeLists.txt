@@ -182,7 +182,8 @@ function(bl_bad_usage_test sample)
   endforeach()
   add_test(NAME cli.bad_usage.${sample} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_usage.py $<TARGET_FILE:${sample}> ${cases})
 endfunction()
-bl_bad_usage_test(01_reflection "2 --hard-case sideways" "2 --method depth --pass mask")
+bl_bad_usage_test(01_reflection "2 --hard-case sideways" "2 --method depth --pass mask" "2 --mirror-texture quarter"
+                  "2 --method render_to_texture --pass reflect_floor")
 bl_bad_usage_test(02_fresnel_water "2 --grid 0" "2 --grid 1025" "2 --grid 1.5" "2 --grid x" "2 --grid")
 bl_bad_usage_test(03_lightmap "2 --depth-fix polygon" "2 --lightmap-set grid" "2 --method multipass --pass single")
 bl_bad_usage_test(04_lightmap_add "2 --lobe-gain -1" "2 --lobe-gain nan" "2 --lobe-gain 17" "2 --lobe-count 257"
@@ -275,7 +276,7 @@ add_test(NAME bench.smoke.99_full_scene.budget
 # The bench runs and writes its JSON (a smoke test: two frames per method, not a measurement).
 add_test(NAME bench.smoke.01_reflection
   COMMAND sh -c "\"$0\" --headless --size 64x48 --bench --method all --bench-warmup 0 --bench-frames 2 --bench-json '${TEST_OUT}/bench.json' --bench-csv '${TEST_OUT}/bench.csv' && \
-                 '${Python3_EXECUTABLE}' -c 'import json,sys; d=json.load(open(sys.argv[1])); m=d[\"methods\"]; assert len(m)==4 and all(x[\"frame_ms\"][\"median\"]>0 and x[\"error\"][\"against\"]==\"reference\" and len(x[\"passes\"])>=4 for x in m), m; print(\"bench json ok\")' '${TEST_OUT}/bench.json'"
+                 '${Python3_EXECUTABLE}' -c 'import json,sys; d=json.load(open(sys.argv[1])); m=d[\"methods\"]; assert len(m)==5 and all(x[\"frame_ms\"][\"median\"]>0 and x[\"error\"][\"against\"]==\"reference\" and len(x[\"passes\"])>=4 for x in m), m; print(\"bench json ok\")' '${TEST_OUT}/bench.json'"
           $<TARGET_FILE:01_reflection>)
 
 # The web pages (docs/DESIGN.md section 8), in Debian's headless chromium against the native frames:

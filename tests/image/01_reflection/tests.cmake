@@ -12,6 +12,10 @@ bl_image_test(01_reflection.depth       01_reflection 01_reflection/depth.png   
 bl_image_test(01_reflection.premirrored 01_reflection 01_reflection/premirrored.png 0.45 0.02 ${args} --method premirrored)
 bl_image_test(01_reflection.stencil     01_reflection 01_reflection/stencil.png     0.45 0.02 ${args} --method stencil)
 bl_image_test(01_reflection.reference   01_reflection 01_reflection/reference.png   0.45 0.02 ${args} --method reference)
+bl_image_test(01_reflection.render_to_texture 01_reflection 01_reflection/render_to_texture.png 0.45 0.02 ${args}
+              --method render_to_texture)
+bl_image_test(01_reflection.render_to_texture_half 01_reflection 01_reflection/render_to_texture_half.png 0.45 0.02
+              ${args} --method render_to_texture --mirror-texture half)
 # The hard cases, where the methods part: the leak and the crossing are what these goldens show.
 bl_image_test(01_reflection.depth_open      01_reflection 01_reflection/depth_open.png      0.45 0.02 ${args} --method depth --hard-case open)
 bl_image_test(01_reflection.depth_crossing  01_reflection 01_reflection/depth_crossing.png  0.4 0.02 ${args} --method depth --hard-case crossing)
@@ -22,8 +26,8 @@ bl_image_test(01_reflection.eye_behind_floor 01_reflection 01_reflection/eye_beh
 add_test(NAME image.01_reflection.hard_cases COMMAND Python3::Interpreter ${CMAKE_CURRENT_LIST_DIR}/../reflection_cases.py $<TARGET_FILE:01_reflection>)
 
 # The step-through check: every method, blends as steps.json says, the mirrors pass alpha-blended.
-foreach(method depth premirrored stencil reference)
-  if(method MATCHES "stencil|reference")
+foreach(method depth premirrored stencil render_to_texture reference)
+  if(method MATCHES "stencil|reference|render_to_texture")
     set(count 5)
   else()
     set(count 4)

@@ -1,0 +1,27 @@
+// 01_reflection's render_to_texture: a mirror's surface drawn with the texture its reflection was
+// rendered into, by projective texturing: each fragment reads the texel its own point projects to
+// through the camera, in the texture that covers the mirror's screen rectangle u_rect.
+uniform mat4 u_view_projection;
+uniform vec2 u_output;   // the output's size in pixels
+uniform vec4 u_rect;     // the rectangle the texture covers: x, y, width, height in output pixels
+uniform sampler2D u_reflection;
+
+#ifdef VERTEX_SHADER
+in vec3 a_position;
+out vec4 v_clip;
+void main()
+{
+    v_clip = u_view_projection * vec4(a_position, 1.0);
+    gl_Position = v_clip;
+}
+#endif
+
+#ifdef FRAGMENT_SHADER
+in vec4 v_clip;
+out vec4 frag_color;
+void main()
+{
+    vec2 pixel = (v_clip.xy / v_clip.w * 0.5 + 0.5) * u_output; // the divide per fragment: projective
+    frag_color = vec4(texture(u_reflection, (pixel - u_rect.xy) / u_rect.zw).rgb, 1.0);
+}
+#endif
