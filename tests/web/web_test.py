@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """A sample's web page against its native build, in Debian's headless chromium (docs/DESIGN.md
 section 9): the page's dumped frame against the native osmesa frame with the same options
-(PSNR at least 30 dB, by the native program's own --compare), a `pass` in the query stopping where --pass stops, a bad option's one line
+(PSNR at least 30 dB, by the native program's own --compare), every method's frame the same way,
+a `pass` in the query stopping where --pass stops, a bad option's one line
 in #error exactly as the native program prints it, and the interactive page: the stepper, the
 term view, a clicked pixel's history.
 
@@ -103,6 +104,9 @@ def main():
     if "--interactive-only" not in flags:
         if reference and reference != methods[0]:  # most references draw into a float target
             cases["reference"] = f"{q}{amp}method={reference}&dump"
+        for m in methods[1:]:  # every other method renders in the page too
+            if m != reference:
+                cases[f"method_{m}"] = f"{q}{amp}method={m}&dump"
         cases.update({"frame": f"{q}{amp}dump", "pass": f"{mq}&pass={stop}&dump",
                       "bad_method": f"{q}{amp}method=nosuch&dump", "unknown": f"{q}{amp}bogus=1&dump",
                       # A value cut at a NUL, a flag given a value, dump given one: each refused.
@@ -139,6 +143,11 @@ def main():
             value = compare(binary, [*options, "--method", reference], page_png("reference"))
             report(value >= 30, f"{sample}: method={reference} against the native: {value:.2f} dB (>= 30)"
                    + ("" if value >= 0 else f" [page: {page_error('reference')}]"))
+        for m in methods[1:]:
+            if f"method_{m}" in cases:
+                value = compare(binary, [*options, "--method", m], page_png(f"method_{m}"))
+                report(value >= 30, f"{sample}: method={m} against the native: {value:.2f} dB (>= 30)"
+                       + ("" if value >= 0 else f" [page: {page_error(f'method_{m}')}]"))
         same = compare(binary, [*options, "--method", method, "--pass", str(stop)], page_png("pass"))
         full = compare(binary, [*options, "--method", method], page_png("pass"))
         report(same >= 30 and same > full, f"{sample}: method={method}&pass={stop} stops where --pass {stop} stops: "
