@@ -6,7 +6,7 @@
  *   pass 2 water       the water plane in black, per-vertex alpha 1 - F from the eye's angle of
  *                      incidence, recomputed on the CPU every frame: leaves F times the reflection
  *   pass 3 refraction  the bowl's inside scaled to 1/n of its depth, added on top (not dimmed by
- *                      the reflection term, as in the original)
+ *                      the reflection term: the article's refracted bowl "remains unattenuated")
  *   pass 4 scene       the room and the bowl's outside, which cover the reflection elsewhere
  *
  * The reference computes exact Fresnel per pixel and weights the refraction by 1 - F, which pass 2

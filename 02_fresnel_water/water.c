@@ -242,7 +242,7 @@ void water_draw_refraction(const water *w, const water_channel *main, const bl_l
     glBlendEquation(GL_FUNC_ADD);
     if (weighted) /* refraction * (1 - F) + F * reflection; alpha back to opaque */
         glBlendFuncSeparate(GL_DST_ALPHA, GL_ONE, GL_ONE, GL_ZERO);
-    else /* the original: added whole, never dimmed by the reflection term */
+    else /* the article's: added whole, "unattenuated" by the reflection term */
         glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE);
     bl_lit_begin(lit, (const float *)main->view_projection, light);
     float raise[16];
