@@ -550,22 +550,28 @@ int bl_bench_run(bl_app *app)
                (double)app->cli.width * app->cli.height / (1000.0 * r->median_ms), error);
         int passes[BL_MAX_PASSES];
         bl_method_passes(s, r->method, passes);
-        for (int k = 0; k < r->pass_count; k++)
-            printf("    %-18s gpu %7.3f ms  wall %7.3f ms = fill %6.3f + geometry %6.3f + other %6.3f  %8llu samples "
+        for (int k = 0; k < r->pass_count; k++) {
+            /* What the pass took beyond its fill and its geometry; negative where the two overlapped
+             * (a rasteriser shades one triangle while it sets up the next): an overlap, not a time. */
+            double fill = (double)r->samples[k] * cal.ms_per_sample, geometry = pass_geometry_ms(r, k, &cal);
+            double rest = r->wall_ms[k] - fill - geometry;
+            printf("    %-18s gpu %7.3f ms  wall %7.3f ms = fill %6.3f + geometry %6.3f %s %6.3f  %8llu samples "
                    "%6llu vertices %6llu triangles\n",
-                   s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k], (double)r->samples[k] * cal.ms_per_sample,
-                   pass_geometry_ms(r, k, &cal),
-                   r->wall_ms[k] - (double)r->samples[k] * cal.ms_per_sample - pass_geometry_ms(r, k, &cal),
-                   r->samples[k], r->geometry[k].vertices, r->geometry[k].triangles);
+                   s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k], fill, geometry,
+                   rest >= 0 ? "+ other" : "- overlap", fabs(rest), r->samples[k], r->geometry[k].vertices,
+                   r->geometry[k].triangles);
+        }
         printf("    update (the CPU's per-frame work) %.3f ms a frame\n", r->update_ms);
         printf("    fill-rate bound %.3f ms (%.3f ns a sample): the median frame is %.2fx it\n", r->fill_bound_ms,
                1e6 * cal.ms_per_sample, r->fill_bound_ms > 0 ? r->median_ms / r->fill_bound_ms : 0.0);
-        printf("    geometry bound %.3f ms (%.1f ns a vertex, %.1f ns a triangle); fill + geometry %.3f ms, the rest "
+        double rest = r->median_ms - r->fill_bound_ms - r->geometry_bound_ms;
+        printf("    geometry bound %.3f ms (%.1f ns a vertex, %.1f ns a triangle); fill + geometry %.3f ms, %s "
                "%.3f ms\n",
                r->geometry_bound_ms, 1e6 * cal.ms_per_vertex, 1e6 * cal.ms_per_triangle,
-               r->fill_bound_ms + r->geometry_bound_ms, r->median_ms - r->fill_bound_ms - r->geometry_bound_ms);
-        printf("    the median frame is %.2f full-screen passes (one: %.3f ms); its samples through the room's lit "
-               "program (%.3f ns a sample) take %.3f ms: the frame is %.2fx that\n",
+               r->fill_bound_ms + r->geometry_bound_ms, rest >= 0 ? "the rest" : "overlapping by", fabs(rest));
+        printf("    the median frame takes as long as %.2f passes over the whole screen (one takes %.3f ms); "
+               "shading its samples\n    with the room's lit program (%.3f ns a sample) would take %.3f ms, and the "
+               "frame takes %.2f times that\n",
                cal.fullscreen_pass_ms > 0 ? r->median_ms / cal.fullscreen_pass_ms : 0.0, cal.fullscreen_pass_ms,
                1e6 * cal.ms_per_lit_sample, lit_bound_ms(r, &cal),
                lit_bound_ms(r, &cal) > 0 ? r->median_ms / lit_bound_ms(r, &cal) : 0.0);

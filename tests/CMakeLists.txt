@@ -287,7 +287,7 @@ set(BL_PLAYWRIGHT ${PROJECT_SOURCE_DIR}/web/node_modules)
 function(bl_web_test sample)
   add_test(NAME web.${sample} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/web/web_test.py
            $<TARGET_FILE:${sample}> ${BL_WEB_DIR} ${BL_PLAYWRIGHT} ${ARGN})
-  set_tests_properties(web.${sample} PROPERTIES LABELS web TIMEOUT 300)
+  set_tests_properties(web.${sample} PROPERTIES LABELS web TIMEOUT 300 SKIP_RETURN_CODE 77)
 endfunction()
 foreach(sample 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 99_full_scene)
   bl_web_test(${sample} -- --size 160x90)

@@ -79,8 +79,10 @@ def main():
     sample = os.path.basename(binary)
     page = os.path.join(web_dir, sample + ".html")
     if not os.path.exists(page) or not os.path.isdir(os.path.join(playwright, "playwright-core")):
-        report(False, f"no web build ({page}) or no playwright-core in {playwright}: run scripts/quickstart.sh web")
-        finish()
+        # A plain ctest in build/ without the web build: skipped, saying why (ctest's skip, 77).
+        print(f"skipped: no web build ({page}) or no playwright-core in {playwright}: "
+              "run scripts/quickstart.sh web, then ctest --preset web")
+        sys.exit(77)
     server = serve(web_dir)
     base = f"http://127.0.0.1:{server.server_address[1]}/{sample}.html"
     # The pass tests need a method with two passes at least: the default one, or the first that has.
