@@ -418,8 +418,18 @@ static bool png_data_ok(const unsigned char *b, size_t n, char *why, size_t whyl
     }
     for (uint64_t at = 8; at + 12 <= n;) {
         uint32_t length = be32(b + at);
+        char name[17] = ""; /* the chunk's type as printable text: a damaged one may hold anything */
+        for (int k = 0; k < 4; k++) {
+            unsigned char c = b[at + 4 + (uint64_t)k];
+            size_t used = strlen(name);
+            snprintf(name + used, sizeof name - used, c >= 0x20 && c < 0x7f && c != '\'' ? "%c" : "\\x%02x", c);
+        }
+        if (at + 12 + (uint64_t)length > n) {
+            snprintf(why, whylen, "a PNG chunk '%s' that runs past the end of the file (a truncated file)", name);
+            return false;
+        }
         if (png_crc(b + at + 4, 4 + (size_t)length) != be32(b + at + 8 + length)) {
-            snprintf(why, whylen, "a PNG chunk '%.4s' whose CRC is wrong (a damaged file)", (const char *)b + at + 4);
+            snprintf(why, whylen, "a PNG chunk '%s' whose CRC is wrong (a damaged file)", name);
             return false;
         }
         if (!memcmp(b + at + 4, "IDAT", 4))
@@ -541,6 +551,42 @@ static bool read_png(const char *path, const unsigned char *data, size_t n, bl_i
     return ok;
 }
 
+/* A JPEG without the metadata segments before its first scan (APP1 to APP13, APP15, comments),
+ * which nothing here reads: OpenImageIO 2.4 parses them (EXIF, IPTC) and reads past its buffer on
+ * a malformed IPTC block (found by tests/fuzz/fuzz_image.c). APP0 (JFIF) and APP14 (Adobe: the
+ * colour transform) stay, as the decoder needs them. A copy the caller frees; NULL when out of memory. */
+static unsigned char *jpeg_without_metadata(const unsigned char *b, size_t n, size_t *out_size)
+{
+    unsigned char *out = malloc(n ? n : 1);
+    if (!out)
+        return NULL;
+    size_t at = 2, o = 2;
+    memcpy(out, b, n < 2 ? n : 2); /* SOI */
+    while (at + 4 <= n && b[at] == 0xff) {
+        unsigned marker = b[at + 1];
+        if (marker == 0xff || marker == 0xd8 || (marker >= 0xd0 && marker <= 0xd7) || marker == 0x01) {
+            size_t k = marker == 0xff ? 1 : 2;
+            memcpy(out + o, b + at, k);
+            at += k, o += k;
+            continue;
+        }
+        if (marker == 0xda || marker == 0xd9)
+            break; /* the first scan: from here on the rest, as it is */
+        size_t length = (size_t)b[at + 2] << 8 | b[at + 3];
+        if (length < 2 || at + 2 + length > n)
+            break;
+        bool metadata = (marker >= 0xe1 && marker <= 0xed) || marker == 0xef || marker == 0xfe;
+        if (!metadata) {
+            memcpy(out + o, b + at, 2 + length);
+            o += 2 + length;
+        }
+        at += 2 + length;
+    }
+    memcpy(out + o, b + at, n - at);
+    *out_size = o + (n - at);
+    return out;
+}
+
 /* ---- the API ---- */
 
 bool bl_image_read_sized(const char *path, int width, int height, bl_image *img, char *err, size_t errlen)
@@ -563,8 +609,17 @@ bool bl_image_read_sized(const char *path, int width, int height, bl_image *img,
         snprintf(err, errlen, "%s: %s", path, why);
     else if (!strcmp(format, "png"))
         ok = read_png(path, data, n, img, err, errlen);
-    else
+    else if (!strcmp(format, "jpeg")) {
+        size_t clean_size = 0;
+        unsigned char *clean = jpeg_without_metadata(data, n, &clean_size);
+        if (!clean)
+            snprintf(err, errlen, "%s: out of memory", path);
+        else
+            ok = load_oiio(err, errlen) && oiio.bl_oiio_read(path, format, clean, clean_size, img, err, errlen);
+        free(clean);
+    } else {
         ok = load_oiio(err, errlen) && oiio.bl_oiio_read(path, format, data, n, img, err, errlen);
+    }
     free(data);
     return ok;
 }
