@@ -184,16 +184,18 @@ bool mirror_draw_reflection_to_texture(const mirror_reflection *r, mirror_textur
     int w = (int)ceilf(scale * (float)r->scissor[2]), h = (int)ceilf(scale * (float)r->scissor[3]);
     if (w < 1 || h < 1)
         return false;
-    if (t->target.width != w || t->target.height != h) { /* the rectangle changed size: a texture to fit */
+    if (t->target.width < w || t->target.height < h) { /* grown, never shrunk: no texture made a frame */
         char err[256];
+        int grow_w = w > t->target.width ? w : t->target.width, grow_h = h > t->target.height ? h : t->target.height;
         bl_target_destroy(&t->target);
-        if (!bl_target_create(&t->target, w, h, GL_RGBA8, err, sizeof err))
+        if (!bl_target_create(&t->target, grow_w, grow_h, GL_RGBA8, err, sizeof err))
             return false;
-        glBindTexture(GL_TEXTURE_2D, t->target.color); /* the edge texel at the rectangle's edge, not wrapped */
+        glBindTexture(GL_TEXTURE_2D, t->target.color); /* the edge texel at the texture's edge, not wrapped */
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     }
+    t->scale = scale;
     memcpy(t->rect, r->scissor, sizeof t->rect);
     float matrix[16], clip[4];
     mirror_matrix(r->plane, matrix);
@@ -234,8 +236,9 @@ void mirror_draw_textured(const mirror_texture *t, const bl_mesh *aperture, cons
     glUseProgram(t->program);
     bl_uniform_mat4(t->program, "u_view_projection", view_projection);
     bl_uniform_vec2(t->program, "u_output", (float[]){(float)output_width, (float)output_height});
-    bl_uniform_vec4(t->program, "u_rect",
-                    (float[]){(float)t->rect[0], (float)t->rect[1], (float)t->rect[2], (float)t->rect[3]});
+    bl_uniform_vec2(t->program, "u_origin", (float[]){(float)t->rect[0], (float)t->rect[1]});
+    bl_uniform_vec2(t->program, "u_texels",
+                    (float[]){t->scale / (float)t->target.width, t->scale / (float)t->target.height});
     bl_uniform_int(t->program, "u_reflection", 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, t->target.color);

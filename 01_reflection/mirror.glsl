@@ -1,9 +1,10 @@
 // 01_reflection's render_to_texture: a mirror's surface drawn with the texture its reflection was
 // rendered into, by projective texturing: each fragment reads the texel its own point projects to
-// through the camera, in the texture that covers the mirror's screen rectangle u_rect.
+// through the camera, in the texture whose corner covers the mirror's screen rectangle's.
 uniform mat4 u_view_projection;
 uniform vec2 u_output;   // the output's size in pixels
-uniform vec4 u_rect;     // the rectangle the texture covers: x, y, width, height in output pixels
+uniform vec2 u_origin;   // the output pixel the texture's first texel covers (the rectangle's corner)
+uniform vec2 u_texels;   // texels an output pixel: the texture's scale over its size
 uniform sampler2D u_reflection;
 
 #ifdef VERTEX_SHADER
@@ -22,6 +23,6 @@ out vec4 frag_color;
 void main()
 {
     vec2 pixel = (v_clip.xy / v_clip.w * 0.5 + 0.5) * u_output; // the divide per fragment: projective
-    frag_color = vec4(texture(u_reflection, (pixel - u_rect.xy) / u_rect.zw).rgb, 1.0);
+    frag_color = vec4(texture(u_reflection, (pixel - u_origin) * u_texels).rgb, 1.0);
 }
 #endif

@@ -78,8 +78,9 @@ bool mirror_draw_reflection(const mirror_reflection *r, mirror_draw_fn *draw_sce
  * the mirror's screen rectangle, at scale times its size (1, or 0.5 for a texture of a quarter of
  * the texels). */
 typedef struct mirror_texture {
-    bl_target target; /* its colour texture (linear) and depth, made or remade as the rectangle needs */
+    bl_target target; /* its colour texture (linear) and depth, made larger only when a rectangle needs it */
     int rect[4];      /* the rectangle it covers, in output pixels (x, y from the bottom left) */
+    float scale;      /* texels an output pixel */
     bool drawn;       /* the reflection of this frame is in it */
     GLuint program;   /* mirror.glsl */
 } mirror_texture;

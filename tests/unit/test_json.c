@@ -4,19 +4,16 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "check.h"
 #include "json.h"
-
-static int failed, checked;
 
 static void check_string(const char *in, const char *want)
 {
     bl_text t = {0};
     bl_json_string(&t, in);
-    checked++;
-    if (!t.data || strcmp(t.data, want)) {
-        failed++;
-        printf("FAIL: bl_json_string gave %s, expected %s\n", t.data ? t.data : "(nothing)", want);
-    }
+    CHECK(t.data && !strcmp(t.data, want));
+    if (!t.data || strcmp(t.data, want))
+        fprintf(stderr, "    bl_json_string gave %s, expected %s\n", t.data ? t.data : "(nothing)", want);
     bl_text_free(&t);
 }
 
@@ -24,11 +21,9 @@ static void check_number(double v, const char *want)
 {
     bl_text t = {0};
     bl_json_number(&t, v);
-    checked++;
-    if (!t.data || strcmp(t.data, want)) {
-        failed++;
-        printf("FAIL: bl_json_number(%g) gave %s, expected %s\n", v, t.data ? t.data : "(nothing)", want);
-    }
+    CHECK(t.data && !strcmp(t.data, want));
+    if (!t.data || strcmp(t.data, want))
+        fprintf(stderr, "    bl_json_number(%g) gave %s, expected %s\n", v, t.data ? t.data : "(nothing)", want);
     bl_text_free(&t);
 }
 
@@ -45,6 +40,5 @@ int main(void)
     check_number(1.0 / 0.0, "null");
     check_number(-1.0 / 0.0, "null");
     check_number(0.0 / 0.0, "null");
-    printf("%d checks, %d failed\n", checked, failed);
-    return failed != 0;
+    return check_report();
 }

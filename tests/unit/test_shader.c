@@ -6,18 +6,8 @@
 #include <string.h>
 
 #include "backend.h"
+#include "check.h"
 #include "shader.h"
-
-static int failed, checked;
-#define CHECK(cond, ...)                                                                                               \
-    do {                                                                                                               \
-        checked++;                                                                                                     \
-        if (!(cond)) {                                                                                                 \
-            failed++;                                                                                                  \
-            printf("FAIL: " __VA_ARGS__);                                                                              \
-            printf("\n");                                                                                              \
-        }                                                                                                              \
-    } while (0)
 
 static const char source[] =
     "uniform float u_scale;\n"
@@ -49,12 +39,12 @@ static void check_program(GLuint p, float k)
     float m[16] = {0};
     m[5] = 13 * k;
     bl_uniform_mat4(p, "u_view_projection", m);
-    CHECK(read_uniform(p, "u_scale", 0) == 2 * k, "program %u: u_scale", p);
-    CHECK(read_uniform(p, "u_colour", 1) == 3 * k, "program %u: u_colour.y", p);
-    CHECK(read_uniform(p, "u_weights[0]", 0) == 7 * k, "program %u: u_weights[0]", p);
-    CHECK(read_uniform(p, "u_weights[1]", 0) == 0, "program %u: u_weights[1] untouched", p);
-    CHECK(read_uniform(p, "u_weights[2]", 0) == 11 * k, "program %u: u_weights[2]", p);
-    CHECK(read_uniform(p, "u_view_projection", 5) == 13 * k, "program %u: u_view_projection[1][1]", p);
+    CHECK(read_uniform(p, "u_scale", 0) == 2 * k);
+    CHECK(read_uniform(p, "u_colour", 1) == 3 * k);
+    CHECK(read_uniform(p, "u_weights[0]", 0) == 7 * k);
+    CHECK(read_uniform(p, "u_weights[1]", 0) == 0);
+    CHECK(read_uniform(p, "u_weights[2]", 0) == 11 * k);
+    CHECK(read_uniform(p, "u_view_projection", 5) == 13 * k);
 }
 
 int main(void)
@@ -73,7 +63,7 @@ int main(void)
         return 77;
     }
     GLuint a = bl_program("test_a.glsl", source, NULL), c = bl_program("test_c.glsl", source, "#define UNUSED 1\n");
-    CHECK(a && c, "the programs build");
+    CHECK(a && c);
     if (a && c) {
         check_program(a, 1);
         check_program(c, 2); /* the other program's table, not the last one's */
@@ -85,6 +75,5 @@ int main(void)
         glDeleteProgram(c);
     }
     b->close();
-    printf("%d checks, %d failed\n", checked, failed);
-    return failed != 0;
+    return check_report();
 }
