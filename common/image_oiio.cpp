@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -60,8 +61,6 @@ struct quiet_stderr {
     }
     ~quiet_stderr() { restore(); }
 };
-
-#include <algorithm>
 
 static bool alloc_image(bl_image *img, int width, int height, int channels)
 {
@@ -159,14 +158,58 @@ static bool colour_channels(const ImageSpec &spec, int pick[4], int *count, std:
     return false;
 }
 
+// The image's bytes as an IOProxy that never reads past them. OpenImageIO 2.4's own IOMemReader
+// copies past its buffer when a reader (OpenEXR, on a malformed file) asks for more than is left
+// at an offset near the end (tests/fuzz/fuzz_image.c found it, in its EXR reader): here every read
+// is cut to the bytes there are, and an offset past the end reads nothing.
+class BoundedMemReader final : public Filesystem::IOProxy
+{
+  public:
+    BoundedMemReader(const void *data, size_t size)
+        : IOProxy("", Read), m_data(static_cast<const unsigned char *>(data)), m_size(size)
+    {
+    }
+    const char *proxytype() const override { return "bl_memreader"; }
+    size_t read(void *buf, size_t size) override
+    {
+        size_t n = pread(buf, size, m_pos);
+        m_pos += int64_t(n);
+        return n;
+    }
+    size_t pread(void *buf, size_t size, int64_t offset) override
+    {
+        if (offset < 0 || uint64_t(offset) >= m_size)
+            return 0;
+        size_t n = std::min(size, m_size - size_t(offset));
+        std::memcpy(buf, m_data + offset, n);
+        return n;
+    }
+    size_t size() const override { return m_size; }
+    bool seek(int64_t offset) override
+    {
+        if (offset < 0)
+            return false;
+        m_pos = offset;
+        return true;
+    }
+
+  private:
+    const unsigned char *m_data;
+    size_t m_size;
+};
+
 // format: the decoder image.c chose from the bytes' signature, after checking their header there;
 // the bytes are the ones checked (read once into memory), so nothing can swap the file between.
 extern "C" bool bl_oiio_read(const char *name, const char *format, const void *data, size_t size, bl_image *img,
                              char *err, size_t errlen)
 {
     *img = bl_image{};
-    Filesystem::IOMemReader memory(data, size);
-    Filesystem::IOProxy *proxy = &memory;
+    // OpenImageIO's JPEG reader takes only its own memory reader (and reads the buffer directly
+    // through libjpeg, not through pread); every other reader gets the bounded one.
+    Filesystem::IOMemReader jpeg_memory(data, size);
+    BoundedMemReader memory(data, size);
+    Filesystem::IOProxy *proxy = std::strcmp(format, "jpeg") ? static_cast<Filesystem::IOProxy *>(&memory)
+                                                             : static_cast<Filesystem::IOProxy *>(&jpeg_memory);
     ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
     config.attribute("oiio:ioproxy", TypeDesc::PTR, &proxy);
