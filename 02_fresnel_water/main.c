@@ -126,6 +126,13 @@ static void sweep_grid(int setting)
     state.grid = setting < 0 ? given : grids[setting];
 }
 
+/* For a pixel's history: F where the pixel sees the water (the surface pass's term is 1 - F). */
+static int pixel_parts(int pass, const bl_frame *f, const bl_pixel_point *at, bl_pixel_part *parts)
+{
+    (void)f;
+    return pass == PASS_WATER ? water_pixel_parts(&state.water, at, parts) : 0;
+}
+
 static void cleanup(void)
 {
     water_cleanup(&state.water);
@@ -170,6 +177,7 @@ int main(int argc, char **argv)
         .init = init,
         .update = update,
         .draw_pass = draw_pass,
+        .pixel_parts = pixel_parts,
         .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);

@@ -127,6 +127,25 @@ void water_cleanup(water *w)
     memset(w, 0, sizeof *w);
 }
 
+int water_pixel_parts(const water *w, const bl_pixel_point *at, bl_pixel_part *parts)
+{
+    const float *c = w->config.centre;
+    if (fabsf(at->ray[1]) < 1e-6f)
+        return 0; /* along the surface: it never meets it */
+    float t = (c[1] - at->eye[1]) / at->ray[1];
+    float p[3] = {at->eye[0] + t * at->ray[0], c[1], at->eye[2] + t * at->ray[2]};
+    if (t <= 0 || hypotf(p[0] - c[0], p[2] - c[2]) > w->config.radius)
+        return 0;
+    const float up[3] = {0, 1, 0};
+    float n_seen, cos_i = fresnel_view_cosine(at->eye, p, up, w->config.n, &n_seen);
+    float f = fresnel_exact(cos_i, n_seen);
+    parts[0] = (bl_pixel_part){"angle of incidence (deg)", acosf(fminf(cos_i, 1)) * 57.2957795f};
+    parts[1] = (bl_pixel_part){"F exact here", f};
+    parts[2] = (bl_pixel_part){"F by Schlick here", fresnel_schlick(cos_i, n_seen)};
+    parts[3] = (bl_pixel_part){"1 - F exact", 1 - f};
+    return 4;
+}
+
 bool water_seen_from_above(const water *w, const float eye[3]) { return mirror_faces(&w->plane, eye); }
 
 void water_update_alpha(water *w, const float eye[3], water_fresnel fresnel)

@@ -10,6 +10,7 @@
 #include <cglm/cglm.h>
 #include <stdbool.h>
 #include "mesh.h"
+#include "sample.h"
 #include "mirror.h"
 #include "room.h"
 
@@ -54,6 +55,10 @@ void water_cleanup(water *w);
 
 /* The eye is above the water: only then are there a reflection and a refraction to draw. */
 bool water_seen_from_above(const water *w, const float eye[3]);
+/* For a pixel's history of the surface pass: where the pixel's ray meets the water, the angle of
+ * incidence there, and F exactly and by Schlick at that point (the per-vertex alpha, 1 - F, is
+ * interpolated between such values); how many parts (0: the ray misses the water). */
+int water_pixel_parts(const water *w, const bl_pixel_point *at, bl_pixel_part *parts);
 /* Per frame, on the CPU: every surface vertex's alpha from the eye's angle of incidence there. */
 void water_update_alpha(water *w, const float eye[3], water_fresnel fresnel);
 /* Per frame, on the CPU, for the refraction's reference: every vertex of the bowl's inside moved to

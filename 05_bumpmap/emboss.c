@@ -132,6 +132,85 @@ void emboss_surface_update(emboss_surface *s, const float light[3], float texel,
     bl_mesh_update_vertices(&s->shifted, &s->shifted_data);
 }
 
+/* The 8-bit height map as GL_LINEAR with GL_REPEAT reads it at (s, t). */
+static float height_at(const float *heights, int size, float s, float t)
+{
+    float x = s * size - 0.5f, y = t * size - 0.5f, fx = x - floorf(x), fy = y - floorf(y);
+    int x0 = (int)floorf(x), y0 = (int)floorf(y);
+    float h[2][2];
+    for (int j = 0; j < 2; j++)
+        for (int i = 0; i < 2; i++) {
+            int xi = ((x0 + i) % size + size) % size, yj = ((y0 + j) % size + size) % size;
+            h[j][i] = roundf(heights[yj * size + xi] * 255) / 255;
+        }
+    return (h[0][0] * (1 - fx) + h[0][1] * fx) * (1 - fy) + (h[1][0] * (1 - fx) + h[1][1] * fx) * fy;
+}
+
+int emboss_pixel_parts(const emboss_surface *surfaces, int count, const float *heights, int size, const float light[3],
+                       float bump_scale, float shift_texels, const float eye[3], const float ray_next[2][3],
+                       const float p[3], bl_pixel_part *parts)
+{
+    for (int i = 0; i < count; i++) {
+        const bl_mesh_data *m = &surfaces[i].data;
+        int triangle;
+        float w[3];
+        if (!bl_mesh_locate(m, p, 2e-3f, &triangle, w))
+            continue;
+        float lz = 0, shift[2] = {0, 0}, st[2] = {0, 0};
+        for (int k = 0; k < 3; k++) {
+            const bl_vertex *v = &m->vertices[m->indices[3 * triangle + k]];
+            emboss_shift e;
+            emboss_vertex(v->position, v->normal, v->tangent, light, 1.0f / size, shift_texels, &e);
+            lz += w[k] * e.lz;
+            for (int c = 0; c < 2; c++)
+                shift[c] += w[k] * e.shift[c], st[c] += w[k] * v->texcoord[c];
+        }
+        /* The texture's footprint: the next pixels' rays on this triangle's plane, their (s, t). */
+        const bl_vertex *a = &m->vertices[m->indices[3 * triangle]], *b = &m->vertices[m->indices[3 * triangle + 1]],
+                        *c = &m->vertices[m->indices[3 * triangle + 2]];
+        vec3 ab, ac, normal;
+        glm_vec3_sub((float *)b->position, (float *)a->position, ab);
+        glm_vec3_sub((float *)c->position, (float *)a->position, ac);
+        glm_vec3_cross(ab, ac, normal);
+        float footprint = 0;
+        for (int r = 0; r < 2; r++) {
+            float *ray = (float *)ray_next[r];
+            float along = glm_vec3_dot(ray, normal);
+            if (fabsf(along) < 1e-9f)
+                continue;
+            vec3 q, aq, cross_b, cross_c;
+            vec3 from_eye;
+            glm_vec3_sub((float *)a->position, (float *)eye, from_eye);
+            glm_vec3_scale(ray, glm_vec3_dot(from_eye, normal) / along, q);
+            glm_vec3_add(q, (float *)eye, q);
+            glm_vec3_sub(q, (float *)a->position, aq);
+            glm_vec3_cross(aq, ac, cross_b);
+            glm_vec3_cross(ab, aq, cross_c);
+            float n2 = glm_vec3_dot(normal, normal), wb = glm_vec3_dot(cross_b, normal) / n2,
+                  wc = glm_vec3_dot(cross_c, normal) / n2;
+            float ds = (1 - wb - wc) * a->texcoord[0] + wb * b->texcoord[0] + wc * c->texcoord[0] - st[0],
+                  dt = (1 - wb - wc) * a->texcoord[1] + wb * b->texcoord[1] + wc * c->texcoord[1] - st[1];
+            footprint = fmaxf(footprint, hypotf(ds, dt) * size);
+        }
+        float h = height_at(heights, size, st[0], st[1]),
+              shifted = height_at(heights, size, st[0] + shift[0], st[1] + shift[1]);
+        parts[0] = (bl_pixel_part){"Lz", lz};
+        parts[1] = (bl_pixel_part){"shift Ls (texels)", shift[0] * size};
+        parts[2] = (bl_pixel_part){"Lt (texels)", shift[1] * size};
+        /* Minified (more than a texel a pixel), GL reads a smaller mipmap than these base-level heights. */
+        parts[3] = (bl_pixel_part){"texels a pixel", footprint};
+        parts[4] = (bl_pixel_part){.value = h};
+        parts[5] = (bl_pixel_part){.value = shifted};
+        snprintf(parts[4].name, sizeof parts[4].name, "%s", footprint > 1 ? "h at the base level" : "h");
+        snprintf(parts[5].name, sizeof parts[5].name, "%s",
+                 footprint > 1 ? "h shifted at the base level" : "h shifted");
+        parts[6] = (bl_pixel_part){"k", bump_scale};
+        parts[7] = (bl_pixel_part){"k (h - h shifted)", bump_scale * (h - shifted)};
+        return 8;
+    }
+    return 0;
+}
+
 void emboss_surface_cleanup(emboss_surface *s)
 {
     bl_mesh_destroy(&s->mesh);

@@ -13,6 +13,7 @@
 
 #include <stdbool.h>
 #include "mesh.h"
+#include "sample.h"
 
 /* --- pure C: the per-vertex work of every frame --- */
 typedef struct emboss_shift {
@@ -53,6 +54,15 @@ bool emboss_surface_init(emboss_surface *s, const bl_mesh_data *mesh, GLuint tex
 bool emboss_height_textures(int size, GLuint *heights8, GLuint *heights_float);
 void emboss_surface_update(emboss_surface *s, const float light[3], float texel, float texels);
 void emboss_surface_cleanup(emboss_surface *s);
+/* For a pixel's history of the emboss passes: at surface point p (on one of the count surfaces),
+ * Lz and the shift (Ls, Lt) in texels, interpolated from its triangle's vertices as the passes get
+ * them, the 8-bit height map (size x size, as uploaded) at (s, t) and at the shifted (s, t) with
+ * bilinear filtering, and k (h - h'); how many parts (0: p is on no surface). ray_next: the rays
+ * from eye through the next pixels right and down, for the texels a pixel covers: above 1, GL reads a
+ * smaller mipmap than the base level these heights come from, and the parts say so. */
+int emboss_pixel_parts(const emboss_surface *surfaces, int count, const float *heights, int size, const float light[3],
+                       float bump_scale, float shift_texels, const float eye[3], const float ray_next[2][3],
+                       const float p[3], bl_pixel_part *parts);
 
 /* The passes, in the order they run (a method runs some of them, in this order): the emboss is
  * lz, bump, bump_shifted, texture; the article's variants replace its first passes. */

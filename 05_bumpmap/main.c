@@ -188,6 +188,22 @@ static void draw_pass(int pass, const bl_frame *f)
     emboss_draw_pass(&state.programs, (emboss_pass)pass, &view, state.surface, OBJECTS);
 }
 
+/* For a pixel's history: Lz, the shift and the two heights where the pixel sees a surface. */
+static int pixel_parts(int pass, const bl_frame *f, const bl_pixel_point *at, bl_pixel_part *parts)
+{
+    (void)f;
+    if (!at->has_surface || pass == EMBOSS_PASS_PER_PIXEL || pass == EMBOSS_PASS_TEXTURE ||
+        pass == EMBOSS_PASS_LIT_TEXTURE)
+        return 0;
+    float *heights = emboss_heights(HEIGHT_SIZE);
+    int count = heights
+                    ? emboss_pixel_parts(state.surface, OBJECTS, heights, HEIGHT_SIZE, state.light, state.bump_scale,
+                                         state.shift_texels, at->eye, at->next_ray, at->surface, parts)
+                    : 0;
+    free(heights);
+    return count;
+}
+
 static void cleanup(void)
 {
     for (int i = 0; i < OBJECTS; i++)
@@ -217,6 +233,7 @@ int main(int argc, char **argv)
         .init = init,
         .update = update,
         .draw_pass = draw_pass,
+        .pixel_parts = pixel_parts,
         .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);

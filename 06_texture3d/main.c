@@ -128,6 +128,13 @@ static void draw_pass(int pass, const bl_frame *f)
                      &state.logo);
 }
 
+/* For a pixel's history: r where the pixel sees the logo, and the slices' weights there. */
+static int pixel_parts(int pass, const bl_frame *f, const bl_pixel_point *at, bl_pixel_part *parts)
+{
+    (void)pass, (void)f;
+    return at->has_surface ? texgen_pixel_parts(state.shader_plane, state.n, state.wrap == 0, at->surface, parts) : 0;
+}
+
 static void cleanup(void)
 {
     bl_mesh_destroy(&state.logo);
@@ -155,6 +162,7 @@ int main(int argc, char **argv)
         .init = init,
         .update = update,
         .draw_pass = draw_pass,
+        .pixel_parts = pixel_parts,
         .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);

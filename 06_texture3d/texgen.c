@@ -57,6 +57,18 @@ float texgen_slice_weight(float r, int k, int n, bool repeat)
     return fmaxf(0.0f, 1.0f - d);
 }
 
+int texgen_pixel_parts(const float plane[4], int n, bool repeat, const float p[3], bl_pixel_part *parts)
+{
+    float r = plane[0] * p[0] + plane[1] * p[1] + plane[2] * p[2] + plane[3];
+    parts[0] = (bl_pixel_part){.name = "r", .value = r};
+    int count = 1;
+    for (int k = 0; k < n && count < BL_MAX_PARTS; k++) {
+        parts[count] = (bl_pixel_part){.value = texgen_slice_weight(r, k, n, repeat)};
+        snprintf(parts[count++].name, sizeof parts[0].name, "slice %d weight", k + 1);
+    }
+    return count;
+}
+
 bool texgen_check_slices(const bl_image *slices, int n, const char *const *names, char *err, size_t errlen)
 {
     for (int i = 1; i < n; i++) {

@@ -13,6 +13,7 @@
 #include "gl.h"
 #include "image.h"
 #include "mesh.h"
+#include "sample.h"
 
 enum { TEXGEN_MAX_SLICES = 4 };
 
@@ -30,6 +31,9 @@ void texgen_shader_plane(const double plane[4], bool guard, bool repeat, float o
  * the distance taken around the cycle for repeat, r clamped to the end slices' centres for clamp.
  * The weights of the n slices sum to 1 (n = 1: always 1). */
 float texgen_slice_weight(float r, int k, int n, bool repeat);
+/* For a pixel's history: r at the surface point p (the shader's plane, in float, as the shader
+ * computes it) and the weight of each of the n slices there; how many parts. */
+int texgen_pixel_parts(const float plane[4], int n, bool repeat, const float p[3], bl_pixel_part *parts);
 
 /* Checks that the slices can make one 3D texture: the same size and channel count (names[i] is
  * slice i's file name, for the message). False with a one-line message naming the file. */

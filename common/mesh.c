@@ -421,3 +421,35 @@ void bl_mesh_data_box(const bl_mesh_data *m, float min[3], float max[3])
             max[axis] = v > max[axis] ? v : max[axis];
         }
 }
+
+bool bl_mesh_locate(const bl_mesh_data *m, const float p[3], float tolerance, int *triangle, float weights[3])
+{
+    float best = tolerance;
+    bool found = false;
+    for (int t = 0; t + 2 < m->index_count; t += 3) {
+        const float *a = m->vertices[m->indices[t]].position, *b = m->vertices[m->indices[t + 1]].position,
+                    *c = m->vertices[m->indices[t + 2]].position;
+        vec3 ab, ac, ap, n;
+        glm_vec3_sub((float *)b, (float *)a, ab);
+        glm_vec3_sub((float *)c, (float *)a, ac);
+        glm_vec3_sub((float *)p, (float *)a, ap);
+        glm_vec3_cross(ab, ac, n);
+        float area2 = glm_vec3_norm(n);
+        if (area2 <= 0)
+            continue; /* a degenerate triangle holds no point */
+        float distance = fabsf(glm_vec3_dot(ap, n)) / area2;
+        if (distance >= best)
+            continue;
+        /* Barycentric weights of p's projection: the sub-triangles' signed areas over the whole. */
+        vec3 cross_b, cross_c;
+        glm_vec3_cross(ap, ac, cross_b);
+        glm_vec3_cross(ab, ap, cross_c);
+        float wb = glm_vec3_dot(cross_b, n) / (area2 * area2), wc = glm_vec3_dot(cross_c, n) / (area2 * area2);
+        float slack = -1e-4f;
+        if (wb < slack || wc < slack || 1 - wb - wc < slack)
+            continue;
+        best = distance, found = true, *triangle = t / 3;
+        weights[0] = 1 - wb - wc, weights[1] = wb, weights[2] = wc;
+    }
+    return found;
+}

@@ -26,6 +26,12 @@ typedef struct bl_mesh {
     int vertex_count, index_count;
 } bl_mesh;
 
+/* The triangle of m (as built, no model matrix) that point p lies on, within tolerance of its plane,
+ * and p's barycentric weights there (of its three indices' vertices, in order): the nearest such
+ * triangle; false if none. For a pixel's history: a surface point from the depth buffer back to
+ * what its vertices carried. */
+bool bl_mesh_locate(const bl_mesh_data *m, const float p[3], float tolerance, int *triangle, float weights[3]);
+
 /* Builders return an empty mesh (vertex_count 0) only when out of memory. */
 /* A grid of nu x nv quads over origin + s*u + t*v (s, t in [0, 1]), facing cross(u, v),
  * texture coordinates (s * uv_scale[0], t * uv_scale[1]). */

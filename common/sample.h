@@ -136,6 +136,21 @@ typedef struct bl_frame {
                             * (a post-process): the same as target_fbo, except in --step */
 } bl_frame;
 
+/* For a pixel's history: what the pixel sees, for a sample to name the parts of a pass's term there
+ * (06's r and its slice weights, 02's F, 05's L.N and heights). */
+enum { BL_MAX_PARTS = 8 };
+typedef struct bl_pixel_point {
+    float eye[3], ray[3]; /* the eye, and the unit direction through the pixel's centre */
+    float next_ray[2][3]; /* the directions through the next pixel right and the next one down
+                           * (a texture's footprint: which mipmap level GL reads) */
+    bool has_surface;     /* the depth buffer could be read there (not on WebGL) and held a surface */
+    float surface[3];     /* the nearest surface drawn so far at the pixel, from the depth buffer */
+} bl_pixel_point;
+typedef struct bl_pixel_part {
+    char name[40];
+    float value;
+} bl_pixel_part;
+
 typedef struct bl_sample {
     const char *name, *summary;
     const bl_pass_info *passes;
@@ -153,6 +168,9 @@ typedef struct bl_sample {
      * finally shows, into at (07's and 99's resized passes: the pixel the upscale reads); NULL, or
      * at left as it is: x, y itself. */
     void (*pixel_source)(int pass, const bl_frame *f, int x, int y, int at[2]);
+    /* For a pixel's history: the parts of pass k's term at the pixel, into parts; how many (at
+     * most BL_MAX_PARTS; NULL or 0: none). Computed on the CPU as the pass's shader does. */
+    int (*pixel_parts)(int pass, const bl_frame *f, const bl_pixel_point *at, bl_pixel_part *parts);
     /* A line of the sample's own for the HUD (its state), or NULL. */
     const char *(*hud_text)(void);
     /* The length of one loop of the sample's animation in seconds, for an animated --out to span:

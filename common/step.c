@@ -27,7 +27,45 @@ typedef struct step_record {
     float before[4], at[4]; /* at --pixel: the total before the pass, and the term */
     float raw[4];           /* at --pixel: the term as the shader wrote it, before an 8-bit target clamps it */
     int xy[2];              /* at --pixel: where the pass wrote what the pixel shows (pixel_source) */
+    bl_pixel_part parts[BL_MAX_PARTS]; /* at --pixel: the term's parts there (the sample's pixel_parts) */
+    int part_count;
 } step_record;
+
+/* What the pixel x, y (from the top left) of target sees through the frame's camera: the ray, and
+ * the nearest surface in the depth buffer. The depth is read back where GL allows it (WebGL does
+ * not: a GL error, taken back here, and no surface). */
+static void pixel_ray(const bl_camera *c, const mat4 inverse, const bl_target *target, float x, float y, float out[3])
+{
+    vec4 far_clip = {(x + 0.5f) / target->width * 2 - 1, 1 - (y + 0.5f) / target->height * 2, 1, 1}, far_world;
+    glm_mat4_mulv((vec4 *)inverse, far_clip, far_world);
+    glm_vec3_scale(far_world, 1 / far_world[3], far_world);
+    glm_vec3_sub(far_world, (float *)c->eye, out);
+    glm_vec3_normalize(out);
+}
+
+static bl_pixel_point pixel_point(const bl_frame *f, const bl_target *target, int x, int y)
+{
+    bl_pixel_point at = {0};
+    const bl_camera *c = f->camera;
+    mat4 inverse;
+    glm_mat4_inv((vec4 *)c->view_projection, inverse);
+    float ndc_x = (x + 0.5f) / target->width * 2 - 1, ndc_y = 1 - (y + 0.5f) / target->height * 2;
+    glm_vec3_copy((float *)c->eye, at.eye);
+    pixel_ray(c, inverse, target, (float)x, (float)y, at.ray);
+    pixel_ray(c, inverse, target, (float)x + 1, (float)y, at.next_ray[0]);
+    pixel_ray(c, inverse, target, (float)x, (float)y + 1, at.next_ray[1]);
+    float depth = 1;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target->fbo);
+    glReadPixels(x, target->height - 1 - y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    if (glGetError() == GL_NO_ERROR && depth < 1) {
+        vec4 clip = {ndc_x, ndc_y, 2 * depth - 1, 1}, world;
+        glm_mat4_mulv(inverse, clip, world);
+        glm_vec3_scale(world, 1 / world[3], at.surface);
+        at.has_surface = true;
+    }
+    return at;
+}
 
 /* dir/name into out; false if it does not fit. */
 static bool join_path(char *out, size_t size, const char *dir, const char *name)
@@ -79,44 +117,95 @@ static float blend_factor(GLenum f, int c, const float src[4], const float dst[4
     }
 }
 
-/* What the blend makes of term over before, channel by channel, unclamped; its arithmetic written
- * out into text ("0.412 x dst_color(0.530) + 0.530 x zero = 0.218", reverse_subtract as dst - src).
- * An 8-bit target's inputs are in [0, 1] already (read back from it); its constant is clamped. */
+/* A factor or value as a person writes it: 1, 0, 0.6, 0.796. */
+static void short_number(char *out, size_t size, float v)
+{
+    snprintf(out, size, "%.3f", v);
+    char *dot = strchr(out, '.');
+    if (dot) {
+        char *end = out + strlen(out) - 1;
+        while (end > dot && *end == '0')
+            *end-- = '\0';
+        if (end == dot)
+            *end = '\0';
+    }
+}
+
+/* The blend as a person reads it: "src x dst_color + dst x zero", "dst x one - src x one". */
+static void blend_equation(const bl_blend_state *b, char *text, size_t size)
+{
+    const char *src = bl_gl_enum_name(b->src), *dst = bl_gl_enum_name(b->dst);
+    if (!b->enabled)
+        snprintf(text, size, "replace");
+    else if (b->equation == GL_FUNC_SUBTRACT)
+        snprintf(text, size, "src \u00d7 %s \u2212 dst \u00d7 %s", src, dst);
+    else if (b->equation == GL_FUNC_REVERSE_SUBTRACT)
+        snprintf(text, size, "dst \u00d7 %s \u2212 src \u00d7 %s", dst, src);
+    else if (b->equation == GL_MIN || b->equation == GL_MAX)
+        snprintf(text, size, "%s(src, dst)", bl_gl_enum_name(b->equation));
+    else
+        snprintf(text, size, "src \u00d7 %s + dst \u00d7 %s", src, dst);
+}
+
+/* What the blend makes of term (src) over before (dst) in channel c, unclamped, and its arithmetic
+ * with the factors' values: "0.796 x src 0.122 + 0 x dst 0.796 = 0.097". An 8-bit target's inputs
+ * are in [0, 1] already (read back from it); its constant is clamped. */
+static float blend_channel(const bl_blend_state *b, int c, const float term[4], const float before[4], bool fixed_point,
+                           char *text, size_t size)
+{
+    float k[4];
+    for (int i = 0; i < 4; i++)
+        k[i] = fixed_point ? fminf(fmaxf(b->constant[i], 0), 1) : b->constant[i];
+    GLenum eq = c < 3 ? b->equation : b->equation_alpha, sf = c < 3 ? b->src : b->src_alpha,
+           df = c < 3 ? b->dst : b->dst_alpha;
+    char s[24], d[24];
+    short_number(s, sizeof s, blend_factor(sf, c, term, before, k));
+    short_number(d, sizeof d, blend_factor(df, c, term, before, k));
+    float sv = blend_factor(sf, c, term, before, k) * term[c], dv = blend_factor(df, c, term, before, k) * before[c];
+    float out;
+    if (eq == GL_FUNC_SUBTRACT) {
+        out = sv - dv;
+        snprintf(text, size, "%s \u00d7 src %.3f \u2212 %s \u00d7 dst %.3f = %.3f", s, term[c], d, before[c], out);
+    } else if (eq == GL_FUNC_REVERSE_SUBTRACT) {
+        out = dv - sv;
+        snprintf(text, size, "%s \u00d7 dst %.3f \u2212 %s \u00d7 src %.3f = %.3f", d, before[c], s, term[c], out);
+    } else if (eq == GL_MIN || eq == GL_MAX) {
+        out = eq == GL_MIN ? fminf(term[c], before[c]) : fmaxf(term[c], before[c]);
+        snprintf(text, size, "%s(src %.3f, dst %.3f) = %.3f", bl_gl_enum_name(eq), term[c], before[c], out);
+    } else {
+        out = sv + dv;
+        snprintf(text, size, "%s \u00d7 src %.3f + %s \u00d7 dst %.3f = %.3f", s, term[c], d, before[c], out);
+    }
+    return out;
+}
+
+/* The red channel's arithmetic for the HUD, in the old narrow form. */
 static void blend_history(const bl_blend_state *b, const float term[4], const float before[4], bool fixed_point,
                           float out[4], char *text, size_t size)
 {
-    float k[4];
-    for (int c = 0; c < 4; c++)
-        k[c] = fixed_point ? fminf(fmaxf(b->constant[c], 0), 1) : b->constant[c];
     size_t used = 0;
     for (int c = 0; c < 4; c++) {
-        GLenum eq = c < 3 ? b->equation : b->equation_alpha, sf = c < 3 ? b->src : b->src_alpha,
-               df = c < 3 ? b->dst : b->dst_alpha;
-        float s = blend_factor(sf, c, term, before, k), d = blend_factor(df, c, term, before, k);
-        char sname[48], dname[48];
-        snprintf(sname, sizeof sname, sf == GL_ZERO || sf == GL_ONE ? "%s" : "%s(%.3f)", bl_gl_enum_name(sf), s);
-        snprintf(dname, sizeof dname, df == GL_ZERO || df == GL_ONE ? "%s" : "%s(%.3f)", bl_gl_enum_name(df), d);
-        const char *channel = &"RGBA"[c];
-        int n;
-        if (eq == GL_FUNC_SUBTRACT) {
-            out[c] = term[c] * s - before[c] * d;
-            n = snprintf(text + used, size - used, "%s%.1s %.3f x %s - %.3f x %s = %.3f", c ? ", " : "", channel,
-                         term[c], sname, before[c], dname, out[c]);
-        } else if (eq == GL_FUNC_REVERSE_SUBTRACT) {
-            out[c] = before[c] * d - term[c] * s;
-            n = snprintf(text + used, size - used, "%s%.1s %.3f x %s - %.3f x %s = %.3f", c ? ", " : "", channel,
-                         before[c], dname, term[c], sname, out[c]);
-        } else if (eq == GL_MIN || eq == GL_MAX) {
-            out[c] = eq == GL_MIN ? fminf(term[c], before[c]) : fmaxf(term[c], before[c]);
-            n = snprintf(text + used, size - used, "%s%.1s %s(%.3f, %.3f) = %.3f", c ? ", " : "", channel,
-                         bl_gl_enum_name(eq), term[c], before[c], out[c]);
-        } else {
-            out[c] = term[c] * s + before[c] * d;
-            n = snprintf(text + used, size - used, "%s%.1s %.3f x %s + %.3f x %s = %.3f", c ? ", " : "", channel,
-                         term[c], sname, before[c], dname, out[c]);
-        }
+        char one[160];
+        out[c] = blend_channel(b, c, term, before, fixed_point, one, sizeof one);
+        int n = snprintf(text + used, size - used, "%s%.1s %s", c ? ", " : "", &"RGBA"[c], one);
         used += n > 0 && (size_t)n < size - used ? (size_t)n : 0;
     }
+}
+
+/* Printed width of UTF-8 text (the history's x and - are two and three bytes). */
+static int text_width(const char *t)
+{
+    int w = 0;
+    for (; *t; t++)
+        w += ((unsigned char)*t & 0xC0) != 0x80;
+    return w;
+}
+
+/* A cell of the history's table: text padded to width columns. */
+static void cell(char *out, size_t size, const char *text, int width)
+{
+    int pad = width - text_width(text);
+    snprintf(out, size, "%s%*s", text, pad > 0 ? pad : 0, "");
 }
 
 /* A line of the history: printed, and kept in full (the web page shows it) when full is not NULL. */
@@ -145,9 +234,11 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
     bl_text j = {0};
     bl_text_printf(&j, "{\"pixel\": [%d, %d], \"format\": \"%s\", \"passes\": [", px[0], px[1],
                    fixed_point ? "rgba8" : "float");
-    say(full, "%s: pixel %d,%d (from the top left) of %s, %s\n", s->name, px[0], px[1],
-        s->methods[app->frame.method].name,
-        fixed_point ? "8-bit target: every value in [0, 1]" : "float target: values unclamped");
+    say(full, "%s, %s: pixel %d,%d (from the top left), %s\n", s->name, s->methods[app->frame.method].name, px[0],
+        px[1], fixed_point ? "an 8-bit target (values in [0, 1])" : "a float target (values unclamped)");
+    char heading[160];
+    cell(heading, sizeof heading, "blend: factor \u00d7 src (the term) + factor \u00d7 dst", 47);
+    say(full, "  #  %-20s%-5s%s%s\n", "pass", "ch", heading, "before \u2192 after");
     for (int i = 0; i < n; i++) {
         const step_record *r = &rec[i];
         const float *after = bl_image_at(&r->total_img, r->xy[0], r->xy[1]);
@@ -162,13 +253,9 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
         for (int c = 0; r->touched && fixed_point && c < 4; c++) /* the fragment, or the blend's result */
             clamped = clamped || r->raw[c] < -1e-6f || r->raw[c] > 1 + 1e-6f ||
                       (r->blend.enabled && (computed[c] < -1e-6f || computed[c] > 1 + 1e-6f));
-        char raw[96] = "";
         bool raw_outside = false;
         for (int c = 0; c < 4; c++)
             raw_outside = raw_outside || r->raw[c] < -1e-6f || r->raw[c] > 1 + 1e-6f;
-        if (fixed_point && r->touched && raw_outside)
-            snprintf(raw, sizeof raw, " (the shader's %.3f %.3f %.3f %.3f, clamped)", r->raw[0], r->raw[1], r->raw[2],
-                     r->raw[3]);
         const char *name = s->passes[passes[i]].name;
         if (hud_history && r->touched) { /* the red channel's arithmetic: the HUD is narrow */
             const char *cut = strstr(blend, ", G ");
@@ -176,31 +263,80 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
                            r->blend.enabled ? "" : "replace", cut ? (int)(cut - blend) : (int)strlen(blend), blend,
                            after[0], after[1], after[2], clamped ? " CLAMPED" : "");
         }
-        if (!r->touched)
-            say(full, "  %2d %-18s left the pixel alone%s   total %.3f %.3f %.3f %.3f\n", i + 1, name, where, after[0],
+        char label[64], pass_cell[128], equation[96];
+        snprintf(label, sizeof label, "%s%s", name, where);
+        cell(pass_cell, sizeof pass_cell, label, 20);
+        if (!r->touched) {
+            say(full, "%3d  %s%-5s%-47s%.3f %.3f %.3f %.3f\n", i + 1, pass_cell, "", "left the pixel alone", after[0],
                 after[1], after[2], after[3]);
-        else
-            say(full,
-                "  %2d %-18s%s term %.3f %.3f %.3f %.3f%s   %s%s%s   before %.3f %.3f %.3f %.3f -> after %.3f %.3f "
-                "%.3f %.3f%s%s\n",
-                i + 1, name, where, r->at[0], r->at[1], r->at[2], r->at[3], raw,
-                r->blend.enabled ? bl_gl_enum_name(r->blend.equation) : "replace", r->blend.enabled ? ": " : "", blend,
-                r->before[0], r->before[1], r->before[2], r->before[3], after[0], after[1], after[2], after[3],
-                clamped ? "   CLAMPED" : "",
-                r->blend_states > 1 ? "   (the pass draws with more than one blend state: the first shown)" : "");
+            goto json;
+        }
+        blend_equation(&r->blend, equation, sizeof equation);
+        say(full, "%3d  %s%-5s%s%s%s\n", i + 1, pass_cell, "", equation, clamped ? "   CLAMPED" : "",
+            r->blend_states > 1 ? "   (more than one blend state: the first shown)" : "");
+        /* A row a channel, channels with the same arithmetic merged (a grey pixel's R, G, B). */
+        char rows[4][1024], channels[4][5];
+        int row_count = 0;
+        for (int c = 0; c < 4; c++) {
+            char arithmetic[160], stored[24] = "", text[200];
+            if (r->blend.enabled)
+                blend_channel(&r->blend, c, r->at, r->before, fixed_point, arithmetic, sizeof arithmetic);
+            else
+                snprintf(arithmetic, sizeof arithmetic, "src %.3f", r->at[c]);
+            if (fixed_point)
+                snprintf(stored, sizeof stored, " = %d/255", (int)lroundf(after[c] * 255));
+            cell(text, sizeof text, arithmetic, 47);
+            snprintf(rows[row_count], sizeof rows[row_count], "%s%.3f \u2192 %.3f%s", text, r->before[c], after[c],
+                     stored);
+            if (row_count && c < 3 && strcmp(rows[row_count], rows[row_count - 1]) == 0) {
+                strncat(channels[row_count - 1], &"RGBA"[c], 1);
+                continue;
+            }
+            snprintf(channels[row_count++], sizeof channels[0], "%.1s", &"RGBA"[c]);
+        }
+        for (int row = 0; row < row_count; row++)
+            say(full, "%25s%-5s%s\n", "", channels[row], rows[row]);
+        if (r->part_count) { /* the term's parts, as the pass's shader computes them there */
+            char line[256] = "parts:";
+            for (int k = 0; k < r->part_count; k++) {
+                char item[80], value[24];
+                short_number(value, sizeof value, r->parts[k].value);
+                snprintf(item, sizeof item, " %s %s%s", r->parts[k].name, value, k + 1 < r->part_count ? "," : "");
+                if (text_width(line) + text_width(item) > 74) { /* 25 + 74: the table's 100 columns */
+                    say(full, "%25s%s\n", "", line);
+                    snprintf(line, sizeof line, "      ");
+                }
+                strncat(line, item, sizeof line - strlen(line) - 1);
+            }
+            say(full, "%25s%s\n", "", line);
+        }
+        if (fixed_point && raw_outside)
+            say(full, "%25sthe shader wrote %.3f %.3f %.3f %.3f: the 8-bit target clamps it to [0, 1]\n", "", r->raw[0],
+                r->raw[1], r->raw[2], r->raw[3]);
+    json:
         bl_text_printf(&j, "%s\n  {", i ? "," : "");
         bl_json_key_string(&j, "name", name, true);
         bl_text_printf(&j,
                        ", \"at\": [%d, %d], \"touched\": %s, \"term\": [%.6f, %.6f, %.6f, %.6f], "
                        "\"before\": [%.6f, %.6f, %.6f, %.6f], \"after\": [%.6f, %.6f, %.6f, %.6f], "
                        "\"computed\": [%.6f, %.6f, %.6f, %.6f], \"term_unclamped\": [%.6f, %.6f, %.6f, %.6f], "
-                       "\"clamped\": %s, \"blend_states\": %d}",
+                       "\"clamped\": %s, \"blend_states\": %d, \"parts\": {",
                        r->xy[0], r->xy[1], r->touched ? "true" : "false", r->at[0], r->at[1], r->at[2], r->at[3],
                        r->before[0], r->before[1], r->before[2], r->before[3], after[0], after[1], after[2], after[3],
                        computed[0], computed[1], computed[2], computed[3], r->raw[0], r->raw[1], r->raw[2], r->raw[3],
                        clamped ? "true" : "false", r->blend_states);
+        for (int k = 0; k < r->part_count; k++) {
+            bl_text_printf(&j, "%s", k ? ", " : "");
+            bl_json_string(&j, r->parts[k].name);
+            bl_text_printf(&j, ": ");
+            bl_json_number(&j, r->parts[k].value);
+        }
+        bl_text_printf(&j, "}}");
     }
     bl_text_printf(&j, "\n ]}\n");
+    if (fixed_point)
+        say(full, "An 8-bit target stores n/255: the blender rounds its result (the = of each row) to the nearest\n"
+                  "step, so after can differ from it by up to half a step (0.002).\n");
     bool ok = j.data != NULL;
     if (ok && dir)
         ok = write_step_file(dir, "pixel.json", NULL, &j, err, errlen);
@@ -445,6 +581,11 @@ int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full)
                 memcpy(rec[i].at, bl_image_at(&rec[i].term_img, xy[0], xy[1]), sizeof rec[i].at);
                 memcpy(rec[i].raw, bl_image_at(fixed_point ? &raw : &rec[i].term_img, xy[0], xy[1]), sizeof rec[i].raw);
                 rec[i].touched = *bl_image_at(&mask, xy[0], xy[1]) > 0;
+                if (s->pixel_parts && rec[i].touched) {
+                    bl_pixel_point at = pixel_point(&app->frame, frame, xy[0], xy[1]);
+                    int count = s->pixel_parts(passes[i], &app->frame, &at, rec[i].parts);
+                    rec[i].part_count = count < 0 ? 0 : count > BL_MAX_PARTS ? BL_MAX_PARTS : count;
+                }
             }
             bl_image_free(&raw);
             ok = ok && write_step_file(dir, rec[i].total, &rec[i].total_img, NULL, err, sizeof err) &&

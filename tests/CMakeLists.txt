@@ -214,7 +214,8 @@ endforeach()
 # Outputs and inputs under faults: a full disk for every writer, links, signals, a failed run's step
 # directory, standard output, streamed animations, byte-identical files, hostile images read.
 # --pixel X,Y: each pass's arithmetic at five pixels of every sample recomputed independently (and
-# the clamps of 05's large bump scale and 04's saturated lobes shown).
+# the clamps of 05's large bump scale and 04's saturated lobes shown), and the parts a sample names
+# for a term (02's F, 05's Lz and heights, 06's slice weights) against the term itself.
 function(bl_pixel_test name sample)
   add_test(NAME pixel.${name} COMMAND Python3::Interpreter ${TOOLS}/pixel_test.py $<TARGET_FILE:${sample}>
            ${TEST_OUT}/pixel-${name} ${ARGN})
@@ -224,6 +225,9 @@ foreach(sample 01_reflection 02_fresnel_water 03_lightmap 06_texture3d 08_flybox
 endforeach()
 bl_pixel_test(04_lightmap_add.saturated 04_lightmap_add --clamp lobes -- --size 128x72 --time 1 --lobe-gain 4)
 bl_pixel_test(05_bumpmap.clamped 05_bumpmap --clamp bump_shifted -- --size 128x72 --time 1 --bump-scale 1.5)
+# 05's parts of each term (Lz, the two heights) against its terms: big enough that the height map is
+# magnified where the pixels fall (minified, GL reads a mipmap the parts do not model, and says so).
+bl_pixel_test(05_bumpmap.parts 05_bumpmap -- --size 480x270 --time 1)
 bl_pixel_test(99_full_scene.dvr 99_full_scene -- --size 128x72 --time 10 --dvr 0.5) # read where the resized passes drew
 bl_pixel_test(07_dvr 07_dvr -- --size 128x72 --dvr 0.5)
 bl_pixel_test(99_full_scene 99_full_scene -- --size 128x72 --time 10)

@@ -3,7 +3,7 @@
 pixel.json's every touched pass is recomputed here from its term, the total before it and the pass's
 blend state in steps.json (GL's blend equations and factors, written again in Python), and must give
 the total after it within the target's rounding; an untouched pass leaves the total as it was; the
-first pass starts from the clear colour; the printed history has a line per pass. With --clamp PASS,
+first pass starts from the clear colour; the printed history's table has a pass's first row for every pass. With --clamp PASS,
 a pixel where PASS's unclamped blend leaves [0, 1] (found from the step images, not from --pixel)
 must say so: "clamped" in pixel.json, CLAMPED on its line; so must one where PASS's term saturates
 at 1 (an 8-bit target clamping what the shader wrote, as 04's GL_ADD sum).
@@ -11,6 +11,7 @@ at 1 (an 8-bit target clamping what the shader wrote, as 04's GL_ADD sum).
   pixel_test.py EXE DIR [--clamp PASS] -- sample arguments (--size WxH first)..."""
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -64,7 +65,7 @@ def check_pixel(pixel):
     hist = json.load(open(os.path.join(step_dir, "pixel.json")))
     fixed = steps["format"] == "rgba8"
     tolerance = 1.5 / 255 if fixed else 2e-3  # the 8-bit target's rounding; half floats' in a float one
-    lines = [l for l in r.stdout.splitlines() if l.startswith("  ")]
+    lines = [l for l in r.stdout.splitlines() if re.match(r" *\d+  \S", l)]  # a pass's first row
     report(hist["pixel"] == list(pixel) and len(hist["passes"]) == len(steps["passes"]) == len(lines),
            f"pixel {pixel}: {len(hist['passes'])} passes in pixel.json, {len(lines)} lines printed")
     previous = [min(max(v, 0), 1) for v in steps["clear"]] if fixed else steps["clear"]
@@ -105,11 +106,41 @@ def check_pixel(pixel):
     return hist, r.stdout
 
 
+def check_parts(hist, pixel):
+    """The parts a sample names for a term (pixel_parts) agree with the term the GPU drew."""
+    step = 2.5 / 255  # 8-bit rounding of the term and of the parts' own inputs
+    for p in hist["passes"]:
+        parts, term = p.get("parts", {}), p["term_unclamped"]
+        if not parts:
+            continue
+        checks = []
+        if "Lz" in parts and p["name"] == "lz":
+            checks.append(("the lz term is Lz", abs(term[0] - min(max(parts["Lz"], 0), 1)) <= step))
+        if "h" in parts and p["name"] in ("bump", "bump_shifted"):  # magnified: GL reads the base level
+            h = parts["h" if p["name"] == "bump" else "h shifted"]
+            checks.append((f"the {p['name']} term is k h" + (" shifted" if p["name"] == "bump_shifted" else ""),
+                           abs(term[0] - min(max(parts["k"] * h, 0), 1)) <= step))
+        weights = [v for k, v in parts.items() if k.startswith("slice ")]
+        if weights:
+            checks.append(("the slice weights sum to 1", abs(sum(weights) - 1) <= 1e-4))
+        if "1 - F exact" in parts:  # the alpha per vertex, interpolated: within what interpolation moves
+            checks.append(("the water's alpha is 1 - F there", abs(term[3] - parts["1 - F exact"]) <= 0.02))
+        for name, ok in checks:
+            report(ok, f"pixel {pixel}: {p['name']}: {name} ({parts})")
+    bump = {p["name"]: p for p in hist["passes"] if p.get("parts") and p["name"] in ("bump", "bump_shifted")}
+    if len(bump) == 2 and bump["bump"]["touched"] and bump["bump_shifted"]["touched"] and "h" in bump["bump"]["parts"]:
+        k_dh = bump["bump"]["parts"]["k (h - h shifted)"]
+        got = bump["bump"]["term_unclamped"][0] - bump["bump_shifted"]["term_unclamped"][0]
+        report(abs(got - k_dh) <= 2 * step, f"pixel {pixel}: bump minus bump_shifted {got:.4f} is k (h - h') {k_dh:.4f}")
+
+
 # Pixels over the frame: its centre and the middles of its quarters.
 pixels = [(width // 2, height // 2), (width // 4, height // 4), (3 * width // 4, height // 4),
           (width // 4, 3 * height // 4), (3 * width // 4, 3 * height // 4)]
 for px in pixels:
-    check_pixel(px)
+    result = check_pixel(px)
+    if result:
+        check_parts(result[0], px)
 
 if clamp_pass:
     # Where does clamp_pass's blend leave [0, 1]? From the step images, with this file's own arithmetic.
