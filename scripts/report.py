@@ -62,6 +62,9 @@ for r in runs:
         lines += ["", "(Wall times come from frames with a glFinish after every pass; llvmpipe runs vertex work on "
                   "the calling thread while its rasteriser threads fill, so fill and geometry overlap and the rest can "
                   "be negative.)", ""]
+    history = os.path.join(d, "history-99.md")  # a log kept as measured then, not rewritten here
+    if r["sample"] == "99_full_scene" and os.path.exists(history):
+        lines += ["### 99_full_scene: how the frame came down", "", open(history).read().strip(), ""]
     if r.get("error_budget"):  # the bench's own: each row one module swapped for its reference
         b = r["error_budget"]
         lines += [f"The error budget (each row the full scene with one module swapped for its reference; errors "

@@ -3,20 +3,40 @@
 # every sample's bench with --method all at 1280x720, then REPORT.md at the repository root with
 # a table per technique and the plots (scripts/plot.py, matplotlib, from the same bench JSON:
 # report/*.svg and *.png), which the tutorials (02, 07, 99) link as they are: one copy of each.
-#   scripts/report.sh [build-dir] [seconds per method]
+#   scripts/report.sh [build-dir] [seconds per method] [cases]   (cases: only the tutorials' other views)
 set -eu
 cd "$(dirname "$0")/.."
 bin=${1:-build}/bin
 seconds=${2:-1.5}
 out=report
 mkdir -p "$out"
-for s in 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 99_full_scene; do
+only=${3:-all}
+[ "$only" = cases ] || for s in 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 99_full_scene; do
   extra=""
   [ "$s" = 07_dvr ] && extra="--load 4"
   "$bin/$s" --headless --bench --method all --bench-warmup 0.5 --bench-seconds "$seconds" $extra \
     --bench-json "$out/$s.json" > "$out/$s.txt"
   echo "$out/$s.json"
 done
+# The other views the tutorials quote (scripts/figures.py writes their figures from these files).
+cases="$out/cases"
+mkdir -p "$cases"
+bench_case() { # NAME SAMPLE ARGS...: one more bench, short (its errors are the point), into cases/NAME.json
+  name=$1 s=$2
+  shift 2
+  "$bin/$s" --headless --bench --bench-warmup 0.5 --bench-seconds "$seconds" "$@" --bench-json "$cases/$name.json" \
+    > "$cases/$name.txt"
+  echo "$cases/$name.json"
+}
+bench_case 01_reflection-half 01_reflection --method render_to_texture --mirror-texture half
+bench_case 02_fresnel_water-grazing 02_fresnel_water --method all --pass water --eye 2.6,0.95,2.6 --look 0.6,0.8,0.6
+bench_case 04_lightmap_add-gain4 04_lightmap_add --method all --lobe-gain 4
+for k in 0.4 1.0; do
+  for e in 80 45 15 5; do
+    bench_case "05_bumpmap-k$k-e$e" 05_bumpmap --size 640x360 --method all --bump-scale "$k" --light-elevation "$e"
+  done
+done
+[ "$only" = cases ] && exit 0
 # The benches that are not a sample's --bench: start-up times, the Flybox's poll against the wire.
 python3 tests/bench/startup.py "$bin" > "$out/startup.md"
 "$bin/bench_flybox_poll" > "$out/flybox_poll.txt"

@@ -233,6 +233,10 @@ bl_pixel_test(07_dvr 07_dvr -- --size 128x72 --dvr 0.5)
 bl_pixel_test(99_full_scene 99_full_scene -- --size 128x72 --time 10)
 bl_pixel_test(99_full_scene.reference 99_full_scene -- --size 128x72 --time 10 --method reference)
 
+# Every measured figure in a README written from the committed bench JSON (scripts/figures.py), and
+# REPORT.md what scripts/report.py makes of it.
+add_test(NAME docs.figures COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/figures.py check)
+add_test(NAME docs.figures.fails COMMAND Python3::Interpreter ${TOOLS}/figures_test.py ${PROJECT_SOURCE_DIR})
 # The plots (scripts/plot.py, matplotlib) from the committed bench JSON.
 add_test(NAME plots.scripts COMMAND Python3::Interpreter ${TOOLS}/plot_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.file_faults COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/file_faults.py

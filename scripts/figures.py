@@ -1,0 +1,220 @@
+#!/usr/bin/env python3
+"""Every measured figure in the READMEs, written from the committed bench JSON (report/*.json, made
+by scripts/report.sh), so that a figure cannot drift from the run it quotes.
+
+  figures.py update [REPOSITORY]   rewrite every generated table and figure in README.md and NN_*/README.md
+  figures.py check     the test (docs.figures): each generated table and figure is what the JSON
+                       gives, REPORT.md is what scripts/report.py writes from the same JSON, and no
+                       README types a time (a figure in ms) outside them
+
+In a README, a table between
+    <!-- bench-table FILE COLUMN... [rows=METHOD,...] -->  and  <!-- /bench-table -->
+(or <!-- bench-passes FILE METHOD --> for one method's passes, <!-- bench-budget FILE --> for the
+full scene's error budget, each closed the same way)
+and a figure in prose or in a cell,
+    <!--fig FILE METHOD FIELD-->23.3<!--/fig-->
+FILE names report/FILE.json ("05_bumpmap", "cases/05_bumpmap-k1.0-e80"). METHOD is a method's
+name, or "name@label" for a sweep's row ("vertex_fresnel@8", "dvr@0.5_bilinear": _ for a space). The columns and fields are FIELDS'
+keys, and for a figure also samples:PASS (the samples a pass covers, in thousands),
+slower:METHOD ("12 % slower" or "3 % faster" than METHOD) and times:METHOD (the ratio of the medians).
+A line that quotes a time that is not a measurement (a wire's byte time, an option's value) says so
+with <!--not measured--> at its end."""
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def error(m):
+    """The method's error, or None for the reference itself (its own error is 0 by definition)."""
+    e = m.get("error")
+    return None if not e or e.get("against") == m["method"] else e
+
+
+def psnr_text(m):
+    e = error(m)
+    if not e:
+        return "—"
+    usual = max(set(a := [x["error"]["against"] for x in m["_run"]["methods"] if x.get("error")]), key=a.count)
+    against = "" if e["against"] == usual else f"against `{e['against']}`: "
+    return against + ("inf (identical)" if e.get("psnr") is None else f"{e['psnr']:.1f}")
+
+
+def error_field(key, fmt):
+    return lambda m: "—" if not error(m) else fmt(error(m)[key])
+
+
+def rmse(v):
+    return "0" if v == 0 else f"{v:.3g}"
+
+
+# key: (column header, the text of one method's value)
+FIELDS = {
+    "method": ("method", lambda m: m["method"] + (f" {m['sweep']['name']} {m['sweep']['label']}" if "sweep" in m else "")),
+    "passes": ("passes", lambda m: str(len(m["passes"]))),
+    "median": ("median ms", lambda m: f"{m['frame_ms']['median']:.1f}"),
+    "p95": ("p95 ms", lambda m: f"{m['frame_ms']['p95']:.1f}"),
+    "fsp": ("full-screen passes", lambda m: f"{m.get('fullscreen_passes', 0):.2f}"),
+    "fill": ("fill bound ms", lambda m: f"{m.get('fill_bound_ms', 0):.1f}"),
+    "geometry": ("geometry bound ms", lambda m: f"{m.get('geometry_bound_ms', 0):.1f}"),
+    "lit": ("lit bound ms", lambda m: f"{m.get('lit_bound_ms', 0):.1f}"),
+    "update": ("update ms", lambda m: f"{m.get('update_ms', 0):.2f}"),
+    "fill_ratio": ("against its fill bound", lambda m: f"{m['frame_ms']['median'] / m['fill_bound_ms']:.2f}x"),
+    "psnr": ("PSNR dB", psnr_text),
+    "rmse": ("RMSE", error_field("rmse", rmse)),
+    "max_abs": ("max abs", error_field("max_abs", lambda v: "0" if v == 0 else f"{v:#.2g}" if v < 0.1 else f"{v:.3f}")),
+    "pct": ("pixels > 1/255", error_field("pct_over_1lsb", lambda v: "0 %" if v == 0 else f"{v:.2g} %" if v < 0.1
+                                          else f"{v:.1f} %")),
+}
+
+_runs = {}
+
+
+def run(name):
+    if name not in _runs:
+        _runs[name] = json.load(open(os.path.join(ROOT, "report", name + ".json")))
+        for m in _runs[name]["methods"]:
+            m["_run"] = _runs[name]
+    return _runs[name]
+
+
+def method(name, wanted):
+    base, _, label = wanted.partition("@")
+    for m in run(name)["methods"]:
+        if m["method"] == base and (m.get("sweep", {}).get("label") == label.replace("_", " ") if label else "sweep" not in m):
+            return m
+    raise KeyError(f"report/{name}.json has no method {wanted}")
+
+
+def figure(name, wanted, field):
+    m = method(name, wanted)
+    kind, _, arg = field.partition(":")
+    if kind == "samples":
+        return f"{round(next(p for p in m['passes'] if p['name'] == arg)['samples'] / 1000)}k"
+    if kind == "slower":  # the word too: a noisy run can turn it round, and the sentence must still read true
+        change = 100 * (m['frame_ms']['median'] / method(name, arg)['frame_ms']['median'] - 1)
+        return f"{abs(change):.0f} % {'slower' if change >= 0 else 'faster'}"
+    if kind == "times":
+        return f"{m['frame_ms']['median'] / method(name, arg)['frame_ms']['median']:.2f}x"
+    return FIELDS[field][1](m)
+
+
+def table(spec):
+    words = spec.split()
+    name, columns = words[0], [w for w in words[1:] if not w.startswith("rows=")]
+    rows = next((w[5:].split(",") for w in words[1:] if w.startswith("rows=")), None)
+    methods = [method(name, r) for r in rows] if rows else [m for m in run(name)["methods"] if "sweep" not in m]
+    lines = ["| " + " | ".join(FIELDS[c][0] for c in columns) + " |", "|" + "---|" * len(columns)]
+    lines += ["| " + " | ".join(FIELDS[c][1](m) for c in columns) + " |" for m in methods]
+    return "\n".join(lines)
+
+
+def passes_table(spec):
+    """One method's passes: the bench's explanation of each as fill + geometry + the rest."""
+    name, wanted = spec.split()
+    lines = ["| pass | wall ms | = fill | + geometry | + the rest | samples | vertices | triangles |", "|" + "---|" * 8]
+    for p in method(name, wanted)["passes"]:
+        rest = p["wall_ms"] - p.get("fill_ms", 0) - p.get("geometry_ms", 0)
+        lines.append(f"| {p['name']} | {p['wall_ms']:.2f} | {p.get('fill_ms', 0):.2f} | {p.get('geometry_ms', 0):.2f} | "
+                     f"{rest:+.2f} | {p['samples']} | {p.get('vertices', 0)} | {p.get('triangles', 0)} |")
+    return "\n".join(lines)
+
+
+def budget_table(spec):
+    """The error budget: each row the full scene with one module swapped for its reference."""
+    b = run(spec.strip())["error_budget"]
+    lines = [f"| method | median ms | vs {b['baseline']} | PSNR dB | RMSE | of {b['baseline']}'s RMSE removed |",
+             "|" + "---|" * 6]
+    lines += [f"| {x['method']} | {x['median_ms']:.1f} | {100 * x['vs_baseline']:+.0f} % | "
+              f"{'inf' if x['psnr'] is None else format(x['psnr'], '.2f')} | {x['rmse']:.5f} | "
+              f"{100 * x['rmse_removed']:.0f} % |" for x in b["rows"]]
+    return "\n".join(lines)
+
+
+TABLES = {"table": table, "passes": passes_table, "budget": budget_table}
+TABLE = re.compile(r"(<!-- bench-(table|passes|budget) ([^>]*?) -->\n)(.*?)(<!-- /bench-\2 -->)", re.S)
+FIG = re.compile(r"<!--fig ([^ >]+) ([^ >]+) ([^ >]+)-->(.*?)<!--/fig-->")
+
+
+def render(text):
+    text = TABLE.sub(lambda m: m.group(1) + TABLES[m.group(2)](m.group(3)) + "\n" + m.group(5), text)
+    return FIG.sub(lambda m: f"<!--fig {m.group(1)} {m.group(2)} {m.group(3)}-->{figure(*m.groups()[:3])}<!--/fig-->", text)
+
+
+TIME = re.compile(r"\b\d+(?:\.\d+)?\s?ms\b")
+
+
+def typed_times(text):
+    """Times in prose that no generated figure wrote (code blocks and generated parts left out)."""
+    found, fenced, times_table = [], False, False
+    for number, line in enumerate(TABLE.sub("", text).split("\n"), 1):
+        if line.startswith("```"):
+            fenced = not fenced
+        if fenced or "<!--not measured-->" in line:
+            continue
+        bare = re.sub(r"`[^`]*`", "", FIG.sub("", line))
+        found += [(number, t) for t in TIME.findall(bare)]
+        if not bare.startswith("|"):
+            times_table = False
+        elif not times_table:  # a table's header: does it have a column of times?
+            times_table = bool(re.search(r"\bms\b", bare))
+        elif any(re.fullmatch(r"\s*[-+]?\d+(\.\d+)?\s*", cell) for cell in bare.strip("|").split("|")[1:]):  # after the row's label
+            found.append((number, "a number typed into a table of times"))
+    return found
+
+
+def readmes():
+    yield os.path.join(ROOT, "README.md")
+    for d in sorted(os.listdir(ROOT)):
+        path = os.path.join(ROOT, d, "README.md")
+        if re.match(r"\d\d_", d) and os.path.exists(path):
+            yield path
+
+
+def main(mode):
+    failed = 0
+    for path in readmes():
+        text = open(path).read()
+        rel = os.path.relpath(path, ROOT)
+        try:
+            new = render(text)
+        except (KeyError, StopIteration, OSError) as e:
+            print(f"FAIL: {rel}: {e}")
+            failed += 1
+            continue
+        if mode == "update":
+            if new != text:
+                open(path, "w").write(new)
+                print(f"{rel}: rewritten")
+            continue
+        old_lines, new_lines = text.split("\n"), new.split("\n")
+        for number, (a, b) in enumerate(zip(old_lines, new_lines), 1):
+            if a != b:
+                print(f"FAIL: {rel}:{number}: says {a.strip()[:120]!r}, the JSON gives {b.strip()[:120]!r}")
+                failed += 1
+        for number, t in typed_times(text):
+            print(f"FAIL: {rel}: a typed time {t!r} (line ~{number}): write it as a <!--fig--> from the bench JSON")
+            failed += 1
+    if mode == "check":
+        with tempfile.TemporaryDirectory() as scratch:
+            made = os.path.join(scratch, "REPORT.md")
+            written = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "report.py"),
+                                      os.path.join(ROOT, "report"), made], capture_output=True, text=True)
+            same = written.returncode == 0 and open(made).read() == open(os.path.join(ROOT, "REPORT.md")).read()
+        if not same:
+            print("FAIL: REPORT.md is not what scripts/report.py writes from report/*.json")
+            failed += 1
+        print("figures: " + ("every figure matches the bench JSON" if not failed else f"{failed} failed"))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) not in (2, 3) or sys.argv[1] not in ("update", "check"):
+        sys.exit("usage: figures.py update|check [REPOSITORY]")
+    if len(sys.argv) == 3:  # another copy of the repository (tests/tools/figures_test.py)
+        ROOT = os.path.abspath(sys.argv[2])
+    sys.exit(main(sys.argv[1]))
