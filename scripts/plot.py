@@ -11,6 +11,10 @@
   scripts/plot.py budget 99_full_scene.json -o OUT.svg
       99's error budget: what of the full scene's error each module's reference removes
 
+  scripts/plot.py emboss_1d STEP_DIR --row Y [--columns A:B] -o OUT.svg
+      05's passes along one row of its --step images (the article's 1D chart): left each pass's
+      term (L.N, + k h, - k h shifted), right the frame after each, as the 8-bit target held it
+
 The format is the extension's (.svg or .png); both are written the same on every run (no date in
 them). Bench JSON is what `SAMPLE --headless --bench --method all --bench-json FILE` writes."""
 import argparse
@@ -212,21 +216,68 @@ def budget(run):
     return fig
 
 
+def emboss_1d(step_dir, row, columns):
+    """The article's 1D chart of the emboss, from the sample's own --step images: the real arithmetic."""
+    try:
+        steps = json.load(open(os.path.join(step_dir, "steps.json")))
+    except (OSError, ValueError) as e:
+        fail(f"{step_dir}: no step directory here ({e})")
+    passes = {p["name"]: p for p in steps["passes"]}
+    wanted = ["lz", "bump", "bump_shifted"]
+    if any(w not in passes for w in wanted):
+        fail(f"{step_dir}: not 05_bumpmap's emboss (its passes are {', '.join(passes)})")
+    image = lambda name: plt.imread(os.path.join(step_dir, name))
+    first = image(passes["lz"]["term"])
+    if not 0 <= row < first.shape[0]:
+        fail(f"--row {row}: the images are {first.shape[0]} rows high")
+    a, b = columns if columns else (0, first.shape[1])
+    x = list(range(a, b))
+    fig, (terms, totals) = plt.subplots(1, 2, figsize=(10, 3.4), sharey=True)
+    labels = {"lz": "L.N (pass 1)", "bump": "+ k h (pass 2)", "bump_shifted": "- k h shifted (pass 3)"}
+    for k, name in enumerate(wanted):
+        terms.plot(x, image(passes[name]["term"])[row, a:b, 0], color=f"C{k}", label=labels[name])
+        totals.plot(x, image(passes[name]["total"])[row, a:b, 0], color=f"C{k}",
+                    label={"lz": "L.N", "bump": "L.N + k h", "bump_shifted": "L.N + k h - k h shifted"}[name])
+    terms.set(title="each pass's term", xlabel=f"pixel x along row {row}", ylabel="red channel (0-1)", ylim=(0, 1.05))
+    totals.set(title="the frame after each pass (8-bit, clamped)", xlabel=f"pixel x along row {row}")
+    totals.axhline(1, color="black", linewidth=0.6, linestyle=":")
+    for axes in (terms, totals):
+        axes.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=3, fontsize=8)
+    fig.suptitle(f"05_bumpmap, {steps['method']}: the bumps are the difference of the height and the height "
+                 "shifted towards the light")
+    fig.tight_layout()
+    return fig
+
+
 def main():
-    kinds = {"speed_error": speed_error, "fresnel": fresnel, "dvr": dvr, "budget": budget}
+    kinds = {"speed_error": speed_error, "fresnel": fresnel, "dvr": dvr, "budget": budget, "emboss_1d": emboss_1d}
     parser = argparse.ArgumentParser(description="The suite's plots from bench JSON.")
     parser.add_argument("kind", choices=sorted(kinds))
     parser.add_argument("bench", nargs="+", help="bench JSON files")
     parser.add_argument("-o", "--out", action="append", required=True, help="OUT.svg or OUT.png (repeatable)")
+    parser.add_argument("--row", type=int, help="emboss_1d: the image row (from the top)")
+    parser.add_argument("--columns", help="emboss_1d: A:B, the pixels of the row to draw")
     args = parser.parse_args()
     for out in args.out:
         if os.path.splitext(out)[1].lower() not in (".svg", ".png"):
             fail(f"{out}: the plot is written as .svg or .png")
-    if args.kind != "speed_error" and len(args.bench) != 1:
+    if args.kind == "emboss_1d":
+        if len(args.bench) != 1 or args.row is None:
+            fail("emboss_1d reads one step directory and needs --row Y")
+        try:
+            columns = tuple(int(v) for v in args.columns.split(":")) if args.columns else None
+        except ValueError:
+            fail(f"--columns {args.columns}: give A:B")
+        if columns and (len(columns) != 2 or not 0 <= columns[0] < columns[1]):
+            fail(f"--columns {args.columns}: give A:B with 0 <= A < B")
+        fig = emboss_1d(args.bench[0], args.row, columns)
+        args.kind = "done"
+    if args.kind not in ("speed_error", "done") and len(args.bench) != 1:
         fail(f"{args.kind} reads one bench JSON, not {len(args.bench)}")
     sample = {"fresnel": "02_fresnel_water", "dvr": "07_dvr", "budget": None}.get(args.kind)
-    runs = [load(p, sample) for p in args.bench]
-    fig = kinds[args.kind](runs if args.kind == "speed_error" else runs[0])
+    if args.kind != "done":
+        runs = [load(p, sample) for p in args.bench]
+        fig = kinds[args.kind](runs if args.kind == "speed_error" else runs[0])
     for out in args.out:
         # Into a temporary name first: a failed run leaves no half-written plot.
         tmp = f"{out}.tmp{os.getpid()}{os.path.splitext(out)[1]}"

@@ -7,6 +7,6 @@ set -eu
 cd "$(dirname "$0")/.."
 bin=${1:-build}/bin
 [ $# -gt 0 ] && shift
-for s in ${@:-01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 99_full_scene}; do
+for s in ${@:-01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 08_flybox 99_full_scene}; do
   python3 tests/tools/tutorial_images.py generate "$s" "$bin"
 done

@@ -206,7 +206,8 @@ bl_bad_usage_test(99_full_scene "2 --dvr 0" "2 --dvr 2" "2 --dvr auto" "2 --tour
 add_test(NAME faults.window.keys COMMAND Python3::Interpreter ${TOOLS}/window_keys.py ${CMAKE_BINARY_DIR}/bin)
 
 # Every image a tutorial shows comes from a command its README carries, and still matches it.
-foreach(sample 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 99_full_scene)
+foreach(sample 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 08_flybox
+        99_full_scene)
   add_test(NAME tutorial.images.${sample} COMMAND Python3::Interpreter ${TOOLS}/tutorial_images.py check
            ${PROJECT_SOURCE_DIR}/${sample} ${CMAKE_BINARY_DIR}/bin)
 endforeach()
@@ -236,6 +237,8 @@ bl_pixel_test(99_full_scene.reference 99_full_scene -- --size 128x72 --time 10 -
 # Every measured figure in a README written from the committed bench JSON (scripts/figures.py), and
 # REPORT.md what scripts/report.py makes of it.
 add_test(NAME docs.figures COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/figures.py check)
+# Each tutorial's listing of its passes' GL is the source's today (scripts/listings.py).
+add_test(NAME docs.listings COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/listings.py check)
 add_test(NAME docs.figures.fails COMMAND Python3::Interpreter ${TOOLS}/figures_test.py ${PROJECT_SOURCE_DIR})
 # The plots (scripts/plot.py, matplotlib) from the committed bench JSON.
 add_test(NAME plots.scripts COMMAND Python3::Interpreter ${TOOLS}/plot_test.py ${PROJECT_SOURCE_DIR})

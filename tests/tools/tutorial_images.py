@@ -11,7 +11,8 @@ code).
       from a line of commands.txt whose command the README carries word for word, and that command,
       run afresh in a scratch copy of the folder, makes the same image (PNG: by the image tests'
       rule, image_test.py, with TUTORIAL_ROUNDING and TUTORIAL_EDGES; GIF: as many frames; SVG:
-      written)"""
+      written); and every transcript the README shows (a code block whose first line is "$ NN_sample
+      ...") is what that command prints today, its numbers within the rasterisers' 8-bit spread"""
 import os
 import re
 import shutil
@@ -41,6 +42,30 @@ def manifest(images):
     return entries
 
 
+TRANSCRIPT = re.compile(r"```\n\$ (\d\d_\S+[^\n]*)\n(.*?)```", re.S)
+NUMBER = re.compile(r"-?\d+(?:\.\d+)?")
+# A transcript's number off by this much is a rasteriser's difference, not another history: 2/255
+# for a value, 2 for an 8-bit step's count (TUTORIAL_ROUNDING's spread, in a pixel's terms).
+TRANSCRIPT_VALUE, TRANSCRIPT_STEPS = 2.5 / 255, 2
+
+
+def transcripts(readme_text):
+    return [(m.group(1), m.group(2)) for m in TRANSCRIPT.finditer(readme_text)]
+
+
+def same_transcript(made, shown_text):
+    a, b = made.rstrip("\n").split("\n"), shown_text.rstrip("\n").split("\n")
+    if len(a) != len(b):
+        return False, f"{len(a)} lines printed, {len(b)} shown"
+    for x, y in zip(a, b):
+        if NUMBER.sub("#", x) != NUMBER.sub("#", y):
+            return False, f"printed {x.strip()[:90]!r}, shown {y.strip()[:90]!r}"
+        for u, v in zip(NUMBER.findall(x), NUMBER.findall(y)):
+            if abs(float(u) - float(v)) > (TRANSCRIPT_STEPS if "." not in u + v else TRANSCRIPT_VALUE):
+                return False, f"printed {x.strip()[:90]!r}, shown {y.strip()[:90]!r}"
+    return True, f"{len(a)} lines"
+
+
 def shown(readme_text):
     return sorted(set(re.findall(r"\]\(images/([^)\s]+)\)", readme_text)))
 
@@ -68,7 +93,15 @@ def generate(sample_dir, bin_dir):
         r = run(command, images, bin_dir)
         if r.returncode != 0:
             sys.exit(f"{sample_dir}: {command}: exit {r.returncode}: {r.stderr.strip()}")
-    wanted = set(shown(open(os.path.join(sample_dir, "README.md")).read()))
+    readme_path = os.path.join(sample_dir, "README.md")
+    readme = open(readme_path).read()
+    for command, text in transcripts(readme):  # the README's transcripts, printed afresh
+        r = run(command, images, bin_dir)
+        if r.returncode != 0:
+            sys.exit(f"{sample_dir}: {command}: exit {r.returncode}: {r.stderr.strip()}")
+        readme = readme.replace(f"```\n$ {command}\n{text}```", f"```\n$ {command}\n{r.stdout}```", 1)
+    open(readme_path, "w").write(readme)
+    wanted = set(shown(readme))
     for root, dirs, files in os.walk(images, topdown=False):
         for f in files:
             rel = os.path.relpath(os.path.join(root, f), images)
@@ -139,6 +172,10 @@ def check(sample_dir, bin_dir):
             else:
                 ok, how = same_image(made, os.path.join(images, image)) if os.path.exists(made) else (False, "not made")
             report(ok, f"{image} matches its command: {how}")
+    for command, text in transcripts(readme):
+        r = run(command, os.path.join(copy, "images"), bin_dir)
+        ok, how = same_transcript(r.stdout, text) if r.returncode == 0 else (False, f"exit {r.returncode}")
+        report(ok, f"the transcript of {command}: {how}")
     shutil.rmtree(scratch, ignore_errors=True)
     print(f"{passed} passed, {failed} failed")
     return 1 if failed else 0
