@@ -157,40 +157,36 @@ int emboss_pixel_parts(const emboss_surface *surfaces, int count, const float *h
         if (!bl_mesh_locate(m, p, 2e-3f, &triangle, w))
             continue;
         float lz = 0, shift[2] = {0, 0}, st[2] = {0, 0};
-        for (int k = 0; k < 3; k++) {
-            const bl_vertex *v = &m->vertices[m->indices[3 * triangle + k]];
+        for (int k = 0; k < 3; k++) { /* what the passes interpolate: each vertex's Lz, shift and (s, t) */
+            const bl_vertex *corner = &m->vertices[m->indices[3 * triangle + k]];
             emboss_shift e;
-            emboss_vertex(v->position, v->normal, v->tangent, light, 1.0f / size, shift_texels, &e);
+            emboss_vertex(corner->position, corner->normal, corner->tangent, light, 1.0f / size, shift_texels, &e);
             lz += w[k] * e.lz;
             for (int c = 0; c < 2; c++)
-                shift[c] += w[k] * e.shift[c], st[c] += w[k] * v->texcoord[c];
+                shift[c] += w[k] * e.shift[c], st[c] += w[k] * corner->texcoord[c];
         }
-        /* The texture's footprint: the next pixels' rays on this triangle's plane, their (s, t). */
-        const bl_vertex *a = &m->vertices[m->indices[3 * triangle]], *b = &m->vertices[m->indices[3 * triangle + 1]],
-                        *c = &m->vertices[m->indices[3 * triangle + 2]];
-        vec3 ab, ac, normal;
-        glm_vec3_sub((float *)b->position, (float *)a->position, ab);
-        glm_vec3_sub((float *)c->position, (float *)a->position, ac);
+        /* The texture's footprint: where the next pixels' rays meet this triangle's plane, their (s, t). */
+        const bl_vertex *v[3];
+        for (int k = 0; k < 3; k++)
+            v[k] = &m->vertices[m->indices[3 * triangle + k]];
+        vec3 ab, ac, normal, to_plane;
+        glm_vec3_sub((float *)v[1]->position, (float *)v[0]->position, ab);
+        glm_vec3_sub((float *)v[2]->position, (float *)v[0]->position, ac);
         glm_vec3_cross(ab, ac, normal);
+        glm_vec3_sub((float *)v[0]->position, (float *)eye, to_plane);
         float footprint = 0;
         for (int r = 0; r < 2; r++) {
-            float *ray = (float *)ray_next[r];
-            float along = glm_vec3_dot(ray, normal);
+            float *ray = (float *)ray_next[r], along = glm_vec3_dot(ray, normal), q[3], wq[3];
             if (fabsf(along) < 1e-9f)
                 continue;
-            vec3 q, aq, cross_b, cross_c;
-            vec3 from_eye;
-            glm_vec3_sub((float *)a->position, (float *)eye, from_eye);
-            glm_vec3_scale(ray, glm_vec3_dot(from_eye, normal) / along, q);
+            glm_vec3_scale(ray, glm_vec3_dot(to_plane, normal) / along, q);
             glm_vec3_add(q, (float *)eye, q);
-            glm_vec3_sub(q, (float *)a->position, aq);
-            glm_vec3_cross(aq, ac, cross_b);
-            glm_vec3_cross(ab, aq, cross_c);
-            float n2 = glm_vec3_dot(normal, normal), wb = glm_vec3_dot(cross_b, normal) / n2,
-                  wc = glm_vec3_dot(cross_c, normal) / n2;
-            float ds = (1 - wb - wc) * a->texcoord[0] + wb * b->texcoord[0] + wc * c->texcoord[0] - st[0],
-                  dt = (1 - wb - wc) * a->texcoord[1] + wb * b->texcoord[1] + wc * c->texcoord[1] - st[1];
-            footprint = fmaxf(footprint, hypotf(ds, dt) * size);
+            if (!bl_triangle_weights(v[0]->position, v[1]->position, v[2]->position, q, wq))
+                continue;
+            float d[2] = {-st[0], -st[1]};
+            for (int k = 0; k < 3; k++)
+                d[0] += wq[k] * v[k]->texcoord[0], d[1] += wq[k] * v[k]->texcoord[1];
+            footprint = fmaxf(footprint, hypotf(d[0], d[1]) * size);
         }
         float h = height_at(heights, size, st[0], st[1]),
               shifted = height_at(heights, size, st[0] + shift[0], st[1] + shift[1]);

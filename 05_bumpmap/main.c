@@ -76,6 +76,7 @@ static struct {
     int tile_texcoords; /* --tile-texcoords: a degenerate tangent frame on purpose */
     emboss_surface surface[OBJECTS];
     emboss_programs programs;
+    float *heights; /* the height map as uploaded, HEIGHT_SIZE squared: a pixel's history reads it */
     GLuint heights8, heights_float, normals, textures[OBJECTS];
     float light[3];
 } state = {.bump_scale = 0.4f, .shift_texels = 1.0f, .elevation = 35.0f};
@@ -129,7 +130,8 @@ static bool init(const bl_frame *f)
     state.heights8 = bl_texture_gray(HEIGHT_SIZE, HEIGHT_SIZE, heights, GL_R8, GL_REPEAT);
     state.heights_float = bl_texture_gray(HEIGHT_SIZE, HEIGHT_SIZE, heights, GL_R32F, GL_REPEAT);
     state.normals = bl_texture_rgba_floats(HEIGHT_SIZE, HEIGHT_SIZE, normals, GL_RGBA8, GL_REPEAT);
-    free(heights), free(normals);
+    free(normals);
+    state.heights = heights;
 
     bl_mesh_data mesh[OBJECTS];
     mesh[TILE] =
@@ -195,19 +197,16 @@ static int pixel_parts(int pass, const bl_frame *f, const bl_pixel_point *at, bl
     if (!at->has_surface || pass == EMBOSS_PASS_PER_PIXEL || pass == EMBOSS_PASS_TEXTURE ||
         pass == EMBOSS_PASS_LIT_TEXTURE)
         return 0;
-    float *heights = emboss_heights(HEIGHT_SIZE);
-    int count = heights
-                    ? emboss_pixel_parts(state.surface, OBJECTS, heights, HEIGHT_SIZE, state.light, state.bump_scale,
-                                         state.shift_texels, at->eye, at->next_ray, at->surface, parts)
-                    : 0;
-    free(heights);
-    return count;
+    return emboss_pixel_parts(state.surface, OBJECTS, state.heights, HEIGHT_SIZE, state.light, state.bump_scale,
+                              state.shift_texels, at->eye, at->next_ray, at->surface, parts);
 }
 
 static void cleanup(void)
 {
     for (int i = 0; i < OBJECTS; i++)
         emboss_surface_cleanup(&state.surface[i]);
+    free(state.heights);
+    state.heights = NULL;
     GLuint t[] = {state.heights8,    state.heights_float, state.normals,
                   state.textures[0], state.textures[1],   state.textures[2]};
     glDeleteTextures(6, t);

@@ -42,10 +42,20 @@ bool bl_hud_init(void)
     return true;
 }
 
-/* Quads of one text, scaled and placed; returns the number of quads. */
+/* Quads of one text, scaled and placed; returns the number of quads. stb_easy_font has glyphs for
+ * printable ASCII only and indexes its table by the byte, so anything else (a UTF-8 character, a
+ * control byte) is drawn as one '?' rather than read from outside the table. */
 static int layout_text(float x, float y, float scale, const char *text)
 {
-    int quads = stb_easy_font_print(0, 0, (char *)text, NULL, hud.quads, sizeof hud.quads);
+    static char ascii[2 * QUAD_CAPACITY]; /* more characters than glyphs fit anyway */
+    size_t n = 0;
+    for (const unsigned char *t = (const unsigned char *)text; *t && n + 1 < sizeof ascii; t++) {
+        if ((*t & 0xC0) == 0x80)
+            continue; /* a UTF-8 continuation: its character is one '?' already */
+        ascii[n++] = *t == '\n' || (*t >= 32 && *t < 127) ? (char)*t : '?';
+    }
+    ascii[n] = '\0';
+    int quads = stb_easy_font_print(0, 0, ascii, NULL, hud.quads, sizeof hud.quads);
     if (quads > QUAD_CAPACITY)
         quads = QUAD_CAPACITY;
     for (int q = 0; q < quads; q++)

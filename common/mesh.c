@@ -422,6 +422,24 @@ void bl_mesh_data_box(const bl_mesh_data *m, float min[3], float max[3])
         }
 }
 
+bool bl_triangle_weights(const float a[3], const float b[3], const float c[3], const float p[3], float weights[3])
+{
+    vec3 ab, ac, ap, n, cross_b, cross_c;
+    glm_vec3_sub((float *)b, (float *)a, ab);
+    glm_vec3_sub((float *)c, (float *)a, ac);
+    glm_vec3_sub((float *)p, (float *)a, ap);
+    glm_vec3_cross(ab, ac, n);
+    float n2 = glm_vec3_dot(n, n);
+    if (n2 <= 0)
+        return false;
+    /* The sub-triangles' signed areas over the whole. */
+    glm_vec3_cross(ap, ac, cross_b);
+    glm_vec3_cross(ab, ap, cross_c);
+    weights[1] = glm_vec3_dot(cross_b, n) / n2, weights[2] = glm_vec3_dot(cross_c, n) / n2;
+    weights[0] = 1 - weights[1] - weights[2];
+    return true;
+}
+
 bool bl_mesh_locate(const bl_mesh_data *m, const float p[3], float tolerance, int *triangle, float weights[3])
 {
     float best = tolerance;
@@ -434,22 +452,14 @@ bool bl_mesh_locate(const bl_mesh_data *m, const float p[3], float tolerance, in
         glm_vec3_sub((float *)c, (float *)a, ac);
         glm_vec3_sub((float *)p, (float *)a, ap);
         glm_vec3_cross(ab, ac, n);
-        float area2 = glm_vec3_norm(n);
-        if (area2 <= 0)
-            continue; /* a degenerate triangle holds no point */
-        float distance = fabsf(glm_vec3_dot(ap, n)) / area2;
-        if (distance >= best)
+        float area2 = glm_vec3_norm(n), w[3];
+        if (area2 <= 0 || fabsf(glm_vec3_dot(ap, n)) / area2 >= best || !bl_triangle_weights(a, b, c, p, w))
+            continue; /* degenerate, farther than the best so far, or off its plane */
+        const float slack = -1e-4f;
+        if (w[0] < slack || w[1] < slack || w[2] < slack)
             continue;
-        /* Barycentric weights of p's projection: the sub-triangles' signed areas over the whole. */
-        vec3 cross_b, cross_c;
-        glm_vec3_cross(ap, ac, cross_b);
-        glm_vec3_cross(ab, ap, cross_c);
-        float wb = glm_vec3_dot(cross_b, n) / (area2 * area2), wc = glm_vec3_dot(cross_c, n) / (area2 * area2);
-        float slack = -1e-4f;
-        if (wb < slack || wc < slack || 1 - wb - wc < slack)
-            continue;
-        best = distance, found = true, *triangle = t / 3;
-        weights[0] = 1 - wb - wc, weights[1] = wb, weights[2] = wc;
+        best = fabsf(glm_vec3_dot(ap, n)) / area2, found = true, *triangle = t / 3;
+        memcpy(weights, w, sizeof w);
     }
     return found;
 }

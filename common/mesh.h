@@ -31,6 +31,9 @@ typedef struct bl_mesh {
  * triangle; false if none. For a pixel's history: a surface point from the depth buffer back to
  * what its vertices carried. */
 bool bl_mesh_locate(const bl_mesh_data *m, const float p[3], float tolerance, int *triangle, float weights[3]);
+/* The barycentric weights of p's projection onto the plane of triangle a, b, c (they sum to 1; all
+ * in [0, 1] inside it); false for a degenerate triangle. */
+bool bl_triangle_weights(const float a[3], const float b[3], const float c[3], const float p[3], float weights[3]);
 
 /* Builders return an empty mesh (vertex_count 0) only when out of memory. */
 /* A grid of nu x nv quads over origin + s*u + t*v (s, t in [0, 1]), facing cross(u, v),

@@ -31,25 +31,32 @@ typedef struct step_record {
     int part_count;
 } step_record;
 
-/* What the pixel x, y (from the top left) of target sees through the frame's camera: the ray, and
- * the nearest surface in the depth buffer. The depth is read back where GL allows it (WebGL does
- * not: a GL error, taken back here, and no surface). */
+/* The world point at pixel (x, y) (from the top left, its centre at + 0.5) of target, at window depth
+ * depth (0 near, 1 far), through the inverse of the camera's view-projection. */
+static void unproject(const mat4 inverse, const bl_target *target, float x, float y, float depth, float out[3])
+{
+    vec4 clip = {(x + 0.5f) / target->width * 2 - 1, 1 - (y + 0.5f) / target->height * 2, 2 * depth - 1, 1}, world;
+    glm_mat4_mulv((vec4 *)inverse, clip, world);
+    glm_vec3_scale(world, 1 / world[3], out);
+}
+
+/* The unit direction from the camera's eye through pixel (x, y) of target. */
 static void pixel_ray(const bl_camera *c, const mat4 inverse, const bl_target *target, float x, float y, float out[3])
 {
-    vec4 far_clip = {(x + 0.5f) / target->width * 2 - 1, 1 - (y + 0.5f) / target->height * 2, 1, 1}, far_world;
-    glm_mat4_mulv((vec4 *)inverse, far_clip, far_world);
-    glm_vec3_scale(far_world, 1 / far_world[3], far_world);
-    glm_vec3_sub(far_world, (float *)c->eye, out);
+    unproject(inverse, target, x, y, 1, out);
+    glm_vec3_sub(out, (float *)c->eye, out);
     glm_vec3_normalize(out);
 }
 
+/* What the pixel x, y (from the top left) of target sees through the frame's camera: the rays, and
+ * the nearest surface in the depth buffer. The depth is read back where GL allows it (WebGL does
+ * not: a GL error, taken back here, and no surface). */
 static bl_pixel_point pixel_point(const bl_frame *f, const bl_target *target, int x, int y)
 {
     bl_pixel_point at = {0};
     const bl_camera *c = f->camera;
     mat4 inverse;
     glm_mat4_inv((vec4 *)c->view_projection, inverse);
-    float ndc_x = (x + 0.5f) / target->width * 2 - 1, ndc_y = 1 - (y + 0.5f) / target->height * 2;
     glm_vec3_copy((float *)c->eye, at.eye);
     pixel_ray(c, inverse, target, (float)x, (float)y, at.ray);
     pixel_ray(c, inverse, target, (float)x + 1, (float)y, at.next_ray[0]);
@@ -59,9 +66,7 @@ static bl_pixel_point pixel_point(const bl_frame *f, const bl_target *target, in
     glReadPixels(x, target->height - 1 - y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     if (glGetError() == GL_NO_ERROR && depth < 1) {
-        vec4 clip = {ndc_x, ndc_y, 2 * depth - 1, 1}, world;
-        glm_mat4_mulv(inverse, clip, world);
-        glm_vec3_scale(world, 1 / world[3], at.surface);
+        unproject(inverse, target, (float)x, (float)y, depth, at.surface);
         at.has_surface = true;
     }
     return at;
@@ -147,49 +152,44 @@ static void blend_equation(const bl_blend_state *b, char *text, size_t size)
         snprintf(text, size, "src \u00d7 %s + dst \u00d7 %s", src, dst);
 }
 
+/* The operators the history writes: the terminal's and the page's, and the HUD's, whose font has
+ * ASCII only. */
+typedef struct operators {
+    const char *times, *minus;
+} operators;
+static const operators PRINTED = {"\u00d7", "\u2212"}, HUD_ASCII = {"x", "-"};
+
 /* What the blend makes of term (src) over before (dst) in channel c, unclamped, and its arithmetic
  * with the factors' values: "0.796 x src 0.122 + 0 x dst 0.796 = 0.097". An 8-bit target's inputs
  * are in [0, 1] already (read back from it); its constant is clamped. */
 static float blend_channel(const bl_blend_state *b, int c, const float term[4], const float before[4], bool fixed_point,
-                           char *text, size_t size)
+                           operators op, char *text, size_t size)
 {
     float k[4];
     for (int i = 0; i < 4; i++)
         k[i] = fixed_point ? fminf(fmaxf(b->constant[i], 0), 1) : b->constant[i];
-    GLenum eq = c < 3 ? b->equation : b->equation_alpha, sf = c < 3 ? b->src : b->src_alpha,
-           df = c < 3 ? b->dst : b->dst_alpha;
+    GLenum eq = c < 3 ? b->equation : b->equation_alpha;
+    float fs = blend_factor(c < 3 ? b->src : b->src_alpha, c, term, before, k),
+          fd = blend_factor(c < 3 ? b->dst : b->dst_alpha, c, term, before, k);
     char s[24], d[24];
-    short_number(s, sizeof s, blend_factor(sf, c, term, before, k));
-    short_number(d, sizeof d, blend_factor(df, c, term, before, k));
-    float sv = blend_factor(sf, c, term, before, k) * term[c], dv = blend_factor(df, c, term, before, k) * before[c];
+    short_number(s, sizeof s, fs);
+    short_number(d, sizeof d, fd);
+    const char *x = op.times;
     float out;
     if (eq == GL_FUNC_SUBTRACT) {
-        out = sv - dv;
-        snprintf(text, size, "%s \u00d7 src %.3f \u2212 %s \u00d7 dst %.3f = %.3f", s, term[c], d, before[c], out);
+        out = fs * term[c] - fd * before[c];
+        snprintf(text, size, "%s %s src %.3f %s %s %s dst %.3f = %.3f", s, x, term[c], op.minus, d, x, before[c], out);
     } else if (eq == GL_FUNC_REVERSE_SUBTRACT) {
-        out = dv - sv;
-        snprintf(text, size, "%s \u00d7 dst %.3f \u2212 %s \u00d7 src %.3f = %.3f", d, before[c], s, term[c], out);
+        out = fd * before[c] - fs * term[c];
+        snprintf(text, size, "%s %s dst %.3f %s %s %s src %.3f = %.3f", d, x, before[c], op.minus, s, x, term[c], out);
     } else if (eq == GL_MIN || eq == GL_MAX) {
         out = eq == GL_MIN ? fminf(term[c], before[c]) : fmaxf(term[c], before[c]);
         snprintf(text, size, "%s(src %.3f, dst %.3f) = %.3f", bl_gl_enum_name(eq), term[c], before[c], out);
     } else {
-        out = sv + dv;
-        snprintf(text, size, "%s \u00d7 src %.3f + %s \u00d7 dst %.3f = %.3f", s, term[c], d, before[c], out);
+        out = fs * term[c] + fd * before[c];
+        snprintf(text, size, "%s %s src %.3f + %s %s dst %.3f = %.3f", s, x, term[c], d, x, before[c], out);
     }
     return out;
-}
-
-/* The red channel's arithmetic for the HUD, in the old narrow form. */
-static void blend_history(const bl_blend_state *b, const float term[4], const float before[4], bool fixed_point,
-                          float out[4], char *text, size_t size)
-{
-    size_t used = 0;
-    for (int c = 0; c < 4; c++) {
-        char one[160];
-        out[c] = blend_channel(b, c, term, before, fixed_point, one, sizeof one);
-        int n = snprintf(text + used, size - used, "%s%.1s %s", c ? ", " : "", &"RGBA"[c], one);
-        used += n > 0 && (size_t)n < size - used ? (size_t)n : 0;
-    }
 }
 
 /* Printed width of UTF-8 text (the history's x and - are two and three bytes). */
@@ -222,6 +222,51 @@ static void say(bl_text *full, const char *format, ...)
         bl_text_printf(full, "%s", line);
 }
 
+/* One touched pass's rows of the table: its equation, a row a channel (channels with the same
+ * arithmetic merged: a grey pixel's R, G, B), its term's parts, what the shader wrote if the target
+ * clamped it. arithmetic: each channel's, from blend_channel. */
+static void say_pass(bl_text *full, int index, const char *pass_cell, const step_record *r, const float after[4],
+                     char arithmetic[4][160], bool clamped, bool fixed_point, bool raw_outside)
+{
+    char equation[96];
+    blend_equation(&r->blend, equation, sizeof equation);
+    say(full, "%3d  %s%-5s%s%s%s\n", index, pass_cell, "", equation, clamped ? "   CLAMPED" : "",
+        r->blend_states > 1 ? "   (more than one blend state: the first shown)" : "");
+    char rows[4][1400], channels[4][5];
+    int row_count = 0;
+    for (int c = 0; c < 4; c++) {
+        char stored[24] = "", text[704];
+        if (fixed_point)
+            snprintf(stored, sizeof stored, " = %d/255", (int)lroundf(after[c] * 255));
+        cell(text, sizeof text, arithmetic[c], 47);
+        snprintf(rows[row_count], sizeof rows[row_count], "%s%.3f \u2192 %.3f%s", text, r->before[c], after[c], stored);
+        if (row_count && c < 3 && strcmp(rows[row_count], rows[row_count - 1]) == 0) {
+            strncat(channels[row_count - 1], &"RGBA"[c], 1);
+            continue;
+        }
+        snprintf(channels[row_count++], sizeof channels[0], "%.1s", &"RGBA"[c]);
+    }
+    for (int row = 0; row < row_count; row++)
+        say(full, "%25s%-5s%s\n", "", channels[row], rows[row]);
+    if (r->part_count) { /* the term's parts, as the pass's shader computes them there */
+        char line[256] = "parts:";
+        for (int k = 0; k < r->part_count; k++) {
+            char item[80], value[24];
+            short_number(value, sizeof value, r->parts[k].value);
+            snprintf(item, sizeof item, " %s %s%s", r->parts[k].name, value, k + 1 < r->part_count ? "," : "");
+            if (text_width(line) + text_width(item) > 74) { /* 25 + 74: the table's 100 columns */
+                say(full, "%25s%s\n", "", line);
+                snprintf(line, sizeof line, "      ");
+            }
+            strncat(line, item, sizeof line - strlen(line) - 1);
+        }
+        say(full, "%25s%s\n", "", line);
+    }
+    if (fixed_point && raw_outside)
+        say(full, "%25sthe shader wrote %.3f %.3f %.3f %.3f: the 8-bit target clamps it to [0, 1]\n", "", r->raw[0],
+            r->raw[1], r->raw[2], r->raw[3]);
+}
+
 /* The history at --pixel, printed and (with a step directory) into pixel.json: for each pass the
  * term, the blend with its numbers, the total before and after, and whether the framebuffer clamped. */
 static bool write_pixel_history(const bl_app *app, const char *dir, const step_record *rec, int n, bool fixed_point,
@@ -245,11 +290,17 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
         char where[48] = ""; /* a pass read where it drew what the pixel shows (a resized pass) */
         if (r->xy[0] != px[0] || r->xy[1] != px[1])
             snprintf(where, sizeof where, " at %d,%d", r->xy[0], r->xy[1]);
+        /* Each channel's arithmetic, once: what the blend makes of the term over the total before. */
         float computed[4] = {after[0], after[1], after[2], after[3]};
-        char blend[640] = "";
+        char arithmetic[4][160];
+        for (int c = 0; c < 4; c++) {
+            if (r->touched && r->blend.enabled)
+                computed[c] = blend_channel(&r->blend, c, r->at, r->before, fixed_point, PRINTED, arithmetic[c],
+                                            sizeof arithmetic[c]);
+            else
+                snprintf(arithmetic[c], sizeof arithmetic[c], "src %.3f", r->at[c]);
+        }
         bool clamped = false;
-        if (r->touched && r->blend.enabled)
-            blend_history(&r->blend, r->at, r->before, fixed_point, computed, blend, sizeof blend);
         for (int c = 0; r->touched && fixed_point && c < 4; c++) /* the fragment, or the blend's result */
             clamped = clamped || r->raw[c] < -1e-6f || r->raw[c] > 1 + 1e-6f ||
                       (r->blend.enabled && (computed[c] < -1e-6f || computed[c] > 1 + 1e-6f));
@@ -257,63 +308,21 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
         for (int c = 0; c < 4; c++)
             raw_outside = raw_outside || r->raw[c] < -1e-6f || r->raw[c] > 1 + 1e-6f;
         const char *name = s->passes[passes[i]].name;
-        if (hud_history && r->touched) { /* the red channel's arithmetic: the HUD is narrow */
-            const char *cut = strstr(blend, ", G ");
-            bl_text_printf(hud_history, "%2d %s%s: %s%.*s -> %.3f %.3f %.3f%s\n", i + 1, name, where,
-                           r->blend.enabled ? "" : "replace", cut ? (int)(cut - blend) : (int)strlen(blend), blend,
-                           after[0], after[1], after[2], clamped ? " CLAMPED" : "");
+        if (hud_history && r->touched) { /* the red channel's arithmetic, in ASCII: the HUD is narrow */
+            char red[160] = "replace";
+            if (r->blend.enabled)
+                blend_channel(&r->blend, 0, r->at, r->before, fixed_point, HUD_ASCII, red, sizeof red);
+            bl_text_printf(hud_history, "%2d %s%s: R %s -> %.3f %.3f %.3f%s\n", i + 1, name, where, red, after[0],
+                           after[1], after[2], clamped ? " CLAMPED" : "");
         }
-        char label[64], pass_cell[128], equation[96];
+        char label[64], pass_cell[128];
         snprintf(label, sizeof label, "%s%s", name, where);
         cell(pass_cell, sizeof pass_cell, label, 20);
-        if (!r->touched) {
+        if (r->touched)
+            say_pass(full, i + 1, pass_cell, r, after, arithmetic, clamped, fixed_point, raw_outside);
+        else
             say(full, "%3d  %s%-5s%-47s%.3f %.3f %.3f %.3f\n", i + 1, pass_cell, "", "left the pixel alone", after[0],
                 after[1], after[2], after[3]);
-            goto json;
-        }
-        blend_equation(&r->blend, equation, sizeof equation);
-        say(full, "%3d  %s%-5s%s%s%s\n", i + 1, pass_cell, "", equation, clamped ? "   CLAMPED" : "",
-            r->blend_states > 1 ? "   (more than one blend state: the first shown)" : "");
-        /* A row a channel, channels with the same arithmetic merged (a grey pixel's R, G, B). */
-        char rows[4][1024], channels[4][5];
-        int row_count = 0;
-        for (int c = 0; c < 4; c++) {
-            char arithmetic[160], stored[24] = "", text[200];
-            if (r->blend.enabled)
-                blend_channel(&r->blend, c, r->at, r->before, fixed_point, arithmetic, sizeof arithmetic);
-            else
-                snprintf(arithmetic, sizeof arithmetic, "src %.3f", r->at[c]);
-            if (fixed_point)
-                snprintf(stored, sizeof stored, " = %d/255", (int)lroundf(after[c] * 255));
-            cell(text, sizeof text, arithmetic, 47);
-            snprintf(rows[row_count], sizeof rows[row_count], "%s%.3f \u2192 %.3f%s", text, r->before[c], after[c],
-                     stored);
-            if (row_count && c < 3 && strcmp(rows[row_count], rows[row_count - 1]) == 0) {
-                strncat(channels[row_count - 1], &"RGBA"[c], 1);
-                continue;
-            }
-            snprintf(channels[row_count++], sizeof channels[0], "%.1s", &"RGBA"[c]);
-        }
-        for (int row = 0; row < row_count; row++)
-            say(full, "%25s%-5s%s\n", "", channels[row], rows[row]);
-        if (r->part_count) { /* the term's parts, as the pass's shader computes them there */
-            char line[256] = "parts:";
-            for (int k = 0; k < r->part_count; k++) {
-                char item[80], value[24];
-                short_number(value, sizeof value, r->parts[k].value);
-                snprintf(item, sizeof item, " %s %s%s", r->parts[k].name, value, k + 1 < r->part_count ? "," : "");
-                if (text_width(line) + text_width(item) > 74) { /* 25 + 74: the table's 100 columns */
-                    say(full, "%25s%s\n", "", line);
-                    snprintf(line, sizeof line, "      ");
-                }
-                strncat(line, item, sizeof line - strlen(line) - 1);
-            }
-            say(full, "%25s%s\n", "", line);
-        }
-        if (fixed_point && raw_outside)
-            say(full, "%25sthe shader wrote %.3f %.3f %.3f %.3f: the 8-bit target clamps it to [0, 1]\n", "", r->raw[0],
-                r->raw[1], r->raw[2], r->raw[3]);
-    json:
         bl_text_printf(&j, "%s\n  {", i ? "," : "");
         bl_json_key_string(&j, "name", name, true);
         bl_text_printf(&j,

@@ -39,8 +39,7 @@ def psnr_text(m):
     e = error(m)
     if not e:
         return "—"
-    usual = max(set(a := [x["error"]["against"] for x in m["_run"]["methods"] if x.get("error")]), key=a.count)
-    against = "" if e["against"] == usual else f"against `{e['against']}`: "
+    against = "" if e["against"] == m["_usual_against"] else f"against `{e['against']}`: "
     return against + ("inf (identical)" if e.get("psnr") is None else f"{e['psnr']:.1f}")
 
 
@@ -77,8 +76,10 @@ _runs = {}
 def run(name):
     if name not in _runs:
         _runs[name] = json.load(open(os.path.join(ROOT, "report", name + ".json")))
+        # What the run's errors are usually against (its reference): a row against another says so.
+        against = [m["error"]["against"] for m in _runs[name]["methods"] if m.get("error")]
         for m in _runs[name]["methods"]:
-            m["_run"] = _runs[name]
+            m["_usual_against"] = max(set(against), key=against.count) if against else None
     return _runs[name]
 
 

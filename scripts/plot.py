@@ -249,6 +249,18 @@ def emboss_1d(step_dir, row, columns):
     return fig
 
 
+def emboss_1d_from_args(args):
+    if len(args.bench) != 1 or args.row is None:
+        fail("emboss_1d reads one step directory and needs --row Y")
+    try:
+        columns = tuple(int(v) for v in args.columns.split(":")) if args.columns else None
+    except ValueError:
+        fail(f"--columns {args.columns}: give A:B")
+    if columns and (len(columns) != 2 or not 0 <= columns[0] < columns[1]):
+        fail(f"--columns {args.columns}: give A:B with 0 <= A < B")
+    return emboss_1d(args.bench[0], args.row, columns)
+
+
 def main():
     kinds = {"speed_error": speed_error, "fresnel": fresnel, "dvr": dvr, "budget": budget, "emboss_1d": emboss_1d}
     parser = argparse.ArgumentParser(description="The suite's plots from bench JSON.")
@@ -261,21 +273,12 @@ def main():
     for out in args.out:
         if os.path.splitext(out)[1].lower() not in (".svg", ".png"):
             fail(f"{out}: the plot is written as .svg or .png")
-    if args.kind == "emboss_1d":
-        if len(args.bench) != 1 or args.row is None:
-            fail("emboss_1d reads one step directory and needs --row Y")
-        try:
-            columns = tuple(int(v) for v in args.columns.split(":")) if args.columns else None
-        except ValueError:
-            fail(f"--columns {args.columns}: give A:B")
-        if columns and (len(columns) != 2 or not 0 <= columns[0] < columns[1]):
-            fail(f"--columns {args.columns}: give A:B with 0 <= A < B")
-        fig = emboss_1d(args.bench[0], args.row, columns)
-        args.kind = "done"
-    if args.kind not in ("speed_error", "done") and len(args.bench) != 1:
-        fail(f"{args.kind} reads one bench JSON, not {len(args.bench)}")
-    sample = {"fresnel": "02_fresnel_water", "dvr": "07_dvr", "budget": None}.get(args.kind)
-    if args.kind != "done":
+    if args.kind == "emboss_1d":  # reads a step directory, not bench JSON
+        fig = emboss_1d_from_args(args)
+    else:
+        if args.kind != "speed_error" and len(args.bench) != 1:
+            fail(f"{args.kind} reads one bench JSON, not {len(args.bench)}")
+        sample = {"fresnel": "02_fresnel_water", "dvr": "07_dvr", "budget": None}.get(args.kind)
         runs = [load(p, sample) for p in args.bench]
         fig = kinds[args.kind](runs if args.kind == "speed_error" else runs[0])
     for out in args.out:

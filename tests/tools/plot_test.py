@@ -62,7 +62,10 @@ for label, args in [("not JSON", ["dvr", not_json]),
                     ("another sample's bench", ["fresnel", cases["dvr"][0]]),
                     ("no budget in it", ["budget", cases["dvr"][0]]),
                     ("a missing file", ["dvr", os.path.join(tmp, "missing.json")]),
-                    ("an unknown format", ["dvr", cases["dvr"][0], "-o", os.path.join(tmp, "x.bmp")])]:
+                    ("an unknown format", ["dvr", cases["dvr"][0], "-o", os.path.join(tmp, "x.bmp")]),
+                    ("emboss_1d: no step directory", ["emboss_1d", tmp, "--row", "1"]),
+                    ("emboss_1d: no --row", ["emboss_1d", tmp]),
+                    ("emboss_1d: bad --columns", ["emboss_1d", tmp, "--row", "1", "--columns", "9:3"])]:
     if "-o" not in args:
         args = args + ["-o", out]
     r = run(*args)
