@@ -50,14 +50,19 @@ async function main() {
           });
           let changed = null;
           if (option) {
-            const set = async (v) => {
+            // The page's state poll runs between frames, and a frame at an option's largest value
+            // can take seconds in a software rasteriser: wait for what the field should come to
+            // show (at most 60 s), then read what it shows.
+            const set = async (v, settled) => {
               await page.fill(option.id, v);
               await page.press(option.id, 'Tab'); // a change event, and the field no longer focused
-              await page.waitForTimeout(1200);
+              await page.waitForFunction(settled, { id: option.id.slice(1), max: option.max },
+                                         { timeout: 60000 }).catch(() => {});
               return page.inputValue(option.id);
             };
-            const taken = await set(String(option.max));
-            const refused = await set(String(Number(option.max) + 1));
+            const taken = await set(String(option.max), (a) => document.getElementById(a.id).value === a.max);
+            const refused = await set(String(Number(option.max) + 1), (a) =>
+              document.getElementById(a.id).value === a.max && document.getElementById('log').textContent.includes('expected'));
             changed = { max: option.max, taken, refused, log: await page.textContent('#log') };
           }
           const shown = await page.evaluate(() => ({
