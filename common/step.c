@@ -440,8 +440,9 @@ const char *bl_step_operation_text(const bl_blend_state *b, char *buf, size_t si
     return buf;
 }
 
-/* Nearest-neighbour copy of an image into the sheet, the term over a checkerboard. */
-static void paste(bl_image *sheet, const bl_image *img, int x0, int y0, int w, int h, bool checker)
+/* Nearest-neighbour copy of an image into the sheet, its colour times scale, the term over a
+ * checkerboard. */
+static void paste(bl_image *sheet, const bl_image *img, int x0, int y0, int w, int h, bool checker, float scale)
 {
     for (int y = 0; y < h; y++)
         for (int x = 0; x < w; x++) {
@@ -450,9 +451,25 @@ static void paste(bl_image *sheet, const bl_image *img, int x0, int y0, int w, i
             float bg = checker ? (((x / 8) + (y / 8)) % 2 ? 0.35f : 0.25f) : 0.0f;
             float a = checker ? fminf(fmaxf(p[3], 0), 1) : 1.0f;
             for (int k = 0; k < 3; k++)
-                d[k] = fminf(fmaxf(p[k], 0), 1) * a + bg * (1 - a);
+                d[k] = fminf(fmaxf(scale * p[k], 0), 1) * a + bg * (1 - a);
             d[3] = 1;
         }
+}
+
+/* A term whose brightest colour is under a half (05's bumps, k h at k = 0.4: at most 0.37, half its
+ * pixels under 0.07) reads as black in a thumbnail: the sheet shows it brighter by the largest power
+ * of two, at most 16, that keeps its brightest value at or under 1, and marks the thumbnail so. The
+ * term's own PNG stays as drawn. */
+static float display_scale(const bl_image *term)
+{
+    float top = 0;
+    for (size_t i = 0; i < (size_t)term->width * term->height; i++)
+        for (int k = 0; k < 3; k++)
+            top = fmaxf(top, term->pixels[4 * i + k] * fminf(fmaxf(term->pixels[4 * i + 3], 0), 1));
+    float scale = 1;
+    while (top > 0 && 2 * scale * top <= 1 && scale < 16)
+        scale *= 2;
+    return scale;
 }
 
 static bool write_contact_sheet(const bl_app *app, const char *dir, step_record *rec, int n, char *err, size_t errlen)
@@ -483,7 +500,7 @@ static bool write_contact_sheet(const bl_app *app, const char *dir, step_record 
     snprintf(title, sizeof title, "%s  method %s  %dx%d", s->name, s->methods[app->frame.method].name, app->cli.width,
              app->cli.height);
     bl_hud_rasterize(sheet.pixels, width, height, pad, 6, 2, white, title);
-    bl_hud_rasterize(sheet.pixels, width, height, label_w, header - 12, 1, grey, "term (the pass alone)");
+    bl_hud_rasterize(sheet.pixels, width, height, label_w, header - 12, 1, grey, "term (xN: shown N times brighter)");
     bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + pad + 6, header - 12, 1, grey, "operation");
     bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + 2 * pad + op_w, header - 12, 1, grey,
                      "total (after the pass)");
@@ -492,10 +509,18 @@ static bool write_contact_sheet(const bl_app *app, const char *dir, step_record 
         char label[160], op[160];
         snprintf(label, sizeof label, "%02d %s", i + 1, s->passes[passes[i]].name);
         bl_hud_rasterize(sheet.pixels, width, height, pad, y + 4, 2, white, label);
-        paste(&sheet, &rec[i].term_img, label_w, y, tw, th, true);
+        float scale = display_scale(&rec[i].term_img);
+        paste(&sheet, &rec[i].term_img, label_w, y, tw, th, true, scale);
+        if (scale > 1) { /* marked on the thumbnail itself, so a copied sheet keeps the warning */
+            char shown[64];
+            snprintf(shown, sizeof shown, "x%g to show", scale);
+            const float black[4] = {0, 0, 0, 1};
+            bl_hud_rasterize(sheet.pixels, width, height, label_w + 3, y + th - 11, 1, black, shown);
+            bl_hud_rasterize(sheet.pixels, width, height, label_w + 2, y + th - 12, 1, yellow, shown);
+        }
         bl_hud_rasterize(sheet.pixels, width, height, label_w + tw + pad + 6, y + 4, 1, yellow,
                          bl_step_operation_text(&rec[i].blend, op, sizeof op));
-        paste(&sheet, &rec[i].total_img, label_w + tw + 2 * pad + op_w, y, tw, th, false);
+        paste(&sheet, &rec[i].total_img, label_w + tw + 2 * pad + op_w, y, tw, th, false, 1);
     }
     bool ok = write_step_file(dir, "contact.png", &sheet, NULL, err, errlen);
     bl_image_free(&sheet);
