@@ -30,6 +30,13 @@ void lobes_light_position(double t, float out[3])
     out[2] = (float)(2.6 * sin(0.5 * t));
 }
 
+const char *const lobes_portion_names[LOBE_PORTIONS] = {"floor", "ceiling", "side walls", "back wall", "picture"};
+
+double lobes_portion_fade(int portion, double t)
+{
+    return 0.5 + 0.5 * sin(2 * GLM_PI * t / 4.0 + 2 * GLM_PI * portion / LOBE_PORTIONS);
+}
+
 void lobes_portion_colour(int portion, double t, float gain, float out[3])
 {
     static const float hue[LOBE_PORTIONS][3] = {
@@ -39,7 +46,7 @@ void lobes_portion_colour(int portion, double t, float gain, float out[3])
         {1.0f, 0.45f, 0.6f},  /* back wall: rose */
         {1.0f, 1.0f, 1.0f},   /* the picture: white */
     };
-    double fade = 0.5 + 0.5 * sin(2 * GLM_PI * t / 4.0 + 2 * GLM_PI * portion / LOBE_PORTIONS);
+    double fade = lobes_portion_fade(portion, t);
     for (int k = 0; k < 3; k++)
         out[k] = gain * hue[portion][k] * (float)fade;
 }

@@ -20,8 +20,13 @@ enum { LOBE_PORTIONS = 5 };
 void lobes_vertex_light(const float position[3], const float normal[3], const float light[3], float out[3]);
 /* Where the light is at time t: circling the room under the ceiling. */
 void lobes_light_position(double t, float out[3]);
-/* Portion k's lobe colour at time t, times gain: its hue times 0.5 + 0.5 sin(2 pi t / 4 + phase_k). */
+/* Portion k's fade at time t, in [0, 1]: 0.5 + 0.5 sin(2 pi t / 4 + 2 pi k / LOBE_PORTIONS), a 4 s
+ * cycle with the portions' peaks spread evenly over it. */
+double lobes_portion_fade(int portion, double t);
+/* Portion k's lobe colour at time t, times gain: its hue times its fade. */
 void lobes_portion_colour(int portion, double t, float gain, float out[3]);
+/* Portion k's name: floor, ceiling, side walls, back wall, picture. */
+extern const char *const lobes_portion_names[LOBE_PORTIONS];
 /* The lobe texture's value at p on a surface: the sum of count Gaussian pools placed on it by a
  * fixed pseudo-random sequence (surface and index seed it), unclamped. */
 float lobes_texel(int surface, int count, const float p[3], const float n[3]);

@@ -14,6 +14,7 @@
  * blend_env is what Performer 2.1 could do: the fade as the constant of a GL_BLEND environment,
  * light (1 - lobe) + colour lobe, which darkens the lamp's light under a lobe that fades down. */
 #include <cglm/cglm.h>
+#include <stdio.h>
 
 #include "app.h"
 #include "lightmap.h"
@@ -51,6 +52,7 @@ static struct {
     int count;  /* --lobe-count: lobes per surface */
     bl_room room;
     GLuint base_program;
+    char hud[160]; /* each portion's fade, for the HUD and the page */
     lobes lobes;
 } state = {.gain = 1.0f, .count = 3};
 
@@ -73,7 +75,14 @@ static void update(const bl_frame *f)
     float lamp[3];
     lobes_light_position(f->time, lamp);
     lobes_update(&state.lobes, lamp); /* the per-vertex local light, on the CPU */
+    /* The HUD says which portion's lobes are up: each portion's fade (its colour's scale). */
+    int n = snprintf(state.hud, sizeof state.hud, "fades at %.2f s:", f->time);
+    for (int k = 0; k < LOBE_PORTIONS && n > 0 && (size_t)n < sizeof state.hud; k++)
+        n += snprintf(state.hud + n, sizeof state.hud - n, " %s %.2f", lobes_portion_names[k],
+                      lobes_portion_fade(k, f->time));
 }
+
+static const char *hud_text(void) { return state.hud; }
 
 static void draw_lobes(lobes_mode mode, const bl_frame *f)
 {
@@ -126,6 +135,7 @@ int main(int argc, char **argv)
         .update = update,
         .draw_pass = draw_pass,
         .cleanup = cleanup,
+        .hud_text = hud_text,
     };
     return bl_run(&sample, argc, argv);
 }

@@ -542,7 +542,7 @@ void bl_cli_print_help(const bl_sample *s, const char *program)
            "  --flybox DEV|sim         a BG Systems Flybox on serial device DEV, or the built-in emulator\n"
            "  --flybox-rate N          its rate (default 19200); --deadzone D (default 0.1, 0 none)\n"
            "  --gamepad                a gamepad, mapped onto the Flybox's axes and buttons\n"
-           "  -v, --verbose            say which backend and renderer run\n"
+           "  -v, --verbose            say which backend and renderer run, and the last frame's HUD line\n"
            "  --list-methods, --list-passes, --help, --version\n");
     if (s->option_count)
         printf("\n%s options:\n", s->name);

@@ -184,7 +184,8 @@ bool bl_controls_view(bl_run_view *v)
         bl_step_operation_text(&app->shown_blend, blend, sizeof blend);
     else if (app->stop >= 0)
         snprintf(blend, sizeof blend, "(drew nothing here)");
-    const char *own = s->hud_text ? s->hud_text() : app->frame.input.warning;
+    /* The input device's warning (no gamepad, a silent Flybox) while it stands, else the sample's line. */
+    const char *own = app->frame.input.warning[0] || !s->hud_text ? app->frame.input.warning : s->hud_text();
     *v = (bl_run_view){.sample = s,
                        .width = app->cli.width,
                        .height = app->cli.height,

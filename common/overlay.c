@@ -49,7 +49,9 @@ void bl_overlay_draw(bl_app *app, GLuint fbo, int width, int height)
         snprintf(option, sizeof option, "\noptions: O picks one, +/- steps it");
     }
     char text[1536];
-    const char *own = s->hud_text ? s->hud_text() : app->frame.input.warning[0] ? app->frame.input.warning : NULL;
+    const char *own = app->frame.input.warning[0] ? app->frame.input.warning /* a silent Flybox, while it stands */
+                      : s->hud_text               ? s->hud_text()
+                                                  : NULL;
     snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   %s%s\n%s%s%s", s->name, app->loop.frame_ms,
              app->loop.paused ? "  [paused]" : "", s->methods[app->frame.method].name, pass, option,
              app->backend->describe(), own ? "\n" : "", own ? own : "");
