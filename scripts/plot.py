@@ -15,17 +15,33 @@
       05's passes along one row of its --step images (the article's 1D chart): left each pass's
       term (L.N, + k h, - k h shifted), right the frame after each, as the 8-bit target held it
 
+  scripts/plot.py inset A.png B.png --box X0,Y0,X1,Y1 --labels "A,B" [--difference] -o OUT.svg
+      a detail two images share, enlarged side by side (where the box lies, on A whole, first), and
+      with --difference the pixels where they differ by more than 1/255, counted
+  scripts/plot.py fade FRAME.png... -o OUT.svg
+      04's fade: each frame (04_lightmap_add -v --out FRAME.png 2> FRAME.txt), under it each
+      portion's fade as that run's HUD line gave it (FRAME.txt beside the frame)
+  scripts/plot.py mirror_diagram -o OUT.svg
+      01's idea in a side view of the room: the rooms reflected behind the floor and the wall
+      mirror, and the real room, drawn after, hiding them wherever it is nearer
+  scripts/plot.py tangent_diagram -o OUT.svg
+      05's vectors: L split in the surface's tangent frame into Lz = L.N and (Ls, Lt), and the
+      shift's length against the light's elevation, with and without the wind-down
+
 The format is the extension's (.svg or .png); both are written the same on every run (no date in
 them). Bench JSON is what `SAMPLE --headless --bench --method all --bench-json FILE` writes."""
 import argparse
 import json
 import math
 import os
+import re
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.collections  # noqa: E402
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 plt.rcParams.update({"svg.hashsalt": "bumplogo", "font.size": 9, "axes.grid": True, "grid.alpha": 0.3,
@@ -261,20 +277,224 @@ def emboss_1d_from_args(args):
     return emboss_1d(args.bench[0], args.row, columns)
 
 
+def read_image(path):
+    try:
+        return plt.imread(path)
+    except (OSError, ValueError, SyntaxError) as e:
+        fail(f"{path}: not an image ({e})")
+
+
+def inset(paths, box, labels, difference):
+    """A detail of two (or more) images, enlarged, and optionally where they differ."""
+    images = [read_image(p)[..., :3] for p in paths]
+    if any(im.shape != images[0].shape for im in images):
+        fail(f"{', '.join(paths)}: the images are not the same size")
+    x0, y0, x1, y1 = box
+    h, w = images[0].shape[:2]
+    if not (0 <= x0 < x1 <= w and 0 <= y0 < y1 <= h):
+        fail(f"--box {x0},{y0},{x1},{y1}: outside the {w}x{h} image")
+    panels = 1 + len(images) + (1 if difference else 0)
+    fig, axes = plt.subplots(1, panels, figsize=(3.2 * panels, 2.6), gridspec_kw={"width_ratios": [1.6] + [1] * (panels - 1)})
+    axes[0].imshow(images[0], interpolation="nearest")
+    axes[0].add_patch(matplotlib.patches.Rectangle((x0 - 0.5, y0 - 0.5), x1 - x0, y1 - y0, fill=False, color="yellow",
+                                                   linewidth=1.2))
+    axes[0].set_title(f"{labels[0]}: the box enlarged to the right", fontsize=8)
+    for axis, image, label in zip(axes[1:], images, labels):
+        axis.imshow(image[y0:y1, x0:x1], interpolation="nearest", extent=(x0 - 0.5, x1 - 0.5, y1 - 0.5, y0 - 0.5))
+        axis.set_title(f"{label}, x {x0}-{x1 - 1}, y {y0}-{y1 - 1}", fontsize=8)
+    if difference:
+        a, b = images[0][y0:y1, x0:x1], images[1][y0:y1, x0:x1]
+        off = abs(a - b).max(axis=2) > 1.5 / 255  # more than one 8-bit step
+        everywhere = int((abs(images[0] - images[1]).max(axis=2) > 1.5 / 255).sum())
+        shown = a.mean(axis=2, keepdims=True).repeat(3, axis=2) * 0.35 + 0.1
+        shown[off] = (1.0, 0.2, 0.2)
+        axes[-1].imshow(shown, interpolation="nearest", extent=(x0 - 0.5, x1 - 0.5, y1 - 0.5, y0 - 0.5))
+        axes[-1].set_title(f"red: {int(off.sum())} pixels differ (of {everywhere} in the whole image)", fontsize=8)
+    for axis in axes:
+        axis.grid(False)
+        axis.tick_params(labelsize=7)
+    fig.tight_layout()
+    return fig
+
+
+FADE_LINE = re.compile(r"HUD: fades at ([-\d.]+) s:((?: [a-z ]+ [\d.]+)+)$")
+
+
+def fade(paths):
+    """04's frames, each with the portions' fades its run printed (the HUD line of -v)."""
+    frames = []
+    for path in paths:
+        text_path = os.path.splitext(path)[0] + ".txt"
+        try:
+            lines = open(text_path).read().splitlines()
+        except OSError as e:
+            fail(f"{text_path}: {e.strerror} (04_lightmap_add -v --out {path} 2> {text_path})")
+        found = [FADE_LINE.search(line) for line in lines]
+        found = [m for m in found if m]
+        if not found:
+            fail(f"{text_path}: no line \"HUD: fades at T s: ...\" (run 04_lightmap_add with -v)")
+        pairs = re.findall(r" ([a-z ]+?) ([\d.]+)", found[-1].group(2))
+        frames.append((read_image(path), float(found[-1].group(1)), [(n, float(v)) for n, v in pairs]))
+    fig, axes = plt.subplots(2, len(frames), figsize=(2.6 * len(frames), 3.6), squeeze=False,
+                             gridspec_kw={"height_ratios": [1.15, 1]})
+    for k, (image, t, fades) in enumerate(frames):
+        top = max(fades, key=lambda p: p[1])
+        tops = [n for n, v in fades if v >= top[1] - 0.005]  # a tie, as at t = 3, names both
+        axes[0][k].imshow(image, interpolation="nearest")
+        axes[0][k].set_title(f"t = {t:g} s: the {' and the '.join(tops)} at {top[1]:.2f}", fontsize=8)
+        axes[0][k].axis("off")
+        names = [n for n, _ in fades]
+        bars = axes[1][k].barh(names, [v for _, v in fades], color=[f"C{i}" for i in range(len(fades))])
+        for name in tops:
+            bars[names.index(name)].set_edgecolor("black")
+        axes[1][k].set_xlim(0, 1)
+        axes[1][k].invert_yaxis()
+        axes[1][k].tick_params(labelsize=7, labelleft=k == 0)
+        axes[1][k].set_xlabel("fade (the colour's scale)", fontsize=7)
+    fig.suptitle("04_lightmap_add: each portion's lobes fade up and down over a 4 s cycle, the five peaks a fifth "
+                 "of the cycle apart", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def mirror_diagram():
+    """01's idea, a side view at x = 0 to the room's scale (common/room.c: the walls at z = +-4, the
+    ceiling at 3, the wall mirror's opening from y 0.6 to 2.4; 01's eye and logo)."""
+    fig, ax = plt.subplots(figsize=(10, 4.6))
+    eye, logo, r = (3.4, 1.9), (0.0, 1.3), 0.45
+    real = dict(color="black", linewidth=1.6)
+    ax.plot([-4, 4, 4], [0, 0, 3], **real)
+    ax.plot([-4, 4], [3, 3], **real)
+    ax.plot([-4, -4], [2.4, 3], **real)
+    ax.plot([-4, -4], [0, 0.6], **real)
+    ax.plot([-4, -4], [0.6, 2.4], color="tab:blue", linewidth=3, label="a mirror (its aperture)")
+    ax.plot([-4, 4], [0, 0], color="tab:blue", linewidth=3)
+    ghost = dict(color="grey", linewidth=1, linestyle="--")
+    ax.plot([-12, -12, -4], [0, 3, 3], **ghost)
+    ax.plot([-12, -4], [0, 0], **ghost)
+    ax.plot([-4, 4, 4], [-3, -3, 0], **ghost)
+    ax.plot([-4, -4], [-3, 0], **ghost)
+    ax.add_patch(matplotlib.patches.Circle(logo, r, color="tab:orange", label="the logo"))
+    for centre in ((-8.0, logo[1]), (logo[0], -logo[1])):
+        ax.add_patch(matplotlib.patches.Circle(centre, r, fill=False, color="tab:orange", linestyle="--"))
+    ax.plot(*eye, "ko")
+    ax.annotate("eye", eye, xytext=(6, 6), textcoords="offset points")
+
+    def ray(to, colour, label):
+        ax.plot([eye[0], to[0]], [eye[1], to[1]], color=colour, linewidth=1.1, label=label)
+
+    # Through the wall mirror's aperture, over the real logo, to the logo reflected behind it.
+    ray((-8.0, logo[1] + 0.3), "tab:green", "seen: the reflected room, through an aperture")
+    # Above the aperture: the wall is nearer than every reflected point, and wins the depth test.
+    wall = (-4.0, 2.6)
+    ray(wall, "tab:red", "hidden: the real wall (x) is nearer, and drawn after")
+    ax.plot(*wall, marker="x", color="tab:red", markersize=8)
+    beyond = (-8.0, wall[1] + (wall[1] - eye[1]) * 4 / (eye[0] - wall[0]))
+    ax.plot([wall[0], beyond[0]], [wall[1], beyond[1]], color="tab:red", linewidth=1.1, linestyle=":")
+    # Down to the floor mirror, on to the logo reflected below the floor.
+    ray((logo[0] + 0.2, -logo[1] - 0.1), "tab:purple", "seen: the room reflected below the floor")
+    ax.text(-8, 2.2, "the room reflected in the wall mirror\n(passes 1-2, front faces clockwise)", ha="center",
+            fontsize=8, color="dimgrey")
+    ax.text(0, -2.7, "the room reflected in the floor", ha="center", fontsize=8, color="dimgrey")
+    ax.text(0, 2.7, "the real room (pass 4, drawn last)", ha="center", fontsize=8)
+    ax.set(xlim=(-12.3, 4.6), ylim=(-3.3, 3.5), xlabel="z (the room's depth)", ylabel="y (height)", aspect="equal")
+    ax.legend(loc="lower left", fontsize=7)
+    ax.grid(False)
+    ax.set_title("01_reflection, side view: every reflected point lies behind its mirror, so the real room, "
+                 "where it surrounds the aperture, is nearer and hides it", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def smoothstep(e0, e1, x):
+    x = min(max((x - e0) / (e1 - e0), 0.0), 1.0)
+    return x * x * (3 - 2 * x)
+
+
+def tangent_diagram():
+    """05's vectors in the tangent frame, and the shift's length: (Ls, Lt) k with k = one texel times
+    smoothstep(0, 0.3, Lz), as emboss_vertex (05_bumpmap/emboss.c) computes it."""
+    fig = plt.figure(figsize=(10, 4.2))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    elevation, azimuth = math.radians(35), math.radians(30)
+    light = (math.cos(elevation) * math.cos(azimuth), math.cos(elevation) * math.sin(azimuth), math.sin(elevation))
+    square = [(-0.2, -0.2, 0), (1.2, -0.2, 0), (1.2, 1.2, 0), (-0.2, 1.2, 0)]
+    ax.add_collection3d(matplotlib.collections.PolyCollection([[(x, y) for x, y, _ in square]], alpha=0.15,
+                                                              facecolor="tan"), zs=0, zdir="z")
+    arrow = dict(arrow_length_ratio=0.08, linewidth=1.6)
+    ax.quiver(0, 0, 0, 1, 0, 0, color="tab:blue", **arrow)
+    ax.quiver(0, 0, 0, 0, 1, 0, color="tab:green", **arrow)
+    ax.quiver(0, 0, 0, 0, 0, 1, color="black", **arrow)
+    ax.quiver(0, 0, 0, *light, color="tab:orange", **arrow)
+    ax.plot([light[0], light[0]], [light[1], light[1]], [0, light[2]], color="tab:orange", linestyle=":")
+    ax.quiver(0, 0, 0, light[0], light[1], 0, color="tab:red", **arrow)
+    for at, text, colour in (((1.05, 0, 0), "T (s)", "tab:blue"), ((0, 1.05, 0), "B (t)", "tab:green"),
+                             ((0, 0, 1.05), "N", "black"), ((light[0], light[1], light[2] + 0.05), "L", "tab:orange"),
+                             ((light[0] * 1.1, light[1] * 1.1, -0.12), "(Ls, Lt)", "tab:red"),
+                             ((light[0] + 0.03, light[1], light[2] / 2), "Lz = L.N", "tab:orange")):
+        ax.text(*at, text, color=colour, fontsize=8)
+    ax.set(xlim=(-0.2, 1.2), ylim=(-0.2, 1.2), zlim=(0, 1.1))
+    ax.set_axis_off()
+    ax.view_init(elev=24, azim=-112)
+    ax.set_title("L in the surface's tangent frame (light 35° up):\nLz shades, (Ls, Lt) is where the "
+                 "height is read again", fontsize=8)
+    plot = fig.add_subplot(1, 2, 2)
+    degrees = [0.25 * i for i in range(0, 361)]
+    lz = [math.sin(math.radians(d)) for d in degrees]
+    plot.plot(degrees, [math.sqrt(max(0.0, 1 - z * z)) for z in lz], color="grey", linestyle="--",
+              label="|(Ls, Lt)|: the shift without the wind-down")
+    plot.plot(degrees, [math.sqrt(max(0.0, 1 - z * z)) * smoothstep(0, 0.3, z) for z in lz], color="tab:red",
+              label="the shift: |(Ls, Lt)| smoothstep(0, 0.3, Lz)")
+    plot.plot(degrees, lz, color="tab:orange", label="Lz = L.N: the diffuse term")
+    for d in (5, 15, 45, 80):
+        plot.axvline(d, color="black", linewidth=0.5, linestyle=":")
+        plot.text(d + 0.8, 1.03, f"{d}°", fontsize=7)
+    plot.set(xlabel="the light's elevation above a flat surface (degrees)",
+             ylabel="texels (--shift-texels 1), or L.N", xlim=(0, 90), ylim=(0, 1.1))
+    plot.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
+    plot.set_title("the shift winds down as Lz -> 0: a surface edge-on to the light shades itself", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
 def main():
-    kinds = {"speed_error": speed_error, "fresnel": fresnel, "dvr": dvr, "budget": budget, "emboss_1d": emboss_1d}
-    parser = argparse.ArgumentParser(description="The suite's plots from bench JSON.")
+    kinds = {"speed_error": speed_error, "fresnel": fresnel, "dvr": dvr, "budget": budget, "emboss_1d": emboss_1d,
+             "inset": inset, "fade": fade, "mirror_diagram": mirror_diagram, "tangent_diagram": tangent_diagram}
+    parser = argparse.ArgumentParser(description="The suite's plots from bench JSON, images and the code's rules.")
     parser.add_argument("kind", choices=sorted(kinds))
-    parser.add_argument("bench", nargs="+", help="bench JSON files")
+    parser.add_argument("bench", nargs="*", help="bench JSON files (or images, or a step directory)")
     parser.add_argument("-o", "--out", action="append", required=True, help="OUT.svg or OUT.png (repeatable)")
     parser.add_argument("--row", type=int, help="emboss_1d: the image row (from the top)")
     parser.add_argument("--columns", help="emboss_1d: A:B, the pixels of the row to draw")
+    parser.add_argument("--box", help="inset: X0,Y0,X1,Y1, the detail (X1, Y1 exclusive)")
+    parser.add_argument("--labels", help="inset: a label per image, comma-separated")
+    parser.add_argument("--difference", action="store_true", help="inset: mark where the first two images differ")
     args = parser.parse_args()
     for out in args.out:
         if os.path.splitext(out)[1].lower() not in (".svg", ".png"):
             fail(f"{out}: the plot is written as .svg or .png")
-    if args.kind == "emboss_1d":  # reads a step directory, not bench JSON
+    diagrams = ("mirror_diagram", "tangent_diagram")
+    if args.kind in diagrams:
+        if args.bench:
+            fail(f"{args.kind} draws from the code's rules and reads no file")
+        fig = kinds[args.kind]()
+    elif not args.bench:
+        fail(f"{args.kind}: give its input files")
+    elif args.kind == "emboss_1d":  # reads a step directory, not bench JSON
         fig = emboss_1d_from_args(args)
+    elif args.kind == "inset":
+        try:
+            box = tuple(int(v) for v in (args.box or "").split(","))
+        except ValueError:
+            box = ()
+        if len(box) != 4:
+            fail(f"--box {args.box}: give X0,Y0,X1,Y1")
+        labels = args.labels.split(",") if args.labels else [os.path.basename(p) for p in args.bench]
+        if len(args.bench) < 2 or len(labels) != len(args.bench):
+            fail("inset reads two or more images and a label for each")
+        fig = inset(args.bench, box, labels, args.difference)
+    elif args.kind == "fade":
+        fig = fade(args.bench)
     else:
         if args.kind != "speed_error" and len(args.bench) != 1:
             fail(f"{args.kind} reads one bench JSON, not {len(args.bench)}")

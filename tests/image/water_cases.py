@@ -27,6 +27,7 @@ CASES = {
     "eye_on_plane": ["--eye", "2.4,0.8,2.4", "--look", "0,0.8,0"],
     "eye_below": ["--eye", "2.4,0.5,2.4", "--look", "1.25,0.6,1.25"],
     "eye_inside_bowl_below": ["--eye", "1.25,0.5,1.3", "--look", "1.25,0.2,1.0"],
+    "eye_inside_bowl_up": ["--eye", "1.45,0.5,1.45", "--look", "0.9,0.75,0.9"],  # the README's view
     "eye_at_vertex": ["--eye", "1.25,0.8,1.25", "--look", "0,1.2,0"],
     "grid_512": ["--grid", "512"],
     "eye_a_hair_above": ["--eye", "2.4,0.80001,2.4", "--look", "0,0.8,0"],
@@ -59,14 +60,16 @@ def step(args, method):
     return d
 
 
-# Under the water: the surface faces away, there is no reflection to see and nothing to refract.
-d = step(CASES["eye_below"], "vertex_fresnel")
-if d:
-    for name in ["01_reflection", "02_water", "03_refraction"]:
-        w, h, c, mask = read_image(os.path.join(d, f"{name}_mask.png"))
-        report(max(mask) == 0, f"eye below the water: pass {name} writes {sum(1 for v in mask if v)} fragments (expected none)")
-    w, h, c, mask = read_image(os.path.join(d, "04_scene_mask.png"))
-    report(min(mask) > 0, "eye below the water: the scene pass covers the frame")
+# Under the water, beside the bowl and inside it (02's README shows the inside, looking up across
+# the surface): the surface faces away, there is no reflection to see and nothing to refract.
+for case in ["eye_below", "eye_inside_bowl_below", "eye_inside_bowl_up"]:
+    d = step(CASES[case], "vertex_fresnel")
+    if d:
+        for name in ["01_reflection", "02_water", "03_refraction"]:
+            w, h, c, mask = read_image(os.path.join(d, f"{name}_mask.png"))
+            report(max(mask) == 0, f"{case}: pass {name} writes {sum(1 for v in mask if v)} fragments (expected none)")
+        w, h, c, mask = read_image(os.path.join(d, "04_scene_mask.png"))
+        report(min(mask) > 0, f"{case}: the scene pass covers the frame")
 
 
 def fresnel(cos_i, n=1.333):

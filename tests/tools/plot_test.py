@@ -6,6 +6,7 @@ the same bytes twice (dvr); bad input is one line on stderr, a non-zero exit and
   plot_test.py REPO_ROOT"""
 import glob
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -31,6 +32,11 @@ cases = {
     "fresnel": [os.path.join(report_dir, "02_fresnel_water.json")],
     "dvr": [os.path.join(report_dir, "07_dvr.json")],
     "budget": [os.path.join(report_dir, "99_full_scene.json")],
+    # The diagrams read nothing; an inset and the fade read the tutorials' committed images.
+    "mirror_diagram": [],
+    "tangent_diagram": [],
+    "inset": [os.path.join(root, "01_reflection", "images", f"crossing_{m}.png") for m in ("depth", "reference")]
+    + ["--box", "168,175,228,213", "--labels", "depth,reference", "--difference"],
 }
 for kind, inputs in cases.items():
     svg, png = os.path.join(tmp, f"{kind}.svg"), os.path.join(tmp, f"{kind}.png")
@@ -54,6 +60,20 @@ for kind, inputs in cases.items():
         run(kind, *inputs, "-o", again)
         report(open(svg, "rb").read() == open(again, "rb").read(), f"{kind}.svg: the same bytes twice")
 
+# The fade: four frames and the HUD line each run printed (made here, as 04's images/commands.txt does).
+fade_frames = []
+for t in range(2):
+    frame = os.path.join(tmp, f"fade_{t}.png")
+    shutil.copy(os.path.join(root, "04_lightmap_add", "images", "steps", "01_base_total.png"), frame)
+    open(os.path.join(tmp, f"fade_{t}.txt"), "w").write(
+        f"04_lightmap_add: backend x\n04_lightmap_add: HUD: fades at {t}.00 s: floor 0.50 ceiling 0.9{t} "
+        "side walls 0.79 back wall 0.21 picture 0.02\n")
+    fade_frames.append(frame)
+r = run("fade", *fade_frames, "-o", os.path.join(tmp, "fade.svg"))
+svg_text = open(os.path.join(tmp, "fade.svg")).read() if r.returncode == 0 else ""
+report(r.returncode == 0 and "t = 1 s: the ceiling at 0.91" in svg_text,  # matplotlib keeps each text as a comment
+       f"fade from 2 frames: exit {r.returncode} {r.stderr.strip()[-200:]}, the peak of each named from its line")
+
 # Bad input: one line, non-zero, nothing written.
 not_json = os.path.join(tmp, "not.json")
 open(not_json, "w").write("{ not json")
@@ -65,7 +85,13 @@ for label, args in [("not JSON", ["dvr", not_json]),
                     ("an unknown format", ["dvr", cases["dvr"][0], "-o", os.path.join(tmp, "x.bmp")]),
                     ("emboss_1d: no step directory", ["emboss_1d", tmp, "--row", "1"]),
                     ("emboss_1d: no --row", ["emboss_1d", tmp]),
-                    ("emboss_1d: bad --columns", ["emboss_1d", tmp, "--row", "1", "--columns", "9:3"])]:
+                    ("emboss_1d: bad --columns", ["emboss_1d", tmp, "--row", "1", "--columns", "9:3"]),
+                    ("a diagram given a file", ["mirror_diagram", not_json]),
+                    ("inset: one image", ["inset", fade_frames[0], "--box", "0,0,4,4"]),
+                    ("inset: a box outside", ["inset", *fade_frames, "--box", "0,0,4000,4"]),
+                    ("inset: no box", ["inset", *fade_frames]),
+                    ("inset: not an image", ["inset", not_json, fade_frames[0], "--box", "0,0,4,4"]),
+                    ("fade: no HUD line", ["fade", cases["inset"][0]])]:
     if "-o" not in args:
         args = args + ["-o", out]
     r = run(*args)

@@ -157,7 +157,8 @@ def check(sample_dir, bin_dir):
     for name in KEEP:
         if os.path.exists(os.path.join(images, name)):
             shutil.copy(os.path.join(images, name), os.path.join(copy, "images", name))
-    for (output, command), wanted in needed.items():
+    # In commands.txt's order: a line may read what an earlier one made (an inset of two images).
+    for (output, command), wanted in sorted(needed.items(), key=lambda e: entries.index(e[0])):
         report(command in readme, f"the README carries the command of {output}")
         r = run(command, os.path.join(copy, "images"), bin_dir)
         if r.returncode != 0:
