@@ -240,6 +240,7 @@ add_test(NAME docs.figures COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/sc
 # Each tutorial's listing of its passes' GL is the source's today (scripts/listings.py).
 add_test(NAME docs.listings COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/listings.py check)
 add_test(NAME docs.figures.fails COMMAND Python3::Interpreter ${TOOLS}/figures_test.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.listings.fails COMMAND Python3::Interpreter ${TOOLS}/listings_test.py ${PROJECT_SOURCE_DIR})
 # The plots (scripts/plot.py, matplotlib) from the committed bench JSON.
 add_test(NAME plots.scripts COMMAND Python3::Interpreter ${TOOLS}/plot_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.file_faults COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/file_faults.py
