@@ -30,6 +30,7 @@ bench_case() { # NAME SAMPLE ARGS...: one more bench, short (its errors are the 
 }
 bench_case 01_reflection-half 01_reflection --method render_to_texture --mirror-texture half
 bench_case 02_fresnel_water-grazing 02_fresnel_water --method all --pass water --eye 2.6,0.95,2.6 --look 0.6,0.8,0.6
+bench_case 02_fresnel_water-squash 02_fresnel_water --method all --eye 2.0,1.35,2.0 --look 1.25,0.7,1.25
 bench_case 04_lightmap_add-gain4 04_lightmap_add --method all --lobe-gain 4
 for k in 0.4 1.0; do
   for e in 80 45 15 5; do
