@@ -51,6 +51,14 @@ else()
   bl_require(OIIO OpenImageIO libopenimageio-dev)
   bl_require(CGLM cglm libcglm-dev)
   bl_require(EGL egl libegl-dev)
+  # The window's panel: Dear ImGui, with the sources of its GLFW and OpenGL 3 backends as Debian 12
+  # and 13 ship them (in the package's examples).
+  bl_require(IMGUI imgui libimgui-dev)
+  find_path(IMGUI_BACKENDS_DIR imgui_impl_glfw.cpp PATHS /usr/share/doc/libimgui-dev/examples/backends NO_DEFAULT_PATH)
+  if(NOT IMGUI_BACKENDS_DIR)
+    message(FATAL_ERROR "bumplogo needs Dear ImGui's backend sources (imgui_impl_glfw.cpp in "
+                        "/usr/share/doc/libimgui-dev/examples/backends): install the Debian package libimgui-dev")
+  endif()
   # The animation module's: ImageMagick's quantiser, giflib, libwebp's animation encoder.
   bl_require(MAGICK MagickCore "libmagickcore-7.q16-dev (Debian 13) or libmagickcore-6.q16-dev (Debian 12)")
   bl_require(GIF libgif libgif-dev)

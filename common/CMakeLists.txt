@@ -20,7 +20,7 @@ find_package(Threads REQUIRED)
 target_compile_definitions(blcommon PRIVATE BL_VERSION="${PROJECT_VERSION}")
 # Neither OSMesa nor the image modules are linked: each is loaded with dlopen when first needed.
 target_link_libraries(blcommon PUBLIC PkgConfig::CGLM m Threads::Threads PRIVATE PkgConfig::GLFW PkgConfig::EGL ${CMAKE_DL_LIBS})
-add_dependencies(blcommon bl_oiio bl_anim)
+add_dependencies(blcommon bl_oiio bl_anim bl_panel)
 if(BL_SANITIZE)
   # Keeps dlopen()ed drivers loaded to the end, so LeakSanitizer can tell whose leak it sees (see the
   # file). An interface source: compiled into each executable, exported for the drivers to bind to.
@@ -33,6 +33,16 @@ add_library(bl_oiio MODULE image_oiio.cpp)
 target_include_directories(bl_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bl_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(bl_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# The window's panel (Dear ImGui, the second C++ shim), a module beside it: the backends' sources are
+# Debian's, compiled here, and not ours to warn about.
+add_library(bl_panel MODULE panel_imgui.cpp ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
+  ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
+set_source_files_properties(${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp
+  PROPERTIES COMPILE_OPTIONS "-w")
+target_include_directories(bl_panel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}/backends)
+target_link_libraries(bl_panel PRIVATE PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
+set_target_properties(bl_panel PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # The animation module (GIF and WebP), beside it.
 add_library(bl_anim MODULE animation.c)

@@ -240,7 +240,7 @@ static void frame_inspect(bl_app *app, const bl_input *in)
     if (app->frame.in_window && in->pick && in->window_width > 0 && in->window_height > 0) {
         int x = (int)(in->pick_x * c->width / in->window_width), y = (int)(in->pick_y * c->height / in->window_height);
         x = x < 0 ? 0 : x >= c->width ? c->width - 1 : x, y = y < 0 ? 0 : y >= c->height ? c->height - 1 : y;
-        app->picked = bl_step_pixel(app, x, y, &app->pick_text, &app->pick_full) == 0;
+        app->picked = bl_step_pixel(app, x, y, &app->pick_text, &app->pick_full, &app->pick_cells) == 0;
         app->pick_pixel[0] = x, app->pick_pixel[1] = y;
     }
     if (app->loop.hud && !app->frame.in_window)
@@ -256,7 +256,7 @@ static bool frame_present(bl_app *app, const bl_input *in)
     const bl_cli *c = &app->cli;
     const bl_target *shown = app->show_term && app->stop >= 0 ? bl_step_term(app) : NULL;
     app->backend->present(shown ? shown->fbo : app->frame.target_fbo, c->width, c->height);
-    if (app->loop.hud)
+    if (app->loop.hud && !(app->backend->panel && app->backend->panel())) /* the panel, or the HUD's text */
         bl_overlay_draw(app, 0, in->window_width, in->window_height);
     app->backend->swap();
     return bl_gl_check(app->sample->name);
@@ -278,7 +278,11 @@ static bool frame_once(void *ctx)
     if (ok)
         frame_inspect(app, &in);
     ok = ok && frame_present(app, &in);
-    loop->frame_ms = 1000.0 * (bl_now() - t0);
+    /* In a browser the frame's GL runs after it returns, in the GPU's process: the time from one
+     * frame's start to the next is what a frame costs there, not the time to issue its calls. */
+    loop->frame_ms =
+        1000.0 * (app->backend->run_loop && loop->frame_began > 0 ? t0 - loop->frame_began : bl_now() - t0);
+    loop->frame_began = t0;
     loop->last = bl_now();
     /* In a window too: every frame shown goes into an animated --out. */
     ok = ok && (!bl_image_is_animation(app->cli.out) || bl_output_add_frame(app));
@@ -363,6 +367,7 @@ static int end_run(int status, bool outputs)
     bl_image_free(&app->reference);
     bl_text_free(&app->pick_text);
     bl_text_free(&app->pick_full);
+    bl_text_free(&app->pick_cells);
     bl_step_term_free(app);
     bl_hud_cleanup();
     for (int i = 0; i < 3; i++)

@@ -42,6 +42,9 @@ typedef struct bl_backend {
     bool (*allows)(bool bench, char *err, size_t errlen);
     void (*started)(void);        /* the frames begin (the page builds its controls); or NULL */
     void (*finished)(int status); /* the run ended with this exit status (the page is told); or NULL */
+    /* A window's panel (panel.h), drawn over what present left when the HUD is shown: true when it
+     * was, and the HUD's text then stays off. NULL: no panel (headless, the page). */
+    bool (*panel)(void);
 } bl_backend;
 
 extern const bl_backend bl_backend_glfw, bl_backend_osmesa, bl_backend_egl;

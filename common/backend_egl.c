@@ -120,4 +120,4 @@ static const char *egl_describe(void)
 }
 
 const bl_backend bl_backend_egl = {"egl",     false,        egl_open, egl_getproc, egl_poll, egl_present, egl_swap,
-                                   egl_close, egl_describe, NULL,     NULL,        NULL,     NULL};
+                                   egl_close, egl_describe, NULL,     NULL,        NULL,     NULL,        NULL};

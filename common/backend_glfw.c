@@ -3,8 +3,13 @@
 
 #include <GLFW/glfw3.h>
 #include <stdio.h>
+#include <dlfcn.h>
 #include <errno.h>
 #include <stdlib.h>
+
+#include "cli.h"
+#include "files.h"
+#include "panel.h"
 
 /* BL_FAULT_WINDOW="N:WxH,..." (the fault tests): before frame N the window is resized to WxH, or
  * with 0x0 minimised, and then reports a 0x0 framebuffer as it does on systems where a minimised
@@ -33,7 +38,26 @@ static struct {
     double last_x, last_y;
     char description[200];
     char error[200];
+    bool panel; /* the panel module opened over the window */
 } g;
+
+/* The panel's module (lib/libbl_panel.so, panel_imgui.cpp): its functions, looked up by name. */
+#define BL_POINTER(ret, name, params) ret(*name) params;
+static struct {
+    BL_PANEL_FUNCTIONS(BL_POINTER)
+} panel;
+static bool look_up_panel(void *lib)
+{
+    bool all = true;
+#define BL_LOOK_UP(ret, name, params) *(void **)&panel.name = dlsym(lib, #name), all = all && panel.name;
+    BL_PANEL_FUNCTIONS(BL_LOOK_UP)
+#undef BL_LOOK_UP
+    return all;
+}
+
+/* While the panel has the mouse or the keys (a field being edited), the window's own wait. */
+static bool panel_has_mouse(void) { return g.panel && panel.bl_panel_wants_mouse(); }
+static bool panel_has_keys(void) { return g.panel && panel.bl_panel_wants_keys(); }
 
 static void on_error(int code, const char *message)
 {
@@ -49,7 +73,7 @@ static void queue_key(int key)
 static void on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
 {
     (void)w, (void)scancode, (void)mods;
-    if (action != GLFW_PRESS && action != GLFW_REPEAT)
+    if ((action != GLFW_PRESS && action != GLFW_REPEAT) || panel_has_keys())
         return;
     if (key == GLFW_KEY_ESCAPE)
         queue_key(BL_KEY_ESCAPE);
@@ -70,7 +94,7 @@ static void on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
 static void on_cursor(GLFWwindow *w, double x, double y)
 {
     (void)w;
-    if (g.dragging) {
+    if (g.dragging && !panel_has_mouse()) {
         g.pending.drag_dx += x - g.last_x;
         g.pending.drag_dy += y - g.last_y;
     }
@@ -80,6 +104,8 @@ static void on_cursor(GLFWwindow *w, double x, double y)
 static void on_button(GLFWwindow *w, int button, int action, int mods)
 {
     (void)w;
+    if (action == GLFW_PRESS && panel_has_mouse())
+        return; /* a click on the panel */
     if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS && (mods & GLFW_MOD_CONTROL)) {
         g.pending.pick = true; /* Ctrl+click: a pixel's history, not a drag */
         glfwGetCursorPos(g.window, &g.pending.pick_x, &g.pending.pick_y);
@@ -91,7 +117,8 @@ static void on_button(GLFWwindow *w, int button, int action, int mods)
 static void on_scroll(GLFWwindow *w, double dx, double dy)
 {
     (void)w, (void)dx;
-    g.pending.scroll += dy;
+    if (!panel_has_mouse())
+        g.pending.scroll += dy;
 }
 
 static bool parse_faults(const char *text, char *err, size_t errlen)
@@ -160,6 +187,23 @@ static void framebuffer_size(int *width, int *height)
         glfwGetFramebufferSize(g.window, width, height);
 }
 
+/* The panel over the window, its callbacks chained to the window's own; without its module, one
+ * line says so and the HUD's text stays (every key works either way). */
+static void open_panel(void)
+{
+    static bl_module module = {"lib/libbl_panel.so", NULL, "panel", false, NULL, ""};
+    static const bl_panel_calls calls = {bl_controls_view,         bl_controls_request_method,
+                                         bl_controls_request_pass, bl_controls_request_option,
+                                         bl_controls_request_key,  bl_option_step_size};
+    char err[700];
+    g.panel = bl_module_load(&module, look_up_panel, err, sizeof err) &&
+              panel.bl_panel_open(g.window, &calls, err, sizeof err);
+    if (!g.panel)
+        fprintf(stderr, "glfw: no panel (the HUD's text instead): %s\n", err);
+}
+
+static bool glfw_panel(void) { return g.panel && panel.bl_panel_draw(); }
+
 static bool glfw_open(int width, int height, const char *title, char *err, size_t errlen)
 {
     const char *faults = getenv("BL_FAULT_WINDOW"), *typed = getenv("BL_KEYS"), *click = getenv("BL_CLICK");
@@ -210,6 +254,7 @@ static bool glfw_open(int width, int height, const char *title, char *err, size_
     glfwSetMouseButtonCallback(g.window, on_button);
     glfwSetScrollCallback(g.window, on_scroll);
     glfwGetCursorPos(g.window, &g.last_x, &g.last_y);
+    open_panel();
     return true;
 }
 
@@ -246,6 +291,9 @@ static void glfw_swap(void) { glfwSwapBuffers(g.window); }
 
 static void glfw_close(void)
 {
+    if (g.panel)
+        panel.bl_panel_close();
+    g.panel = false;
     if (g.window)
         glfwDestroyWindow(g.window);
     g.window = NULL;
@@ -255,7 +303,10 @@ static void glfw_close(void)
 static const char *glfw_describe(void)
 {
     const char *renderer = (const char *)glGetString(GL_RENDERER);
-    snprintf(g.description, sizeof g.description, "glfw %s (%s)", glfwGetVersionString(), renderer ? renderer : "?");
+    int major, minor, revision; /* the version alone: glfwGetVersionString() lists every compile option */
+    glfwGetVersion(&major, &minor, &revision);
+    snprintf(g.description, sizeof g.description, "glfw %d.%d.%d (%s)", major, minor, revision,
+             renderer ? renderer : "?");
     return g.description;
 }
 
@@ -280,4 +331,4 @@ bool bl_display_available(void)
 
 const bl_backend bl_backend_glfw = {"glfw",       true,      glfw_open,  glfw_getproc,  glfw_poll,
                                     glfw_present, glfw_swap, glfw_close, glfw_describe, NULL,
-                                    NULL,         NULL,      NULL};
+                                    NULL,         NULL,      NULL,       glfw_panel};

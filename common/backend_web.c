@@ -251,6 +251,6 @@ static bool web_allows(bool bench, char *err, size_t errlen)
     return !bench;
 }
 
-const bl_backend bl_backend_web = {"web",       true,           web_open,       web_getproc,  web_poll,
-                                   web_present, web_swap,       web_close,      web_describe, web_run_loop,
-                                   web_allows,  bl_web_started, bl_web_finished};
+const bl_backend bl_backend_web = {"web",       true,           web_open,        web_getproc,  web_poll,
+                                   web_present, web_swap,       web_close,       web_describe, web_run_loop,
+                                   web_allows,  bl_web_started, bl_web_finished, NULL};

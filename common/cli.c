@@ -552,14 +552,29 @@ void bl_cli_print_help(const bl_sample *s, const char *program)
         snprintf(left, sizeof left, "%s%s%s", o->name, o->arg ? " " : "", o->arg ? o->arg : "");
         printf("  %-24s %s\n", left, o->help);
     }
-    printf("\nwindow keys: 1-9 pass, 0 all passes, M method, Space pause, H HUD, F12 screenshot, Esc quit;\n"
-           "drag to orbit, scroll to zoom.\nexit status: 0 ok, 1 run-time failure, 2 bad usage.\n");
+    printf("\nwindow keys (the panel does the same with the mouse):\n"
+           "  1-9 stop after that pass, ] next pass, [ previous, 0 (zero) all passes, T the pass's term alone\n"
+           "  or the total so far, M next method, O (letter) next option, + and - step it, Space pause,\n"
+           "  H the panel (or HUD), F12 screenshot, Ctrl+click a pixel's history (Esc clears it), Esc quit;\n"
+           "  drag to orbit, scroll to zoom.\n"
+           "exit status: 0 ok, 1 run-time failure, 2 bad usage.\n");
 }
 
 bool bl_option_adjustable(const bl_option *o)
 {
     return o->type == BL_OPTION_INT || o->type == BL_OPTION_FLOAT || o->type == BL_OPTION_CHOICE ||
            o->type == BL_OPTION_FLAG;
+}
+
+double bl_option_step_size(const bl_option *o)
+{
+    if (o->type != BL_OPTION_FLOAT)
+        return 1;
+    /* A round number (1, 2 or 5 times a power of ten): at most a tenth of the value, and at least a
+     * thousandth of the range, so a value near 0 still moves. */
+    double want = fmax(0.1 * fabs((double)*(const float *)o->value), (o->max - o->min) / 1000);
+    double decade = pow(10, floor(log10(want > 0 ? want : 1e-6)));
+    return want >= 5 * decade ? 5 * decade : want >= 2 * decade ? 2 * decade : decade;
 }
 
 void bl_option_step(const bl_option *o, int dir)
@@ -573,8 +588,8 @@ void bl_option_step(const bl_option *o, int dir)
     }
     case BL_OPTION_FLOAT: {
         float *v = o->value;
-        double step = fmax((o->max - o->min) / 1000, 0.1 * fabs((double)*v));
-        double next = (double)*v + dir * step;
+        double step = bl_option_step_size(o);
+        double next = step * round(((double)*v + dir * step) / step); /* on the step's grid: round numbers */
         *v = (float)(next < o->min ? o->min : next > o->max ? o->max : next);
         break;
     }

@@ -46,12 +46,15 @@ void bl_cli_print_help(const bl_sample *s, const char *program);
 
 /* The window's live controls, from the option table alone: which options a key can step (INT,
  * FLOAT, CHOICE, FLAG), one step up (dir 1) or down (-1) within the option's range (an INT by 1, a
- * FLOAT by a thousandth of its range or a tenth of its value, whichever is more; a CHOICE to the
- * next or previous, round; a FLAG toggled), and the option with its value as text for the HUD. */
+ * FLOAT by bl_option_step_size, onto a multiple of that step; a CHOICE to the next or previous,
+ * round; a FLAG toggled), and the option with its value as text for the HUD. */
 bool bl_option_adjustable(const bl_option *o);
 /* One value of a sample's option, parsed and checked as on the command line (a flag: set). */
 bl_cli_status bl_option_parse(const bl_option *o, const char *value, char *err, size_t errlen);
 void bl_option_step(const bl_option *o, int dir);
+/* The step + and - (and the panel's buttons) take for a FLOAT option at its current value: a round
+ * number, 1, 2 or 5 times a power of ten; 1 for the other types. */
+double bl_option_step_size(const bl_option *o);
 void bl_option_text(const bl_option *o, char *out, size_t size);
 
 /* A decimal number, finite, and nothing else: [+-] digits [. digits] [e [+-] digits]. Every option's

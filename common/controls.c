@@ -156,13 +156,18 @@ static bool apply_requests(bl_app *app)
     const bl_sample *s = app->sample;
     bl_requests r = app->requests;
     app->requests = (bl_requests){0};
+    int passes[BL_MAX_PASSES];
     if (r.method > 0 && r.method <= s->method_count) {
         app->frame.method = r.method - 1;
-        int passes[BL_MAX_PASSES];
         if (app->stop >= bl_method_passes(s, app->frame.method, passes))
             app->stop = -1;
     }
-    return !r.option[0] || bl_app_set_option(app, r.option);
+    if (r.stop > 0)
+        app->stop = r.stop - 2 < bl_method_passes(s, app->frame.method, passes) ? r.stop - 2 : -1;
+    bl_input keys = {0};
+    for (int i = 0; i < r.key_count; i++)
+        keys.keys[keys.key_count++] = r.keys[i];
+    return handle_keys(app, &keys) && (!r.option[0] || bl_app_set_option(app, r.option));
 }
 
 bool bl_controls_apply(bl_app *app, const bl_input *in) { return handle_keys(app, in) && apply_requests(app); }
@@ -199,8 +204,25 @@ bool bl_controls_view(bl_run_view *v)
                        .status = own ? own : "",
                        .picked = app->picked,
                        .pixel = {app->pick_pixel[0], app->pick_pixel[1]},
-                       .history = app->picked && app->pick_full.data ? app->pick_full.data : ""};
+                       .history = app->picked && app->pick_full.data ? app->pick_full.data : "",
+                       .history_table = app->picked && app->pick_cells.data ? app->pick_cells.data : "",
+                       .shown = app->loop.hud,
+                       .paused = app->loop.paused,
+                       .input = app->frame.input.active ? &app->frame.input : NULL};
     return true;
+}
+
+void bl_controls_request_pass(int stop)
+{
+    if (attached)
+        attached->requests.stop = stop < 0 ? 1 : 2 + stop;
+}
+
+void bl_controls_request_key(int key)
+{
+    bl_requests *r = attached ? &attached->requests : NULL;
+    if (r && r->key_count < (int)(sizeof r->keys / sizeof r->keys[0]))
+        r->keys[r->key_count++] = key;
 }
 
 void bl_controls_request_method(int method)

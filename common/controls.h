@@ -5,6 +5,7 @@
 #define BL_CONTROLS_H
 
 #include <stdbool.h>
+#include "input.h"
 #include "sample.h"
 
 typedef struct bl_run_view {
@@ -19,7 +20,11 @@ typedef struct bl_run_view {
     const char *status; /* the sample's own HUD line, or the input's warning, or "" */
     bool picked;        /* a clicked pixel is marked: */
     int pixel[2];
-    const char *history; /* its history, every line as printed */
+    const char *history;       /* its history, every line as printed */
+    const char *history_table; /* the same as a table: a row a line, tabs between cells (step.c) */
+    bool shown;                /* the HUD (or the panel, in its place) is shown: H toggles it */
+    bool paused;
+    const bl_input_state *input; /* the Flybox or gamepad, when one was asked for; else NULL */
 } bl_run_view;
 
 /* The run as it is now; false when no run has started its frames. */
@@ -27,5 +32,9 @@ bool bl_controls_view(bl_run_view *view);
 /* Asked for the next frame: a method (its index); an option as "--name value". */
 void bl_controls_request_method(int method);
 void bl_controls_request_option(const char *text);
+/* The pass to stop after, an index into the method's passes (-1: all of them). */
+void bl_controls_request_pass(int stop);
+/* A key as the window has them (' ' pause, 'T' term or total, 'H' the HUD), as if pressed. */
+void bl_controls_request_key(int key);
 
 #endif

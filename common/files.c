@@ -3,8 +3,10 @@
 #include "files.h"
 
 #include <dirent.h>
+#include <dlfcn.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -545,4 +547,44 @@ bool bl_install_path(const char *relative, char *out, size_t size)
         *slash = '\0';
     int len = snprintf(out, size, "%s/../%s", exe, relative);
     return len > 0 && (size_t)len < size;
+}
+
+bool bl_module_load(bl_module *m, bool (*look_up)(void *lib), char *err, size_t errlen)
+{
+#ifdef __EMSCRIPTEN__
+    (void)look_up; /* a page loads no modules: PNG alone, through stb */
+    snprintf(err, errlen, "a web page has no %s module: PNG only here (the native build reads and writes the rest)",
+             m->what);
+    return false;
+#endif
+    if (!m->tried) {
+        m->tried = true;
+        char path[PATH_MAX + 64] = "", prefix[PATH_MAX + 64] = "", real[PATH_MAX];
+        const char *env = m->env ? getenv(m->env) : NULL;
+        bool ours = true;
+        if (env && *env) {
+            /* The override (the image fuzzer's instrumented build of the module) must be a file of
+             * this build, links resolved: a constructor runs at dlopen, before anything of the module
+             * could be checked. */
+            snprintf(path, sizeof path, "%s", env);
+            ours = bl_install_path("", prefix, sizeof prefix) && realpath(path, real) && bl_path_inside(real, prefix);
+        } else if (!bl_install_path(m->file, path, sizeof path)) {
+            path[0] = '\0';
+        }
+        m->lib = path[0] && ours ? dlopen(path, RTLD_NOW | RTLD_LOCAL) : NULL;
+        if (!ours) {
+            snprintf(m->error, sizeof m->error, "%s=%.300s: not a file of this build (%.200s): not loaded", m->env,
+                     path, prefix);
+        } else if (!m->lib) {
+            const char *why = dlerror();
+            snprintf(m->error, sizeof m->error, "cannot load the %s module %.300s: %.200s", m->what, path,
+                     why ? why : "?");
+        } else if (!look_up(m->lib)) {
+            snprintf(m->error, sizeof m->error, "%.400s: not the %s module", path, m->what);
+            m->lib = NULL;
+        }
+    }
+    if (!m->lib)
+        snprintf(err, errlen, "%s", m->error);
+    return m->lib != NULL;
 }

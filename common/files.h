@@ -69,4 +69,15 @@ typedef struct bl_text {
 } bl_text;
 void bl_text_printf(bl_text *t, const char *format, ...) __attribute__((format(printf, 2, 3)));
 void bl_text_free(bl_text *t);
+/* A module in lib/ beside the executables' bin/ (env overrides the path): its functions looked up
+ * by name into table, all or none. */
+typedef struct bl_module {
+    const char *file, *env, *what;
+    bool tried;
+    void *lib;
+    char error[600];
+} bl_module;
+
+bool bl_module_load(bl_module *m, bool (*look_up)(void *lib), char *err, size_t errlen);
+
 #endif

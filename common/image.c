@@ -58,55 +58,6 @@ void bl_image_free(bl_image *img)
 
 /* ---- the modules, each loaded on first use ---- */
 
-/* A module in lib/ beside the executables' bin/ (env overrides the path): its functions looked up
- * by name into table, all or none. */
-typedef struct bl_module {
-    const char *file, *env, *what;
-    bool tried;
-    void *lib;
-    char error[600];
-} bl_module;
-
-static bool load_module(bl_module *m, bool (*look_up)(void *lib), char *err, size_t errlen)
-{
-#ifdef __EMSCRIPTEN__
-    (void)look_up; /* a page loads no modules: PNG alone, through stb */
-    snprintf(err, errlen, "a web page has no %s module: PNG only here (the native build reads and writes the rest)",
-             m->what);
-    return false;
-#endif
-    if (!m->tried) {
-        m->tried = true;
-        char path[PATH_MAX + 64] = "", prefix[PATH_MAX + 64] = "", real[PATH_MAX];
-        const char *env = m->env ? getenv(m->env) : NULL;
-        bool ours = true;
-        if (env && *env) {
-            /* The override (the image fuzzer's instrumented build of the module) must be a file of
-             * this build, links resolved: a constructor runs at dlopen, before anything of the module
-             * could be checked. */
-            snprintf(path, sizeof path, "%s", env);
-            ours = bl_install_path("", prefix, sizeof prefix) && realpath(path, real) && bl_path_inside(real, prefix);
-        } else if (!bl_install_path(m->file, path, sizeof path)) {
-            path[0] = '\0';
-        }
-        m->lib = path[0] && ours ? dlopen(path, RTLD_NOW | RTLD_LOCAL) : NULL;
-        if (!ours) {
-            snprintf(m->error, sizeof m->error, "%s=%.300s: not a file of this build (%.200s): not loaded", m->env,
-                     path, prefix);
-        } else if (!m->lib) {
-            const char *why = dlerror();
-            snprintf(m->error, sizeof m->error, "cannot load the %s module %.300s: %.200s", m->what, path,
-                     why ? why : "?");
-        } else if (!look_up(m->lib)) {
-            snprintf(m->error, sizeof m->error, "%.400s: not the %s module", path, m->what);
-            m->lib = NULL;
-        }
-    }
-    if (!m->lib)
-        snprintf(err, errlen, "%s", m->error);
-    return m->lib != NULL;
-}
-
 /* Each function by name, as dlsym's manual does it; all or none. */
 #define BL_POINTER(ret, name, params) ret(*name) params;
 #define BL_LOOK_UP(ret, name, params) *(void **)&table.name = dlsym(lib, #name), all = all && table.name;
@@ -138,13 +89,13 @@ static bool look_up_anim(void *lib)
 static bool load_oiio(char *err, size_t errlen)
 {
     static bl_module module = {"lib/libbl_oiio.so", "BL_OIIO_MODULE", "OpenImageIO", false, NULL, ""};
-    return load_module(&module, look_up_oiio, err, errlen);
+    return bl_module_load(&module, look_up_oiio, err, errlen);
 }
 
 static bool load_anim(char *err, size_t errlen)
 {
     static bl_module module = {"lib/libbl_anim.so", NULL, "animation", false, NULL, ""};
-    return load_module(&module, look_up_anim, err, errlen);
+    return bl_module_load(&module, look_up_anim, err, errlen);
 }
 
 /* ---- PNG ---- */

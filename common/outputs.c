@@ -76,7 +76,7 @@ int bl_outputs_write(bl_app *app)
 {
     int status = 0;
     if (app->cli.step_dir || app->cli.has_pixel) /* --pixel: --step's capture, no files without a DIR */
-        status = bl_step_write(app, app->cli.step_dir ? app->step_staging : NULL, NULL, NULL);
+        status = bl_step_write(app, app->cli.step_dir ? app->step_staging : NULL, NULL, NULL, NULL);
     if (!status && app->cli.out && (status = bl_output_write(app, app->cli.out)) == 0)
         printf("%s\n", app->cli.out);
     if (!status && app->reference.pixels)

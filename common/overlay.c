@@ -13,7 +13,7 @@ static void pass_keys_hint(int n, char *out, size_t size)
     if (n <= 1)
         snprintf(out, size, "(its only pass)");
     else
-        snprintf(out, size, "(1-%d%s, 0 all)", n < 9 ? n : 9, n > 1 ? ", [ ] step" : "");
+        snprintf(out, size, "(1-%d%s, 0 all passes)", n < 9 ? n : 9, n > 1 ? ", [ ] step" : "");
 }
 
 /* The overlays, in output space: after every pass (an upscale included), with the state reset to
@@ -44,9 +44,9 @@ void bl_overlay_draw(bl_app *app, GLuint fbo, int width, int height)
     if (app->option >= 0) {
         char value[200];
         bl_option_text(&s->options[app->option], value, sizeof value);
-        snprintf(option, sizeof option, "\noption %s (+/- step, O next)", value);
+        snprintf(option, sizeof option, "\noption %s (+/- step, key O next option)", value);
     } else if (bl_next_option(s, -1) >= 0) {
-        snprintf(option, sizeof option, "\noptions: O picks one, +/- steps it");
+        snprintf(option, sizeof option, "\noptions: key O picks one, +/- steps it");
     }
     char text[1536];
     const char *own = app->frame.input.warning[0] ? app->frame.input.warning /* a silent Flybox, while it stands */

@@ -26,12 +26,16 @@ typedef struct bl_frame_loop {
     bool paused, hud;
     int frames, index, status;
     double step, start, paused_at, paused_total, last, frame_ms;
+    double frame_began; /* the last frame's start (the browser's frame time: one start to the next) */
 } bl_frame_loop;
 
 /* What the page (or any panel) asked for since the last frame: applied with the keys. */
 typedef struct bl_requests {
     int method;       /* 1 + the method picked (0: none) */
+    int stop;         /* 2 + the pass to stop after (1: all passes; 0: none) */
     char option[160]; /* "--name value" ("" none) */
+    int keys[8];      /* keys as the window's, pressed in a panel (' ' pause, 'T' term) */
+    int key_count;
 } bl_requests;
 
 typedef struct bl_app {
@@ -46,7 +50,8 @@ typedef struct bl_app {
     bl_animation *animation; /* --out x.gif: the frames so far, encoded */
     bool picked;             /* a Ctrl+click's pixel is marked, its history in pick_text (Esc clears) */
     bl_text pick_text;
-    bl_text pick_full;         /* the whole history, as printed (the web page shows it) */
+    bl_text pick_full;         /* the whole history, as printed */
+    bl_text pick_cells;        /* the same as a table's cells (step.c: tabs between them), for page and panel */
     int pick_pixel[2];         /* the marked pixel, in output pixels */
     bool show_term;            /* T: the pass shown alone (its term), not the total so far */
     bl_target term_targets[2]; /* for it: the frame before the pass, the pass alone */
@@ -89,10 +94,10 @@ void bl_overlay_draw(bl_app *app, GLuint fbo, int width, int height);
 /* --step DIR (step.c) and --bench (bench.c), called by the run loop; both return an exit status. */
 /* --step DIR and --pixel (dir NULL: no files); hud, if not NULL, gets --pixel's history in short, full
  * (if not NULL) every line of it as printed. */
-int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full);
+int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full, bl_text *cells);
 /* The window's Ctrl+click: --pixel's history of output pixel x, y for the frame just drawn, printed
  * and, a line per pass that touched it, into hud (replaced). */
-int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud, bl_text *full);
+int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud, bl_text *full, bl_text *cells);
 int bl_bench_run(bl_app *app);
 /* The term of the pass the window stops at, drawn alone over black on the frame before it (--step's
  * term image), in a target of its own: NULL if it cannot be made. */

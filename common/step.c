@@ -222,18 +222,35 @@ static void say(bl_text *full, const char *format, ...)
         bl_text_printf(full, "%s", line);
 }
 
+/* The history as a table of cells too, for a page's or a panel's table: a row a line, its cells
+ * separated by tabs (#, pass, ch, blend, before -> after, stored, clamped); a line with no tab is a
+ * caption. Kept while write_pixel_history runs, into the text it was given (or nowhere). */
+static bl_text *table;
+
+static void table_row(const char *number, const char *pass, const char *channel, const char *blend, const char *values,
+                      const char *stored, const char *clamped)
+{
+    if (table)
+        bl_text_printf(table, "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", number, pass, channel, blend, values, stored, clamped);
+}
+
 /* One touched pass's rows of the table: its equation, a row a channel (channels with the same
  * arithmetic merged: a grey pixel's R, G, B), its term's parts, what the shader wrote if the target
  * clamped it. arithmetic: each channel's, from blend_channel. */
-static void say_pass(bl_text *full, int index, const char *pass_cell, const step_record *r, const float after[4],
-                     char arithmetic[4][160], bool clamped, bool fixed_point, bool raw_outside)
+static void say_pass(bl_text *full, int index, const char *pass_cell, const char *name, const step_record *r,
+                     const float after[4], char arithmetic[4][160], bool clamped, bool fixed_point, bool raw_outside)
 {
-    char equation[96];
+    char equation[160];
     blend_equation(&r->blend, equation, sizeof equation);
     say(full, "%3d  %s%-5s%s%s%s\n", index, pass_cell, "", equation, clamped ? "   CLAMPED" : "",
         r->blend_states > 1 ? "   (more than one blend state: the first shown)" : "");
-    char rows[4][1400], channels[4][5];
-    int row_count = 0;
+    char number[16], several[64];
+    snprintf(number, sizeof number, "%d", index);
+    snprintf(several, sizeof several, "%s", r->blend_states > 1 ? " (more than one blend state: the first shown)" : "");
+    strncat(equation, several, sizeof equation - strlen(equation) - 1);
+    table_row(number, name, "", equation, "", "", clamped ? "CLAMPED" : "");
+    char rows[4][1400], channels[4][5], values[4][48], stores[4][24];
+    int row_count = 0, first[4];
     for (int c = 0; c < 4; c++) {
         char stored[24] = "", text[704];
         if (fixed_point)
@@ -244,10 +261,15 @@ static void say_pass(bl_text *full, int index, const char *pass_cell, const step
             strncat(channels[row_count - 1], &"RGBA"[c], 1);
             continue;
         }
+        snprintf(values[row_count], sizeof values[0], "%.3f \u2192 %.3f", r->before[c], after[c]);
+        snprintf(stores[row_count], sizeof stores[0], "%s", stored[0] ? stored + 3 : "");
+        first[row_count] = c;
         snprintf(channels[row_count++], sizeof channels[0], "%.1s", &"RGBA"[c]);
     }
-    for (int row = 0; row < row_count; row++)
+    for (int row = 0; row < row_count; row++) {
         say(full, "%25s%-5s%s\n", "", channels[row], rows[row]);
+        table_row("", "", channels[row], arithmetic[first[row]], values[row], stores[row], "");
+    }
     if (r->part_count) { /* the term's parts, as the pass's shader computes them there */
         char line[256] = "parts:";
         for (int k = 0; k < r->part_count; k++) {
@@ -261,17 +283,30 @@ static void say_pass(bl_text *full, int index, const char *pass_cell, const step
             strncat(line, item, sizeof line - strlen(line) - 1);
         }
         say(full, "%25s%s\n", "", line);
+        char all[512] = "parts:";
+        for (int k = 0; k < r->part_count; k++) {
+            char item[80], value[24];
+            short_number(value, sizeof value, r->parts[k].value);
+            snprintf(item, sizeof item, " %s %s%s", r->parts[k].name, value, k + 1 < r->part_count ? "," : "");
+            strncat(all, item, sizeof all - strlen(all) - 1);
+        }
+        table_row("", "", "", all, "", "", "");
     }
-    if (fixed_point && raw_outside)
-        say(full, "%25sthe shader wrote %.3f %.3f %.3f %.3f: the 8-bit target clamps it to [0, 1]\n", "", r->raw[0],
-            r->raw[1], r->raw[2], r->raw[3]);
+    if (fixed_point && raw_outside) {
+        char wrote[160];
+        snprintf(wrote, sizeof wrote, "the shader wrote %.3f %.3f %.3f %.3f: the 8-bit target clamps it to [0, 1]",
+                 r->raw[0], r->raw[1], r->raw[2], r->raw[3]);
+        say(full, "%25s%s\n", "", wrote);
+        table_row("", "", "", wrote, "", "", "");
+    }
 }
 
 /* The history at --pixel, printed and (with a step directory) into pixel.json: for each pass the
  * term, the blend with its numbers, the total before and after, and whether the framebuffer clamped. */
 static bool write_pixel_history(const bl_app *app, const char *dir, const step_record *rec, int n, bool fixed_point,
-                                bl_text *hud_history, bl_text *full, char *err, size_t errlen)
+                                bl_text *hud_history, bl_text *full, bl_text *cells, char *err, size_t errlen)
 {
+    table = cells;
     const bl_sample *s = app->sample;
     int passes[BL_MAX_PASSES];
     bl_method_passes(s, app->frame.method, passes);
@@ -284,6 +319,12 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
     char heading[160];
     cell(heading, sizeof heading, "blend: factor \u00d7 src (the term) + factor \u00d7 dst", 47);
     say(full, "  #  %-20s%-5s%s%s\n", "pass", "ch", heading, "before \u2192 after");
+    if (cells) {
+        bl_text_printf(cells, "%s, %s: pixel %d,%d, %s\n", s->name, s->methods[app->frame.method].name, px[0], px[1],
+                       fixed_point ? "an 8-bit target" : "a float target (values unclamped)");
+        table_row("#", "pass", "ch", "blend: factor \u00d7 src (the term) + factor \u00d7 dst", "before \u2192 after",
+                  fixed_point ? "stored" : "", "");
+    }
     for (int i = 0; i < n; i++) {
         const step_record *r = &rec[i];
         const float *after = bl_image_at(&r->total_img, r->xy[0], r->xy[1]);
@@ -318,11 +359,16 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
         char label[64], pass_cell[128];
         snprintf(label, sizeof label, "%s%s", name, where);
         cell(pass_cell, sizeof pass_cell, label, 20);
-        if (r->touched)
-            say_pass(full, i + 1, pass_cell, r, after, arithmetic, clamped, fixed_point, raw_outside);
-        else
+        if (r->touched) {
+            say_pass(full, i + 1, pass_cell, label, r, after, arithmetic, clamped, fixed_point, raw_outside);
+        } else {
             say(full, "%3d  %s%-5s%-47s%.3f %.3f %.3f %.3f\n", i + 1, pass_cell, "", "left the pixel alone", after[0],
                 after[1], after[2], after[3]);
+            char number[16], kept[64];
+            snprintf(number, sizeof number, "%d", i + 1);
+            snprintf(kept, sizeof kept, "%.3f %.3f %.3f %.3f", after[0], after[1], after[2], after[3]);
+            table_row(number, label, "", "left the pixel alone", kept, "", "");
+        }
         bl_text_printf(&j, "%s\n  {", i ? "," : "");
         bl_json_key_string(&j, "name", name, true);
         bl_text_printf(&j,
@@ -343,9 +389,14 @@ static bool write_pixel_history(const bl_app *app, const char *dir, const step_r
         bl_text_printf(&j, "}}");
     }
     bl_text_printf(&j, "\n ]}\n");
-    if (fixed_point)
+    if (fixed_point) {
         say(full, "An 8-bit target stores n/255: the blender rounds its result (the = of each row) to the nearest\n"
                   "step, so after can differ from it by up to half a step (0.002).\n");
+        if (cells)
+            bl_text_printf(cells, "An 8-bit target stores n/255: the blender rounds its result to the nearest step, "
+                                  "so after can differ from it by up to half a step (0.002).\n");
+    }
+    table = NULL;
     bool ok = j.data != NULL;
     if (ok && dir)
         ok = write_step_file(dir, "pixel.json", NULL, &j, err, errlen);
@@ -539,7 +590,7 @@ static void json_blend(bl_text *j, const bl_blend_state *b, int states)
                    states > 1 ? ", \"mixed\": true" : "");
 }
 
-int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full)
+int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full, bl_text *cells)
 {
     const bl_sample *s = app->sample;
     char err[512];
@@ -665,7 +716,7 @@ int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full)
         bl_text_printf(&j, " ]}\n");
         if (!j.data || !write_step_file(dir, "steps.json", NULL, &j, err, sizeof err) ||
             (dir && !write_contact_sheet(app, dir, rec, n, err, sizeof err)) ||
-            (pixel && !write_pixel_history(app, dir, rec, n, fixed_point, hud, full, err, sizeof err))) {
+            (pixel && !write_pixel_history(app, dir, rec, n, fixed_point, hud, full, cells, err, sizeof err))) {
             fprintf(stderr, "%s: --step: %s\n", s->name, err);
             status = 1;
         }
@@ -692,13 +743,14 @@ static void empty(bl_text *t)
         t->length = 0;
 }
 
-int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud, bl_text *full)
+int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud, bl_text *full, bl_text *cells)
 {
     bl_cli saved = app->cli;
     app->cli.has_pixel = true, app->cli.pixel[0] = x, app->cli.pixel[1] = y;
     empty(hud);
     empty(full);
-    int status = bl_step_write(app, NULL, hud, full);
+    empty(cells);
+    int status = bl_step_write(app, NULL, hud, full, cells);
     app->cli = saved;
     return status;
 }

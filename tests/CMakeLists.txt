@@ -204,6 +204,8 @@ bl_bad_usage_test(99_full_scene "2 --dvr 0" "2 --dvr 2" "2 --dvr auto" "2 --tour
 
 # The window's keys typed under Xvfb (BL_KEYS): passes, the sample's options, methods.
 add_test(NAME faults.window.keys COMMAND Python3::Interpreter ${TOOLS}/window_keys.py ${CMAKE_BINARY_DIR}/bin)
+# The window's Dear ImGui panel, clicked under Xvfb (BL_PANEL_CLICK): passes, methods, options.
+add_test(NAME faults.window.panel COMMAND Python3::Interpreter ${TOOLS}/window_panel.py ${CMAKE_BINARY_DIR}/bin)
 
 # Every image a tutorial shows comes from a command its README carries, and still matches it.
 foreach(sample 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr 08_flybox

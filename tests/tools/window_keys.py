@@ -6,7 +6,8 @@ headless one): each must give the frame the equivalent command line gives, withi
 - ] steps from "all" to pass 1, 2, ...: three presses stop where --pass 3 stops; [ from all goes
   to the last pass;
 - O picks the sample's first option that keys can step, + steps it (and the sample is made again
-  with it): 05's --bump-scale 0.4 becomes 0.44, as --bump-scale 0.44 renders it;
+  with it): 05's --bump-scale 0.4 becomes 0.42 (a round step, bl_option_step_size), as
+  --bump-scale 0.42 renders it;
 - M goes to the next method;
 - Ctrl+click prints the pixel's history (and shows it in the HUD), as --pixel does.
 
@@ -55,8 +56,8 @@ if not shutil.which("xvfb-run"):
 cases = [
     ("01_reflection", "0: ,1:]]]", [], ["--pass", "3"], "] ] ]: pass 3"),
     ("01_reflection", "0: ,1:[", [], ["--pass", "4"], "[: the last pass (4 of depth's)"),
-    ("05_bumpmap", "0: ,1:O,2:+", [], ["--bump-scale", "0.44"], "O +: --bump-scale 0.4 to 0.44"),
-    ("05_bumpmap", "0: ,1:O,2:-,3:-", [], ["--bump-scale", "0.324"], "O - -: --bump-scale 0.4 to 0.324"),
+    ("05_bumpmap", "0: ,1:O,2:+", [], ["--bump-scale", "0.42"], "O +: --bump-scale 0.4 to 0.42 (a round step)"),
+    ("05_bumpmap", "0: ,1:O,2:-,3:-", [], ["--bump-scale", "0.36"], "O - -: --bump-scale 0.4 to 0.36"),
     ("03_lightmap", "0: ,1:M", [], ["--method", "multipass_2x"], "M: the next method"),
 ]
 # Ctrl+click (BL_CLICK="N:X,Y" clicks at window pixel X,Y before frame N): the pixel's history, as

@@ -1,0 +1,375 @@
+// The window's panel with Dear ImGui (Debian's libimgui-dev and its GLFW and OpenGL 3 backends): a
+// thin shim with panel.h's C interface. Everything it shows comes from the run's view and the
+// sample's tables (bl_run_view, bl_sample); everything it changes goes through bl_panel_calls, the
+// page's requests.
+//
+// For the tests: BL_PANEL_CLICK="N:X,Y[,N:X,Y...]" clicks the left button at window pixel X,Y at the
+// panel's frame N (the cursor there from N - 1, pressed at N, released at N + 1), as a mouse would;
+// BL_PANEL_ITEMS=1 prints
+// each frame's widgets ("panel item: NAME X0 Y0 X1 Y1", window pixels) on stderr, so a test can find
+// where to click.
+#include "panel.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <cfloat>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace
+{
+
+struct click {
+    int frame;
+    float x, y;
+};
+
+struct panel_state {
+    GLFWwindow *window = nullptr;
+    bl_panel_calls calls{};
+    std::vector<click> clicks;
+    bool print_items = false;
+    int frame = 0;
+    float frame_ms[120] = {}; // the last two seconds at 60 Hz, for the plot
+    int frame_ms_next = 0;
+    char option_text[16][64] = {}; // a FLOATS or text field's edit, per option
+} panel;
+
+// A section's heading (ImGui::SeparatorText is 1.89's; Debian 12 has 1.86).
+void heading(const char *text)
+{
+    ImGui::Spacing();
+    ImGui::Separator();
+    ImGui::TextUnformatted(text);
+}
+
+void item(const char *name)
+{
+    if (!panel.print_items)
+        return;
+    ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    std::fprintf(stderr, "panel item: %s %.0f %.0f %.0f %.0f\n", name, a.x, a.y, b.x, b.y);
+}
+
+// The test's clicks, as a hand makes them: the cursor over the widget from frame N - 1 (ImGui finds
+// what is hovered before the button goes down), the button down at N, up at N + 1.
+void inject_clicks()
+{
+    ImGuiIO &io = ImGui::GetIO();
+    for (const click &c : panel.clicks) {
+        if (panel.frame < c.frame - 1 || panel.frame > c.frame + 1)
+            continue;
+        bool down = panel.frame == c.frame;
+#if IMGUI_VERSION_NUM >= 18700
+        io.AddMousePosEvent(c.x, c.y);
+        io.AddMouseButtonEvent(0, down);
+#else
+        io.MousePos = ImVec2(c.x, c.y);
+        io.MouseDown[0] = down;
+#endif
+    }
+}
+
+void request_option(const bl_option &o, const char *value)
+{
+    std::string text = std::string(o.name) + " " + value;
+    panel.calls.request_option(text.c_str());
+}
+
+void option_widget(const bl_option &o, int index)
+{
+    ImGui::PushID(index);
+    char value[96];
+    switch (o.type) {
+    case BL_OPTION_INT: {
+        int v = *static_cast<int *>(o.value);
+        if (ImGui::InputInt("##value", &v, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue) ||
+            (ImGui::IsItemDeactivatedAfterEdit() && v != *static_cast<int *>(o.value))) {
+            std::snprintf(value, sizeof value, "%d", v);
+            request_option(o, value);
+        }
+        break;
+    }
+    case BL_OPTION_FLOAT: {
+        float v = *static_cast<float *>(o.value);
+        double step = panel.calls.option_step(&o);
+        if (ImGui::InputFloat("##value", &v, static_cast<float>(step), static_cast<float>(10 * step), "%.4g",
+                              ImGuiInputTextFlags_EnterReturnsTrue)) {
+            // The step buttons land on the step's grid, as + and - do: round numbers.
+            double snapped =
+                v == *static_cast<float *>(o.value) ? v : step * (double)(long long)(v / step + (v < 0 ? -0.5 : 0.5));
+            std::snprintf(value, sizeof value, "%.9g", snapped);
+            request_option(o, value);
+        }
+        break;
+    }
+    case BL_OPTION_CHOICE: {
+        int v = *static_cast<int *>(o.value);
+        const char *shown = o.choices[v];
+        if (ImGui::BeginCombo("##value", shown)) {
+            for (int k = 0; o.choices[k]; k++)
+                if (ImGui::Selectable(o.choices[k], k == v) && k != v)
+                    request_option(o, o.choices[k]);
+            ImGui::EndCombo();
+        }
+        break;
+    }
+    case BL_OPTION_FLAG: {
+        bool v = *static_cast<bool *>(o.value);
+        if (ImGui::Checkbox(o.name, &v))
+            request_option(o, v ? "1" : "0");
+        break;
+    }
+    default: // files and values with their own syntax: the command line's
+        ImGui::TextDisabled("%s (on the command line only)", o.name);
+        ImGui::PopID();
+        return;
+    }
+    item(o.name); // the field and its step buttons, without the name beside them
+    if (o.type != BL_OPTION_FLAG) {
+        ImGui::SameLine();
+        ImGui::TextUnformatted(o.name);
+    }
+    if (ImGui::IsItemHovered() && (o.type == BL_OPTION_INT || o.type == BL_OPTION_FLOAT))
+        ImGui::SetTooltip("%s, in [%g, %g]; Enter takes a typed value", o.help, o.min, o.max);
+    else if (ImGui::IsItemHovered() && o.help)
+        ImGui::SetTooltip("%s", o.help);
+    ImGui::PopID();
+}
+
+// ImGui's built-in font has Latin-1 only: the history's minus and arrow in ASCII.
+std::string latin1(std::string text)
+{
+    for (const auto &[from, to] : {std::pair<const char *, const char *>{"\u2212", "-"}, {"\u2192", "->"}})
+        for (size_t at; (at = text.find(from)) != std::string::npos;)
+            text.replace(at, std::strlen(from), to);
+    return text;
+}
+
+// The history's table: a row a line, tabs between its cells (step.c); a line with no tab a caption.
+void history_table(const char *cells)
+{
+    std::vector<std::vector<std::string>> rows;
+    std::vector<std::string> captions;
+    for (const char *line = cells; *line;) {
+        const char *end = std::strchr(line, '\n');
+        std::string text = latin1(std::string(line, end ? end - line : std::strlen(line)));
+        line = end ? end + 1 : line + text.size();
+        if (text.find('\t') == std::string::npos) {
+            captions.push_back(text);
+            continue;
+        }
+        std::vector<std::string> row;
+        for (size_t at = 0;;) {
+            size_t tab = text.find('\t', at);
+            row.push_back(text.substr(at, tab == std::string::npos ? std::string::npos : tab - at));
+            if (tab == std::string::npos)
+                break;
+            at = tab + 1;
+        }
+        rows.push_back(row);
+    }
+    if (!captions.empty())
+        ImGui::TextWrapped("%s", captions.front().c_str());
+    if (!rows.empty() &&
+        ImGui::BeginTable("history", (int)rows.front().size(),
+                          ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+        for (size_t c = 0; c < rows.front().size(); c++) // the blend's column takes what is left, wrapped
+            ImGui::TableSetupColumn(rows.front()[c].c_str(), c == 3 ? ImGuiTableColumnFlags_WidthStretch : 0);
+        ImGui::TableHeadersRow();
+        for (size_t r = 1; r < rows.size(); r++) {
+            ImGui::TableNextRow();
+            for (size_t c = 0; c < rows[r].size(); c++) {
+                ImGui::TableSetColumnIndex((int)c);
+                if (rows[r][c] == "CLAMPED")
+                    ImGui::TextColored(ImVec4(1, 0.45f, 0.35f, 1), "%s", rows[r][c].c_str());
+                else if (c == 3)
+                    ImGui::TextWrapped("%s", rows[r][c].c_str());
+                else
+                    ImGui::TextUnformatted(rows[r][c].c_str());
+            }
+        }
+        ImGui::EndTable();
+    }
+    for (size_t k = 1; k < captions.size(); k++)
+        ImGui::TextWrapped("%s", captions[k].c_str());
+}
+
+void build(const bl_run_view &v)
+{
+    const bl_sample *s = v.sample;
+    int passes[BL_MAX_PASSES], n = 0;
+    for (int p = 0; p < s->pass_count; p++)
+        if (s->methods[v.method].passes & (1u << p))
+            passes[n++] = p;
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.8f); // the frame shows through
+    ImGui::Begin(s->name, nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::PushTextWrapPos(340);
+    ImGui::PushItemWidth(200);
+    ImGui::TextWrapped("%s", s->summary);
+
+    // The method: a combo, as --method.
+    if (ImGui::BeginCombo("##method", s->methods[v.method].name)) {
+        for (int m = 0; m < s->method_count; m++) {
+            if (ImGui::Selectable(s->methods[m].name, m == v.method) && m != v.method)
+                panel.calls.request_method(m);
+            if (panel.print_items) {
+                std::string name = std::string("method ") + s->methods[m].name;
+                item(name.c_str());
+            }
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("%s", s->methods[m].summary);
+        }
+        ImGui::EndCombo();
+    }
+    item("method");
+    ImGui::SameLine();
+    ImGui::TextUnformatted("method (M)");
+    ImGui::TextDisabled("%s", s->methods[v.method].summary);
+
+    // The passes: click one to stop after it, as --pass or the keys 1-9, [ and ].
+    heading("passes");
+    char label[160];
+    std::snprintf(label, sizeof label, "all %d passes", n);
+    if (ImGui::Selectable(label, v.stop < 0))
+        panel.calls.request_pass(-1);
+    item("pass all");
+    for (int i = 0; i < n; i++) {
+        std::snprintf(label, sizeof label, "%2d %s", i + 1, s->passes[passes[i]].name);
+        if (ImGui::Selectable(label, v.stop == i))
+            panel.calls.request_pass(i);
+        char name[32];
+        std::snprintf(name, sizeof name, "pass %d", i + 1);
+        item(name);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s", s->passes[passes[i]].summary);
+    }
+    if (v.stop >= 0 && v.stop < n) {
+        ImGui::TextWrapped("pass %d: %s", v.stop + 1, s->passes[passes[v.stop]].summary);
+        std::string blend = v.blend;
+        for (char &c : blend)
+            c = c == '\n' ? ' ' : c;
+        ImGui::TextWrapped("blend: %s%s", blend.c_str(), v.mixed ? " (and others)" : "");
+    }
+    bool term = v.show_term, paused = v.paused;
+    if (ImGui::Checkbox("its term alone, not the total so far (T)", &term))
+        panel.calls.request_key('T');
+    item("term");
+    if (ImGui::Checkbox("pause (Space)", &paused))
+        panel.calls.request_key(' ');
+    item("pause");
+    ImGui::SameLine();
+    ImGui::Text("time %.2f s", v.time);
+
+    // The frame time, and its last two seconds.
+    panel.frame_ms[panel.frame_ms_next] = (float)v.frame_ms;
+    panel.frame_ms_next = (panel.frame_ms_next + 1) % IM_ARRAYSIZE(panel.frame_ms);
+    char overlay[48];
+    std::snprintf(overlay, sizeof overlay, "%.2f ms", v.frame_ms);
+    ImGui::PlotLines("frame", panel.frame_ms, IM_ARRAYSIZE(panel.frame_ms), panel.frame_ms_next, overlay, 0.0f, FLT_MAX,
+                     ImVec2(0, 32));
+
+    if (s->option_count && ImGui::CollapsingHeader("options", ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (int i = 0; i < s->option_count; i++)
+            option_widget(s->options[i], i);
+    }
+    if (v.status && v.status[0])
+        ImGui::TextWrapped("%s", v.status);
+
+    ImGui::TextDisabled(v.picked ? "the clicked pixel: its history beside"
+                                 : "Ctrl+click a pixel: what every pass did to it");
+    ImGui::TextDisabled("H hides this panel; every key works as --help lists");
+    ImGui::PopItemWidth();
+    ImGui::PopTextWrapPos();
+    ImGui::End();
+
+    if (v.picked) { // the history in a window of its own: a table is wider than the panel
+        int ww, wh;
+        glfwGetWindowSize(panel.window, &ww, &wh);
+        ImGui::SetNextWindowPos(ImVec2((float)ww - 8, (float)wh - 8), ImGuiCond_Always, ImVec2(1, 1));
+        ImGui::SetNextWindowSize(ImVec2(ww - 16 < 760 ? (float)ww - 16 : 760, 0));
+        ImGui::SetNextWindowBgAlpha(0.85f);
+        ImGui::Begin("pixel history (Esc clears, Ctrl+click another)", nullptr);
+        history_table(v.history_table);
+        ImGui::End();
+    }
+
+    if (v.picked) { // the marked pixel, where the window shows it
+        int ww, wh;
+        glfwGetWindowSize(panel.window, &ww, &wh);
+        float x = (v.pixel[0] + 0.5f) * ww / v.width, y = (v.pixel[1] + 0.5f) * wh / v.height;
+        ImDrawList *d = ImGui::GetBackgroundDrawList();
+        d->AddLine(ImVec2(x - 7, y), ImVec2(x + 7, y), IM_COL32(255, 80, 80, 255), 2);
+        d->AddLine(ImVec2(x, y - 7), ImVec2(x, y + 7), IM_COL32(255, 80, 80, 255), 2);
+    }
+}
+
+} // namespace
+
+extern "C" bool bl_panel_open(void *glfw_window, const bl_panel_calls *calls, char *err, size_t errlen)
+{
+    panel = panel_state();
+    panel.window = static_cast<GLFWwindow *>(glfw_window);
+    panel.calls = *calls;
+    const char *items = std::getenv("BL_PANEL_ITEMS"), *clicks = std::getenv("BL_PANEL_CLICK");
+    panel.print_items = items && *items && std::strcmp(items, "0") != 0;
+    for (const char *p = clicks; p && *p;) {
+        click c;
+        int used = 0;
+        if (std::sscanf(p, "%d:%f,%f%n", &c.frame, &c.x, &c.y, &used) != 3 || c.frame < 0 ||
+            (p[used] && p[used] != ',')) {
+            std::snprintf(err, errlen, "BL_PANEL_CLICK: expected N:X,Y[,N:X,Y...], got '%s'", clicks);
+            return false;
+        }
+        panel.clicks.push_back(c);
+        p += used + (p[used] == ',');
+    }
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr; // no imgui.ini left in the learner's folder
+    ImGui::StyleColorsDark();
+    // Installs its callbacks over the window's own, and calls those too (backend_glfw.c's).
+    if (!ImGui_ImplGlfw_InitForOpenGL(panel.window, true) || !ImGui_ImplOpenGL3_Init("#version 330 core")) {
+        std::snprintf(err, errlen, "Dear ImGui's GLFW or OpenGL 3 backend did not start");
+        ImGui::DestroyContext();
+        return false;
+    }
+    return true;
+}
+
+extern "C" bool bl_panel_draw(void)
+{
+    bl_run_view v;
+    if (!panel.calls.view(&v) || !v.shown)
+        return false;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    inject_clicks();
+    ImGui::NewFrame();
+    build(v);
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    panel.frame++;
+    return true;
+}
+
+extern "C" bool bl_panel_wants_mouse(void) { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse; }
+
+extern "C" bool bl_panel_wants_keys(void) { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard; }
+
+extern "C" void bl_panel_close(void)
+{
+    if (!ImGui::GetCurrentContext())
+        return;
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+}

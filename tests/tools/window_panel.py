@@ -1,0 +1,113 @@
+#!/usr/bin/env python3
+"""The window's Dear ImGui panel, driven by clicks under Xvfb (BL_PANEL_CLICK="N:X,Y" presses the left
+button at window pixel X,Y at the panel's frame N, the cursor there from N - 1, and lets go at N + 1
+(a click from frame 2 on: the panel's first frames lay it out); BL_PANEL_ITEMS=1 prints
+where each widget lies): each pick must give the frame the equivalent command line gives, within
+the backends' 1/255. Space (BL_KEYS) first pauses time at --time, as in window_keys.py.
+- a click on a pass in the list stops where --pass stops;
+- a click on the method combo, then on a method in it, draws what --method draws;
+- a click on an option's + steps it by a round number, as + does: 05's --bump-scale 0.4 to 0.42;
+- the panel's own text is never in --out (the frame), and the run says nothing on stderr.
+
+  window_panel.py BIN_DIR"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from caselib import finish, report, window_env, xvfb_command  # noqa: E402
+
+bin_dir = sys.argv[1]
+tmp = tempfile.mkdtemp(prefix="bl-panel-")
+SIZE = ["--size", "640x480"]  # the panel needs room: at 160x90 it would cover the frame
+ITEM = re.compile(r"^panel item: (.+) (-?\d+) (-?\d+) (-?\d+) (-?\d+)$")
+
+
+def window(sample, out, frames, clicks="", items=False, *args):
+    env = window_env(BL_KEYS="0: ", BL_PANEL_CLICK=clicks, BL_PANEL_ITEMS="1" if items else "0")
+    cmd = xvfb_command(os.path.join(bin_dir, sample), "--backend", "glfw", "--frames", str(frames), *SIZE, *args,
+                       "--out", out)
+    return subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=120)
+
+
+def items(stderr):
+    """Each widget's centre, as the last frame printed it."""
+    found = {}
+    for line in stderr.splitlines():
+        m = ITEM.match(line)
+        if m:
+            x0, y0, x1, y1 = (int(m.group(k)) for k in range(2, 6))
+            found[m.group(1)] = ((x0 + x1) // 2, (y0 + y1) // 2)
+    return found
+
+
+def same(a, b):
+    r = subprocess.run(["idiff", "-fail", "0.0040", "-failpercent", "0.1", "-hardfail", "0.02", a, b],
+                       capture_output=True, text=True)
+    return r.returncode in (0, 1), (r.stdout.strip().splitlines() or ["?"])[-1]
+
+
+def headless(sample, out, *args):
+    return subprocess.run([os.path.join(bin_dir, sample), "--headless", *SIZE, *args, "--out", out],
+                          capture_output=True, text=True, timeout=120)
+
+
+def check(label, sample, clicks, frames, equivalent):
+    win, cli = os.path.join(tmp, f"{label}-w.png"), os.path.join(tmp, f"{label}-h.png")
+    r = window(sample, win, frames, clicks)
+    headless(sample, cli, *equivalent)
+    ok, how = same(win, cli) if r.returncode == 0 else (False, r.stderr.strip()[-300:])
+    quiet = r.stderr.strip() == ""
+    report(ok and quiet, f"{sample} {label}: as {' '.join(equivalent)}: {how}" +
+           ("" if quiet else f"; stderr: {r.stderr.strip()[:200]}"))
+
+
+if not shutil.which("xvfb-run"):
+    report(False, "xvfb-run is missing (the quick start installs xvfb)")
+    finish()
+
+# Where the widgets are: a run that prints them, then the same run clicking there (the same window
+# size and font, so the same places).
+r = window("01_reflection", os.path.join(tmp, "look.png"), 3, "", True)
+at = items(r.stderr)
+report(r.returncode == 0 and "pass 3" in at and "method" in at,
+       f"the panel lists its widgets: {sorted(at)[:8]} {r.stderr.strip()[-200:] if r.returncode else ''}")
+if "pass 3" in at:
+    x, y = at["pass 3"]
+    check("pass_3", "01_reflection", f"3:{x},{y}", 7, ["--pass", "3"])
+if "pass all" in at and "pass 2" in at:
+    (x, y), (ax, ay) = at["pass 2"], at["pass all"]
+    check("pass_2_then_all", "01_reflection", f"3:{x},{y},6:{ax},{ay}", 10, [])
+
+# The method: the combo opens, then its list shows where each method lies.
+r = window("03_lightmap", os.path.join(tmp, "look-m.png"), 1, "", True)
+combo = items(r.stderr).get("method")
+if combo:
+    r = window("03_lightmap", os.path.join(tmp, "open.png"), 7, f"3:{combo[0]},{combo[1]}", True)
+    listed = items(r.stderr)
+    choice = listed.get("method multipass_2x")
+    report(choice is not None, f"the method combo opens its list: {[k for k in listed if k.startswith('method ')]}")
+    if choice:
+        check("method_multipass_2x", "03_lightmap", f"3:{combo[0]},{combo[1]},6:{choice[0]},{choice[1]}", 10,
+              ["--method", "multipass_2x"])
+else:
+    report(False, f"03_lightmap: no method combo listed: {r.stderr.strip()[-200:]}")
+
+# An option's + (the InputFloat's step button, at its right end).
+r = window("05_bumpmap", os.path.join(tmp, "look-o.png"), 1, "", True)
+field = None
+for line in r.stderr.splitlines():
+    m = ITEM.match(line)
+    if m and m.group(1) == "--bump-scale":
+        field = tuple(int(m.group(k)) for k in range(2, 6))
+if field:
+    # The widget's rectangle ends with its two step buttons, each a square of the frame's height.
+    x0, y0, x1, y1 = field
+    plus = (x1 - (y1 - y0) // 2 - 1, (y0 + y1) // 2)
+    check("bump_scale_plus", "05_bumpmap", f"3:{plus[0]},{plus[1]}", 7, ["--bump-scale", "0.42"])
+else:
+    report(False, f"05_bumpmap: no --bump-scale field listed: {r.stderr.strip()[-200:]}")
+finish()
