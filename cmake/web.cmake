@@ -44,11 +44,17 @@ function(bl_web_page name)
     configure_file(${CMAKE_CURRENT_SOURCE_DIR}/${thumb} ${CMAKE_BINARY_DIR}/thumbs/${name}.png COPYONLY)
     set(thumb "thumbs/${name}.png")
   endif()
-  # The tutorial beside the page, as text in a page of its own (a server sends .md as a download).
-  string(REPLACE "&" "&amp;" README "${readme}")
-  string(REPLACE "<" "&lt;" README "${README}")
-  string(REPLACE ">" "&gt;" README "${README}")
-  configure_file(${PROJECT_SOURCE_DIR}/web/readme.html.in ${CMAKE_BINARY_DIR}/readme/${name}.html @ONLY)
+  # The tutorial beside the page, rendered to HTML by Python-Markdown (scripts/readme_html.py), its
+  # images copied beside it; made again when the README, an image or the template changes.
+  file(GLOB_RECURSE images CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/images/* ${PROJECT_SOURCE_DIR}/report/*.svg)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/readme/${name}.html
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/readme_html.py ${CMAKE_CURRENT_SOURCE_DIR}
+            ${PROJECT_SOURCE_DIR}/web/readme.html.in ${CMAKE_BINARY_DIR}/readme/${name}.html
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/README.md ${images} ${PROJECT_SOURCE_DIR}/web/readme.html.in
+            ${PROJECT_SOURCE_DIR}/scripts/readme_html.py
+    COMMENT "README of ${name} as HTML" VERBATIM)
+  add_custom_target(${name}_readme ALL DEPENDS ${CMAKE_BINARY_DIR}/readme/${name}.html)
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/readme)
   configure_file(${PROJECT_SOURCE_DIR}/web/sample.html.in ${CMAKE_BINARY_DIR}/${name}.html @ONLY)
   set(BL_WEB_SAMPLES "${BL_WEB_SAMPLES};${name}|${SUMMARY}|${thumb}" CACHE INTERNAL "")
 endfunction()

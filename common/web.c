@@ -130,6 +130,15 @@ EMSCRIPTEN_KEEPALIVE const char *bl_web_state(void)
         bl_text_printf(j, "null");
     bl_text_printf(j, ", \"history\": ");
     bl_json_string(j, v.history);
+    bl_text_printf(j, ", \"table\": "); /* the same history as cells: a row a line, tabs between */
+    bl_json_string(j, v.history_table);
+    /* The Flybox or gamepad, for the page's gauges: axes in [-1, 1], the buttons as bits. */
+    if (v.input)
+        bl_text_printf(j,
+                       ", \"input\": {\"connected\": %s, \"x\": %.4f, \"y\": %.4f, \"twist\": %.4f, "
+                       "\"lever1\": %.4f, \"lever2\": %.4f, \"buttons\": %u}",
+                       v.input->connected ? "true" : "false", v.input->x, v.input->y, v.input->twist, v.input->lever1,
+                       v.input->lever2, (unsigned)v.input->buttons);
     bl_text_printf(j, "}");
     return j->data;
 }

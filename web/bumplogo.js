@@ -42,9 +42,11 @@
   }
 
   function showFailure() {
-    // The program's own last line, as the native program prints it on stderr.
+    // The program's own last line, as the native program prints it on stderr, once; nothing that
+    // cannot work stays on the page (the controls act on a run there is not), the README's link does.
     $('error').textContent = errorLines.length ? errorLines[errorLines.length - 1] : sample + ': failed';
-    $('canvas').hidden = true;
+    $('stage').hidden = true;
+    $('panel').hidden = true;
   }
 
   function toDataUrl(bytes) {
@@ -76,8 +78,11 @@
     }
   }
 
-  const set = (what, value) => Module.ccall('bl_web_set', null, ['string', 'string'], [what, value]);
-  const key = (k) => Module.ccall('bl_web_key', null, ['number'], [k.charCodeAt(0)]);
+  // An action's error (a refused option value) belongs to that action: shown beside the controls
+  // until the next action, which clears it (and shows its own, if it fails too).
+  const action = () => { $('action-error').textContent = ''; };
+  const set = (what, value) => { action(); Module.ccall('bl_web_set', null, ['string', 'string'], [what, value]); };
+  const key = (k) => { action(); Module.ccall('bl_web_key', null, ['number'], [k.charCodeAt(0)]); };
 
   function buildPage(d) {
     const methods = $('method');
@@ -132,6 +137,56 @@
       log('this browser has no EXT_color_buffer_float: the float methods cannot render here');
   }
 
+  // The pixel's history as a table, the window's panel's columns: a row a line, tabs between cells
+  // (the run's "table"); a line without a tab is a caption. Made again only when it changes.
+  let shownTable = null;
+  function showHistory(s) {
+    const table = s.pixel ? s.table : '';
+    if (table === shownTable) return;
+    shownTable = table;
+    const box = $('pixel');
+    box.textContent = '';
+    if (!table) return;
+    const lines = table.split('\n').filter((l) => l !== '');
+    const rows = lines.filter((l) => l.includes('\t')).map((l) => l.split('\t'));
+    const captions = lines.filter((l) => !l.includes('\t'));
+    const t = document.createElement('table');
+    t.className = 'history';
+    const caption = t.createCaption();
+    caption.textContent = `${captions[0] || ''} (Esc on the canvas clears)`;
+    rows.forEach((cells, r) => {
+      const tr = (r === 0 ? t.createTHead() : t.tBodies[0] || t.createTBody()).insertRow();
+      cells.forEach((c) => {
+        const cell = document.createElement(r === 0 ? 'th' : 'td');
+        cell.textContent = c;
+        if (c === 'CLAMPED') cell.className = 'clamped';
+        tr.appendChild(cell);
+      });
+    });
+    box.appendChild(t);
+    captions.slice(1).forEach((c) => {
+      const p = document.createElement('p');
+      p.className = 'history-note';
+      p.textContent = c;
+      box.appendChild(p);
+    });
+  }
+
+  // A Flybox's or gamepad's state as gauges (SVG): the stick's x and y as a dot in a square, its
+  // twist as a bar, the two levers as bars from their rest end (-1), the buttons as lamps.
+  function showInput(input) {
+    $('gauges').hidden = false;
+    const bar = (id, v) => { const r = $(id); r.setAttribute('width', (46 * (v + 1)).toFixed(1)); };
+    $('stick').setAttribute('cx', (50 + 44 * input.x).toFixed(1));
+    $('stick').setAttribute('cy', (50 - 44 * input.y).toFixed(1));
+    bar('twist', input.twist);
+    bar('lever1', input.lever1);
+    bar('lever2', input.lever2);
+    for (let b = 0; b < 8; b++)
+      $('button' + b).setAttribute('fill', input.buttons & (1 << b) ? '#ffd84d' : '#3a3b40');
+    $('gauges-state').textContent = input.connected ? '' : '(not connected: at rest)';
+  }
+
   function showState() {
     const s = JSON.parse(Module.UTF8ToString(Module._bl_web_state()));
     if (!s || !described) return;
@@ -150,14 +205,20 @@
       $('blend').textContent = '';
     }
     $('term').checked = s.term;
-    $('frame-ms').textContent = s.frame_ms.toFixed(2);
-    $('status').textContent = s.status ? ' \u00b7 ' + s.status : ''; // the sample's HUD line, or the input's warning
+    // One frame's start to the next. Under a virtual time budget (headless screenshots) the browser's
+    // clock stands still while a frame works, and no clock in a page reads real time: say so.
+    $('frame-ms').textContent = s.frame_ms > 0 ? s.frame_ms.toFixed(2) : '- (the clock stood still: virtual time?)';
+    // The sample's HUD line, or the input's warning; with a Flybox or gamepad drawn as gauges, the
+    // sample's text of them (08's bars) goes under the gauges, as the HUD has it.
+    $('status').textContent = s.status && !s.input ? ' \u00b7 ' + s.status : '';
+    if (s.input) $('gauges-text').textContent = s.status;
     described.options.forEach((o, i) => {
       const input = $('option' + o.name.replace(/^--/, '-'));
       if (!input || document.activeElement === input || s.options[i] === null) return;
       if (o.type === 'flag') input.checked = s.options[i]; else input.value = s.options[i];
     });
-    $('pixel').textContent = s.pixel ? `pixel ${s.pixel[0]},${s.pixel[1]} (Esc on the canvas clears):\n${s.history}` : '';
+    showHistory(s);
+    if (s.input) showInput(s.input);
     // The clicked pixel stays marked, as in the window, over the canvas at its displayed scale.
     const marker = $('marker'), canvas = $('canvas');
     marker.hidden = !s.pixel;
@@ -169,8 +230,14 @@
 
   window.Module = {
     canvas: $('canvas'),
-    print: log,
-    printErr: (line) => { errorLines.push(line); log(line); },
+    // Before the frames: what the program prints (--help, --list-methods) is the page's log. While
+    // they run, a pixel's history is the table (not its text again), and an error is the action's.
+    print: (line) => { if (!Module.blRunning) log(line); },
+    printErr: (line) => {
+      errorLines.push(line);
+      if (Module.blRunning && !finished) $('action-error').textContent = line;
+      else if (!Module.blRunning) log(line);
+    },
     onRuntimeInitialized: () => {
       if (cli.error) { errorLines.push(cli.error); finish(2); return; }
       const status = Module.callMain(cli.args);

@@ -3,7 +3,8 @@
 //   node page_driver.js PLAYWRIGHT_DIR BASE_URL OUT_DIR CASE...
 // A case is NAME=QUERY for a page's dump (writes NAME.png, or NAME.error with the text of #error),
 // or NAME=!N!QUERY for the interactive page: it steps to pass N with the stepper's next, switches to
-// the term view, clicks the canvas's middle and writes NAME.json with what the page showed then.
+// the term view, clicks the canvas's middle and writes NAME.json with what the page showed then; or
+// NAME=?QUERY for an interactive page whose query is refused: NAME.refused.json, what it shows.
 'use strict';
 const fs = require('fs');
 const path = require('path');
@@ -23,6 +24,8 @@ async function main() {
       const name = c.slice(0, eq);
       let query = c.slice(eq + 1);
       const interactive = query.startsWith('!');
+      const refused = query.startsWith('?'); // an interactive page whose query fails: what it shows
+      if (refused) query = query.slice(1);
       let steps = 0;
       if (interactive) {
         steps = parseInt(query.slice(1), 10);
@@ -33,20 +36,32 @@ async function main() {
       page.on('pageerror', (e) => errors.push(String(e)));
       try {
         await page.goto(`${base}?${query}`);
-        if (interactive) {
+        if (refused) {
+          await page.waitForFunction(() => document.getElementById('error').textContent !== '', null, { timeout: 60000 });
+          const shown = await page.evaluate(() => {
+            const error = document.getElementById('error').textContent;
+            const visible = (id) => { const e = document.getElementById(id); return !!(e && e.offsetParent !== null); };
+            return { error, times: document.body.innerText.split(error).length - 1, panel: visible('panel'),
+                     canvas: visible('canvas'), readme: document.getElementById('readme').getAttribute('href'),
+                     buttons: Array.from(document.querySelectorAll('button, select, input'))
+                       .filter((b) => b.offsetParent !== null && !b.disabled).length };
+          });
+          fs.writeFileSync(path.join(outDir, name + '.refused.json'), JSON.stringify(shown, null, 1));
+        } else if (interactive) {
           await page.waitForFunction(() => document.getElementById('method').options.length > 0, null, { timeout: 60000 });
           for (let k = 0; k < steps; k++) await page.click('#next');
-          await page.waitForFunction((n) => document.getElementById('pass-name').textContent.startsWith(`pass ${n}/`),
-                                     steps, { timeout: 20000 });
+          if (steps > 0)
+            await page.waitForFunction((n) => document.getElementById('pass-name').textContent.startsWith(`pass ${n}/`),
+                                       steps, { timeout: 20000 });
           await page.check('#term');
           const box = await page.locator('#canvas').boundingBox();
           await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
-          await page.waitForFunction(() => document.getElementById('pixel').textContent !== '', null, { timeout: 20000 });
+          await page.waitForFunction(() => document.querySelector('#pixel table') !== null, null, { timeout: 20000 });
           await page.waitForTimeout(400); // one more state poll: the term checkbox as the program has it
           // The first numeric option: its largest value is taken, one past it refused in one line.
           const option = await page.evaluate(() => {
             const i = document.querySelector('#options input[type=number]');
-            return i ? { id: '#' + i.id, max: i.max } : null;
+            return i ? { id: '#' + i.id, max: i.max, min: i.min } : null;
           });
           let changed = null;
           if (option) {
@@ -62,15 +77,32 @@ async function main() {
             };
             const taken = await set(String(option.max), (a) => document.getElementById(a.id).value === a.max);
             const refused = await set(String(Number(option.max) + 1), (a) =>
-              document.getElementById(a.id).value === a.max && document.getElementById('log').textContent.includes('expected'));
-            changed = { max: option.max, taken, refused, log: await page.textContent('#log') };
+              document.getElementById(a.id).value === a.max &&
+              document.getElementById('action-error').textContent.includes('expected'));
+            const refusal = await page.textContent('#action-error');
+            // The next action that succeeds clears the refusal: the smallest value (the field shows
+            // the largest again, so giving that would change nothing and be no action).
+            await page.fill(option.id, String(option.min));
+            await page.press(option.id, 'Tab');
+            await page.waitForFunction(() => document.getElementById('action-error').textContent === '', null,
+                                       { timeout: 60000 }).catch(() => {});
+            changed = { max: option.max, taken, refused, refusal, after: await page.textContent('#action-error'),
+                        log: await page.textContent('#log') };
           }
           const shown = await page.evaluate(() => ({
             pass: document.getElementById('pass-name').textContent,
             summary: document.getElementById('pass-summary').textContent,
             blend: document.getElementById('blend').textContent,
             term: document.getElementById('term').checked,
-            pixel: document.getElementById('pixel').textContent,
+            pixel: (() => { // the history's table: its caption, header and rows
+              const t = document.querySelector('#pixel table');
+              return t ? { caption: t.caption ? t.caption.textContent : '',
+                           header: Array.from(t.tHead.rows[0].cells).map((c) => c.textContent),
+                           rows: t.tBodies[0] ? t.tBodies[0].rows.length : 0 } : null;
+            })(),
+            log: document.getElementById('log').textContent,
+            gauges: document.getElementById('gauges').offsetParent !== null, // a Flybox's or gamepad's, drawn
+            stick: document.getElementById('stick').getAttribute('cx'),
             options: document.getElementById('options').querySelectorAll('label').length,
             methods: Array.from(document.getElementById('method').options).map((o) => o.textContent),
             frame_ms: document.getElementById('frame-ms').textContent,

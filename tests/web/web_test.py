@@ -10,6 +10,7 @@ term view, a clicked pixel's history.
 """
 import functools
 import http.server
+import html
 import json
 import os
 import re
@@ -115,8 +116,13 @@ def main():
                       "nul": f"{q}{amp}method={method}%00junk&dump", "flag_value": f"{q}{amp}hud=1&dump",
                       "dump_value": f"{q}{amp}dump=0"})
     cases["page"] = f"!{stop}!{mq}"
+    # A bad query on the interactive page: its line once, nothing that cannot work beside it.
+    unsized = query_of([o for k, o in enumerate(options) if o != "--size" and (k == 0 or options[k - 1] != "--size")])
+    cases.update({"live_size": f"?{unsized}{'&' if unsized else ''}size=0x0", "live_method": f"?{q}{amp}method=nonsense",
+                  "live_bogus": f"?{q}{amp}bogus=1"})
     if "--flybox" in flags:  # 08: the emulator in the page, and a serial device refused
-        cases.update({"sim": f"{q}{amp}flybox=sim&dump", "serial": f"{q}{amp}flybox=/dev/ttyS0&dump"})
+        cases.update({"sim": f"{q}{amp}flybox=sim&dump", "serial": f"{q}{amp}flybox=/dev/ttyS0&dump",
+                      "gauges": f"!0!{q}{amp}flybox=sim"})
     r = subprocess.run(["node", DRIVER, playwright, base, out, *[f"{k}={v}" for k, v in cases.items()]],
                        capture_output=True, text=True, timeout=600)
     server.shutdown()
@@ -167,15 +173,38 @@ def main():
                    f"{sample}: {name}: #error shows the native line {line!r} (page: {shown!r}); no frame: "
                    f"{page_png(name) is None}")
             report(page_png(name) is None, f"{sample}: {name}: nothing drawn")
+    unsized_options = [o for k, o in enumerate(options) if o != "--size" and (k == 0 or options[k - 1] != "--size")]
+    for name, args in (("live_size", ["--size=0x0"]), ("live_method", ["--method=nonsense"]),
+                       ("live_bogus", ["--bogus=1"])):
+        p = os.path.join(out, name + ".refused.json")
+        seen = json.load(open(p)) if os.path.exists(p) else None
+        _, line, _ = native(binary, [*(unsized_options if name == "live_size" else options), *args], out, name)
+        report(seen is not None and seen["error"] == line and seen["times"] == 1 and not seen["panel"] and
+               not seen["canvas"] and seen["buttons"] == 0 and seen["readme"] == f"readme/{sample}.html",
+               f"{sample}: ?{args[0][2:]}: the native line once, no canvas, no controls, the README's link: {seen}")
     index = open(os.path.join(web_dir, "index.html")).read()
+    report(f'<img src="thumbs/{sample}.png"' in index and os.path.exists(os.path.join(web_dir, "thumbs", sample + ".png")),
+           f"{sample}: index.html shows its picture")
+    gauges_path = os.path.join(out, "gauges.json")
+    if "gauges" in cases:
+        g = json.load(open(gauges_path)) if os.path.exists(gauges_path) else {}
+        report(g.get("gauges") is True and g.get("stick") is not None,
+               f"{sample}: ?flybox=sim draws the stick's, the levers' and the buttons' gauges: {g.get('gauges')}")
     summary = subprocess.run([binary, "--help"], capture_output=True, text=True).stdout.splitlines()[0]
     report(f'<a href="{sample}.html">' in index and f"<p>{summary.split(': ', 1)[1]}</p>" in index,
            f"{sample}: index.html links its page with its summary ({summary!r})")
     readme = os.path.join(web_dir, "readme", sample + ".html")
     source = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", sample, "README.md")
-    first = open(source).readline().strip().replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
-    report(f'href="readme/{sample}.html"' in open(page).read() and os.path.exists(readme) and
-           first in open(readme).read(), f"{sample}: the page links its README, there as text ({first!r})")
+    text = open(source).read()
+    rendered = open(readme).read() if os.path.exists(readme) else ""
+    title = html.escape(text.splitlines()[0].lstrip("# ").strip(), quote=False)
+    tables, images = text.count("\n|---"), len(re.findall(r"!\[[^]]*\]\(images/", text))
+    shown_images = re.findall(r'<img[^>]* src="([^"]+)"', rendered)
+    report(f'href="readme/{sample}.html"' in open(page).read() and f"<h1" in rendered and title in rendered and
+           rendered.count("<table") >= tables and len(shown_images) >= images and "![" not in rendered and
+           "|---" not in rendered and all(os.path.exists(os.path.join(web_dir, "readme", i)) for i in shown_images),
+           f"{sample}: the page links its README, rendered: {rendered.count('<table')} tables of {tables}, "
+           f"{len(shown_images)} images of {images}, each beside it")
     shown_path = os.path.join(out, "page.json")
     if os.path.exists(shown_path):
         shown = json.load(open(shown_path))
@@ -185,19 +214,28 @@ def main():
         report(shown["blend"].startswith("blend: "), f"{sample}: the pass's blend shown: {shown['blend']!r}")
         report(shown["term"] is True, f"{sample}: the term view is on after its toggle")
         report(len(shown["methods"]) == len(methods), f"{sample}: the method selector lists the {len(methods)} methods")
-        lines = shown["pixel"].splitlines()
-        report(len(lines) >= 2 and lines[0].startswith("pixel ") and any(":" in x for x in lines[1:]),
-               f"{sample}: a click shows the pixel's history: {lines[:3]}")
+        t = shown["pixel"]
+        report(t is not None and t["caption"].startswith(f"{sample}, {method}: pixel ") and t["rows"] >= 1 and
+               t["header"][:4] == ["#", "pass", "ch", "blend: factor \u00d7 src (the term) + factor \u00d7 dst"] and
+               "before \u2192 after" in t["header"],
+               f"{sample}: a click shows the pixel's history as a table: {t}")
+        report("\u2192" not in shown["log"] and "blend:" not in shown["log"],
+               f"{sample}: the history is shown once (not again in the log): log {shown['log'][:120]!r}")
         report(shown["error"] == "", f"{sample}: the interactive page shows no error")
-        report(float(shown["frame_ms"]) > 0, f"{sample}: the frame time shown: {shown['frame_ms']} ms")
+        report(re.fullmatch(r"\d+\.\d\d", shown["frame_ms"]) is not None and float(shown["frame_ms"]) > 0,
+               f"{sample}: the frame time shown, one frame's start to the next: {shown['frame_ms']} ms")
         if sample == "07_dvr":  # its HUD line, beside the frame time
             report("DVR F" in shown["status"], f"{sample}: the sample's own state shown: {shown['status']!r}")
         o = shown["option"]
         if o:
             taken = float(o["taken"]) == float(o["max"]) and float(o["refused"]) == float(o["max"])
-            said = [line for line in o["log"].splitlines() if "expected" in line and line.startswith(sample + ": --")]
-            report(taken and len(said) == 1, f"{sample}: an option field: its largest value {o['max']} taken "
-                   f"({o['taken']}), one past it refused ({o['refused']}) in one line {said}")
+            said = o["refusal"].strip()
+            report(taken and said.startswith(sample + ": --") and "expected" in said and "\n" not in said and
+                   "expected" not in o["log"],
+                   f"{sample}: an option field: its largest value {o['max']} taken ({o['taken']}), one past it "
+                   f"refused ({o['refused']}) in one line beside the options {said!r}")
+            report(o["after"] == "", f"{sample}: the refusal clears on the next action that succeeds "
+                   f"(after it: {o['after']!r})")
     else:
         report(False, f"{sample}: the interactive page reported nothing")
     if "sim" in cases:
