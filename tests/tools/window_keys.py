@@ -90,6 +90,19 @@ frames = re.search(r"\((\d+) subimages\)", info)
 report(r.returncode == 0 and frames and frames.group(1) == "12",
        f"--frames 12 --out x.gif in a window: exit {r.returncode}, {frames.group(1) if frames else 'no'} frames")
 
+# --help names every key the window answers to (the panel's line included), and -v gives GLFW's
+# version, not its list of compile options.
+helped = subprocess.run([exe("05_bumpmap"), "--help"], capture_output=True, text=True).stdout
+keys_part = helped[helped.find("window keys"):]
+missing = [k for k in ("1-9", "] next", "[ previous", "0 (zero)", "T the pass", "M next method", "O (letter)",
+                       "+ and -", "Space", "H the panel", "F12", "Ctrl+click", "Esc") if k not in keys_part]
+report(not missing, f"--help lists every window key: missing {missing}")
+r = subprocess.run(xvfb_command(exe("03_lightmap"), "--backend", "glfw", "--frames", "1", *SIZE, "-v"),
+                   capture_output=True, text=True, env=window_env(), timeout=120)
+described = [l for l in r.stderr.splitlines() if "backend glfw" in l]
+report(described and re.search(r"backend glfw \d+\.\d+\.\d+ \(", described[0]) and "X11" not in described[0],
+       f"-v names GLFW by its version alone: {described[:1]}")
+
 for sample, keys, args, equivalent, label in cases:
     win, cli = os.path.join(tmp, f"{sample}-{len(keys)}-w.png"), os.path.join(tmp, f"{sample}-{len(keys)}-h.png")
     r = window(sample, keys, win, *args)
