@@ -35,11 +35,13 @@ target_link_libraries(bl_oiio PRIVATE PkgConfig::OIIO)
 set_target_properties(bl_oiio PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # The window's panel (Dear ImGui, the second C++ shim), a module beside it: the backends' sources are
-# Debian's, compiled here, and not ours to warn about.
+# Debian's, compiled here, and not ours to warn about, nor to sanitize: ImGui 1.86's GL loader (Debian
+# 12) declares its table of 54 function pointers as ptr[53] inside a union 54 pointers long, and
+# fills it by index, which UBSan's bounds check stops at (1.90, Debian 13, has it right).
 add_library(bl_panel MODULE panel_imgui.cpp ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp
   ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
 set_source_files_properties(${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp
-  PROPERTIES COMPILE_OPTIONS "-w")
+  PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=all")
 target_include_directories(bl_panel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${IMGUI_INCLUDEDIR}/backends)
 target_link_libraries(bl_panel PRIVATE PkgConfig::IMGUI PkgConfig::GLFW ${CMAKE_DL_LIBS})
 set_target_properties(bl_panel PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
