@@ -4,8 +4,9 @@
  *   4-6   01: the room through the floor and the wall mirror (masked by depth), their surfaces
  *   7     the room: walls and ceiling bare, frame, pedestal, bowl lit
  *   8-9   03's light maps (the mirror's aperture a hole in them) and 04's lobes, multiplied in
- *   10-13 05's emboss of the logo, its texture 06's slices with r from the moving texgen plane
- *   14    07: the resized viewport that every pass above drew into, scaled up
+ *   10-12 05's emboss of the logo in the article's two passes (L.N + h in one, then - h shifted),
+ *         and its texture pass: 06's slices with r from the moving texgen plane
+ *   13    07: the resized viewport that every pass above drew into, scaled up
  *
  * Every copy of the logo (the water, both mirrors) carries the same slices at the same r, lit one
  * level simpler than the emboss. The water clears the depth buffer, so it goes first; what the
@@ -38,8 +39,7 @@ enum {
     PASS_ROOM,
     PASS_LIGHTMAP,
     PASS_LOBES,
-    PASS_LOGO_LZ,
-    PASS_LOGO_BUMP,
+    PASS_LOGO_LZ_BUMP,
     PASS_LOGO_SHIFTED,
     PASS_LOGO_TEXTURE,
     PASS_LOGO_PER_PIXEL,
@@ -79,8 +79,7 @@ static const bl_pass_info passes[] = {
     [PASS_ROOM] = {"room", "walls and ceiling bare, frame, pedestal and bowl lit"},
     [PASS_LIGHTMAP] = {"lightmap", "03: the walls' light maps multiplied in, the mirror left out"},
     [PASS_LOBES] = {"lobes", "04: the ceiling's lobes plus the lamp's vertex light, multiplied in"},
-    [PASS_LOGO_LZ] = {"logo_lz", "05: the logo's diffuse term from the CPU"},
-    [PASS_LOGO_BUMP] = {"logo_bump", "05: + the height map"},
+    [PASS_LOGO_LZ_BUMP] = {"logo_lz_bump", "05: the logo's L.N from the CPU + the height map, in one pass (GL_ADD)"},
     [PASS_LOGO_SHIFTED] = {"logo_bump_shifted", "05: - the height map shifted towards the lamp"},
     [PASS_LOGO_TEXTURE] = {"logo_texture", "05 x 06: x 2 the 3D texture's slices, r from the texgen plane"},
     [PASS_LOGO_PER_PIXEL] = {"logo_per_pixel", "05 x 06 reference: Blinn's bump x the slices, r per fragment"},
@@ -88,7 +87,7 @@ static const bl_pass_info passes[] = {
 };
 
 #define PASSES(first, last) (((1u << ((last) + 1)) - 1) & ~((1u << (first)) - 1))
-#define LOGO_EMBOSS PASSES(PASS_LOGO_LZ, PASS_LOGO_TEXTURE)
+#define LOGO_EMBOSS PASSES(PASS_LOGO_LZ_BUMP, PASS_LOGO_TEXTURE)
 #define FULL (PASSES(0, PASS_UPSCALE) & ~(1u << PASS_LOGO_PER_PIXEL))
 #define REF_LOGO ((FULL & ~LOGO_EMBOSS) | (1u << PASS_LOGO_PER_PIXEL))
 static const bl_method_info methods[] = {
@@ -360,9 +359,11 @@ static void draw_logo(int pass)
                               .blinn = blinn,
                               .heights = blinn ? state.heights_float : state.heights8,
                               .bind_texture = bind_slices};
-    static const emboss_pass logo_passes[] = {EMBOSS_PASS_LZ, EMBOSS_PASS_BUMP, EMBOSS_PASS_BUMP_SHIFTED,
-                                              EMBOSS_PASS_TEXTURE, EMBOSS_PASS_PER_PIXEL}; /* PASS_LOGO_LZ .. */
-    emboss_draw_pass(&state.bump, logo_passes[pass - PASS_LOGO_LZ], &view, &state.logo, 1);
+    /* The article's two-pass emboss: "the first two passes ... can be drawn in a single pass using a
+     * GL_ADD", to the same error as 05's four (05's bench: emboss_two_pass), one pass of the logo less. */
+    static const emboss_pass logo_passes[] = {EMBOSS_PASS_LZ_PLUS_BUMP, EMBOSS_PASS_BUMP_SHIFTED, EMBOSS_PASS_TEXTURE,
+                                              EMBOSS_PASS_PER_PIXEL}; /* PASS_LOGO_LZ_BUMP .. */
+    emboss_draw_pass(&state.bump, logo_passes[pass - PASS_LOGO_LZ_BUMP], &view, &state.logo, 1);
 }
 
 static void draw_pass(int pass, const bl_frame *f)

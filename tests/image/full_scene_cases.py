@@ -63,7 +63,7 @@ for colour, rgb in [("green", (0, 255, 0)), ("red", (255, 0, 0))]:
     steps[colour] = os.path.join(tmp, f"step-{colour}")
     status, err = run(*VIEW, "--slices", slice_path, slice_path, "--step", steps[colour])
     report(status == 0, f"--slices {colour} x2 --step: exit {status} {err}")
-for name in ["01_water_reflection", "04_reflect_floor", "05_reflect_wall", "13_logo_texture"]:
+for name in ["01_water_reflection", "04_reflect_floor", "05_reflect_wall", "12_logo_texture"]:
     _, _, g = pixels(os.path.join(steps["green"], f"{name}_term.png"))
     _, _, r = pixels(os.path.join(steps["red"], f"{name}_term.png"))
     logo = [(p, q) for p, q in zip(g, r) if max(abs(x - y) for x, y in zip(p[:3], q[:3])) > 0.05]

@@ -4,7 +4,7 @@ bl_image_test(99_full_scene.tour_0 99_full_scene 99_full_scene/tour_0.png 0.3 0.
 bl_image_test(99_full_scene.tour_10 99_full_scene 99_full_scene/tour_10.png 0.3 0.07 --size 256x144 --time 10)
 bl_image_test(99_full_scene.tour_25 99_full_scene 99_full_scene/tour_25.png 0.35 0.08 --size 256x144 --time 25)
 bl_image_test(99_full_scene.dvr_0.5 99_full_scene 99_full_scene/dvr_0.5.png 0.6 0.03 --size 256x144 --time 10 --dvr 0.5)
-bl_step_test(99_full_scene.full 99_full_scene --expect-passes 14 --expect-blend mirrors=add:src_alpha:one_minus_src_alpha
+bl_step_test(99_full_scene.full 99_full_scene --expect-passes 13 --expect-blend mirrors=add:src_alpha:one_minus_src_alpha
              --expect-blend lightmap=add:dst_color:zero --expect-blend lobes=add:dst_color:zero
              --expect-blend logo_bump_shifted=reverse_subtract:one:one --expect-blend logo_texture=add:dst_color:src_color
              -- --size 128x72 --time 10 --dvr 0.5)
