@@ -39,7 +39,6 @@ struct panel_state {
     int frame = 0;
     float frame_ms[120] = {}; // the last two seconds at 60 Hz, for the plot
     int frame_ms_next = 0;
-    char option_text[16][64] = {}; // a FLOATS or text field's edit, per option
 } panel;
 
 // A section's heading (ImGui::SeparatorText is 1.89's; Debian 12 has 1.86).
