@@ -39,6 +39,8 @@ struct panel_state {
     int frame = 0;
     float frame_ms[120] = {}; // the last two seconds at 60 Hz, for the plot
     int frame_ms_next = 0;
+    char option_text[16][96] = {}; // a FLOATS field's text, per option, kept while it is edited
+    bool editing[16] = {};
 } panel;
 
 // A section's heading (ImGui::SeparatorText is 1.89's; Debian 12 has 1.86).
@@ -124,6 +126,19 @@ void option_widget(const bl_option &o, int index)
         bool v = *static_cast<bool *>(o.value);
         if (ImGui::Checkbox(o.name, &v))
             request_option(o, v ? "1" : "0");
+        break;
+    }
+    case BL_OPTION_FLOATS: { // "a,b,c,d" as the command line takes it, given with Enter
+        char *text = panel.option_text[index % 16];
+        if (!panel.editing[index % 16]) {
+            int n = 0;
+            for (int k = 0; k < o.count && n < (int)sizeof panel.option_text[0]; k++)
+                n += std::snprintf(text + n, sizeof panel.option_text[0] - n, "%s%g", k ? "," : "",
+                                   static_cast<const float *>(o.value)[k]);
+        }
+        if (ImGui::InputText("##value", text, sizeof panel.option_text[0], ImGuiInputTextFlags_EnterReturnsTrue))
+            request_option(o, text);
+        panel.editing[index % 16] = ImGui::IsItemActive();
         break;
     }
     default: // files and values with their own syntax: the command line's
@@ -237,7 +252,10 @@ void build(const bl_run_view &v)
     // The passes: click one to stop after it, as --pass or the keys 1-9, [ and ].
     heading("passes");
     char label[160];
-    std::snprintf(label, sizeof label, "all %d passes", n);
+    if (n > 1)
+        std::snprintf(label, sizeof label, "all %d passes", n);
+    else
+        std::snprintf(label, sizeof label, "all (its only pass)");
     if (ImGui::Selectable(label, v.stop < 0))
         panel.calls.request_pass(-1);
     item("pass all");
