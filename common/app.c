@@ -357,8 +357,10 @@ static int end_run(int status, bool outputs)
     char err[512];
     if (status == 0 && outputs)
         status = bl_outputs_write(app);
-    if (status == 0 && outputs && app->cli.verbose && app->sample->hud_text && app->sample->hud_text())
-        fprintf(stderr, "%s: HUD: %s\n", app->sample->name, app->sample->hud_text()); /* the last frame's */
+    const char *line =
+        status == 0 && outputs && app->cli.verbose && app->sample->hud_text ? app->sample->hud_text() : NULL;
+    if (line)
+        fprintf(stderr, "%s: HUD: %s\n", app->sample->name, line); /* the last frame's */
     if (app->initialised)
         app->sample->cleanup();
     if (app->animation) /* a run that ended before writing it */

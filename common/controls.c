@@ -20,6 +20,15 @@ int bl_pass_key(int stop, int n, int key)
     return stop;
 }
 
+/* The HUD's and the page's own line: the input device's warning (no gamepad, a silent Flybox) while
+ * it stands, else the sample's line, else "". */
+const char *bl_status_line(const bl_app *app)
+{
+    const bl_sample *s = app->sample;
+    const char *own = app->frame.input.warning[0] || !s->hud_text ? app->frame.input.warning : s->hud_text();
+    return own ? own : "";
+}
+
 /* O: the next option that + and - can step, after the last none. */
 int bl_next_option(const bl_sample *s, int option)
 {
@@ -189,8 +198,7 @@ bool bl_controls_view(bl_run_view *v)
         bl_step_operation_text(&app->shown_blend, blend, sizeof blend);
     else if (app->stop >= 0)
         snprintf(blend, sizeof blend, "(drew nothing here)");
-    /* The input device's warning (no gamepad, a silent Flybox) while it stands, else the sample's line. */
-    const char *own = app->frame.input.warning[0] || !s->hud_text ? app->frame.input.warning : s->hud_text();
+    const char *own = bl_status_line(app);
     *v = (bl_run_view){.sample = s,
                        .width = app->cli.width,
                        .height = app->cli.height,
@@ -201,7 +209,7 @@ bool bl_controls_view(bl_run_view *v)
                        .frame_ms = app->frame.frame_ms,
                        .blend = blend,
                        .mixed = app->shown_blend_states > 1,
-                       .status = own ? own : "",
+                       .status = own,
                        .picked = app->picked,
                        .pixel = {app->pick_pixel[0], app->pick_pixel[1]},
                        .history = app->picked && app->pick_full.data ? app->pick_full.data : "",

@@ -49,12 +49,10 @@ void bl_overlay_draw(bl_app *app, GLuint fbo, int width, int height)
         snprintf(option, sizeof option, "\noptions: key O picks one, +/- steps it");
     }
     char text[1536];
-    const char *own = app->frame.input.warning[0] ? app->frame.input.warning /* a silent Flybox, while it stands */
-                      : s->hud_text               ? s->hud_text()
-                                                  : NULL;
+    const char *own = bl_status_line(app);
     snprintf(text, sizeof text, "%s  %.2f ms%s\nmethod %s (M)   %s%s\n%s%s%s", s->name, app->loop.frame_ms,
              app->loop.paused ? "  [paused]" : "", s->methods[app->frame.method].name, pass, option,
-             app->backend->describe(), own ? "\n" : "", own ? own : "");
+             app->backend->describe(), own[0] ? "\n" : "", own);
     bl_app_reset_state(fbo, width, height);
     bl_hud_draw(width, height, 9, 9, 2, (float[]){0, 0, 0, 0.8f}, text);
     bl_hud_draw(width, height, 8, 8, 2, (float[]){1, 1, 0.6f, 1}, text);

@@ -168,10 +168,20 @@ std::string latin1(std::string text)
 }
 
 // The history's table: a row a line, tabs between its cells (step.c); a line with no tab a caption.
-void history_table(const char *cells)
-{
+// Parsed when it changes (a click), not every frame it is shown.
+struct history {
+    std::string cells;
     std::vector<std::vector<std::string>> rows;
     std::vector<std::string> captions;
+} shown_history;
+
+void parse_history(const char *cells)
+{
+    if (shown_history.cells == cells)
+        return;
+    shown_history = history{cells, {}, {}};
+    auto &rows = shown_history.rows;
+    auto &captions = shown_history.captions;
     for (const char *line = cells; *line;) {
         const char *end = std::strchr(line, '\n');
         std::string text = latin1(std::string(line, end ? end - line : std::strlen(line)));
@@ -190,6 +200,13 @@ void history_table(const char *cells)
         }
         rows.push_back(row);
     }
+}
+
+void history_table(const char *cells)
+{
+    parse_history(cells);
+    const auto &rows = shown_history.rows;
+    const auto &captions = shown_history.captions;
     if (!captions.empty())
         ImGui::TextWrapped("%s", captions.front().c_str());
     if (!rows.empty() &&

@@ -72,6 +72,8 @@ bool bl_controls_apply(bl_app *app, const bl_input *in);
 int bl_pass_key(int stop, int n, int key);
 /* The next option after option that + and - can step (-1: none after it). */
 int bl_next_option(const bl_sample *s, int option);
+/* The sample's own line of the HUD and the page, or the input's warning while it stands; "" none. */
+const char *bl_status_line(const bl_app *app);
 /* The page's option field: "--name value", parsed and checked as on the command line, then the
  * sample made again; a bad value is said in one line and changes nothing. False: the sample could
  * not be made again at all. */

@@ -270,8 +270,8 @@ static void say_pass(bl_text *full, int index, const char *pass_cell, const char
         say(full, "%25s%-5s%s\n", "", channels[row], rows[row]);
         table_row("", "", channels[row], arithmetic[first[row]], values[row], stores[row], "");
     }
-    if (r->part_count) { /* the term's parts, as the pass's shader computes them there */
-        char line[256] = "parts:";
+    if (r->part_count) {                                /* the term's parts, as the pass's shader computes them there */
+        char line[256] = "parts:", all[512] = "parts:"; /* wrapped for the text; whole in the table's cell */
         for (int k = 0; k < r->part_count; k++) {
             char item[80], value[24];
             short_number(value, sizeof value, r->parts[k].value);
@@ -281,15 +281,9 @@ static void say_pass(bl_text *full, int index, const char *pass_cell, const char
                 snprintf(line, sizeof line, "      ");
             }
             strncat(line, item, sizeof line - strlen(line) - 1);
-        }
-        say(full, "%25s%s\n", "", line);
-        char all[512] = "parts:";
-        for (int k = 0; k < r->part_count; k++) {
-            char item[80], value[24];
-            short_number(value, sizeof value, r->parts[k].value);
-            snprintf(item, sizeof item, " %s %s%s", r->parts[k].name, value, k + 1 < r->part_count ? "," : "");
             strncat(all, item, sizeof all - strlen(all) - 1);
         }
+        say(full, "%25s%s\n", "", line);
         table_row("", "", "", all, "", "", "");
     }
     if (fixed_point && raw_outside) {
