@@ -63,13 +63,8 @@ function percentile(sorted, p) {
 
 async function main() {
   const o = parse(process.argv.slice(2));
-  const { chromium } = require(path.join(root, 'web', 'node_modules', 'playwright-core'));
   const server = await serve();
-  const browser = await chromium.launch({
-    executablePath: process.env.BL_CHROMIUM || '/usr/bin/chromium',
-    args: ['--headless=new', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox',
-      '--ignore-gpu-blocklist'],
-  });
+  const browser = await require(path.join(root, 'tests', 'web', 'chromium.js')).launch(path.join(root, 'web', 'node_modules'));
   let status = 0;
   try {
     const page = await browser.newPage({ viewport: { width: 1600, height: 1000 } });

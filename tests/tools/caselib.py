@@ -21,6 +21,29 @@ def finish():
     sys.exit(1 if failed else 0)
 
 
+# A check that must fail where it must (docs.figures.fails, docs.listings.fails): the checker's
+# command, with a scratch copy's path appended, run on a copy that fill(scratch) makes and
+# change(scratch) edits; expect None: it must pass, else fail with expect in what it prints.
+def checker_on_copy(name, command, fill, change, expect):
+    import subprocess
+    with tempfile.TemporaryDirectory() as scratch:
+        fill(scratch)
+        change(scratch)
+        r = subprocess.run([*command, scratch], capture_output=True, text=True)
+        ok = r.returncode == 0 if expect is None else r.returncode != 0 and expect in r.stdout
+        report(ok, f"{name}: exit {r.returncode}" + ("" if ok else f"\n{r.stdout[-2000:]}"))
+
+
+def edit_in_copy(path, old, new):
+    """A change for checker_on_copy: the first match of the regular expression old in path, as new."""
+    def change(scratch):
+        p = os.path.join(scratch, path)
+        text = open(p).read()
+        assert re.search(old, text), f"{path} has no {old}: update the test"
+        open(p, "w").write(re.sub(old, new, text, count=1))
+    return change
+
+
 # A window under Xvfb. xvfb-run gives GLFW a display of its own; the environment drops the caller's
 # display and gives the window system a runtime directory of its own (the XDG base directory
 # specification's: private to the user, mode 0700), which GLFW 3.4 and the window system's

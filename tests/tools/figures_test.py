@@ -5,13 +5,13 @@ which one prose figure, one generated table cell, REPORT.md and a typed time are
 import os
 import re
 import shutil
-import subprocess
 import sys
-import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from caselib import checker_on_copy, edit_in_copy, finish  # noqa: E402
 
 root = os.path.abspath(sys.argv[1])
 script = os.path.join(root, "scripts", "figures.py")
-failed = 0
 
 
 def copy(scratch):
@@ -25,23 +25,10 @@ def copy(scratch):
 
 
 def check(name, change, expect):
-    global failed
-    with tempfile.TemporaryDirectory() as scratch:
-        copy(scratch)
-        change(scratch)
-        r = subprocess.run([sys.executable, script, "check", scratch], capture_output=True, text=True)
-        ok = r.returncode == 0 if expect is None else r.returncode != 0 and expect in r.stdout
-        print(f"{'ok' if ok else 'FAIL'}: {name}: exit {r.returncode}" + ("" if ok else f"\n{r.stdout[-2000:]}"))
-        failed += not ok
+    checker_on_copy(name, [sys.executable, script, "check"], copy, change, expect)
 
 
-def edit(path, old, new):
-    def change(scratch):
-        p = os.path.join(scratch, path)
-        text = open(p).read()
-        assert re.search(old, text), f"{path} has no {old}"
-        open(p, "w").write(re.sub(old, new, text, count=1))
-    return change
+edit = edit_in_copy
 
 
 check("the committed copy", lambda s: None, None)
@@ -52,4 +39,4 @@ check("a table cell changed", edit("01_reflection/README.md", r"(\n\| depth \| )
 check("a time typed into prose", edit("03_lightmap/README.md", r"\n## Code tour", "\nIt takes 12.5 ms.\n\n## Code tour"),
       "a typed time '12.5 ms'")
 check("REPORT.md edited", edit("REPORT.md", r"\| [0-9]+\.[0-9]+ \|", "| 0.01 |"), "REPORT.md is not")
-sys.exit(1 if failed else 0)
+finish()

@@ -5,35 +5,27 @@ changed line of a listed function, and a listing that names a function its file 
 import os
 import re
 import shutil
-import subprocess
 import sys
-import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from caselib import checker_on_copy, edit_in_copy, finish  # noqa: E402
 
 root = os.path.abspath(sys.argv[1])
 script = os.path.join(root, "scripts", "listings.py")
-failed = 0
+
+
+def copy(scratch):
+    for d in os.listdir(root):
+        if re.match(r"\d\d_", d):
+            shutil.copytree(os.path.join(root, d), os.path.join(scratch, d), ignore=shutil.ignore_patterns("images"))
 
 
 def check(name, change, expect):
-    global failed
-    with tempfile.TemporaryDirectory() as scratch:
-        for d in os.listdir(root):
-            if re.match(r"\d\d_", d):
-                shutil.copytree(os.path.join(root, d), os.path.join(scratch, d), ignore=shutil.ignore_patterns("images"))
-        change(scratch)
-        r = subprocess.run([sys.executable, script, "check", scratch], capture_output=True, text=True)
-        ok = r.returncode == 0 if expect is None else r.returncode != 0 and expect in r.stdout
-        print(f"{'ok' if ok else 'FAIL'}: {name}: exit {r.returncode}" + ("" if ok else f"\n{r.stdout[-2000:]}"))
-        failed += not ok
+    checker_on_copy(name, [sys.executable, script, "check"], copy, change, expect)
 
 
-def edit(path, old, new):
-    def change(scratch):
-        p = os.path.join(scratch, path)
-        text = open(p).read()
-        assert old in text, f"{path} no longer has {old!r}: update this test"
-        open(p, "w").write(text.replace(old, new, 1))
-    return change
+def edit(path, old, new):  # plain text, not a pattern
+    return edit_in_copy(path, re.escape(old), new.replace("\\", "\\\\"))
 
 
 check("the copy as it is", lambda scratch: None, None)
@@ -43,5 +35,4 @@ check("the light map's blend changed in the source",
 check("a listing of a function the file lacks",
       edit("03_lightmap/README.md", "<!-- listing lightmap.c ", "<!-- listing lightmap.c no_such_"),
       "has no function no_such_")
-print("listings_test:", "every case as expected" if not failed else f"{failed} failed")
-sys.exit(1 if failed else 0)
+finish()

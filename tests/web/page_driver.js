@@ -11,12 +11,7 @@ const path = require('path');
 
 async function main() {
   const [playwrightDir, base, outDir, ...cases] = process.argv.slice(2);
-  const { chromium } = require(path.join(playwrightDir, 'playwright-core'));
-  const browser = await chromium.launch({
-    executablePath: process.env.BL_CHROMIUM || '/usr/bin/chromium',
-    args: ['--headless=new', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--no-sandbox',
-      '--ignore-gpu-blocklist'],
-  });
+  const browser = await require('./chromium.js').launch(playwrightDir);
   let failures = 0;
   try {
     for (const c of cases) {
