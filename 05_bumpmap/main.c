@@ -92,13 +92,6 @@ static const bl_option options[] = {
               tile_texcoords),
 };
 
-static void scale_texcoords(bl_mesh_data *m, float s, float t)
-{
-    for (int i = 0; i < m->vertex_count; i++)
-        m->vertices[i].texcoord[0] *= s, m->vertices[i].texcoord[1] *= t;
-    bl_mesh_compute_tangents(m);
-}
-
 static void fill_tile(bl_pixels *p)
 {
     bl_fill_marble(p, (float[]){0.55f, 0.50f, 0.45f, 1}, (float[]){0.85f, 0.80f, 0.72f, 1}, 2, 41);
@@ -143,9 +136,9 @@ static bool init(const bl_frame *f)
     }
     bl_mesh_compute_tangents(&mesh[TILE]); /* falls back to a basis around the normal */
     mesh[SPHERE] = bl_mesh_sphere((float[]){-1.55f, 0.7f, -0.2f}, 0.7f, 48, 24);
-    scale_texcoords(&mesh[SPHERE], 2, 1);
+    bl_mesh_scale_texcoords(&mesh[SPHERE], 2, 1);
     mesh[LOGO] = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, 240, 16);
-    scale_texcoords(&mesh[LOGO], 8, 1);
+    bl_mesh_scale_texcoords(&mesh[LOGO], 8, 1);
     mat4 place;
     glm_translate_make(place, (vec3){1.6f, 0.75f, -0.2f});
     glm_scale_uni(place, 0.75f);

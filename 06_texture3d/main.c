@@ -60,7 +60,7 @@ static struct {
     GLuint array; /* the slices as a 2D array texture, for array2d */
     bl_mesh logo;
     float shader_plane[4];
-} state = {.plane = {0.2f, 0.6f, 0.0f, 0.0f}, .speed = 0.1f};
+} state = {.plane = TEXGEN_DEFAULT_PLANE, .speed = (float)TEXGEN_DEFAULT_SPEED};
 
 static const bl_option options[] = {
     TEXGEN_SLICES_OPTION(&state.slices),
@@ -90,8 +90,7 @@ static bool init(const bl_frame *f)
     if (!texgen_programs_init(&state.programs))
         return false;
     bl_mesh_data logo = bl_mesh_torus_knot(2, 3, 0.75f, 0.2f, 240, 20);
-    for (int i = 0; i < logo.vertex_count; i++) /* the slices repeat twelve times along the knot */
-        logo.vertices[i].texcoord[0] *= 12;
+    bl_mesh_scale_texcoords(&logo, 12, 1); /* the slices repeat twelve times along the knot */
     state.logo = bl_mesh_upload(&logo, false);
     bl_mesh_data_free(&logo);
     return state.logo.vao != 0;

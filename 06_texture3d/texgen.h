@@ -18,6 +18,12 @@
 enum { TEXGEN_MAX_SLICES = 4 };
 
 /* --- pure C --- */
+/* The plane at time 0 and its speed in r per second, as 06 has them by default and 99 uses them. */
+#define TEXGEN_DEFAULT_PLANE                                                                                           \
+    {                                                                                                                  \
+        0.2, 0.6, 0, 0                                                                                                 \
+    }
+#define TEXGEN_DEFAULT_SPEED 0.1
 /* r of a point. */
 double texgen_r(const double plane[4], const float p[3]);
 /* The plane at time t. repeat: the offset runs on, speed per second; clamp: it swings from -0.1 to

@@ -158,9 +158,7 @@ static bool init_lightmaps(void)
 static bool init_logo(void)
 {
     bl_mesh_data logo = bl_mesh_copy(&state.room.data[BL_ROOM_LOGO]);
-    for (int i = 0; i < logo.vertex_count; i++)
-        logo.vertices[i].texcoord[0] *= 12;
-    bl_mesh_compute_tangents(&logo);
+    bl_mesh_scale_texcoords(&logo, 12, 1); /* the slices repeat twelve times along the knot, as in 06 */
     mat4 place;
     glm_translate_make(place, state.room.logo_centre);
     bl_mesh_transform(&logo, (float *)place); /* r comes from these coordinates, in every copy */
@@ -226,8 +224,8 @@ static void update(const bl_frame *f)
      * light above and behind the eye, so the side we see is the side that is lit. */
     glm_vec3_copy((vec3){state.main.eye[0] * 1.3f, state.main.eye[1] + 1.0f, state.main.eye[2] * 1.3f}, state.key);
     emboss_surface_update(&state.logo, state.key, 1.0f / 128, 1);
-    double base[4] = {0.2, 0.6, 0, 0}, plane[4];
-    texgen_animate(base, f->time, 0.1, true, plane);
+    double base[4] = TEXGEN_DEFAULT_PLANE, plane[4]; /* 06's plane, at 06's speed */
+    texgen_animate(base, f->time, TEXGEN_DEFAULT_SPEED, true, plane);
     texgen_shader_plane(plane, true, true, state.plane);
 }
 

@@ -463,3 +463,10 @@ bool bl_mesh_locate(const bl_mesh_data *m, const float p[3], float tolerance, in
     }
     return found;
 }
+
+void bl_mesh_scale_texcoords(bl_mesh_data *m, float s, float t)
+{
+    for (int i = 0; i < m->vertex_count; i++)
+        m->vertices[i].texcoord[0] *= s, m->vertices[i].texcoord[1] *= t;
+    bl_mesh_compute_tangents(m);
+}

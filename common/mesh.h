@@ -72,6 +72,9 @@ void bl_mesh_set_color(bl_mesh_data *m, const float rgba[4]);
 /* Tangents from texture coordinates; a degenerate frame (zero-area or collinear texcoords) falls
  * back to an orthonormal basis around the normal, never NaN. */
 void bl_mesh_compute_tangents(bl_mesh_data *m);
+/* Texture coordinates scaled by (s, t) (a texture repeating s times along the mesh), the tangents
+ * computed again from them. */
+void bl_mesh_scale_texcoords(bl_mesh_data *m, float s, float t);
 
 bl_mesh bl_mesh_upload(const bl_mesh_data *data, bool dynamic);
 void bl_mesh_update_vertices(bl_mesh *mesh, const bl_mesh_data *data);
