@@ -161,40 +161,89 @@ static void knot_point(int p, int q, float R, float a, vec3 out)
     out[2] = rr * sinf((float)p * a);
 }
 
+/* Ring i of a tube: sides + 1 vertices round the curve's point c, in the frame (normal, binormal). */
+static void knot_ring(bl_mesh_data *m, int i, int sides, float r, const vec3 c, const vec3 normal, const vec3 binormal,
+                      int segments)
+{
+    for (int j = 0; j <= sides; j++) {
+        float b = 2.0f * GLM_PIf * (float)j / (float)sides;
+        bl_vertex *vx = &m->vertices[i * (sides + 1) + j];
+        vec3 n;
+        for (int k = 0; k < 3; k++)
+            n[k] = cosf(b) * normal[k] + sinf(b) * binormal[k];
+        glm_vec3_copy(n, vx->normal);
+        for (int k = 0; k < 3; k++)
+            vx->position[k] = c[k] + r * n[k];
+        vx->texcoord[0] = 8.0f * (float)i / (float)segments;
+        vx->texcoord[1] = (float)j / (float)sides;
+    }
+}
+
+/* The curve's unit tangent at parameter a. */
+static void knot_tangent(int p, int q, float R, float a, vec3 out)
+{
+    vec3 c, c1;
+    knot_point(p, q, R, a, c);
+    knot_point(p, q, R, a + 1e-3f, c1);
+    glm_vec3_sub(c1, c, out);
+    glm_vec3_normalize(out);
+}
+
+/* Parallel transport: the normal taken from one tangent to the next, its part along the new tangent
+ * removed (no Frenet flips, no twist of its own). */
+static void knot_transport(const vec3 tangent, vec3 normal)
+{
+    vec3 along;
+    glm_vec3_scale((float *)tangent, glm_vec3_dot(normal, (float *)tangent), along);
+    glm_vec3_sub(normal, along, normal);
+    glm_vec3_normalize(normal);
+}
+
+/* Every level of detail samples one frame: it is carried in KNOT_TRANSPORT_STEPS steps round the
+ * whole curve, whatever the segments (240, 160, 96 and 60 all divide it), so two levels' rings at
+ * the same parameter are the same ring, and a coarser level differs from a finer one only by its
+ * facets, never by a tube turned round its curve. */
+#define KNOT_TRANSPORT_STEPS 1920
+
 bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, int sides)
 {
     segments = segments < 8 ? 8 : segments, sides = sides < 3 ? 3 : sides;
     bl_mesh_data m = mesh_new((segments + 1) * (sides + 1), segments * sides * 6);
     if (!m.vertex_count)
         return m;
-    /* A frame carried along the curve by parallel transport: no twist, no Frenet flips. */
-    vec3 normal = {0, 1, 0};
-    for (int i = 0; i <= segments; i++) {
-        float a = 2.0f * GLM_PIf * (float)i / (float)segments, da = 1e-3f;
-        vec3 c, c1, tangent, binormal;
-        knot_point(p, q, R, a, c);
-        knot_point(p, q, R, a + da, c1);
-        glm_vec3_sub(c1, c, tangent);
-        glm_vec3_normalize(tangent);
-        vec3 proj;
-        glm_vec3_scale(tangent, glm_vec3_dot(normal, tangent), proj);
-        glm_vec3_sub(normal, proj, normal);
-        glm_vec3_normalize(normal);
-        glm_vec3_cross(tangent, normal, binormal);
-        for (int j = 0; j <= sides; j++) {
-            float b = 2.0f * GLM_PIf * (float)j / (float)sides;
-            bl_vertex *vx = &m.vertices[i * (sides + 1) + j];
-            vec3 n;
-            for (int k = 0; k < 3; k++)
-                n[k] = cosf(b) * normal[k] + sinf(b) * binormal[k];
-            glm_vec3_copy(n, vx->normal);
-            for (int k = 0; k < 3; k++)
-                vx->position[k] = c[k] + r * n[k];
-            vx->texcoord[0] = 8.0f * (float)i / (float)segments;
-            vx->texcoord[1] = (float)j / (float)sides;
-        }
+    int steps = (KNOT_TRANSPORT_STEPS + segments - 1) / segments * segments; /* a whole number a segment */
+    /* Once round, to find how far the transported frame comes back turned about the tangent. */
+    vec3 first_tangent, first = {0, 1, 0}, normal;
+    knot_tangent(p, q, R, 0, first_tangent);
+    knot_transport(first_tangent, first);
+    glm_vec3_copy(first, normal);
+    for (int k = 1; k <= steps; k++) {
+        vec3 tangent;
+        knot_tangent(p, q, R, 2.0f * GLM_PIf * (float)k / (float)steps, tangent);
+        knot_transport(tangent, normal);
     }
-    /* The frame does not quite close at the seam; the texture's period along s hides it. */
+    vec3 turn;
+    glm_vec3_cross(first, normal, turn);
+    float closing = atan2f(glm_vec3_dot(turn, first_tangent), glm_vec3_dot(first, normal));
+    /* Again, each ring taking back its share of that turn, so the last ring is the first one,
+     * position and normal, and the tube closes without a crack. */
+    glm_vec3_copy(first, normal);
+    for (int i = 0, k = 0; i <= segments; i++) {
+        for (; k < i * (steps / segments); k++) {
+            vec3 tangent;
+            knot_tangent(p, q, R, 2.0f * GLM_PIf * (float)(k + 1) / (float)steps, tangent);
+            knot_transport(tangent, normal);
+        }
+        float a = 2.0f * GLM_PIf * (float)i / (float)segments, back = -closing * (float)i / (float)segments;
+        vec3 c, tangent, ring_normal, binormal, side;
+        knot_point(p, q, R, a, c);
+        knot_tangent(p, q, R, a, tangent);
+        glm_vec3_cross(tangent, normal, side);
+        for (int j = 0; j < 3; j++)
+            ring_normal[j] = cosf(back) * normal[j] + sinf(back) * side[j];
+        glm_vec3_cross(tangent, ring_normal, binormal);
+        knot_ring(&m, i, sides, r, c, ring_normal, binormal, segments);
+    }
     /* Rows are segments (along the tangent T), columns sides (n turning from N to T x N):
      * (a, d, c) and (a, b, d) face outwards, since (dn/db) x T = n. */
     for (int i = 0; i < segments; i++)
@@ -206,7 +255,33 @@ bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, in
             idx[3] = a, idx[4] = b, idx[5] = d;
         }
     bl_mesh_compute_tangents(&m);
+    /* The seam's two rings are one ring (s = 0 and s = 8): the last takes the first's positions and
+     * normals bit for bit (the turn taken back leaves a float's rounding), and both the mean of the
+     * tangents each got from the triangles on its own side, so the frames agree across the seam. */
+    for (int j = 0; j <= sides; j++) {
+        bl_vertex *first = &m.vertices[j], *last = &m.vertices[segments * (sides + 1) + j];
+        memcpy(last->position, first->position, sizeof last->position);
+        memcpy(last->normal, first->normal, sizeof last->normal);
+        float *t0 = first->tangent, *t1 = last->tangent;
+        vec3 mean = {t0[0] + t1[0], t0[1] + t1[1], t0[2] + t1[2]};
+        if (glm_vec3_norm(mean) > 1e-6f) {
+            glm_vec3_normalize(mean);
+            glm_vec3_copy(mean, t0), glm_vec3_copy(mean, t1);
+        }
+    }
     return m;
+}
+
+int bl_lod_pick(const int *triangles, int count, double covered_pixels, double pixels_per_triangle)
+{
+    if (count <= 0 || !(pixels_per_triangle > 0))
+        return 0;
+    double wanted = (covered_pixels > 0 ? covered_pixels : 0) / pixels_per_triangle;
+    int level = 0;
+    for (int k = 1; k < count; k++)
+        if (triangles[k] >= wanted)
+            level = k; /* coarser, and still enough */
+    return level;
 }
 
 bool bl_mesh_append(bl_mesh_data *dst, const bl_mesh_data *src)
@@ -468,5 +543,8 @@ void bl_mesh_scale_texcoords(bl_mesh_data *m, float s, float t)
 {
     for (int i = 0; i < m->vertex_count; i++)
         m->vertices[i].texcoord[0] *= s, m->vertices[i].texcoord[1] *= t;
-    bl_mesh_compute_tangents(m);
+    /* A positive scale divides every triangle's dP/ds by s and dP/dt by t: the tangents keep their
+     * directions (and any a mesh set by hand, as the knot's seam). A mirrored one turns them. */
+    if (!(s > 0 && t > 0))
+        bl_mesh_compute_tangents(m);
 }

@@ -57,6 +57,11 @@ bl_mesh_data bl_mesh_sphere_band(const float centre[3], float radius, int slices
 /* A (p, q) torus knot of radius R swept by a tube of radius r. */
 bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, int sides);
 
+/* Levels of detail, the one rule: of count levels (their triangle counts, finest first), the
+ * coarsest that still gives a triangle to every pixels_per_triangle of the pixels the mesh covers;
+ * the finest where none does, or where pixels_per_triangle is 0 (the finest everywhere). */
+int bl_lod_pick(const int *triangles, int count, double covered_pixels, double pixels_per_triangle);
+
 bool bl_mesh_append(bl_mesh_data *dst, const bl_mesh_data *src);
 bl_mesh_data bl_mesh_copy(const bl_mesh_data *src);
 void bl_mesh_data_free(bl_mesh_data *m);
@@ -72,8 +77,8 @@ void bl_mesh_set_color(bl_mesh_data *m, const float rgba[4]);
 /* Tangents from texture coordinates; a degenerate frame (zero-area or collinear texcoords) falls
  * back to an orthonormal basis around the normal, never NaN. */
 void bl_mesh_compute_tangents(bl_mesh_data *m);
-/* Texture coordinates scaled by (s, t) (a texture repeating s times along the mesh), the tangents
- * computed again from them. */
+/* Texture coordinates scaled by (s, t) (a texture repeating s times along the mesh). The tangents
+ * keep their directions where both are positive, and are computed again where one is not. */
 void bl_mesh_scale_texcoords(bl_mesh_data *m, float s, float t);
 
 bl_mesh bl_mesh_upload(const bl_mesh_data *data, bool dynamic);

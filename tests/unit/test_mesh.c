@@ -2,9 +2,18 @@
 #include <cglm/cglm.h>
 #include <math.h>
 #include <stdbool.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "check.h"
 #include "mesh.h"
+
+static int compare_u64(const void *a, const void *b)
+{
+    uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+    return x < y ? -1 : x > y;
+}
 
 static bool frame_is_sane(const bl_vertex *v)
 {
@@ -55,6 +64,89 @@ int main(void)
     CHECK(sane);
     CHECK(outward); /* the tube's triangles face out, like its normals */
     bl_mesh_data_free(&knot);
+
+    /* Every level of the knot is closed: the seam's two rings (s = 0 and s = 8) are one ring, position
+     * and normal bit for bit, and their tangents agree; every edge of the index mesh is shared by two
+     * triangles once the seam's twin vertices count as one. */
+    static const int levels[][2] = {{240, 16}, {160, 12}, {96, 10}, {60, 8}, {8, 3}};
+    for (int l = 0; l < 5; l++) {
+        int segs = levels[l][0], sides = levels[l][1];
+        bl_mesh_data k = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, segs, sides);
+        bool same = k.vertex_count == (segs + 1) * (sides + 1);
+        for (int j = 0; same && j <= sides; j++) {
+            const bl_vertex *a = &k.vertices[j], *b = &k.vertices[segs * (sides + 1) + j];
+            same = !memcmp(a->position, b->position, sizeof a->position) &&
+                   !memcmp(a->normal, b->normal, sizeof a->normal) &&
+                   glm_vec3_dot((float *)a->tangent, (float *)b->tangent) > 0.9999f;
+        }
+        CHECK(same);
+        /* Edges, with the seam ring's index folded onto the first ring's and j = sides onto j = 0:
+         * sorted, each must come exactly twice (two triangles), none once (a crack). */
+        size_t m = (size_t)k.index_count;
+        uint64_t *edge = malloc(m * sizeof *edge);
+        CHECK(edge != NULL);
+        for (size_t t = 0; edge && t < m; t += 3)
+            for (int e = 0; e < 3; e++) {
+                uint32_t u = k.indices[t + e], v = k.indices[t + (e + 1) % 3];
+                uint64_t a = (u / (uint32_t)(sides + 1)) % (uint32_t)segs * (uint32_t)sides +
+                             (u % (uint32_t)(sides + 1)) % (uint32_t)sides;
+                uint64_t b = (v / (uint32_t)(sides + 1)) % (uint32_t)segs * (uint32_t)sides +
+                             (v % (uint32_t)(sides + 1)) % (uint32_t)sides;
+                edge[t + e] = a < b ? a << 32 | b : b << 32 | a;
+            }
+        if (edge) {
+            qsort(edge, m, sizeof *edge, compare_u64);
+            bool paired = true;
+            for (size_t x = 0; x < m;) {
+                size_t y = x;
+                while (y < m && edge[y] == edge[x])
+                    y++;
+                paired = paired && y - x == 2;
+                x = y;
+            }
+            CHECK(paired);
+        }
+        free(edge);
+        bl_mesh_data_free(&k);
+    }
+
+    /* Levels sample one frame: the 240-segment knot's ring 3i is the 160-segment knot's ring 2i (the
+     * same parameter), and their normals agree to a float's rounding, where a frame transported in
+     * each level's own steps came back turned by a few degrees. */
+    {
+        bl_mesh_data fine = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, 240, 16);
+        bl_mesh_data coarse = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, 160, 16);
+        float worst = 1;
+        for (int i = 0; fine.vertex_count && coarse.vertex_count && i <= 80; i++)
+            for (int j = 0; j <= 16; j++) {
+                const bl_vertex *a = &fine.vertices[3 * i * 17 + j], *b = &coarse.vertices[2 * i * 17 + j];
+                float d = glm_vec3_dot((float *)a->normal, (float *)b->normal);
+                worst = d < worst ? d : worst;
+            }
+        CHECK(worst > 0.99999f);
+        /* A positive texture scale keeps the seam's shared tangents (99 and 06 scale s by 12). */
+        bl_mesh_scale_texcoords(&coarse, 12, 1);
+        bool seam = true;
+        for (int j = 0; j <= 16; j++)
+            seam = seam && !memcmp(coarse.vertices[j].tangent, coarse.vertices[160 * 17 + j].tangent,
+                                   sizeof coarse.vertices[j].tangent);
+        CHECK(seam);
+        bl_mesh_data_free(&fine);
+        bl_mesh_data_free(&coarse);
+    }
+
+    /* The rule: a smaller covered area never gets a finer level; 0 pixels a triangle is the finest;
+     * the same inputs give the same level. */
+    const int triangles[] = {7680, 3840, 1920, 960};
+    int last = 0;
+    for (double covered = 1e6; covered >= 1; covered /= 1.5) {
+        int level = bl_lod_pick(triangles, 4, covered, 12);
+        CHECK(level >= last && level == bl_lod_pick(triangles, 4, covered, 12));
+        last = level;
+    }
+    CHECK(last == 3 && bl_lod_pick(triangles, 4, 1e6, 12) == 0);
+    CHECK(bl_lod_pick(triangles, 4, 100, 0) == 0 && bl_lod_pick(triangles, 4, 100, -1) == 0);
+    CHECK(bl_lod_pick(triangles, 4, 3840 * 12, 12) == 1 && bl_lod_pick(triangles, 4, 3840 * 12 + 13, 12) == 0);
 
     bl_mesh_data box = bl_mesh_box((float[]){-1, 0, -1}, (float[]){1, 1, 1}, BL_BOX_NEG_Y);
     CHECK(box.index_count == 5 * 6);
