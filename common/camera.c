@@ -117,3 +117,18 @@ bool bl_hull_can_land(const float view_projection[16], const float *model, const
     return bl_screen_rect(view_projection, model ? (const float(*)[3])moved : hull, viewport, at) &&
            bl_rects_overlap(at, rect);
 }
+
+double bl_hull_covered_pixels(const float view_projection[16], const float *model, const bl_hull hull,
+                              const int viewport[4], const int rect[4])
+{
+    bl_hull moved;
+    if (model)
+        bl_hull_transform(hull, model, moved);
+    int at[4];
+    if (!bl_screen_rect(view_projection, model ? (const float(*)[3])moved : hull, viewport, at))
+        return 0;
+    double x0 = at[0] > rect[0] ? at[0] : rect[0], y0 = at[1] > rect[1] ? at[1] : rect[1];
+    double x1 = at[0] + at[2] < rect[0] + rect[2] ? at[0] + at[2] : rect[0] + rect[2];
+    double y1 = at[1] + at[3] < rect[1] + rect[3] ? at[1] + at[3] : rect[1] + rect[3];
+    return x1 > x0 && y1 > y0 ? (x1 - x0) * (y1 - y0) : 0;
+}

@@ -32,5 +32,9 @@ bool bl_rects_overlap(const int a[4], const int b[4]);
  * rect (culling what a reflection cannot show). */
 bool bl_hull_can_land(const float view_projection[16], const float *model, const bl_hull hull, const int viewport[4],
                       const int rect[4]);
+/* How many pixels of rect the hull, moved by model (NULL: as it is), can cover: its screen
+ * rectangle's area inside rect, 0 where it cannot land there (a level of detail's measure). */
+double bl_hull_covered_pixels(const float view_projection[16], const float *model, const bl_hull hull,
+                              const int viewport[4], const int rect[4]);
 
 #endif

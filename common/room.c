@@ -106,6 +106,11 @@ static void fill_opening(bl_pixels *p) { bl_fill_noise(p, (float[]){0.70f, 0.75f
 
 const float bl_room_glass[4] = {0.75f, 0.82f, 0.88f, 1}, bl_room_silver[4] = {0.55f, 0.58f, 0.62f, 1};
 
+bl_mesh_data bl_room_logo_mesh(int segments, int sides)
+{
+    return bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, segments, sides);
+}
+
 bool bl_room_init(bl_room *room, const bl_room_config *config)
 {
     memset(room, 0, sizeof *room);
@@ -143,7 +148,7 @@ bool bl_room_init(bl_room *room, const bl_room_config *config)
             (float[]){0, o[3] - o[2], 0}, &bx, o[0], o[1], &by, o[2], o[3], (float[]){1, 1}, NULL);
     /* Faces that rest on the floor or the wall are left out: never seen, they would lie in a mirror. */
     box(&room->data[BL_ROOM_PEDESTAL], -0.45f, 0, -0.45f, 0.45f, 0.5f, 0.45f, BL_BOX_NEG_Y);
-    room->data[BL_ROOM_LOGO] = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, 240, 16);
+    room->data[BL_ROOM_LOGO] = bl_room_logo_mesh(BL_ROOM_LOGO_SEGMENTS, BL_ROOM_LOGO_SIDES);
     room->logo_centre[0] = 0, room->logo_centre[1] = config->logo_height, room->logo_centre[2] = 0;
     for (int part = 0; part < BL_ROOM_PART_COUNT; part++) {
         float min[3], max[3];
