@@ -253,8 +253,9 @@ void texgen_use(const texgen_programs *p, texgen_draw_mode mode, const texgen_vi
     bl_uniform_int(program, "u_array", 2);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, slice);
-    glActiveTexture(mode == TEXGEN_DRAW_ARRAY ? GL_TEXTURE2 : GL_TEXTURE0);
-    glBindTexture(mode == TEXGEN_DRAW_ARRAY ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_3D, volume);
+    bool array = mode == TEXGEN_DRAW_ARRAY || mode == TEXGEN_DRAW_LIT_ARRAY;
+    glActiveTexture(array ? GL_TEXTURE2 : GL_TEXTURE0);
+    glBindTexture(array ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_3D, volume);
     glActiveTexture(GL_TEXTURE0);
 }
 

@@ -97,6 +97,7 @@ typedef enum {
     TEXGEN_DRAW_REFERENCE, /* r per fragment (bind a float volume) */
     TEXGEN_DRAW_LIT,       /* TEXGEN_DRAW_3D times 2 (ambient + diffuse), clamped: a reflected embossed copy */
     TEXGEN_DRAW_ARRAY,     /* the 2D array texture: the two slices nearest r, blended by the hat of r */
+    TEXGEN_DRAW_LIT_ARRAY, /* TEXGEN_DRAW_LIT's light on the mipmapped array: a copy seen small */
     TEXGEN_DRAW_MODES
 } texgen_draw_mode;
 typedef struct texgen_programs {
@@ -121,8 +122,8 @@ typedef struct texgen_view {
 extern const char texgen_surface_glsl[];
 void texgen_bind_surface(GLuint program, const float plane[4], GLuint volume);
 
-/* Binds mode's program with every uniform set, the volume on unit 0 (for TEXGEN_DRAW_ARRAY: the array
- * texture, on unit 2) and a slice on unit 1. */
+/* Binds mode's program with every uniform set, the volume on unit 0 (for TEXGEN_DRAW_ARRAY and
+ * TEXGEN_DRAW_LIT_ARRAY: the array texture, on unit 2) and a slice on unit 1. */
 void texgen_use(const texgen_programs *p, texgen_draw_mode mode, const texgen_view *v, GLuint volume, GLuint slice);
 /* 06's passes: the mesh drawn through mode's program (texgen_use) with the state the pass needs,
  * written there: the one-pass methods and the first slice replace (depth LESS with writes); every

@@ -4,7 +4,9 @@
 // 3: mode 0 lit by a point light, min(1, 2 T (a + (1 - a) max(0, L.N))) with the room's ambient a:
 // the emboss's mean without its bumps, for the copies of an embossed object seen in a mirror (99),
 // which mostly show the side the emboss (no ambient term) would leave black; 4: the slices as a 2D
-// array texture, mipmapped per slice: the two nearest r fetched and blended by r's hat weights.
+// array texture, mipmapped per slice: the two nearest r fetched and blended by r's hat weights;
+// 5: mode 3's light on mode 4's array, for a copy seen small, where the slices' fine lines would
+// alias without mipmaps (99's reflections).
 const int mode = MODE;
 uniform mat4 u_view_projection;
 uniform mat4 u_mirror;       // applied after texgen and lighting: a reflection keeps r and light
@@ -66,28 +68,35 @@ in float v_r;
 in float v_weight;
 in vec3 v_normal;
 out vec4 frag_color;
+// The slices at (s, t) and r: mode 4's array, its two slices nearest r blended as the 3D texture's
+// filter blends them (slice k centred at r = (k + 1/2) / n), else the 3D texture.
+vec4 slices_at(vec2 st, float r)
+{
+    if (mode != 4 && mode != 5)
+        return texture(u_volume, vec3(st, r));
+    float n = float(u_slices), u = r * n - 0.5;
+    u = u_repeat ? u : clamp(u, 0.0, n - 1.0);
+    float k0 = floor(u), f = u - k0;
+    float k1 = k0 + 1.0;
+    k0 = u_repeat ? mod(k0, n) : k0;
+    k1 = u_repeat ? mod(k1, n) : min(k1, n - 1.0);
+    return mix(texture(u_array, vec3(st, k0)), texture(u_array, vec3(st, k1)), f);
+}
+
 void main()
 {
     BL_CLIP_FRAGMENT();
     vec4 c;
-    if (mode == 3) {
+    if (mode == 3 || mode == 5) {
         vec3 l = u_light - v_object;
         float lambert = dot(l, l) > 0.0 ? max(dot(normalize(v_normal), normalize(l)), 0.0) : 0.0;
         const float ambient = 0.35; // bl_lit's
-        c = texture(u_volume, vec3(v_texcoord, v_r));
+        c = slices_at(v_texcoord, v_r);
         frag_color = vec4(min(vec3(1.0), 2.0 * c.rgb * (ambient + (1.0 - ambient) * lambert)), c.a);
         return;
     }
-    if (mode == 0) {
-        c = texture(u_volume, vec3(v_texcoord, v_r));
-    } else if (mode == 4) { // slice k centred at r = (k + 1/2) / n, as in the 3D texture
-        float n = float(u_slices), u = v_r * n - 0.5;
-        u = u_repeat ? u : clamp(u, 0.0, n - 1.0);
-        float k0 = floor(u), f = u - k0;
-        float k1 = k0 + 1.0;
-        k0 = u_repeat ? mod(k0, n) : k0;
-        k1 = u_repeat ? mod(k1, n) : min(k1, n - 1.0);
-        c = mix(texture(u_array, vec3(v_texcoord, k0)), texture(u_array, vec3(v_texcoord, k1)), f);
+    if (mode == 0 || mode == 4) {
+        c = slices_at(v_texcoord, v_r);
     } else if (mode == 1) {
         c = v_weight * texture(u_slice_texture, v_texcoord);
     } else {
