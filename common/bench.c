@@ -163,6 +163,7 @@ typedef struct method_result {
     bl_metrics error;
     double fill_bound_ms, geometry_bound_ms;
     bl_geometry_count geometry[BL_MAX_PASSES]; /* what each pass submits a frame */
+    char detail[BL_MAX_PASSES][64];            /* the sample's pass_detail, of the last timed frame */
     double update_ms; /* the sample's update(): its CPU work a frame (per-vertex Fresnel, emboss shifts, ...) */
 } method_result;
 
@@ -267,8 +268,12 @@ static bool time_method(bl_app *app, int method, const bl_image *reference, meth
             r->geometry[k] = timing.geometry[k];
         }
     }
-    for (int k = 0; k < r->pass_count; k++)
+    for (int k = 0; k < r->pass_count; k++) {
         r->gpu_ms[k] /= n;
+        r->detail[k][0] = 0;
+        if (app->sample->bench.pass_detail)
+            app->sample->bench.pass_detail(passes[k], r->detail[k], sizeof r->detail[k]);
+    }
     r->update_ms /= n;
     /* Wall time per pass, from a few more frames with glFinish after every pass (apart from the
      * timed ones, which this would slow): what the passes cost where timer queries say nothing. */
@@ -382,10 +387,13 @@ static void write_reports(bl_app *app, const method_result *res, int count, cons
                 bl_json_key_string(&j, "name", s->passes[passes[k]].name, true);
                 bl_text_printf(&j,
                                ", \"output_space\": %s, \"gpu_ms\": %.4f, \"wall_ms\": %.4f, \"samples\": %llu, "
-                               "\"vertices\": %llu, \"triangles\": %llu, \"fill_ms\": %.4f, \"geometry_ms\": %.4f}",
+                               "\"vertices\": %llu, \"triangles\": %llu, \"fill_ms\": %.4f, \"geometry_ms\": %.4f",
                                s->bench.output_space & (1u << passes[k]) ? "true" : "false", r->gpu_ms[k],
                                r->wall_ms[k], r->samples[k], r->geometry[k].vertices, r->geometry[k].triangles,
                                (double)r->samples[k] * cal->ms_per_sample, pass_geometry_ms(r, k, cal));
+                if (r->detail[k][0])
+                    bl_json_key_string(&j, "detail", r->detail[k], false);
+                bl_text_printf(&j, "}");
             }
             bl_text_printf(&j, "],\n   \"error\": ");
             if (r->has_error) {
@@ -556,10 +564,10 @@ int bl_bench_run(bl_app *app)
             double fill = (double)r->samples[k] * cal.ms_per_sample, geometry = pass_geometry_ms(r, k, &cal);
             double rest = r->wall_ms[k] - fill - geometry;
             printf("    %-18s gpu %7.3f ms  wall %7.3f ms = fill %6.3f + geometry %6.3f %s %6.3f  %8llu samples "
-                   "%6llu vertices %6llu triangles\n",
+                   "%6llu vertices %6llu triangles%s%s\n",
                    s->passes[passes[k]].name, r->gpu_ms[k], r->wall_ms[k], fill, geometry,
                    rest >= 0 ? "+ other" : "- overlap", fabs(rest), r->samples[k], r->geometry[k].vertices,
-                   r->geometry[k].triangles);
+                   r->geometry[k].triangles, r->detail[k][0] ? "  " : "", r->detail[k]);
         }
         printf("    update (the CPU's per-frame work) %.3f ms a frame\n", r->update_ms);
         printf("    fill-rate bound %.3f ms (%.3f ns a sample): the median frame is %.2fx it\n", r->fill_bound_ms,

@@ -116,6 +116,9 @@ typedef struct bl_sample_bench {
      * cursor): work that does not shrink with the resized viewport, marked so in the JSON for the
      * plots' ideal curve. */
     unsigned output_space;
+    /* What pass drew in the last frame, in a few words for its row of the pass table and the JSON's
+     * "detail" (99: the level of detail its logo was drawn at), or NULL; an empty string says nothing. */
+    void (*pass_detail)(int pass, char *text, size_t size);
 } bl_sample_bench;
 
 typedef struct bl_frame {
