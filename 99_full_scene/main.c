@@ -21,6 +21,7 @@
 #include "app.h"
 #include "dvr.h"
 #include "emboss.h"
+#include "files.h"
 #include "lightmap.h"
 #include "lobes.h"
 #include "mirror.h"
@@ -55,6 +56,7 @@ enum {
     METHOD_REF_LOBES,
     METHOD_REF_LOGO,
     METHOD_REF_DVR,
+    METHOD_REF_GEOMETRY,
     METHOD_COUNT
 };
 /* The modules a method draws as their reference does. */
@@ -65,9 +67,17 @@ enum {
     EXACT_LOBES = 8,
     EXACT_LOGO = 16,
     EXACT_SIZE = 32,
-    EXACT_ALL = 63
+    EXACT_GEOMETRY = 64, /* the logo finer than a pixel in every view: the reference's knot */
+    EXACT_ALL = 127
 };
 #define TOUR_SECONDS 48.0 /* one loop of the tour */
+/* The logo's levels of detail (the rule picks among LOGO_LEVELS; one more, LOGO_REFERENCE_LEVEL,
+ * is the reference's), the views it is drawn in, and the rule's default: a triangle for every 16
+ * pixels the logo's screen rectangle covers, the coarsest setting of the bench's sweep that kept
+ * full within 0.1 dB of the room's knot drawn everywhere (REPORT.md). */
+enum { LOGO_LEVELS = 4, LOGO_REFERENCE_LEVEL = LOGO_LEVELS };
+enum { LOGO_MAIN, LOGO_WATER, LOGO_FLOOR, LOGO_WALL, LOGO_VIEWS };
+#define LOGO_PIXELS_PER_TRIANGLE 16.0f
 
 static const bl_pass_info passes[] = {
     [PASS_WATER_REFLECTION] = {"water_reflection", "02: the room from the water's reflected channel"},
@@ -103,11 +113,13 @@ static const bl_method_info methods[] = {
     [METHOD_REF_LOGO] = {"ref_logo", "full, 05 x 06's logo per pixel: Blinn's bump, r per fragment",
                          .passes = REF_LOGO},
     [METHOD_REF_DVR] = {"ref_dvr", "full, without 07's resize", .passes = FULL & ~(1u << PASS_UPSCALE)},
+    [METHOD_REF_GEOMETRY] = {"ref_geometry", "full, the logo finer than a pixel in every view (960x48)",
+                             .passes = FULL},
 };
 static const unsigned exact_modules[METHOD_COUNT] = {
-    [METHOD_REFERENCE] = EXACT_ALL,         [METHOD_REF_MIRRORS] = EXACT_MIRRORS, [METHOD_REF_WATER] = EXACT_WATER,
-    [METHOD_REF_LIGHTMAP] = EXACT_LIGHTMAP, [METHOD_REF_LOBES] = EXACT_LOBES,     [METHOD_REF_LOGO] = EXACT_LOGO,
-    [METHOD_REF_DVR] = EXACT_SIZE};
+    [METHOD_REFERENCE] = EXACT_ALL,         [METHOD_REF_MIRRORS] = EXACT_MIRRORS,  [METHOD_REF_WATER] = EXACT_WATER,
+    [METHOD_REF_LIGHTMAP] = EXACT_LIGHTMAP, [METHOD_REF_LOBES] = EXACT_LOBES,      [METHOD_REF_LOGO] = EXACT_LOGO,
+    [METHOD_REF_DVR] = EXACT_SIZE,          [METHOD_REF_GEOMETRY] = EXACT_GEOMETRY};
 
 static struct {
     float dvr;       /* --dvr F (1: off) */
@@ -122,17 +134,30 @@ static struct {
     GLuint lightmap_program[LIGHTMAP_MODES], lightmaps;
     bl_mesh wall_set;
     lobes lobes;
-    emboss_surface logo;
+    /* The logo at a few levels of detail (LOGO_LEVELS), each draw at the level bl_lod_pick gives
+     * for the pixels it can cover, and the reference's; the emboss's per-vertex shifts only for
+     * the main view's level. */
+    emboss_surface logo[LOGO_LEVELS + 1];
+    int logo_level[LOGO_VIEWS]; /* this frame's, by view (-1: not drawn there): for the HUD and the bench */
+    float lod_pixels;           /* --lod-pixels: pixels a triangle (0: the room's knot everywhere) */
     emboss_programs bump;
     texgen_programs slice_programs;
     GLuint heights8, heights_float;
     texgen_volume volume;
+    GLuint slice_array; /* the same slices, mipmapped one by one, for the reflections */
     dvr dvr_gl;
     bl_camera camera;
     float lamp[3], key[3], plane[4]; /* 04's lamp for the room; a key light over the eye for the logo */
     double time;
-    char hud[320];
-} state = {.dvr = 1.0f};
+    char hud_dvr[320], hud[400];
+} state = {.dvr = 1.0f, .lod_pixels = LOGO_PIXELS_PER_TRIANGLE};
+
+/* The logo's levels: segments along the knot and sides round it, finest first (the room's own
+ * first), then the reference's, whose facets bulge less than a tenth of a pixel at 1280x720, so
+ * that an error against the reference counts the tessellation too. */
+static const int logo_tessellation[LOGO_LEVELS + 1][2] = {
+    {BL_ROOM_LOGO_SEGMENTS, BL_ROOM_LOGO_SIDES}, {160, 16}, {96, 12}, {60, 8}, [LOGO_REFERENCE_LEVEL] = {960, 48}};
+static const char *const logo_view_names[LOGO_VIEWS] = {"main", "water", "floor", "wall"};
 
 static const bl_option options[] = {
     BL_FLOAT("--dvr", "F", "dynamic video resize: render at F of the size, scale up (default 1: off)", &state.dvr, 0.05,
@@ -140,6 +165,10 @@ static const bl_option options[] = {
     BL_FLAG("--tour", "fly the scripted tour (the default headless; in a window the mouse or Flybox steers)",
             &state.tour),
     TEXGEN_SLICES_OPTION(&state.slices),
+    BL_FLOAT("--lod-pixels", "P",
+             "the logo's level of detail: a triangle for every P pixels it covers (0: the room's own "
+             "knot everywhere)",
+             &state.lod_pixels, 0, 1000),
 };
 
 /* 03: light maps for the walls, on the walls' outline (which leaves the mirror's aperture out). */
@@ -157,22 +186,32 @@ static bool init_lightmaps(void)
 /* 05 and 06: the logo, embossed, textured by the slices (--slices, checked as 06 checks them). */
 static bool init_logo(void)
 {
-    bl_mesh_data logo = bl_mesh_copy(&state.room.data[BL_ROOM_LOGO]);
-    bl_mesh_scale_texcoords(&logo, 12, 1); /* the slices repeat twelve times along the knot, as in 06 */
-    mat4 place;
-    glm_translate_make(place, state.room.logo_centre);
-    bl_mesh_transform(&logo, (float *)place); /* r comes from these coordinates, in every copy */
-    bool ok = logo.vertex_count && emboss_surface_init(&state.logo, &logo, 0);
-    bl_mesh_data_free(&logo);
+    bool ok = true;
+    for (int k = 0; k <= LOGO_REFERENCE_LEVEL && ok; k++) {
+        bl_mesh_data logo = bl_room_logo_mesh(logo_tessellation[k][0], logo_tessellation[k][1]);
+        bl_mesh_scale_texcoords(&logo, 12, 1); /* the slices repeat twelve times along the knot, as in 06 */
+        mat4 place;
+        glm_translate_make(place, state.room.logo_centre);
+        bl_mesh_transform(&logo, (float *)place); /* r comes from these coordinates, in every copy */
+        ok = logo.vertex_count && emboss_surface_init(&state.logo[k], &logo, 0);
+        bl_mesh_data_free(&logo);
+    }
     if (!ok || !emboss_height_textures(128, &state.heights8, &state.heights_float) ||
         !emboss_programs_init(&state.bump, texgen_surface_glsl) || !texgen_programs_init(&state.slice_programs))
         return false;
     char err[1024];
-    bool loaded =
-        texgen_volume_load(&state.volume, state.slices.path, state.slices.count, true, false, err, sizeof err);
-    if (!loaded)
+    bool loaded = texgen_volume_load(&state.volume, state.slices.path, state.slices.count, true, true, err, sizeof err);
+    if (!loaded) {
         bl_error("%s", err);
-    return loaded;
+        return false;
+    }
+    /* The reflections show the logo small, where the slices' fine lines would alias without mipmaps
+     * and a coarser level's facets would move them by a pixel: they read 06's mipmapped array. */
+    state.slice_array =
+        texgen_texture_array(state.volume.data, state.volume.width, state.volume.height, state.volume.slices, true);
+    free(state.volume.data);
+    state.volume.data = NULL;
+    return state.slice_array != 0;
 }
 
 static bool init(const bl_frame *f)
@@ -185,6 +224,20 @@ static bool init(const bl_frame *f)
     mirror_room_init(&state.mirrors, BL_ROOM_ALL_PARTS); /* 01: the floor and the back wall's opening */
     bl_camera_init(&state.camera, f->camera->eye, f->camera->look, (float)f->width / (float)f->height);
     return true;
+}
+
+/* The level the logo is drawn at in a view: bl_lod_pick's for the pixels of rect it can cover there
+ * (moved by mirror, NULL none), the reference's where the method asks for exact geometry. */
+static int logo_level(int view, const float *view_projection, const float *mirror, const int rect[4])
+{
+    int triangles[LOGO_LEVELS];
+    for (int k = 0; k < LOGO_LEVELS; k++)
+        triangles[k] = state.logo[k].data.index_count / 3;
+    double covered =
+        bl_hull_covered_pixels(view_projection, mirror, state.room.hull[BL_ROOM_LOGO], state.main.viewport, rect);
+    return state.logo_level[view] = state.exact & EXACT_GEOMETRY
+                                        ? LOGO_REFERENCE_LEVEL
+                                        : bl_lod_pick(triangles, LOGO_LEVELS, covered, state.lod_pixels);
 }
 
 /* The tour: one loop round the room in TOUR_SECONDS, rising and falling twice, facing logo and bowl. */
@@ -211,7 +264,7 @@ static void update(const bl_frame *f)
     float factor = state.exact & EXACT_SIZE ? 1.0f : state.dvr;
     int *viewport = state.main.viewport; /* 07: x, y at 0; the resized width and height */
     dvr_viewport(factor, f->width, f->height, &viewport[2], &viewport[3]);
-    snprintf(state.hud, sizeof state.hud, "DVR F %.2f (%dx%d)%s%s", factor, viewport[2], viewport[3],
+    snprintf(state.hud_dvr, sizeof state.hud_dvr, "DVR F %.2f (%dx%d)%s%s", factor, viewport[2], viewport[3],
              f->input.warning[0] ? "  " : "", f->input.warning);
     lobes_light_position(f->time, state.lamp); /* 04's lamp lights everything */
     glm_mat4_copy(state.camera.view_projection, state.main.view_projection);
@@ -223,7 +276,10 @@ static void update(const bl_frame *f)
     /* The emboss has no ambient term: lit from behind, the logo would be black. It takes a key
      * light above and behind the eye, so the side we see is the side that is lit. */
     glm_vec3_copy((vec3){state.main.eye[0] * 1.3f, state.main.eye[1] + 1.0f, state.main.eye[2] * 1.3f}, state.key);
-    emboss_surface_update(&state.logo, state.key, 1.0f / 128, 1);
+    for (int v = 0; v < LOGO_VIEWS; v++)
+        state.logo_level[v] = -1; /* until a view draws it */
+    int main_level = logo_level(LOGO_MAIN, (float *)state.main.view_projection, NULL, state.main.viewport);
+    emboss_surface_update(&state.logo[main_level], state.key, 1.0f / 128, 1);
     double base[4] = TEXGEN_DEFAULT_PLANE, plane[4]; /* 06's plane, at 06's speed */
     texgen_animate(base, f->time, TEXGEN_DEFAULT_SPEED, true, plane);
     texgen_shader_plane(plane, true, true, state.plane);
@@ -241,8 +297,8 @@ static void draw_room_parts(unsigned parts)
 
 /* A reflection of parts (and the bowl) through its matrix and clip plane (NULL: none), only what the
  * reflector's rectangle can show, nearest first; the logo with its own slices at its own r. */
-static void draw_reflected(unsigned parts, const float *view_projection, const float *mirror, const float *clip,
-                           const int rect[4], bool bowl)
+static void draw_reflected(int view, unsigned parts, const float *view_projection, const float *mirror,
+                           const float *clip, const int rect[4], bool bowl)
 {
     unsigned seen = bl_room_parts_seen(&state.room, parts, view_projection, mirror, state.main.viewport, rect);
     if (seen & (1u << BL_ROOM_LOGO)) {
@@ -251,9 +307,10 @@ static void draw_reflected(unsigned parts, const float *view_projection, const f
                                .clip_plane = clip,
                                .plane = state.plane,
                                .light = state.key,
+                               .slices = state.volume.slices,
                                .repeat = true};
-        texgen_use(&state.slice_programs, TEXGEN_DRAW_LIT, &v, state.volume.texture8, 0);
-        bl_mesh_draw(&state.logo.mesh);
+        texgen_use(&state.slice_programs, TEXGEN_DRAW_LIT_ARRAY, &v, state.slice_array, 0);
+        bl_mesh_draw(&state.logo[logo_level(view, view_projection, mirror, rect)].mesh);
     }
     if (bowl)
         water_draw_bowl(&state.water, &state.lit, state.main.eye);
@@ -266,7 +323,8 @@ static void draw_water_reflection(void)
     int rect[4];
     mirror_clip_plane(&state.water.plane, clip);
     if (water_screen_rect(&state.water, &state.reflected, rect))
-        draw_reflected(WATER_REFLECTED_PARTS, (float *)state.reflected.view_projection, NULL, clip, rect, false);
+        draw_reflected(LOGO_WATER, WATER_REFLECTED_PARTS, (float *)state.reflected.view_projection, NULL, clip, rect,
+                       false);
 }
 
 /* 01's callbacks: mirror m's aperture for the stencil, and the room it reflects (with the bowl). */
@@ -284,8 +342,9 @@ static void draw_reflected_room(const mirror_view *view, void *ctx)
     if (view->clip_plane)
         bl_lit_set_clip_plane(&state.lit, view->clip_plane);
     bl_lit_set_mirror(&state.lit, view->matrix);
-    draw_reflected(state.mirrors.reflected_parts[*(const int *)ctx], view_projection, view->matrix, view->clip_plane,
-                   view->scissor, true);
+    int m = *(const int *)ctx;
+    draw_reflected(m == MIRROR_FLOOR ? LOGO_FLOOR : LOGO_WALL, state.mirrors.reflected_parts[m], view_projection,
+                   view->matrix, view->clip_plane, view->scissor, true);
 }
 
 /* 01's reflection through mirror m, only where the mirror can be seen (the scissor on its
@@ -361,7 +420,8 @@ static void draw_logo(int pass)
      * GL_ADD", to the same error as 05's four (05's bench: emboss_two_pass), one pass of the logo less. */
     static const emboss_pass logo_passes[] = {EMBOSS_PASS_LZ_PLUS_BUMP, EMBOSS_PASS_BUMP_SHIFTED, EMBOSS_PASS_TEXTURE,
                                               EMBOSS_PASS_PER_PIXEL}; /* PASS_LOGO_LZ_BUMP .. */
-    emboss_draw_pass(&state.bump, logo_passes[pass - PASS_LOGO_LZ_BUMP], &view, &state.logo, 1);
+    emboss_draw_pass(&state.bump, logo_passes[pass - PASS_LOGO_LZ_BUMP], &view,
+                     &state.logo[state.logo_level[LOGO_MAIN]], 1);
 }
 
 static void draw_pass(int pass, const bl_frame *f)
@@ -410,7 +470,71 @@ static void draw_pass(int pass, const bl_frame *f)
     }
 }
 
-static const char *hud_text(void) { return state.hud; }
+/* The HUD's line: the resize, and the level each view drew the logo at this frame (0 the finest). */
+/* "160x16", "ref" or "-": the level view drew the logo at this frame. */
+static void say_level(int view, char *text, size_t size)
+{
+    int k = state.logo_level[view];
+    if (k < 0)
+        snprintf(text, size, "-");
+    else if (k == LOGO_REFERENCE_LEVEL)
+        snprintf(text, size, "ref");
+    else
+        snprintf(text, size, "%d", k);
+}
+
+static const char *hud_text(void)
+{
+    size_t n = strlen(state.hud_dvr);
+    snprintf(state.hud, sizeof state.hud, "%s", state.hud_dvr);
+    n += (size_t)snprintf(state.hud + n, n < sizeof state.hud ? sizeof state.hud - n : 0, "\nlogo levels:");
+    for (int v = 0; v < LOGO_VIEWS && n < sizeof state.hud; v++) {
+        char level[16];
+        say_level(v, level, sizeof level);
+        n += (size_t)snprintf(state.hud + n, sizeof state.hud - n, " %s %s", logo_view_names[v], level);
+    }
+    return state.hud;
+}
+
+/* For the bench JSON: each level's triangles, and the level each view drew the logo at last (-1: not
+ * drawn; LOGO_LEVELS: the reference's). */
+static void bench_json(bl_text *j)
+{
+    bl_text_printf(j, ",\n \"logo_levels\": {\"triangles\": [");
+    for (int k = 0; k < LOGO_LEVELS; k++)
+        bl_text_printf(j, "%s%d", k ? ", " : "", state.logo[k].data.index_count / 3);
+    bl_text_printf(j, "], \"reference_triangles\": %d, \"pixels_per_triangle\": %.9g",
+                   state.logo[LOGO_REFERENCE_LEVEL].data.index_count / 3, state.lod_pixels);
+    for (int v = 0; v < LOGO_VIEWS; v++)
+        bl_text_printf(j, ", \"%s\": %d", logo_view_names[v], state.logo_level[v]);
+    bl_text_printf(j, "}");
+}
+
+/* The bench's pass table: the logo's level and tessellation in each pass that draws it. */
+static void pass_detail(int pass, char *text, size_t size)
+{
+    int view = pass == PASS_WATER_REFLECTION                              ? LOGO_WATER
+               : pass == PASS_REFLECT_FLOOR                               ? LOGO_FLOOR
+               : pass == PASS_REFLECT_WALL                                ? LOGO_WALL
+               : pass >= PASS_LOGO_LZ_BUMP && pass <= PASS_LOGO_PER_PIXEL ? LOGO_MAIN
+                                                                          : -1;
+    int k = view < 0 ? -1 : state.logo_level[view];
+    if (k == LOGO_REFERENCE_LEVEL)
+        snprintf(text, size, "logo ref: %dx%d", logo_tessellation[k][0], logo_tessellation[k][1]);
+    else if (k >= 0)
+        snprintf(text, size, "logo level %d: %dx%d", k, logo_tessellation[k][0], logo_tessellation[k][1]);
+}
+
+/* The bench's sweep of the rule's parameter (with --method all): full at each --lod-pixels. */
+static const float sweep_lod_pixels[] = {0, 4, 8, 12, 16, 24, 32, 48, 64, 96};
+static void sweep_apply(int setting)
+{
+    static float given = -1;
+    if (given < 0)
+        given = state.lod_pixels;
+    state.lod_pixels = setting < 0 ? given : sweep_lod_pixels[setting];
+}
+
 static void pixel_source(int pass, const bl_frame *f, int x, int y, int at[2]) /* 07's: the resized pixel */
 {
     if (pass < PASS_UPSCALE)
@@ -420,7 +544,8 @@ static double animation_period(void) { return state.tour ? TOUR_SECONDS : 0; }
 
 static void cleanup(void)
 {
-    emboss_surface_cleanup(&state.logo);
+    for (int k = 0; k <= LOGO_REFERENCE_LEVEL; k++)
+        emboss_surface_cleanup(&state.logo[k]);
     emboss_programs_cleanup(&state.bump);
     texgen_programs_cleanup(&state.slice_programs);
     lobes_cleanup(&state.lobes);
@@ -428,6 +553,7 @@ static void cleanup(void)
     water_cleanup(&state.water);
     lightmap_programs_cleanup(state.lightmap_program);
     texgen_volume_cleanup(&state.volume);
+    glDeleteTextures(1, &state.slice_array);
     GLuint t[] = {state.lightmaps, state.heights8, state.heights_float};
     glDeleteTextures(BL_COUNT(t), t);
     bl_mesh_destroy(&state.wall_set);
@@ -437,6 +563,12 @@ static void cleanup(void)
 
 int main(int argc, char **argv)
 {
+    static const bl_sweep sweep = {"--lod-pixels",
+                                   METHOD_FULL,
+                                   BL_COUNT(sweep_lod_pixels),
+                                   {"0", "4", "8", "12", "16", "24", "32", "48", "64", "96"},
+                                   {0, 4, 8, 12, 16, 24, 32, 48, 64, 96},
+                                   sweep_apply};
     static const bl_sample sample = {
         .name = "99_full_scene",
         .summary = "the whole bumplogo room: mirrors, water, light maps, lobes, emboss, 3D texture, DVR, Flybox",
@@ -448,7 +580,11 @@ int main(int argc, char **argv)
         .option_count = BL_COUNT(options),
         .animation_period = animation_period,
         .hud_text = hud_text,
-        .bench = {.budget_baseline = "full", .output_space = 1u << PASS_UPSCALE},
+        .bench = {.sweep = &sweep,
+                  .budget_baseline = "full",
+                  .output_space = 1u << PASS_UPSCALE,
+                  .json = bench_json,
+                  .pass_detail = pass_detail},
         .pixel_source = pixel_source,
         .eye = {2.6f, 1.7f, 3.0f},
         .look = {0, 0.9f, 0},

@@ -279,12 +279,12 @@ bl_bench_smoke_test(05_bumpmap 8)
 bl_bench_smoke_test(06_texture3d 4)
 bl_bench_smoke_test(07_dvr 16)
 bl_bench_smoke_test(08_flybox 1)
-bl_bench_smoke_test(99_full_scene 8)
+bl_bench_smoke_test(99_full_scene 19) # 9 methods and the 10 settings of --lod-pixels
 # 99's full frame has a finite error against its composed reference, and the error budget is printed
 # (each ref_* method: one module swapped for its reference).
 add_test(NAME bench.smoke.99_full_scene.budget
   COMMAND sh -c "\"$0\" --headless --size 64x36 --time 3 --bench --method all --bench-warmup 0 --bench-frames 2 --bench-json '${TEST_OUT}/bench-99-budget.json' > '${TEST_OUT}/bench-99-budget.txt' && grep -q '^Error budget' '${TEST_OUT}/bench-99-budget.txt' && \
-                 '${Python3_EXECUTABLE}' -c 'import json,sys; m={x[\"method\"]: x for x in json.load(open(sys.argv[1]))[\"methods\"]}; e=m[\"full\"][\"error\"]; assert isinstance(e[\"psnr\"], float) and e[\"rmse\"] > 0, e; assert all(m[k][\"error\"][\"psnr\"] is not None for k in m if k.startswith(\"ref_\")), m; print(\"full against reference: psnr\", e[\"psnr\"])' '${TEST_OUT}/bench-99-budget.json'"
+                 '${Python3_EXECUTABLE}' -c 'import json,sys; m={x[\"method\"]: x for x in json.load(open(sys.argv[1]))[\"methods\"] if \"sweep\" not in x}; e=m[\"full\"][\"error\"]; assert isinstance(e[\"psnr\"], float) and e[\"rmse\"] > 0, e; assert all(m[k][\"error\"][\"psnr\"] is not None for k in m if k.startswith(\"ref_\")), m; print(\"full against reference: psnr\", e[\"psnr\"])' '${TEST_OUT}/bench-99-budget.json'"
           $<TARGET_FILE:99_full_scene>)
 
 # The bench runs and writes its JSON (a smoke test: two frames per method, not a measurement).
