@@ -10,6 +10,9 @@
       07's curve: frame time and PSNR against the resize factor F, for each filter
   scripts/plot.py budget 99_full_scene.json -o OUT.svg
       99's error budget: what of the full scene's error each module's reference removes
+  scripts/plot.py lod 99_full_scene.json -o OUT.svg
+      99's level of detail: the triangles a frame submits, its time and its error against the
+      rule's parameter (--lod-pixels), from the bench's sweep
 
   scripts/plot.py emboss_1d STEP_DIR --row Y [--columns A:B] -o OUT.svg
       05's passes along one row of its --step images (the article's 1D chart): left each pass's
@@ -228,6 +231,41 @@ def budget(run):
     t.axvline(0, color="black", linewidth=0.6)
     t.set(xlabel=f"frame time against {b['baseline']} (%)", title="What it costs")
     fig.suptitle(f"{run['sample']}: the error budget, each module swapped for its reference ({machine(run)})")
+    fig.tight_layout()
+    return fig
+
+
+def lod(run):
+    rows = sorted((m for m in run["methods"] if m.get("sweep", {}).get("name") == "--lod-pixels"),
+                  key=lambda m: m["sweep"]["value"])
+    if not rows:
+        fail(f"{run['sample']}: this bench JSON has no --lod-pixels sweep (99_full_scene --bench --method all writes it)")
+    p = [m["sweep"]["value"] for m in rows]
+    x = list(range(len(rows)))  # evenly spaced, labelled with P: the settings are roughly geometric
+    triangles = [sum(y["triangles"] for y in m["passes"]) for m in rows]
+    chosen = run.get("logo_levels", {}).get("pixels_per_triangle")
+    fig, (tri, t, e) = plt.subplots(1, 3, figsize=(12, 3.6))
+    tri.plot(x, triangles, "o-", label="submitted by the frame")
+    tri.axhline(triangles[0] / 2, color="grey", linestyle=":", linewidth=0.8, label="half of P = 0 (the room's knot)")
+    tri.set(ylabel="triangles a frame", title="Geometry", ylim=(0, None))
+    medians = [spread(m) for m in rows]
+    t.errorbar(x, [y[0] for y in medians], yerr=[[y[1][0] for y in medians], [y[1][1] for y in medians]], fmt="o-",
+               capsize=3, label="median frame, p5-p95")
+    t.plot(x, [m["geometry_bound_ms"] for m in rows], "s--", label="its geometry bound")
+    t.set(ylabel="ms", title="Time", ylim=(0, None))
+    e.plot(x, [psnr_of(m)[0] for m in rows], "o-")
+    e.set(ylabel="PSNR against the reference (dB)", title="Error (the reference's knot: finer than a pixel)")
+    for ax in (tri, t, e):
+        ax.set_xticks(x, [f"{v:g}" for v in p])
+        ax.set_xlabel("--lod-pixels P: a triangle for every P pixels covered")
+        if chosen in p:
+            ax.axvline(p.index(chosen), color="C3", linewidth=0.8)
+    if chosen in p:
+        tri.annotate(f"the default, P = {chosen:g}", (p.index(chosen), triangles[0]), xytext=(4, -12),
+                     textcoords="offset points", color="C3", fontsize=8)
+    tri.legend(fontsize=7, loc="lower left")
+    t.legend(fontsize=7, loc="upper right")
+    fig.suptitle(f"99_full_scene: the logo's level of detail, one rule for every view ({machine(run)})")
     fig.tight_layout()
     return fig
 
@@ -458,7 +496,7 @@ def tangent_diagram():
 
 
 def main():
-    kinds = {"speed_error": speed_error, "fresnel": fresnel, "dvr": dvr, "budget": budget, "emboss_1d": emboss_1d,
+    kinds = {"speed_error": speed_error, "fresnel": fresnel, "dvr": dvr, "budget": budget, "lod": lod, "emboss_1d": emboss_1d,
              "inset": inset, "fade": fade, "mirror_diagram": mirror_diagram, "tangent_diagram": tangent_diagram}
     parser = argparse.ArgumentParser(description="The suite's plots from bench JSON, images and the code's rules.")
     parser.add_argument("kind", choices=sorted(kinds))
@@ -498,7 +536,7 @@ def main():
     else:
         if args.kind != "speed_error" and len(args.bench) != 1:
             fail(f"{args.kind} reads one bench JSON, not {len(args.bench)}")
-        sample = {"fresnel": "02_fresnel_water", "dvr": "07_dvr", "budget": None}.get(args.kind)
+        sample = {"fresnel": "02_fresnel_water", "dvr": "07_dvr", "budget": None, "lod": "99_full_scene"}.get(args.kind)
         runs = [load(p, sample) for p in args.bench]
         fig = kinds[args.kind](runs if args.kind == "speed_error" else runs[0])
     for out in args.out:
