@@ -72,12 +72,12 @@ enum {
 };
 #define TOUR_SECONDS 48.0 /* one loop of the tour */
 /* The logo's levels of detail (the rule picks among LOGO_LEVELS; one more, LOGO_REFERENCE_LEVEL,
- * is the reference's), the views it is drawn in, and the rule's default: a triangle for every 16
- * pixels the logo's screen rectangle covers, the coarsest setting of the bench's sweep that kept
- * full within 0.1 dB of the room's knot drawn everywhere (REPORT.md). */
+ * is the reference's), the views it is drawn in, and the rule's default: the coarsest level whose
+ * facets stray at most LOGO_ERROR_PIXELS from the smooth knot, where it is nearest in that view
+ * (the bench's sweep of --lod-error measures the choice: REPORT.md). */
 enum { LOGO_LEVELS = 4, LOGO_REFERENCE_LEVEL = LOGO_LEVELS };
 enum { LOGO_MAIN, LOGO_WATER, LOGO_FLOOR, LOGO_WALL, LOGO_VIEWS };
-#define LOGO_PIXELS_PER_TRIANGLE 16.0f
+#define LOGO_ERROR_PIXELS 1.0f
 
 static const bl_pass_info passes[] = {
     [PASS_WATER_REFLECTION] = {"water_reflection", "02: the room from the water's reflected channel"},
@@ -138,8 +138,9 @@ static struct {
      * for the pixels it can cover, and the reference's; the emboss's per-vertex shifts only for
      * the main view's level. */
     emboss_surface logo[LOGO_LEVELS + 1];
-    int logo_level[LOGO_VIEWS]; /* this frame's, by view (-1: not drawn there): for the HUD and the bench */
-    float lod_pixels;           /* --lod-pixels: pixels a triangle (0: the room's knot everywhere) */
+    int logo_level[LOGO_VIEWS];    /* this frame's, by view (-1: not drawn there): for the HUD and the bench */
+    float logo_error[LOGO_LEVELS]; /* each level's, in the room's units (bl_room_logo_error) */
+    float lod_error;               /* --lod-error: pixels (0: the room's knot everywhere) */
     emboss_programs bump;
     texgen_programs slice_programs;
     GLuint heights8, heights_float;
@@ -150,7 +151,7 @@ static struct {
     float lamp[3], key[3], plane[4]; /* 04's lamp for the room; a key light over the eye for the logo */
     double time;
     char hud_dvr[320], hud[400];
-} state = {.dvr = 1.0f, .lod_pixels = LOGO_PIXELS_PER_TRIANGLE};
+} state = {.dvr = 1.0f, .lod_error = LOGO_ERROR_PIXELS};
 
 /* The logo's levels: segments along the knot and sides round it, finest first (the room's own
  * first), then the reference's, whose facets bulge less than a tenth of a pixel at 1280x720, so
@@ -165,10 +166,10 @@ static const bl_option options[] = {
     BL_FLAG("--tour", "fly the scripted tour (the default headless; in a window the mouse or Flybox steers)",
             &state.tour),
     TEXGEN_SLICES_OPTION(&state.slices),
-    BL_FLOAT("--lod-pixels", "P",
-             "the logo's level of detail: a triangle for every P pixels it covers (0: the room's own "
-             "knot everywhere)",
-             &state.lod_pixels, 0, 1000),
+    BL_FLOAT("--lod-error", "E",
+             "the logo's level of detail: the coarsest whose facets stray at most E pixels from the "
+             "smooth knot (0: the room's own knot everywhere)",
+             &state.lod_error, 0, 100),
 };
 
 /* 03: light maps for the walls, on the walls' outline (which leaves the mirror's aperture out). */
@@ -194,6 +195,8 @@ static bool init_logo(void)
         glm_translate_make(place, state.room.logo_centre);
         bl_mesh_transform(&logo, (float *)place); /* r comes from these coordinates, in every copy */
         ok = logo.vertex_count && emboss_surface_init(&state.logo[k], &logo, 0);
+        if (k < LOGO_LEVELS)
+            state.logo_error[k] = bl_room_logo_error(logo_tessellation[k][0], logo_tessellation[k][1]);
         bl_mesh_data_free(&logo);
     }
     if (!ok || !emboss_height_textures(128, &state.heights8, &state.heights_float) ||
@@ -226,18 +229,14 @@ static bool init(const bl_frame *f)
     return true;
 }
 
-/* The level the logo is drawn at in a view: bl_lod_pick's for the pixels of rect it can cover there
- * (moved by mirror, NULL none), the reference's where the method asks for exact geometry. */
-static int logo_level(int view, const float *view_projection, const float *mirror, const int rect[4])
+/* The level the logo is drawn at in a view: bl_lod_pick's for the screen's scale where the logo,
+ * moved by mirror (NULL none), is nearest; the reference's where the method asks for exact geometry. */
+static int logo_level(int view, const float *view_projection, const float *mirror)
 {
-    int triangles[LOGO_LEVELS];
-    for (int k = 0; k < LOGO_LEVELS; k++)
-        triangles[k] = state.logo[k].data.index_count / 3;
-    double covered =
-        bl_hull_covered_pixels(view_projection, mirror, state.room.hull[BL_ROOM_LOGO], state.main.viewport, rect);
+    double scale = bl_hull_pixels_per_unit(view_projection, mirror, state.room.hull[BL_ROOM_LOGO], state.main.viewport);
     return state.logo_level[view] = state.exact & EXACT_GEOMETRY
                                         ? LOGO_REFERENCE_LEVEL
-                                        : bl_lod_pick(triangles, LOGO_LEVELS, covered, state.lod_pixels);
+                                        : bl_lod_pick(state.logo_error, LOGO_LEVELS, scale, state.lod_error);
 }
 
 /* The tour: one loop round the room in TOUR_SECONDS, rising and falling twice, facing logo and bowl. */
@@ -278,7 +277,7 @@ static void update(const bl_frame *f)
     glm_vec3_copy((vec3){state.main.eye[0] * 1.3f, state.main.eye[1] + 1.0f, state.main.eye[2] * 1.3f}, state.key);
     for (int v = 0; v < LOGO_VIEWS; v++)
         state.logo_level[v] = -1; /* until a view draws it */
-    int main_level = logo_level(LOGO_MAIN, (float *)state.main.view_projection, NULL, state.main.viewport);
+    int main_level = logo_level(LOGO_MAIN, (float *)state.main.view_projection, NULL);
     emboss_surface_update(&state.logo[main_level], state.key, 1.0f / 128, 1);
     double base[4] = TEXGEN_DEFAULT_PLANE, plane[4]; /* 06's plane, at 06's speed */
     texgen_animate(base, f->time, TEXGEN_DEFAULT_SPEED, true, plane);
@@ -310,7 +309,7 @@ static void draw_reflected(int view, unsigned parts, const float *view_projectio
                                .slices = state.volume.slices,
                                .repeat = true};
         texgen_use(&state.slice_programs, TEXGEN_DRAW_LIT_ARRAY, &v, state.slice_array, 0);
-        bl_mesh_draw(&state.logo[logo_level(view, view_projection, mirror, rect)].mesh);
+        bl_mesh_draw(&state.logo[logo_level(view, view_projection, mirror)].mesh);
     }
     if (bowl)
         water_draw_bowl(&state.water, &state.lit, state.main.eye);
@@ -503,8 +502,11 @@ static void bench_json(bl_text *j)
     bl_text_printf(j, ",\n \"logo_levels\": {\"triangles\": [");
     for (int k = 0; k < LOGO_LEVELS; k++)
         bl_text_printf(j, "%s%d", k ? ", " : "", state.logo[k].data.index_count / 3);
-    bl_text_printf(j, "], \"reference_triangles\": %d, \"pixels_per_triangle\": %.9g",
-                   state.logo[LOGO_REFERENCE_LEVEL].data.index_count / 3, state.lod_pixels);
+    bl_text_printf(j, "], \"errors\": [");
+    for (int k = 0; k < LOGO_LEVELS; k++)
+        bl_text_printf(j, "%s%.6g", k ? ", " : "", state.logo_error[k]);
+    bl_text_printf(j, "], \"reference_triangles\": %d, \"max_pixels\": %.9g",
+                   state.logo[LOGO_REFERENCE_LEVEL].data.index_count / 3, state.lod_error);
     for (int v = 0; v < LOGO_VIEWS; v++)
         bl_text_printf(j, ", \"%s\": %d", logo_view_names[v], state.logo_level[v]);
     bl_text_printf(j, "}");
@@ -525,14 +527,14 @@ static void pass_detail(int pass, char *text, size_t size)
         snprintf(text, size, "logo level %d: %dx%d", k, logo_tessellation[k][0], logo_tessellation[k][1]);
 }
 
-/* The bench's sweep of the rule's parameter (with --method all): full at each --lod-pixels. */
-static const float sweep_lod_pixels[] = {0, 4, 8, 12, 16, 24, 32, 48, 64, 96};
+/* The bench's sweep of the rule's parameter (with --method all): full at each --lod-error. */
+static const float sweep_lod_error[] = {0, 0.25f, 0.5f, 0.75f, 1, 1.5f, 2, 3, 4, 6};
 static void sweep_apply(int setting)
 {
     static float given = -1;
     if (given < 0)
-        given = state.lod_pixels;
-    state.lod_pixels = setting < 0 ? given : sweep_lod_pixels[setting];
+        given = state.lod_error;
+    state.lod_error = setting < 0 ? given : sweep_lod_error[setting];
 }
 
 static void pixel_source(int pass, const bl_frame *f, int x, int y, int at[2]) /* 07's: the resized pixel */
@@ -563,11 +565,11 @@ static void cleanup(void)
 
 int main(int argc, char **argv)
 {
-    static const bl_sweep sweep = {"--lod-pixels",
+    static const bl_sweep sweep = {"--lod-error",
                                    METHOD_FULL,
-                                   BL_COUNT(sweep_lod_pixels),
-                                   {"0", "4", "8", "12", "16", "24", "32", "48", "64", "96"},
-                                   {0, 4, 8, 12, 16, 24, 32, 48, 64, 96},
+                                   BL_COUNT(sweep_lod_error),
+                                   {"0", "0.25", "0.5", "0.75", "1", "1.5", "2", "3", "4", "6"},
+                                   {0, 0.25, 0.5, 0.75, 1, 1.5, 2, 3, 4, 6},
                                    sweep_apply};
     static const bl_sample sample = {
         .name = "99_full_scene",

@@ -118,17 +118,32 @@ bool bl_hull_can_land(const float view_projection[16], const float *model, const
            bl_rects_overlap(at, rect);
 }
 
-double bl_hull_covered_pixels(const float view_projection[16], const float *model, const bl_hull hull,
-                              const int viewport[4], const int rect[4])
+double bl_hull_pixels_per_unit(const float view_projection[16], const float *model, const bl_hull hull,
+                               const int viewport[4])
 {
     bl_hull moved;
     if (model)
         bl_hull_transform(hull, model, moved);
-    int at[4];
-    if (!bl_screen_rect(view_projection, model ? (const float(*)[3])moved : hull, viewport, at))
-        return 0;
-    double x0 = at[0] > rect[0] ? at[0] : rect[0], y0 = at[1] > rect[1] ? at[1] : rect[1];
-    double x1 = at[0] + at[2] < rect[0] + rect[2] ? at[0] + at[2] : rect[0] + rect[2];
-    double y1 = at[1] + at[3] < rect[1] + rect[3] ? at[1] + at[3] : rect[1] + rect[3];
-    return x1 > x0 && y1 > y0 ? (x1 - x0) * (y1 - y0) : 0;
+    const float(*h)[3] = model ? (const float(*)[3])moved : hull;
+    vec3 centre = {0, 0, 0};
+    for (int k = 0; k < 8; k++)
+        glm_vec3_add(centre, (float *)h[k], centre);
+    glm_vec3_scale(centre, 1.0f / 8, centre);
+    float radius = 0;
+    for (int k = 0; k < 8; k++)
+        radius = fmaxf(radius, glm_vec3_distance(centre, (float *)h[k]));
+    /* Column-major: row r of the matrix is m[0][r], m[1][r], m[2][r], m[3][r]. For a rigid view
+     * under a projection, rows 0 and 1 are the x and y scales times the view's axes, row 3 gives w
+     * (the depth, for a perspective): a unit length at depth w spans scale / w of the half-viewport. */
+    const float(*m)[4] = (const float(*)[4])view_projection;
+    double scale[2], w = m[3][3], w_per_unit = 0;
+    for (int r = 0; r < 2; r++)
+        scale[r] = sqrt((double)m[0][r] * m[0][r] + (double)m[1][r] * m[1][r] + (double)m[2][r] * m[2][r]);
+    for (int k = 0; k < 3; k++)
+        w += (double)m[k][3] * centre[k], w_per_unit += (double)m[k][3] * m[k][3];
+    double nearest = w - radius * sqrt(w_per_unit); /* the hull's bounding sphere, its nearest point */
+    if (!(nearest > 1e-3 * (w > 1 ? w : 1)))
+        return INFINITY; /* the eye is in or at the sphere: no level is fine enough to promise anything */
+    double x = 0.5 * viewport[2] * scale[0], y = 0.5 * viewport[3] * scale[1];
+    return (x > y ? x : y) / nearest;
 }

@@ -32,9 +32,11 @@ bool bl_rects_overlap(const int a[4], const int b[4]);
  * rect (culling what a reflection cannot show). */
 bool bl_hull_can_land(const float view_projection[16], const float *model, const bl_hull hull, const int viewport[4],
                       const int rect[4]);
-/* How many pixels of rect the hull, moved by model (NULL: as it is), can cover: its screen
- * rectangle's area inside rect, 0 where it cannot land there (a level of detail's measure). */
-double bl_hull_covered_pixels(const float view_projection[16], const float *model, const bl_hull hull,
-                              const int viewport[4], const int rect[4]);
+/* The most pixels a unit of length can span on the screen anywhere in the hull, moved by model
+ * (NULL: as it is): the projection's scale at the nearest point of the hull's bounding sphere
+ * (infinite where the eye is inside it). A level of detail's error in world units times this is
+ * its error in pixels. */
+double bl_hull_pixels_per_unit(const float view_projection[16], const float *model, const bl_hull hull,
+                               const int viewport[4]);
 
 #endif

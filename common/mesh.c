@@ -272,15 +272,44 @@ bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, in
     return m;
 }
 
-int bl_lod_pick(const int *triangles, int count, double covered_pixels, double pixels_per_triangle)
+float bl_mesh_torus_knot_error(int p, int q, float R, float r, int segments, int sides)
 {
-    if (count <= 0 || !(pixels_per_triangle > 0))
+    bl_mesh_data m = bl_mesh_torus_knot(p, q, R, r, segments, sides);
+    if (!m.vertex_count)
+        return INFINITY;
+    segments = segments < 8 ? 8 : segments, sides = sides < 3 ? 3 : sides; /* as the mesh clamped them */
+    /* Along the knot: a chord between two rings against the tube between them, at the middle
+     * parameter (the centre there, the normal halfway between the rings' normals); across it: a
+     * facet's flat against the circle, r (1 - cos(pi / sides)). A quad's centre strays by both. */
+    float along = 0;
+    for (int i = 0; i < segments; i++) {
+        vec3 centre;
+        knot_point(p, q, R, 2.0f * GLM_PIf * ((float)i + 0.5f) / (float)segments, centre);
+        for (int j = 0; j < sides; j++) {
+            const bl_vertex *a = &m.vertices[i * (sides + 1) + j], *b = &m.vertices[(i + 1) * (sides + 1) + j];
+            vec3 n, on_tube, chord;
+            glm_vec3_add((float *)a->normal, (float *)b->normal, n);
+            glm_vec3_normalize(n);
+            glm_vec3_scale(n, r, on_tube);
+            glm_vec3_add(on_tube, centre, on_tube);
+            glm_vec3_add((float *)a->position, (float *)b->position, chord);
+            glm_vec3_scale(chord, 0.5f, chord);
+            float d = glm_vec3_distance(on_tube, chord);
+            along = d > along ? d : along;
+        }
+    }
+    bl_mesh_data_free(&m);
+    return along + r * (1.0f - cosf(GLM_PIf / (float)sides));
+}
+
+int bl_lod_pick(const float *level_error, int count, double pixels_per_unit, double max_pixels)
+{
+    if (count <= 0 || !(max_pixels > 0))
         return 0;
-    double wanted = (covered_pixels > 0 ? covered_pixels : 0) / pixels_per_triangle;
     int level = 0;
     for (int k = 1; k < count; k++)
-        if (triangles[k] >= wanted)
-            level = k; /* coarser, and still enough */
+        if ((double)level_error[k] * pixels_per_unit <= max_pixels)
+            level = k; /* coarser, and still close enough */
     return level;
 }
 

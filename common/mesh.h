@@ -57,10 +57,14 @@ bl_mesh_data bl_mesh_sphere_band(const float centre[3], float radius, int slices
 /* A (p, q) torus knot of radius R swept by a tube of radius r. */
 bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, int sides);
 
-/* Levels of detail, the one rule: of count levels (their triangle counts, finest first), the
- * coarsest that still gives a triangle to every pixels_per_triangle of the pixels the mesh covers;
- * the finest where none does, or where pixels_per_triangle is 0 (the finest everywhere). */
-int bl_lod_pick(const int *triangles, int count, double covered_pixels, double pixels_per_triangle);
+/* How far that knot's facets stray from the smooth tube, in its own units: the most a quad's centre
+ * lies off the surface (chords along the knot, flats across it). A level of detail's error. */
+float bl_mesh_torus_knot_error(int p, int q, float R, float r, int segments, int sides);
+
+/* Levels of detail, the one rule: of count levels (their errors in world units, finest first), the
+ * coarsest whose error seen at pixels_per_unit (the screen's scale where the mesh is nearest) is at
+ * most max_pixels; the finest where none is, or where max_pixels is 0 (the finest everywhere). */
+int bl_lod_pick(const float *level_error, int count, double pixels_per_unit, double max_pixels);
 
 bool bl_mesh_append(bl_mesh_data *dst, const bl_mesh_data *src);
 bl_mesh_data bl_mesh_copy(const bl_mesh_data *src);

@@ -106,9 +106,18 @@ static void fill_opening(bl_pixels *p) { bl_fill_noise(p, (float[]){0.70f, 0.75f
 
 const float bl_room_glass[4] = {0.75f, 0.82f, 0.88f, 1}, bl_room_silver[4] = {0.55f, 0.58f, 0.62f, 1};
 
+enum { LOGO_P = 2, LOGO_Q = 3 };
+#define LOGO_RADIUS 0.75f
+#define LOGO_TUBE 0.17f
+
 bl_mesh_data bl_room_logo_mesh(int segments, int sides)
 {
-    return bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, segments, sides);
+    return bl_mesh_torus_knot(LOGO_P, LOGO_Q, LOGO_RADIUS, LOGO_TUBE, segments, sides);
+}
+
+float bl_room_logo_error(int segments, int sides)
+{
+    return bl_mesh_torus_knot_error(LOGO_P, LOGO_Q, LOGO_RADIUS, LOGO_TUBE, segments, sides);
 }
 
 bool bl_room_init(bl_room *room, const bl_room_config *config)

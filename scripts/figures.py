@@ -70,6 +70,31 @@ FIELDS = {
                                           else f"{v:.1f} %")),
 }
 
+def levels(m):
+    """What the passes said they drew (the bench's pass_detail: 99's logo level), one entry per run of
+    consecutive passes of one kind (the same first word) that said the same, named by their common
+    prefix: "water_reflection 0, reflect_floor 1, reflect_wall 2, logo 0"."""
+    runs = []
+    for p in m["passes"]:
+        if "detail" not in p:
+            continue
+        level = p["detail"].split(":")[0].split()[-1]  # "logo level 2: 96x12" -> "2", "logo ref: ..." -> "ref"
+        same_kind = runs and runs[-1][0][0].split("_")[0] == p["name"].split("_")[0]
+        if same_kind and runs[-1][1] == level and runs[-1][2] == m["passes"].index(p) - 1:
+            runs[-1][0].append(p["name"])
+        else:
+            runs.append([[p["name"]], level, 0])
+        runs[-1][2] = m["passes"].index(p)
+    return ", ".join(f"{os.path.commonprefix(names).rstrip('_')} {level}" for names, level, _ in runs) or "—"
+
+
+FIELDS.update({
+    "triangles": ("triangles a frame", lambda m: f"{sum(p.get('triangles', 0) for p in m['passes']):,}"),
+    "psnr2": ("PSNR dB", lambda m: psnr_text(m) if not error(m) or error(m).get("psnr") is None
+              else f"{error(m)['psnr']:.2f}"),
+    "levels": ("levels drawn", levels),
+})
+
 _runs = {}
 
 

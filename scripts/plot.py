@@ -12,7 +12,7 @@
       99's error budget: what of the full scene's error each module's reference removes
   scripts/plot.py lod 99_full_scene.json -o OUT.svg
       99's level of detail: the triangles a frame submits, its time and its error against the
-      rule's parameter (--lod-pixels), from the bench's sweep
+      rule's parameter (--lod-error), from the bench's sweep
 
   scripts/plot.py emboss_1d STEP_DIR --row Y [--columns A:B] -o OUT.svg
       05's passes along one row of its --step images (the article's 1D chart): left each pass's
@@ -236,17 +236,17 @@ def budget(run):
 
 
 def lod(run):
-    rows = sorted((m for m in run["methods"] if m.get("sweep", {}).get("name") == "--lod-pixels"),
+    rows = sorted((m for m in run["methods"] if m.get("sweep", {}).get("name") == "--lod-error"),
                   key=lambda m: m["sweep"]["value"])
     if not rows:
-        fail(f"{run['sample']}: this bench JSON has no --lod-pixels sweep (99_full_scene --bench --method all writes it)")
+        fail(f"{run['sample']}: this bench JSON has no --lod-error sweep (99_full_scene --bench --method all writes it)")
     p = [m["sweep"]["value"] for m in rows]
     x = list(range(len(rows)))  # evenly spaced, labelled with P: the settings are roughly geometric
     triangles = [sum(y["triangles"] for y in m["passes"]) for m in rows]
-    chosen = run.get("logo_levels", {}).get("pixels_per_triangle")
+    chosen = run.get("logo_levels", {}).get("max_pixels")
     fig, (tri, t, e) = plt.subplots(1, 3, figsize=(12, 3.6))
     tri.plot(x, triangles, "o-", label="submitted by the frame")
-    tri.axhline(triangles[0] / 2, color="grey", linestyle=":", linewidth=0.8, label="half of P = 0 (the room's knot)")
+    tri.axhline(triangles[0] / 2, color="grey", linestyle=":", linewidth=0.8, label="half of E = 0 (the room's knot)")
     tri.set(ylabel="triangles a frame", title="Geometry", ylim=(0, None))
     medians = [spread(m) for m in rows]
     t.errorbar(x, [y[0] for y in medians], yerr=[[y[1][0] for y in medians], [y[1][1] for y in medians]], fmt="o-",
@@ -257,11 +257,11 @@ def lod(run):
     e.set(ylabel="PSNR against the reference (dB)", title="Error (the reference's knot: finer than a pixel)")
     for ax in (tri, t, e):
         ax.set_xticks(x, [f"{v:g}" for v in p])
-        ax.set_xlabel("--lod-pixels P: a triangle for every P pixels covered")
+        ax.set_xlabel("--lod-error E: pixels the facets may stray from the smooth knot")
         if chosen in p:
             ax.axvline(p.index(chosen), color="C3", linewidth=0.8)
     if chosen in p:
-        tri.annotate(f"the default, P = {chosen:g}", (p.index(chosen), triangles[0]), xytext=(4, -12),
+        tri.annotate(f"the default, E = {chosen:g}", (p.index(chosen), triangles[0]), xytext=(4, -12),
                      textcoords="offset points", color="C3", fontsize=8)
     tri.legend(fontsize=7, loc="lower left")
     t.legend(fontsize=7, loc="upper right")

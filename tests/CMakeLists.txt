@@ -279,7 +279,7 @@ bl_bench_smoke_test(05_bumpmap 8)
 bl_bench_smoke_test(06_texture3d 4)
 bl_bench_smoke_test(07_dvr 16)
 bl_bench_smoke_test(08_flybox 1)
-bl_bench_smoke_test(99_full_scene 19) # 9 methods and the 10 settings of --lod-pixels
+bl_bench_smoke_test(99_full_scene 19) # 9 methods and the 10 settings of --lod-error
 # 99's full frame has a finite error against its composed reference, and the error budget is printed
 # (each ref_* method: one module swapped for its reference).
 add_test(NAME bench.smoke.99_full_scene.budget

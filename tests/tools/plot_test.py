@@ -5,6 +5,7 @@ the same bytes twice (dvr); bad input is one line on stderr, a non-zero exit and
 
   plot_test.py REPO_ROOT"""
 import glob
+import json
 import os
 import shutil
 import subprocess
@@ -32,6 +33,7 @@ cases = {
     "fresnel": [os.path.join(report_dir, "02_fresnel_water.json")],
     "dvr": [os.path.join(report_dir, "07_dvr.json")],
     "budget": [os.path.join(report_dir, "99_full_scene.json")],
+    "lod": [os.path.join(report_dir, "99_full_scene.json")],
     # The diagrams read nothing; an inset and the fade read the tutorials' committed images.
     "mirror_diagram": [],
     "tangent_diagram": [],
@@ -77,10 +79,16 @@ report(r.returncode == 0 and "t = 1 s: the ceiling at 0.91" in svg_text,  # matp
 # Bad input: one line, non-zero, nothing written.
 not_json = os.path.join(tmp, "not.json")
 open(not_json, "w").write("{ not json")
+no_sweep = os.path.join(tmp, "99-no-sweep.json")  # 99's bench run without --method all's sweep
+run99 = json.load(open(cases["lod"][0]))
+run99["methods"] = [m for m in run99["methods"] if "sweep" not in m]
+json.dump(run99, open(no_sweep, "w"))
 out = os.path.join(tmp, "bad.svg")
 for label, args in [("not JSON", ["dvr", not_json]),
                     ("another sample's bench", ["fresnel", cases["dvr"][0]]),
                     ("no budget in it", ["budget", cases["dvr"][0]]),
+                    ("lod: another sample's bench", ["lod", cases["dvr"][0]]),
+                    ("lod: no --lod-error sweep", ["lod", no_sweep]),
                     ("a missing file", ["dvr", os.path.join(tmp, "missing.json")]),
                     ("an unknown format", ["dvr", cases["dvr"][0], "-o", os.path.join(tmp, "x.bmp")]),
                     ("emboss_1d: no step directory", ["emboss_1d", tmp, "--row", "1"]),

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "camera.h"
 #include "check.h"
 #include "mesh.h"
 
@@ -135,18 +136,58 @@ int main(void)
         bl_mesh_data_free(&coarse);
     }
 
-    /* The rule: a smaller covered area never gets a finer level; 0 pixels a triangle is the finest;
-     * the same inputs give the same level. */
-    const int triangles[] = {7680, 3840, 1920, 960};
+    /* A level's error: positive, smaller for a finer tessellation, and for many segments the flats'
+     * own r (1 - cos(pi / sides)) plus a little. */
+    {
+        static const int tess[][2] = {{60, 8}, {96, 12}, {160, 16}, {240, 16}, {960, 48}};
+        float previous = INFINITY;
+        bool falling = true;
+        for (int l = 0; l < 5; l++) {
+            float e = bl_mesh_torus_knot_error(2, 3, 0.75f, 0.17f, tess[l][0], tess[l][1]);
+            falling = falling && e > 0 && e < previous;
+            previous = e;
+        }
+        CHECK(falling);
+        float flats = 0.17f * (1 - cosf(GLM_PIf / 16));
+        float e = bl_mesh_torus_knot_error(2, 3, 0.75f, 0.17f, 3840, 16);
+        CHECK(e >= flats && e < flats * 1.05f);
+    }
+
+    /* The rule: a smaller scale never gets a finer level; 0 pixels is the finest; the same inputs
+     * give the same level; a level is taken exactly when its error in pixels is within the bound. */
+    const float errors[] = {0.005f, 0.007f, 0.015f, 0.04f};
     int last = 0;
-    for (double covered = 1e6; covered >= 1; covered /= 1.5) {
-        int level = bl_lod_pick(triangles, 4, covered, 12);
-        CHECK(level >= last && level == bl_lod_pick(triangles, 4, covered, 12));
+    for (double scale = 1e4; scale >= 1; scale /= 1.5) {
+        int level = bl_lod_pick(errors, 4, scale, 1);
+        CHECK(level >= last && level == bl_lod_pick(errors, 4, scale, 1));
         last = level;
     }
-    CHECK(last == 3 && bl_lod_pick(triangles, 4, 1e6, 12) == 0);
-    CHECK(bl_lod_pick(triangles, 4, 100, 0) == 0 && bl_lod_pick(triangles, 4, 100, -1) == 0);
-    CHECK(bl_lod_pick(triangles, 4, 3840 * 12, 12) == 1 && bl_lod_pick(triangles, 4, 3840 * 12 + 13, 12) == 0);
+    CHECK(last == 3 && bl_lod_pick(errors, 4, 1e4, 1) == 0);
+    CHECK(bl_lod_pick(errors, 4, 10, 0) == 0 && bl_lod_pick(errors, 4, 10, -1) == 0);
+    CHECK(bl_lod_pick(errors, 4, 1 / 0.015, 1) == 2 && bl_lod_pick(errors, 4, 1 / 0.015 + 1, 1) == 1);
+    CHECK(bl_lod_pick(errors, 4, INFINITY, 1) == 0);
+
+    /* The scale the rule reads: a unit box at depth d, through a 60 degree camera on a 400 pixel
+     * high viewport, spans 200 / tan(30 deg) / (d - its sphere's radius) pixels a unit at most;
+     * farther is smaller, a mirror's copy as far away spans the same, an eye inside is infinite. */
+    {
+        bl_camera cam;
+        bl_camera_init(&cam, (float[]){0, 0, 5}, (float[]){0, 0, 0}, 1.0f);
+        cam.fovy_degrees = 60;
+        bl_camera_update(&cam);
+        bl_hull hull;
+        bl_box_hull((float[]){-0.5f, -0.5f, -0.5f}, (float[]){0.5f, 0.5f, 0.5f}, hull);
+        const int viewport[4] = {0, 0, 400, 400};
+        double near = bl_hull_pixels_per_unit((float *)cam.view_projection, NULL, hull, viewport);
+        double expected = 200 / tan(GLM_PI / 6) / (5 - sqrt(0.75));
+        CHECK(fabs(near - expected) < 1e-3 * expected);
+        const float away[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -3, 1}; /* 3 farther */
+        CHECK(bl_hull_pixels_per_unit((float *)cam.view_projection, away, hull, viewport) < near);
+        const float flip[16] = {-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; /* mirrored in x = 0 */
+        CHECK(fabs(bl_hull_pixels_per_unit((float *)cam.view_projection, flip, hull, viewport) - near) < 1e-6 * near);
+        bl_camera_init(&cam, (float[]){0, 0, 0.2f}, (float[]){0, 0, 0}, 1.0f);
+        CHECK(isinf(bl_hull_pixels_per_unit((float *)cam.view_projection, NULL, hull, viewport)));
+    }
 
     bl_mesh_data box = bl_mesh_box((float[]){-1, 0, -1}, (float[]){1, 1, 1}, BL_BOX_NEG_Y);
     CHECK(box.index_count == 5 * 6);
