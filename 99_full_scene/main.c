@@ -470,28 +470,29 @@ static void draw_pass(int pass, const bl_frame *f)
 }
 
 /* The HUD's line: the resize, and the level each view drew the logo at this frame (0 the finest). */
-/* "160x16", "ref" or "-": the level view drew the logo at this frame. */
+/* "160x16", "960x48 (ref)" or "-": the tessellation view drew the logo at this frame. */
 static void say_level(int view, char *text, size_t size)
 {
     int k = state.logo_level[view];
     if (k < 0)
         snprintf(text, size, "-");
-    else if (k == LOGO_REFERENCE_LEVEL)
-        snprintf(text, size, "ref");
     else
-        snprintf(text, size, "%d", k);
+        snprintf(text, size, "%dx%d%s", logo_tessellation[k][0], logo_tessellation[k][1],
+                 k == LOGO_REFERENCE_LEVEL ? " (ref)" : "");
 }
 
 static const char *hud_text(void)
 {
     size_t n = strlen(state.hud_dvr);
     snprintf(state.hud, sizeof state.hud, "%s", state.hud_dvr);
-    n += (size_t)snprintf(state.hud + n, n < sizeof state.hud ? sizeof state.hud - n : 0, "\nlogo levels:");
+    n += (size_t)snprintf(state.hud + n, n < sizeof state.hud ? sizeof state.hud - n : 0, "\nlogo:");
     for (int v = 0; v < LOGO_VIEWS && n < sizeof state.hud; v++) {
-        char level[16];
+        char level[32];
         say_level(v, level, sizeof level);
         n += (size_t)snprintf(state.hud + n, sizeof state.hud - n, " %s %s", logo_view_names[v], level);
     }
+    if (n < sizeof state.hud && !(state.exact & EXACT_GEOMETRY))
+        snprintf(state.hud + n, sizeof state.hud - n, "  (--lod-error %g px)", state.lod_error);
     return state.hud;
 }
 
