@@ -50,13 +50,13 @@ enum {
 enum {
     METHOD_FULL,
     METHOD_REFERENCE,
+    METHOD_REF_GEOMETRY,
     METHOD_REF_MIRRORS,
     METHOD_REF_WATER,
     METHOD_REF_LIGHTMAP,
     METHOD_REF_LOBES,
     METHOD_REF_LOGO,
     METHOD_REF_DVR,
-    METHOD_REF_GEOMETRY,
     METHOD_COUNT
 };
 /* The modules a method draws as their reference does. */
@@ -105,21 +105,32 @@ static const bl_method_info methods[] = {
     [METHOD_REFERENCE] = {"reference", "every module's reference: stencil, exact Fresnel, float light, Blinn, no DVR",
                           .reference = true, .target_format = GL_RGBA32F,
                           .passes = REF_LOGO & ~((1u << PASS_LIGHTMAP) | (1u << PASS_LOBES) | (1u << PASS_UPSCALE))},
-    [METHOD_REF_MIRRORS] = {"ref_mirrors", "full, 01's mirrors exact: stencil aperture and clip plane", .passes = FULL},
-    [METHOD_REF_WATER] = {"ref_water", "full, 02's water exact: Fresnel per pixel, weighted sum", .passes = FULL},
-    [METHOD_REF_LIGHTMAP] = {"ref_lightmap", "full, 03's light maps in one pass with the base",
-                             .passes = FULL & ~(1u << PASS_LIGHTMAP)},
-    [METHOD_REF_LOBES] = {"ref_lobes", "full, 04's lobes in one unclamped pass", .passes = FULL & ~(1u << PASS_LOBES)},
-    [METHOD_REF_LOGO] = {"ref_logo", "full, 05 x 06's logo per pixel: Blinn's bump, r per fragment",
-                         .passes = REF_LOGO},
-    [METHOD_REF_DVR] = {"ref_dvr", "full, without 07's resize", .passes = FULL & ~(1u << PASS_UPSCALE)},
+    /* The error budget: first the tessellation (full with the reference's knot), then each module
+     * swapped for its reference at that knot, each measured from ref_geometry, so that a module's
+     * share is not lost under the knot's. */
     [METHOD_REF_GEOMETRY] = {"ref_geometry", "full, the logo finer than a pixel in every view (960x48)",
                              .passes = FULL},
+    [METHOD_REF_MIRRORS] = {"ref_mirrors", "ref_geometry, 01's mirrors exact: stencil aperture and clip plane",
+                            .passes = FULL, .budget_baseline = "ref_geometry"},
+    [METHOD_REF_WATER] = {"ref_water", "ref_geometry, 02's water exact: Fresnel per pixel, weighted sum",
+                          .passes = FULL, .budget_baseline = "ref_geometry"},
+    [METHOD_REF_LIGHTMAP] = {"ref_lightmap", "ref_geometry, 03's light maps in one pass with the base",
+                             .passes = FULL & ~(1u << PASS_LIGHTMAP), .budget_baseline = "ref_geometry"},
+    [METHOD_REF_LOBES] = {"ref_lobes", "ref_geometry, 04's lobes in one unclamped pass",
+                          .passes = FULL & ~(1u << PASS_LOBES), .budget_baseline = "ref_geometry"},
+    [METHOD_REF_LOGO] = {"ref_logo", "ref_geometry, 05 x 06's logo per pixel: Blinn's bump, r per fragment",
+                         .passes = REF_LOGO, .budget_baseline = "ref_geometry"},
+    [METHOD_REF_DVR] = {"ref_dvr", "ref_geometry, without 07's resize", .passes = FULL & ~(1u << PASS_UPSCALE),
+                        .budget_baseline = "ref_geometry"},
 };
-static const unsigned exact_modules[METHOD_COUNT] = {
-    [METHOD_REFERENCE] = EXACT_ALL,         [METHOD_REF_MIRRORS] = EXACT_MIRRORS,  [METHOD_REF_WATER] = EXACT_WATER,
-    [METHOD_REF_LIGHTMAP] = EXACT_LIGHTMAP, [METHOD_REF_LOBES] = EXACT_LOBES,      [METHOD_REF_LOGO] = EXACT_LOGO,
-    [METHOD_REF_DVR] = EXACT_SIZE,          [METHOD_REF_GEOMETRY] = EXACT_GEOMETRY};
+static const unsigned exact_modules[METHOD_COUNT] = {[METHOD_REFERENCE] = EXACT_ALL,
+                                                     [METHOD_REF_GEOMETRY] = EXACT_GEOMETRY,
+                                                     [METHOD_REF_MIRRORS] = EXACT_GEOMETRY | EXACT_MIRRORS,
+                                                     [METHOD_REF_WATER] = EXACT_GEOMETRY | EXACT_WATER,
+                                                     [METHOD_REF_LIGHTMAP] = EXACT_GEOMETRY | EXACT_LIGHTMAP,
+                                                     [METHOD_REF_LOBES] = EXACT_GEOMETRY | EXACT_LOBES,
+                                                     [METHOD_REF_LOGO] = EXACT_GEOMETRY | EXACT_LOGO,
+                                                     [METHOD_REF_DVR] = EXACT_GEOMETRY | EXACT_SIZE};
 
 static struct {
     float dvr;       /* --dvr F (1: off) */
@@ -134,9 +145,9 @@ static struct {
     GLuint lightmap_program[LIGHTMAP_MODES], lightmaps;
     bl_mesh wall_set;
     lobes lobes;
-    /* The logo at a few levels of detail (LOGO_LEVELS), each draw at the level bl_lod_pick gives
-     * for the pixels it can cover, and the reference's; the emboss's per-vertex shifts only for
-     * the main view's level. */
+    /* The logo at a few levels of detail (LOGO_LEVELS), each view drawing the level bl_lod_pick
+     * gives for its error in pixels where the logo is nearest, and the reference's; the emboss's
+     * per-vertex shifts only for the main view's level. */
     emboss_surface logo[LOGO_LEVELS + 1];
     int logo_level[LOGO_VIEWS];    /* this frame's, by view (-1: not drawn there): for the HUD and the bench */
     float logo_error[LOGO_LEVELS]; /* each level's, in the room's units (bl_room_logo_error) */
@@ -208,8 +219,10 @@ static bool init_logo(void)
         bl_error("%s", err);
         return false;
     }
-    /* The reflections show the logo small, where the slices' fine lines would alias without mipmaps
-     * and a coarser level's facets would move them by a pixel: they read 06's mipmapped array. */
+    /* The copies in the reflections read 06's mipmapped array: without mipmaps the slices' fine
+     * lines aliased into moire in the wall mirror, farther away, and a 3D texture's own mipmaps would
+     * average the slices themselves (each level halves r too). The main view keeps the 3D texture,
+     * the technique 06 teaches, its lines a pixel or two wide there. */
     state.slice_array =
         texgen_texture_array(state.volume.data, state.volume.width, state.volume.height, state.volume.slices, true);
     free(state.volume.data);

@@ -309,13 +309,27 @@ static bool time_method(bl_app *app, int method, const bl_image *reference, meth
     return bl_gl_check(app->sample->name);
 }
 
-/* The error budget's baseline row (a method row), or -1. */
-static int budget_row(const bl_sample *s, const method_result *res, int count)
+/* The row (a method's, not a sweep's) of the method named, with an error, or -1. */
+static int method_row(const bl_sample *s, const method_result *res, int count, const char *name)
 {
-    for (int i = 0; s->bench.budget_baseline && i < count; i++)
-        if (res[i].sweep < 0 && !strcmp(s->methods[res[i].method].name, s->bench.budget_baseline) && res[i].has_error)
+    for (int i = 0; name && i < count; i++)
+        if (res[i].sweep < 0 && !strcmp(s->methods[res[i].method].name, name) && res[i].has_error)
             return i;
     return -1;
+}
+
+/* The error budget's baseline row, or -1: the sample's. */
+static int budget_row(const bl_sample *s, const method_result *res, int count)
+{
+    return method_row(s, res, count, s->bench.budget_baseline);
+}
+
+/* Row r's own baseline in the budget: its method's budget_baseline where it names one that ran,
+ * else the sample's (base). */
+static int row_baseline(const bl_sample *s, const method_result *res, int count, const method_result *r, int base)
+{
+    int own = method_row(s, res, count, s->methods[r->method].budget_baseline);
+    return own >= 0 ? own : base;
 }
 
 /* What of the baseline's error a row removes: 1 - rmse / baseline rmse. */
@@ -423,12 +437,14 @@ static void write_reports(bl_app *app, const method_result *res, int count, cons
                 const method_result *r = &res[i];
                 if (r->sweep >= 0 || r->method == reference || !r->has_error)
                     continue;
+                const method_result *from = &res[row_baseline(s, res, count, r, base)];
                 bl_text_printf(&j, "%s\n  {", n++ ? "," : "");
                 bl_json_key_string(&j, "method", s->methods[r->method].name, true);
+                bl_json_key_string(&j, "baseline", s->methods[from->method].name, false);
                 bl_text_printf(&j, ", \"median_ms\": %.4f, \"vs_baseline\": %.4f, \"psnr\": ", r->median_ms,
-                               r->median_ms / res[base].median_ms - 1);
+                               r->median_ms / from->median_ms - 1);
                 bl_json_number(&j, r->error.psnr);
-                bl_text_printf(&j, ", \"rmse\": %.6g, \"rmse_removed\": %.4f}", r->error.rmse, removed(r, &res[base]));
+                bl_text_printf(&j, ", \"rmse\": %.6g, \"rmse_removed\": %.4f}", r->error.rmse, removed(r, from));
             }
             bl_text_printf(&j, "]}");
         }
@@ -588,14 +604,16 @@ int bl_bench_run(bl_app *app)
     if (base >= 0) {
         printf("\nError budget (against %s; errors against %s):\n", s->bench.budget_baseline,
                s->methods[reference].name);
-        printf("%-16s %10s %10s %10s %10s %14s\n", "method", "median ms", "vs base", "PSNR dB", "RMSE", "RMSE removed");
+        printf("%-16s %10s %10s %10s %10s %14s  %s\n", "method", "median ms", "vs base", "PSNR dB", "RMSE",
+               "RMSE removed", "base");
         for (int i = 0; i < count; i++) {
             const method_result *r = &res[i];
             if (r->sweep >= 0 || r->method == reference || !r->has_error)
                 continue;
-            printf("%-16s %10.3f %+9.1f%% %10.2f %10.5f %13.0f%%\n", s->methods[r->method].name, r->median_ms,
-                   100.0 * (r->median_ms / res[base].median_ms - 1), r->error.psnr, r->error.rmse,
-                   100.0 * removed(r, &res[base]));
+            const method_result *from = &res[row_baseline(s, res, count, r, base)];
+            printf("%-16s %10.3f %+9.1f%% %10.2f %10.5f %13.0f%%  %s\n", s->methods[r->method].name, r->median_ms,
+                   100.0 * (r->median_ms / from->median_ms - 1), r->error.psnr, r->error.rmse, 100.0 * removed(r, from),
+                   s->methods[from->method].name);
         }
     }
     bool ok = true;

@@ -25,6 +25,10 @@ typedef struct bl_method_info {
     unsigned passes;      /* bit k: the method runs pass k; 0: every pass */
     GLenum target_format; /* 0 (GL_RGBA8), GL_RGBA16F or GL_RGBA32F */
     const char *against;  /* the method the bench compares it with: NULL for the reference */
+    /* Its row of the error budget measured from this method, not the sample's budget_baseline
+     * (99: each module swapped for its reference at the reference's geometry, against that
+     * geometry alone); NULL: the sample's. */
+    const char *budget_baseline;
 } bl_method_info;
 
 /* Options of one sample, parsed and range-checked like the common ones. */

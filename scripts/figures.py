@@ -10,13 +10,14 @@ by scripts/report.sh), so that a figure cannot drift from the run it quotes.
 In a README, a table between
     <!-- bench-table FILE COLUMN... [rows=METHOD,...] -->  and  <!-- /bench-table -->
 (or <!-- bench-passes FILE METHOD --> for one method's passes, <!-- bench-budget FILE --> for the
-full scene's error budget, each closed the same way)
+full scene's error budget, each row measured from its own baseline, each closed the same way)
 and a figure in prose or in a cell,
     <!--fig FILE METHOD FIELD-->23.3<!--/fig-->
 FILE names report/FILE.json ("05_bumpmap", "cases/05_bumpmap-k1.0-e80"). METHOD is a method's
 name, or "name@label" for a sweep's row ("vertex_fresnel@8", "dvr@0.5_bilinear": _ for a space). The columns and fields are FIELDS'
 keys, and for a figure also samples:PASS (the samples a pass covers, in thousands),
-slower:METHOD ("12 % slower" or "3 % faster" than METHOD) and times:METHOD (the ratio of the medians).
+slower:METHOD ("12 % slower" or "3 % faster" than METHOD), times:METHOD (the ratio of the medians)
+and removed (the error budget's share of the baseline's RMSE that the method's swap removes).
 A line that quotes a time that is not a measurement (a wire's byte time, an option's value) says so
 with <!--not measured--> at its end."""
 import json
@@ -124,6 +125,9 @@ def figure(name, wanted, field):
     if kind == "slower":  # the word too: a noisy run can turn it round, and the sentence must still read true
         change = 100 * (m['frame_ms']['median'] / method(name, arg)['frame_ms']['median'] - 1)
         return f"{abs(change):.0f} % {'slower' if change >= 0 else 'faster'}"
+    if kind == "removed":  # the error budget's: what of the baseline's RMSE this method's swap removes
+        row = next(x for x in run(name)["error_budget"]["rows"] if x["method"] == wanted)
+        return f"{100 * row['rmse_removed']:.0f} %"
     if kind == "times":
         return f"{m['frame_ms']['median'] / method(name, arg)['frame_ms']['median']:.2f}x"
     return FIELDS[field][1](m)
@@ -153,11 +157,11 @@ def passes_table(spec):
 def budget_table(spec):
     """The error budget: each row the full scene with one module swapped for its reference."""
     b = run(spec.strip())["error_budget"]
-    lines = [f"| method | median ms | vs {b['baseline']} | PSNR dB | RMSE | of {b['baseline']}'s RMSE removed |",
-             "|" + "---|" * 6]
-    lines += [f"| {x['method']} | {x['median_ms']:.1f} | {100 * x['vs_baseline']:+.0f} % | "
-              f"{'inf' if x['psnr'] is None else format(x['psnr'], '.2f')} | {x['rmse']:.5f} | "
-              f"{100 * x['rmse_removed']:.0f} % |" for x in b["rows"]]
+    lines = ["| method | measured from | median ms | time against it | PSNR dB | RMSE | of its RMSE removed |",
+             "|" + "---|" * 7]
+    lines += [f"| {x['method']} | {x.get('baseline', b['baseline'])} | {x['median_ms']:.1f} | "
+              f"{100 * x['vs_baseline']:+.0f} % | {'inf' if x['psnr'] is None else format(x['psnr'], '.2f')} | "
+              f"{x['rmse']:.5f} | {100 * x['rmse_removed']:.0f} % |" for x in b["rows"]]
     return "\n".join(lines)
 
 

@@ -216,21 +216,22 @@ def budget(run):
     rows = [r for r in b["rows"] if r["method"] != b["baseline"]]
     base = next((r for r in b["rows"] if r["method"] == b["baseline"]), None)
     fig, (e, t) = plt.subplots(1, 2, figsize=(10, 0.45 * len(rows) + 1.8), sharey=True)
-    names = [r["method"] for r in rows]
+    names = [f"{r['method']} (from {r.get('baseline', b['baseline'])})" for r in rows]
     y = range(len(rows))
-    e.barh(y, [100 * r["rmse_removed"] for r in rows], color="C0")
+    e.barh(y, [100 * r["rmse_removed"] for r in rows],
+           color=["C0" if r.get("baseline", b["baseline"]) == b["baseline"] else "C2" for r in rows])
     for k, r in enumerate(rows):
         psnr = "identical" if r["psnr"] is None else f"{r['psnr']:.2f} dB"
         e.annotate(f"{100 * r['rmse_removed']:.0f} % ({psnr})", (max(0, 100 * r["rmse_removed"]), k), xytext=(4, 0),
                    textcoords="offset points", va="center", fontsize=8)
     e.set_yticks(list(y), names)
     e.invert_yaxis()
-    e.set(xlabel=f"of {b['baseline']}'s RMSE removed (%)", xlim=(0, 100),
+    e.set(xlabel="of its baseline's RMSE removed (%)", xlim=(0, 100),
           title=f"{b['baseline']}: {base['psnr']:.2f} dB" if base and base["psnr"] is not None else b["baseline"])
     t.barh(y, [100 * r["vs_baseline"] for r in rows], color="C1")
     t.axvline(0, color="black", linewidth=0.6)
-    t.set(xlabel=f"frame time against {b['baseline']} (%)", title="What it costs")
-    fig.suptitle(f"{run['sample']}: the error budget, each module swapped for its reference ({machine(run)})")
+    t.set(xlabel="frame time against its baseline (%)", title="What it costs")
+    fig.suptitle(f"{run['sample']}: the error budget, each part swapped for its reference ({machine(run)})")
     fig.tight_layout()
     return fig
 
@@ -257,7 +258,7 @@ def lod(run):
     e.set(ylabel="PSNR against the reference (dB)", title="Error (the reference's knot: finer than a pixel)")
     for ax in (tri, t, e):
         ax.set_xticks(x, [f"{v:g}" for v in p])
-        ax.set_xlabel("--lod-error E: pixels the facets may stray from the smooth knot")
+        ax.set_xlabel("--lod-error E (pixels)")
         if chosen in p:
             ax.axvline(p.index(chosen), color="C3", linewidth=0.8)
     if chosen in p:
@@ -265,7 +266,8 @@ def lod(run):
                      textcoords="offset points", color="C3", fontsize=8)
     tri.legend(fontsize=7, loc="lower left")
     t.legend(fontsize=7, loc="upper right")
-    fig.suptitle(f"99_full_scene: the logo's level of detail, one rule for every view ({machine(run)})")
+    fig.suptitle(f"99_full_scene: the logo's level of detail, each view's level the coarsest whose facets stray at "
+                 f"most E pixels from the smooth knot ({machine(run)})")
     fig.tight_layout()
     return fig
 

@@ -200,7 +200,8 @@ bl_bad_usage_test(07_dvr "2 --dvr 0" "2 --dvr 1.5" "2 --dvr -0.5" "2 --dvr fast"
 bl_bad_usage_test(08_flybox "1 --flybox /dev/no-such-flybox" "1 --flybox /dev/null" "2 --flybox-rate 300" "2 --deadzone 1"
                   "2 --deadzone nan" "2 --print-state=yes" "2 --flybox")
 bl_bad_usage_test(99_full_scene "2 --dvr 0" "2 --dvr 2" "2 --dvr auto" "2 --tour=1" "1 --flybox /dev/null"
-                  "2 --method reference --pass upscale" "2 --out x.gif --bench")
+                  "2 --method reference --pass upscale" "2 --out x.gif --bench" "2 --lod-error -1" "2 --lod-error nan"
+                  "2 --lod-error 101")
 
 # The window's keys typed under Xvfb (BL_KEYS): passes, the sample's options, methods.
 add_test(NAME faults.window.keys COMMAND Python3::Interpreter ${TOOLS}/window_keys.py ${CMAKE_BINARY_DIR}/bin)
