@@ -6,6 +6,9 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from figures import levels as levels_drawn  # noqa: E402  (one rule for "water_reflection 0, logo 1")
+
 d, report = sys.argv[1], sys.argv[2]
 runs = [json.load(open(os.path.join(d, f))) for f in sorted(os.listdir(d)) if f.endswith(".json")]
 lines = ["# bumplogo suite report", "",
@@ -62,18 +65,60 @@ for r in runs:
         lines += ["", "(Wall times come from frames with a glFinish after every pass; llvmpipe runs vertex work on "
                   "the calling thread while its rasteriser threads fill, so fill and geometry overlap and the rest can "
                   "be negative.)", ""]
+        # Where a pass's rest goes, from the same JSON: the per-pass glFinish, the lit program's cost
+        # beyond the calibration's textured pass, and what is left (blending, rejected fragments).
+        walls = sum(p["wall_ms"] for p in m["passes"])
+        drawn = [p for p in m["passes"] if p["samples"] or p.get("triangles")]
+        flush = (walls - m["frame_ms"]["median"]) / max(1, len(drawn))
+        extra_ns = c.get("ns_per_lit_sample", 0) - c.get("ns_per_sample", 0)
+        lines += ["### 99_full_scene: where the rest goes", "",
+                  f"The passes' wall times add up to {walls:.1f} ms, the median frame is {m['frame_ms']['median']:.1f} ms: "
+                  f"stopping after every pass to time it costs {walls - m['frame_ms']['median']:.1f} ms, about "
+                  f"{flush:.2f} ms a pass drawn (llvmpipe bins a pass's triangles on the calling thread and its threads "
+                  "rasterise them at the flush; in a frame without the stops the two overlap across passes). And the "
+                  f"room's shading costs more than the calibration's textured pass: {c.get('ns_per_lit_sample', 0):.2f} "
+                  f"ns a sample through the lit program against {c.get('ns_per_sample', 0):.2f}. So of each pass's "
+                  "rest beyond fill and geometry (the bench's own split):", "",
+                  "| pass | the rest ms | = the stop to time it | + lit shading beyond the textured pass | + what is left |",
+                  "|---|---|---|---|---|"]
+        for p in m["passes"]:
+            if p["name"] not in ("mirrors", "room", "water_reflection", "reflect_floor", "reflect_wall"):
+                continue
+            rest = p["wall_ms"] - p.get("fill_ms", 0) - p.get("geometry_ms", 0)
+            lit = p["samples"] * extra_ns * 1e-6
+            lines.append(f"| {p['name']} | {rest:+.2f} | {flush:.2f} | {lit:.2f} | {rest - flush - lit:+.2f} |")
+        lines += ["", "The log below splits what is left in `mirrors` by experiment: its blend (the one pass here that "
+                  "reads the frame under every sample it writes) and the fragments its depth test rejects, which the "
+                  "samples query does not count. The other passes' remainders are not split further.", ""]
+        sweep = sorted((x for x in r["methods"] if x.get("sweep", {}).get("name") == "--lod-error"),
+                       key=lambda x: x["sweep"]["value"])
+        if sweep:
+            levels = r.get("logo_levels", {})
+            lines += ["### 99_full_scene: the logo's level of detail", "",
+                      f"`full` at each setting of `--lod-error` (the default {levels.get('max_pixels', 1):g}); the "
+                      f"levels' triangles {levels.get('triangles')}, their errors {levels.get('errors')} (room units); "
+                      f"the reference's knot {levels.get('reference_triangles')} triangles. PSNR against the reference:", "",
+                      "| --lod-error | triangles a frame | geometry bound ms | median ms | PSNR dB | levels drawn |",
+                      "|---|---|---|---|---|---|"]
+            for x in sweep:
+                drew = levels_drawn(x)
+                e = x["error"] or {}
+                lines.append(f"| {x['sweep']['label']} | {sum(p.get('triangles', 0) for p in x['passes'])} | "
+                             f"{x['geometry_bound_ms']:.2f} | {x['frame_ms']['median']:.2f} | "
+                             f"{e.get('psnr') if e.get('psnr') is None else round(e['psnr'], 2)} | {drew} |")
+            lines += ["", "![triangles, time and error against --lod-error](report/lod.svg)", ""]
     history = os.path.join(d, "history-99.md")  # a log kept as measured then, not rewritten here
     if r["sample"] == "99_full_scene" and os.path.exists(history):
         lines += ["### 99_full_scene: how the frame came down", "", open(history).read().strip(), ""]
     if r.get("error_budget"):  # the bench's own: each row one module swapped for its reference
         b = r["error_budget"]
-        lines += [f"The error budget (each row the full scene with one module swapped for its reference; errors "
-                  f"against the reference; time against `{b['baseline']}`):", "",
-                  "| method | median ms | vs baseline | PSNR dB | RMSE | of the baseline's RMSE removed |",
-                  "|---|---|---|---|---|---|"]
-        lines += [f"| {x['method']} | {x['median_ms']:.2f} | {100 * x['vs_baseline']:+.1f} % | "
-                  f"{x['psnr'] if x['psnr'] is None else round(x['psnr'], 2)} | {x['rmse']:.5f} | "
-                  f"{100 * x['rmse_removed']:.0f} % |" for x in b["rows"]]
+        lines += ["The error budget (each row the full scene with one part swapped for its reference, errors "
+                  "against the reference, time and error removed against the row's own baseline):", "",
+                  "| method | baseline | median ms | vs baseline | PSNR dB | RMSE | of the baseline's RMSE removed |",
+                  "|---|---|---|---|---|---|---|"]
+        lines += [f"| {x['method']} | {x.get('baseline', b['baseline'])} | {x['median_ms']:.2f} | "
+                  f"{100 * x['vs_baseline']:+.1f} % | {x['psnr'] if x['psnr'] is None else round(x['psnr'], 2)} | "
+                  f"{x['rmse']:.5f} | {100 * x['rmse_removed']:.0f} % |" for x in b["rows"]]
         lines += ["", "![the error budget](report/budget.svg)", ""]
 # The benches beside the samples' own: start-up and the Flybox's poll (scripts/report.sh).
 startup, poll = os.path.join(d, "startup.md"), os.path.join(d, "flybox_poll.txt")

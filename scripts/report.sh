@@ -47,3 +47,4 @@ $plot speed_error "$out"/0*.json "$out"/99_full_scene.json -o "$out/speed_error.
 $plot fresnel "$out/02_fresnel_water.json" -o "$out/fresnel.svg" -o "$out/fresnel.png"
 $plot dvr "$out/07_dvr.json" -o "$out/dvr.svg" -o "$out/dvr.png"
 $plot budget "$out/99_full_scene.json" -o "$out/budget.svg" -o "$out/budget.png"
+$plot lod "$out/99_full_scene.json" -o "$out/lod.svg" -o "$out/lod.png"
