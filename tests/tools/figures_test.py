@@ -17,7 +17,8 @@ script = os.path.join(root, "scripts", "figures.py")
 def copy(scratch):
     shutil.copytree(os.path.join(root, "report"), os.path.join(scratch, "report"))
     os.makedirs(os.path.join(scratch, "scripts"))
-    shutil.copy(os.path.join(root, "scripts", "report.py"), os.path.join(scratch, "scripts"))
+    for script_name in ("report.py", "figures.py"):  # report.py reads figures.py's rule for the levels drawn
+        shutil.copy(os.path.join(root, "scripts", script_name), os.path.join(scratch, "scripts"))
     for f in ["README.md", "REPORT.md"] + [os.path.join(d, "README.md") for d in os.listdir(root) if re.match(r"\d\d_", d)]:
         if os.path.exists(os.path.join(root, f)):
             os.makedirs(os.path.dirname(os.path.join(scratch, f)), exist_ok=True)
