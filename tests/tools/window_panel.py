@@ -45,7 +45,10 @@ def items(stderr):
 
 
 def same(a, b):
-    r = subprocess.run(["idiff", "-fail", "0.0040", "-failpercent", "0.1", "-hardfail", "0.02", a, b],
+    # A few pixels may differ: the window's GLX llvmpipe and headless OSMesa can round a texel lookup
+    # on a hard band edge the other way (one pixel of 03's knot, by 51/255, in about half the runs
+    # on a loaded machine). A wrong pass or method differs in thousands: -failpercent catches that.
+    r = subprocess.run(["idiff", "-fail", "0.0040", "-failpercent", "0.1", "-hardfail", "0.5", a, b],
                        capture_output=True, text=True)
     return r.returncode in (0, 1), (r.stdout.strip().splitlines() or ["?"])[-1]
 
