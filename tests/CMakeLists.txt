@@ -282,10 +282,11 @@ bl_bench_smoke_test(07_dvr 16)
 bl_bench_smoke_test(08_flybox 1)
 bl_bench_smoke_test(99_full_scene 19) # 9 methods and the 10 settings of --lod-error
 # 99's full frame has a finite error against its composed reference, and the error budget is printed
-# (each ref_* method: one module swapped for its reference).
+# (each ref_* method: one part swapped for its reference, the modules measured from ref_geometry);
+# the logo's passes say the level they drew.
 add_test(NAME bench.smoke.99_full_scene.budget
   COMMAND sh -c "\"$0\" --headless --size 64x36 --time 3 --bench --method all --bench-warmup 0 --bench-frames 2 --bench-json '${TEST_OUT}/bench-99-budget.json' > '${TEST_OUT}/bench-99-budget.txt' && grep -q '^Error budget' '${TEST_OUT}/bench-99-budget.txt' && \
-                 '${Python3_EXECUTABLE}' -c 'import json,sys; m={x[\"method\"]: x for x in json.load(open(sys.argv[1]))[\"methods\"] if \"sweep\" not in x}; e=m[\"full\"][\"error\"]; assert isinstance(e[\"psnr\"], float) and e[\"rmse\"] > 0, e; assert all(m[k][\"error\"][\"psnr\"] is not None for k in m if k.startswith(\"ref_\")), m; print(\"full against reference: psnr\", e[\"psnr\"])' '${TEST_OUT}/bench-99-budget.json'"
+                 '${Python3_EXECUTABLE}' -c 'import json,sys; d=json.load(open(sys.argv[1])); m={x[\"method\"]: x for x in d[\"methods\"] if \"sweep\" not in x}; e=m[\"full\"][\"error\"]; g=[p for p in m[\"full\"][\"passes\"] if p[\"name\"].startswith(\"logo_\")]; assert g and all(p.get(\"detail\",\"\").startswith(\"logo \") for p in g), g; b={r[\"method\"]: r[\"baseline\"] for r in d[\"error_budget\"][\"rows\"]}; assert b[\"ref_geometry\"] == \"full\" and b[\"ref_logo\"] == \"ref_geometry\", b; assert isinstance(e[\"psnr\"], float) and e[\"rmse\"] > 0, e; assert all(m[k][\"error\"][\"psnr\"] is not None for k in m if k.startswith(\"ref_\")), m; print(\"full against reference: psnr\", e[\"psnr\"])' '${TEST_OUT}/bench-99-budget.json'"
           $<TARGET_FILE:99_full_scene>)
 
 # The bench runs and writes its JSON (a smoke test: two frames per method, not a measurement).

@@ -8,7 +8,9 @@
   mirrors of ref_mirrors drew the wall's reflection) and lights the wall around it;
 - the HUD sits in the same place at --dvr 0.5 as at 1 (output space, after the upscale);
 - an animated --tour spans the whole tour loop: frame k of N is the still at --time + k 48 / N,
-  frame 0 the still at --time; without --tour frames keep their 1/60 s step.
+  frame 0 the still at --time; without --tour frames keep their 1/60 s step;
+- the logo's level of detail (-v's HUD line): a smaller frame never draws a finer knot, a larger --lod-error never a finer one, 0 draws the room's knot everywhere, the
+  reference the 960x48 knot everywhere, and a second run picks the same.
   full_scene_cases.py SAMPLE"""
 import os
 import struct
@@ -130,4 +132,36 @@ frame, at = os.path.join(tmp, "step1.png"), os.path.join(tmp, "step_at.png")
 subprocess.run(["oiiotool", gif, "--subimage", "1", "--ch", "R,G,B", "-o", frame], check=True, capture_output=True)
 run("--headless", "--size", "96x54", "--time", str(2 + 1 / 60), "--out", at)
 report(rmse(frame, at) < 0.1, f"without --tour, frame 1 is the still at 1/60 s later ({rmse(frame, at):.4f})")
+
+# 5. The level of detail, end to end: the segments each view drew, as -v's HUD line says them.
+ORDER = ["960x48", "240x16", "160x16", "96x12", "60x8"]  # finest first (the reference's, then the room's)
+
+
+def levels(*args):
+    status, err = run("--headless", "-v", "--out", os.path.join(tmp, "lod.png"), *args)
+    line = next((l for l in err.splitlines() if l.startswith("logo:")), "")
+    words = line.replace("(ref)", "").split()
+    drew = {words[k]: words[k + 1] for k in range(1, len(words) - 1) if words[k] in ("main", "water", "floor", "wall")}
+    return status, drew, line
+
+
+def finer_or_same(a, b):
+    """Every view of run a drew a knot at least as fine as run b's (a view b did not draw is no test)."""
+    return all(v not in b or b[v] == "-" or a[v] == "-" or ORDER.index(a[v]) <= ORDER.index(b[v]) for v in a)
+
+
+# Headless, 99 flies its tour whatever --eye says: the views shrink with the frame instead.
+s1, large, l1 = levels("--size", "1280x720", "--time", "3")
+s2, medium, l2 = levels("--size", "320x180", "--time", "3")
+s3, small, l3 = levels("--size", "96x54", "--time", "3")
+report(s1 == s2 == s3 == 0 and len(large) == 4 and finer_or_same(large, medium) and finer_or_same(medium, small)
+       and large != small, f"smaller, never finer: {l1} / {l2} / {l3}")
+_, loose, l4 = levels("--size", "1280x720", "--time", "3", "--lod-error", "4")
+report(finer_or_same(large, loose) and loose != large, f"a larger --lod-error, coarser: {l1} / {l4}")
+_, room_knot, l5 = levels("--size", "96x54", "--time", "3", "--lod-error", "0")
+_, reference, l6 = levels("--size", "96x54", "--time", "3", "--method", "reference")
+report(set(v for v in room_knot.values() if v != "-") == {"240x16"} and
+       set(v for v in reference.values() if v != "-") == {"960x48"}, f"0 and the reference: {l5} / {l6}")
+_, again, _ = levels("--size", "320x180", "--time", "3")
+report(again == medium, f"the same run picks the same levels: {medium} / {again}")
 finish()
