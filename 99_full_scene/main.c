@@ -24,6 +24,7 @@
 #include "files.h"
 #include "lightmap.h"
 #include "lobes.h"
+#include "logo_lod.h"
 #include "mirror.h"
 #include "room.h"
 #include "texgen.h"
@@ -71,11 +72,9 @@ enum {
     EXACT_ALL = 127
 };
 #define TOUR_SECONDS 48.0 /* one loop of the tour */
-/* The logo's levels of detail (the rule picks among LOGO_LEVELS; one more, LOGO_REFERENCE_LEVEL,
- * is the reference's), the views it is drawn in, and the rule's default: the coarsest level whose
- * facets stray at most LOGO_ERROR_PIXELS from the smooth knot, where it is nearest in that view
- * (the bench's sweep of --lod-error measures the choice: REPORT.md). */
-enum { LOGO_LEVELS = 4, LOGO_REFERENCE_LEVEL = LOGO_LEVELS };
+/* The views the logo is drawn in, each at its own level of detail (logo_lod.h), and the rule's
+ * default: the coarsest level whose facets stray at most LOGO_ERROR_PIXELS from the smooth knot,
+ * where it is nearest in that view (the bench's sweep of --lod-error measures the choice: REPORT.md). */
 enum { LOGO_MAIN, LOGO_WATER, LOGO_FLOOR, LOGO_WALL, LOGO_VIEWS };
 #define LOGO_ERROR_PIXELS 1.0f
 
@@ -145,13 +144,10 @@ static struct {
     GLuint lightmap_program[LIGHTMAP_MODES], lightmaps;
     bl_mesh wall_set;
     lobes lobes;
-    /* The logo at a few levels of detail (LOGO_LEVELS), each view drawing the level bl_lod_pick
-     * gives for its error in pixels where the logo is nearest, and the reference's; the emboss's
-     * per-vertex shifts only for the main view's level. */
-    emboss_surface logo[LOGO_LEVELS + 1];
-    int logo_level[LOGO_VIEWS];    /* this frame's, by view (-1: not drawn there): for the HUD and the bench */
-    float logo_error[LOGO_LEVELS]; /* each level's, in the room's units (bl_room_logo_error) */
-    float lod_error;               /* --lod-error: pixels (0: the room's knot everywhere) */
+    /* The logo at its levels of detail; the emboss's per-vertex shifts only for the main view's. */
+    logo_lod logo;
+    int logo_level[LOGO_VIEWS]; /* this frame's, by view (-1: not drawn there): for the HUD and the bench */
+    float lod_error;            /* --lod-error: pixels (0: the room's knot everywhere) */
     emboss_programs bump;
     texgen_programs slice_programs;
     GLuint heights8, heights_float;
@@ -164,11 +160,6 @@ static struct {
     char hud_dvr[320], hud[400];
 } state = {.dvr = 1.0f, .lod_error = LOGO_ERROR_PIXELS};
 
-/* The logo's levels: segments along the knot and sides round it, finest first (the room's own
- * first), then the reference's, whose facets bulge less than a tenth of a pixel at 1280x720, so
- * that an error against the reference counts the tessellation too. */
-static const int logo_tessellation[LOGO_LEVELS + 1][2] = {
-    {BL_ROOM_LOGO_SEGMENTS, BL_ROOM_LOGO_SIDES}, {160, 16}, {96, 12}, {60, 8}, [LOGO_REFERENCE_LEVEL] = {960, 48}};
 static const char *const logo_view_names[LOGO_VIEWS] = {"main", "water", "floor", "wall"};
 
 static const bl_option options[] = {
@@ -198,19 +189,9 @@ static bool init_lightmaps(void)
 /* 05 and 06: the logo, embossed, textured by the slices (--slices, checked as 06 checks them). */
 static bool init_logo(void)
 {
-    bool ok = true;
-    for (int k = 0; k <= LOGO_REFERENCE_LEVEL && ok; k++) {
-        bl_mesh_data logo = bl_room_logo_mesh(logo_tessellation[k][0], logo_tessellation[k][1]);
-        bl_mesh_scale_texcoords(&logo, 12, 1); /* the slices repeat twelve times along the knot, as in 06 */
-        mat4 place;
-        glm_translate_make(place, state.room.logo_centre);
-        bl_mesh_transform(&logo, (float *)place); /* r comes from these coordinates, in every copy */
-        ok = logo.vertex_count && emboss_surface_init(&state.logo[k], &logo, 0);
-        if (k < LOGO_LEVELS)
-            state.logo_error[k] = bl_room_logo_error(logo_tessellation[k][0], logo_tessellation[k][1]);
-        bl_mesh_data_free(&logo);
-    }
-    if (!ok || !emboss_height_textures(128, &state.heights8, &state.heights_float) ||
+    /* The slices repeat twelve times along the knot, as in 06. */
+    if (!logo_lod_init(&state.logo, state.room.logo_centre, 12) ||
+        !emboss_height_textures(128, &state.heights8, &state.heights_float) ||
         !emboss_programs_init(&state.bump, texgen_surface_glsl) || !texgen_programs_init(&state.slice_programs))
         return false;
     char err[1024];
@@ -246,10 +227,10 @@ static bool init(const bl_frame *f)
  * moved by mirror (NULL none), is nearest; the reference's where the method asks for exact geometry. */
 static int logo_level(int view, const float *view_projection, const float *mirror)
 {
-    double scale = bl_hull_pixels_per_unit(view_projection, mirror, state.room.hull[BL_ROOM_LOGO], state.main.viewport);
-    return state.logo_level[view] = state.exact & EXACT_GEOMETRY
-                                        ? LOGO_REFERENCE_LEVEL
-                                        : bl_lod_pick(state.logo_error, LOGO_LEVELS, scale, state.lod_error);
+    return state.logo_level[view] = state.exact & EXACT_GEOMETRY ? LOGO_REFERENCE_LEVEL
+                                                                 : logo_lod_pick(&state.logo, view_projection, mirror,
+                                                                                 state.room.hull[BL_ROOM_LOGO],
+                                                                                 state.main.viewport, state.lod_error);
 }
 
 /* The tour: one loop round the room in TOUR_SECONDS, rising and falling twice, facing logo and bowl. */
@@ -291,7 +272,7 @@ static void update(const bl_frame *f)
     for (int v = 0; v < LOGO_VIEWS; v++)
         state.logo_level[v] = -1; /* until a view draws it */
     int main_level = logo_level(LOGO_MAIN, (float *)state.main.view_projection, NULL);
-    emboss_surface_update(&state.logo[main_level], state.key, 1.0f / 128, 1);
+    emboss_surface_update(&state.logo.surface[main_level], state.key, 1.0f / 128, 1);
     double base[4] = TEXGEN_DEFAULT_PLANE, plane[4]; /* 06's plane, at 06's speed */
     texgen_animate(base, f->time, TEXGEN_DEFAULT_SPEED, true, plane);
     texgen_shader_plane(plane, true, true, state.plane);
@@ -322,7 +303,7 @@ static void draw_reflected(int view, unsigned parts, const float *view_projectio
                                .slices = state.volume.slices,
                                .repeat = true};
         texgen_use(&state.slice_programs, TEXGEN_DRAW_LIT_ARRAY, &v, state.slice_array, 0);
-        bl_mesh_draw(&state.logo[logo_level(view, view_projection, mirror)].mesh);
+        bl_mesh_draw(&state.logo.surface[logo_level(view, view_projection, mirror)].mesh);
     }
     if (bowl)
         water_draw_bowl(&state.water, &state.lit, state.main.eye);
@@ -433,7 +414,7 @@ static void draw_logo(int pass)
     static const emboss_pass logo_passes[] = {EMBOSS_PASS_LZ_PLUS_BUMP, EMBOSS_PASS_BUMP_SHIFTED, EMBOSS_PASS_TEXTURE,
                                               EMBOSS_PASS_PER_PIXEL}; /* PASS_LOGO_LZ_BUMP .. */
     emboss_draw_pass(&state.bump, logo_passes[pass - PASS_LOGO_LZ_BUMP], &view,
-                     &state.logo[state.logo_level[LOGO_MAIN]], 1);
+                     &state.logo.surface[state.logo_level[LOGO_MAIN]], 1);
 }
 
 static void draw_pass(int pass, const bl_frame *f)
@@ -482,18 +463,7 @@ static void draw_pass(int pass, const bl_frame *f)
     }
 }
 
-/* The HUD's line: the resize, and the level each view drew the logo at this frame (0 the finest). */
-/* "160x16", "960x48 (ref)" or "-": the tessellation view drew the logo at this frame. */
-static void say_level(int view, char *text, size_t size)
-{
-    int k = state.logo_level[view];
-    if (k < 0)
-        snprintf(text, size, "-");
-    else
-        snprintf(text, size, "%dx%d%s", logo_tessellation[k][0], logo_tessellation[k][1],
-                 k == LOGO_REFERENCE_LEVEL ? " (ref)" : "");
-}
-
+/* The HUD's line: the resize, and the knot each view drew the logo as this frame. */
 static const char *hud_text(void)
 {
     size_t n = strlen(state.hud_dvr);
@@ -501,7 +471,7 @@ static const char *hud_text(void)
     n += (size_t)snprintf(state.hud + n, n < sizeof state.hud ? sizeof state.hud - n : 0, "\nlogo:");
     for (int v = 0; v < LOGO_VIEWS && n < sizeof state.hud; v++) {
         char level[32];
-        say_level(v, level, sizeof level);
+        logo_lod_name(state.logo_level[v], level, sizeof level);
         n += (size_t)snprintf(state.hud + n, sizeof state.hud - n, " %s %s", logo_view_names[v], level);
     }
     if (n < sizeof state.hud && !(state.exact & EXACT_GEOMETRY))
@@ -509,18 +479,13 @@ static const char *hud_text(void)
     return state.hud;
 }
 
-/* For the bench JSON: each level's triangles, and the level each view drew the logo at last (-1: not
- * drawn; LOGO_LEVELS: the reference's). */
+/* For the bench JSON: the levels, and the level each view drew the logo at last (-1: not drawn;
+ * LOGO_LEVELS: the reference's). */
 static void bench_json(bl_text *j)
 {
-    bl_text_printf(j, ",\n \"logo_levels\": {\"triangles\": [");
-    for (int k = 0; k < LOGO_LEVELS; k++)
-        bl_text_printf(j, "%s%d", k ? ", " : "", state.logo[k].data.index_count / 3);
-    bl_text_printf(j, "], \"errors\": [");
-    for (int k = 0; k < LOGO_LEVELS; k++)
-        bl_text_printf(j, "%s%.6g", k ? ", " : "", state.logo_error[k]);
-    bl_text_printf(j, "], \"reference_triangles\": %d, \"max_pixels\": %.9g",
-                   state.logo[LOGO_REFERENCE_LEVEL].data.index_count / 3, state.lod_error);
+    bl_text_printf(j, ",\n \"logo_levels\": {");
+    logo_lod_json(&state.logo, j);
+    bl_text_printf(j, ", \"max_pixels\": %.9g", state.lod_error);
     for (int v = 0; v < LOGO_VIEWS; v++)
         bl_text_printf(j, ", \"%s\": %d", logo_view_names[v], state.logo_level[v]);
     bl_text_printf(j, "}");
@@ -542,13 +507,19 @@ static void pass_detail(int pass, char *text, size_t size)
 }
 
 /* The bench's sweep of the rule's parameter (with --method all): full at each --lod-error. */
-static const float sweep_lod_error[] = {0, 0.25f, 0.5f, 0.75f, 1, 1.5f, 2, 3, 4, 6};
+static void sweep_apply(int setting);
+static const bl_sweep sweep = {"--lod-error",
+                               METHOD_FULL,
+                               10,
+                               {"0", "0.25", "0.5", "0.75", "1", "1.5", "2", "3", "4", "6"},
+                               {0, 0.25, 0.5, 0.75, 1, 1.5, 2, 3, 4, 6},
+                               sweep_apply};
 static void sweep_apply(int setting)
 {
     static float given = -1;
     if (given < 0)
         given = state.lod_error;
-    state.lod_error = setting < 0 ? given : sweep_lod_error[setting];
+    state.lod_error = setting < 0 ? given : (float)sweep.values[setting];
 }
 
 static void pixel_source(int pass, const bl_frame *f, int x, int y, int at[2]) /* 07's: the resized pixel */
@@ -560,8 +531,7 @@ static double animation_period(void) { return state.tour ? TOUR_SECONDS : 0; }
 
 static void cleanup(void)
 {
-    for (int k = 0; k <= LOGO_REFERENCE_LEVEL; k++)
-        emboss_surface_cleanup(&state.logo[k]);
+    logo_lod_cleanup(&state.logo);
     emboss_programs_cleanup(&state.bump);
     texgen_programs_cleanup(&state.slice_programs);
     lobes_cleanup(&state.lobes);
@@ -579,12 +549,6 @@ static void cleanup(void)
 
 int main(int argc, char **argv)
 {
-    static const bl_sweep sweep = {"--lod-error",
-                                   METHOD_FULL,
-                                   BL_COUNT(sweep_lod_error),
-                                   {"0", "0.25", "0.5", "0.75", "1", "1.5", "2", "3", "4", "6"},
-                                   {0, 0.25, 0.5, 0.75, 1, 1.5, 2, 3, 4, 6},
-                                   sweep_apply};
     static const bl_sample sample = {
         .name = "99_full_scene",
         .summary = "the whole bumplogo room: mirrors, water, light maps, lobes, emboss, 3D texture, DVR, Flybox",

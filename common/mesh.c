@@ -272,12 +272,12 @@ bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, in
     return m;
 }
 
-float bl_mesh_torus_knot_error(int p, int q, float R, float r, int segments, int sides)
+float bl_mesh_torus_knot_error(const bl_mesh_data *knot, int p, int q, float R, float r, int segments, int sides)
 {
-    bl_mesh_data m = bl_mesh_torus_knot(p, q, R, r, segments, sides);
-    if (!m.vertex_count)
-        return INFINITY;
     segments = segments < 8 ? 8 : segments, sides = sides < 3 ? 3 : sides; /* as the mesh clamped them */
+    if (knot->vertex_count != (segments + 1) * (sides + 1))
+        return INFINITY; /* not that knot (or none: out of memory) */
+    const bl_mesh_data m = *knot;
     /* Along the knot: a chord between two rings against the tube between them, at the middle
      * parameter (the centre there, the normal halfway between the rings' normals); across it: a
      * facet's flat against the circle, r (1 - cos(pi / sides)). A quad's centre strays by both. */
@@ -298,7 +298,6 @@ float bl_mesh_torus_knot_error(int p, int q, float R, float r, int segments, int
             along = d > along ? d : along;
         }
     }
-    bl_mesh_data_free(&m);
     return along + r * (1.0f - cosf(GLM_PIf / (float)sides));
 }
 

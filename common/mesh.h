@@ -57,9 +57,10 @@ bl_mesh_data bl_mesh_sphere_band(const float centre[3], float radius, int slices
 /* A (p, q) torus knot of radius R swept by a tube of radius r. */
 bl_mesh_data bl_mesh_torus_knot(int p, int q, float R, float r, int segments, int sides);
 
-/* How far that knot's facets stray from the smooth tube, in its own units: the most a quad's centre
- * lies off the surface (chords along the knot, flats across it). A level of detail's error. */
-float bl_mesh_torus_knot_error(int p, int q, float R, float r, int segments, int sides);
+/* How far knot, as bl_mesh_torus_knot built it from the same arguments (and not moved since),
+ * strays from the smooth tube, in its own units: the most a quad's centre lies off the surface
+ * (chords along the knot, flats across it). A level of detail's error; infinite for another mesh. */
+float bl_mesh_torus_knot_error(const bl_mesh_data *knot, int p, int q, float R, float r, int segments, int sides);
 
 /* Levels of detail, the one rule: of count levels (their errors in world units, finest first), the
  * coarsest whose error seen at pixels_per_unit (the screen's scale where the mesh is nearest) is at

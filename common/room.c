@@ -110,14 +110,12 @@ enum { LOGO_P = 2, LOGO_Q = 3 };
 #define LOGO_RADIUS 0.75f
 #define LOGO_TUBE 0.17f
 
-bl_mesh_data bl_room_logo_mesh(int segments, int sides)
+bl_mesh_data bl_room_logo_mesh(int segments, int sides, float *error)
 {
-    return bl_mesh_torus_knot(LOGO_P, LOGO_Q, LOGO_RADIUS, LOGO_TUBE, segments, sides);
-}
-
-float bl_room_logo_error(int segments, int sides)
-{
-    return bl_mesh_torus_knot_error(LOGO_P, LOGO_Q, LOGO_RADIUS, LOGO_TUBE, segments, sides);
+    bl_mesh_data m = bl_mesh_torus_knot(LOGO_P, LOGO_Q, LOGO_RADIUS, LOGO_TUBE, segments, sides);
+    if (error)
+        *error = bl_mesh_torus_knot_error(&m, LOGO_P, LOGO_Q, LOGO_RADIUS, LOGO_TUBE, segments, sides);
+    return m;
 }
 
 bool bl_room_init(bl_room *room, const bl_room_config *config)
@@ -157,7 +155,7 @@ bool bl_room_init(bl_room *room, const bl_room_config *config)
             (float[]){0, o[3] - o[2], 0}, &bx, o[0], o[1], &by, o[2], o[3], (float[]){1, 1}, NULL);
     /* Faces that rest on the floor or the wall are left out: never seen, they would lie in a mirror. */
     box(&room->data[BL_ROOM_PEDESTAL], -0.45f, 0, -0.45f, 0.45f, 0.5f, 0.45f, BL_BOX_NEG_Y);
-    room->data[BL_ROOM_LOGO] = bl_room_logo_mesh(BL_ROOM_LOGO_SEGMENTS, BL_ROOM_LOGO_SIDES);
+    room->data[BL_ROOM_LOGO] = bl_room_logo_mesh(BL_ROOM_LOGO_SEGMENTS, BL_ROOM_LOGO_SIDES, NULL);
     room->logo_centre[0] = 0, room->logo_centre[1] = config->logo_height, room->logo_centre[2] = 0;
     for (int part = 0; part < BL_ROOM_PART_COUNT; part++) {
         float min[3], max[3];

@@ -68,11 +68,10 @@ void bl_lit_draw(const bl_lit *lit, const bl_mesh *mesh, GLuint texture, const f
  * the logo with logo_model, or where it stands on the pedestal when that is NULL. */
 void bl_room_draw(const bl_room *room, const bl_lit *lit, unsigned parts, const float logo_model[16]);
 /* The logo's knot, about its own centre, tessellated with segments along it and sides round it
- * (the room's: BL_ROOM_LOGO_SEGMENTS x BL_ROOM_LOGO_SIDES): a level of detail of the same knot. */
+ * (the room's: BL_ROOM_LOGO_SEGMENTS x BL_ROOM_LOGO_SIDES): a level of detail of the same knot;
+ * with error, how far it strays from the smooth knot too (bl_mesh_torus_knot_error's). */
 enum { BL_ROOM_LOGO_SEGMENTS = 240, BL_ROOM_LOGO_SIDES = 16 };
-bl_mesh_data bl_room_logo_mesh(int segments, int sides);
-/* How far that tessellation strays from the smooth knot, in the room's units (its level's error). */
-float bl_room_logo_error(int segments, int sides);
+bl_mesh_data bl_room_logo_mesh(int segments, int sides, float *error);
 /* Of parts, those whose box, moved by mirror (NULL: none) and seen through view_projection, can
  * land in rect of the viewport: what a reflector's rectangle can show (the rest is culled). */
 unsigned bl_room_parts_seen(const bl_room *room, unsigned parts, const float view_projection[16], const float *mirror,

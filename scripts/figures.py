@@ -52,25 +52,6 @@ def rmse(v):
     return "0" if v == 0 else f"{v:.3g}"
 
 
-# key: (column header, the text of one method's value)
-FIELDS = {
-    "method": ("method", lambda m: m["method"] + (f" {m['sweep']['name']} {m['sweep']['label']}" if "sweep" in m else "")),
-    "passes": ("passes", lambda m: str(len(m["passes"]))),
-    "median": ("median ms", lambda m: f"{m['frame_ms']['median']:.1f}"),
-    "p95": ("p95 ms", lambda m: f"{m['frame_ms']['p95']:.1f}"),
-    "fsp": ("full-screen passes", lambda m: f"{m.get('fullscreen_passes', 0):.2f}"),
-    "fill": ("fill bound ms", lambda m: f"{m.get('fill_bound_ms', 0):.1f}"),
-    "geometry": ("geometry bound ms", lambda m: f"{m.get('geometry_bound_ms', 0):.1f}"),
-    "lit": ("lit bound ms", lambda m: f"{m.get('lit_bound_ms', 0):.1f}"),
-    "update": ("update ms", lambda m: f"{m.get('update_ms', 0):.2f}"),
-    "fill_ratio": ("against its fill bound", lambda m: f"{m['frame_ms']['median'] / m['fill_bound_ms']:.2f}x"),
-    "psnr": ("PSNR dB", psnr_text),
-    "rmse": ("RMSE", error_field("rmse", rmse)),
-    "max_abs": ("max abs", error_field("max_abs", lambda v: "0" if v == 0 else f"{v:#.2g}" if v < 0.1 else f"{v:.3f}")),
-    "pct": ("pixels > 1/255", error_field("pct_over_1lsb", lambda v: "0 %" if v == 0 else f"{v:.2g} %" if v < 0.1
-                                          else f"{v:.1f} %")),
-}
-
 def levels(m):
     """What the passes said they drew (the bench's pass_detail: 99's logo level), one entry per run of
     consecutive passes of one kind (the same first word) that said the same, named by their common
@@ -89,12 +70,28 @@ def levels(m):
     return ", ".join(f"{os.path.commonprefix(names).rstrip('_')} {level}" for names, level, _ in runs) or "—"
 
 
-FIELDS.update({
+# key: (column header, the text of one method's value)
+FIELDS = {
+    "method": ("method", lambda m: m["method"] + (f" {m['sweep']['name']} {m['sweep']['label']}" if "sweep" in m else "")),
+    "passes": ("passes", lambda m: str(len(m["passes"]))),
+    "median": ("median ms", lambda m: f"{m['frame_ms']['median']:.1f}"),
+    "p95": ("p95 ms", lambda m: f"{m['frame_ms']['p95']:.1f}"),
+    "fsp": ("full-screen passes", lambda m: f"{m.get('fullscreen_passes', 0):.2f}"),
+    "fill": ("fill bound ms", lambda m: f"{m.get('fill_bound_ms', 0):.1f}"),
+    "geometry": ("geometry bound ms", lambda m: f"{m.get('geometry_bound_ms', 0):.1f}"),
+    "lit": ("lit bound ms", lambda m: f"{m.get('lit_bound_ms', 0):.1f}"),
+    "update": ("update ms", lambda m: f"{m.get('update_ms', 0):.2f}"),
+    "fill_ratio": ("against its fill bound", lambda m: f"{m['frame_ms']['median'] / m['fill_bound_ms']:.2f}x"),
+    "psnr": ("PSNR dB", psnr_text),
+    "rmse": ("RMSE", error_field("rmse", rmse)),
+    "max_abs": ("max abs", error_field("max_abs", lambda v: "0" if v == 0 else f"{v:#.2g}" if v < 0.1 else f"{v:.3f}")),
+    "pct": ("pixels > 1/255", error_field("pct_over_1lsb", lambda v: "0 %" if v == 0 else f"{v:.2g} %" if v < 0.1
+                                          else f"{v:.1f} %")),
     "triangles": ("triangles a frame", lambda m: f"{sum(p.get('triangles', 0) for p in m['passes']):,}"),
     "psnr2": ("PSNR dB", lambda m: psnr_text(m) if not error(m) or error(m).get("psnr") is None
               else f"{error(m)['psnr']:.2f}"),
     "levels": ("levels drawn", levels),
-})
+}
 
 _runs = {}
 

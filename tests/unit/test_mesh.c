@@ -143,14 +143,19 @@ int main(void)
         float previous = INFINITY;
         bool falling = true;
         for (int l = 0; l < 5; l++) {
-            float e = bl_mesh_torus_knot_error(2, 3, 0.75f, 0.17f, tess[l][0], tess[l][1]);
+            bl_mesh_data k = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, tess[l][0], tess[l][1]);
+            float e = bl_mesh_torus_knot_error(&k, 2, 3, 0.75f, 0.17f, tess[l][0], tess[l][1]);
+            bl_mesh_data_free(&k);
             falling = falling && e > 0 && e < previous;
             previous = e;
         }
         CHECK(falling);
         float flats = 0.17f * (1 - cosf(GLM_PIf / 16));
-        float e = bl_mesh_torus_knot_error(2, 3, 0.75f, 0.17f, 3840, 16);
+        bl_mesh_data k = bl_mesh_torus_knot(2, 3, 0.75f, 0.17f, 3840, 16);
+        float e = bl_mesh_torus_knot_error(&k, 2, 3, 0.75f, 0.17f, 3840, 16);
         CHECK(e >= flats && e < flats * 1.05f);
+        CHECK(isinf(bl_mesh_torus_knot_error(&k, 2, 3, 0.75f, 0.17f, 240, 16))); /* not that knot */
+        bl_mesh_data_free(&k);
     }
 
     /* The rule: a smaller scale never gets a finer level; 0 pixels is the finest; the same inputs
