@@ -182,7 +182,9 @@ int main(int argc, char **argv)
         .method_count = BL_COUNT(methods),
         .options = options,
         .option_count = BL_COUNT(options),
-        .bench = {.sweep = &grid_sweep, .json = bench_json},
+        /* 8 x 8 samples a pixel in the truth: at 4 x 4 the water's reflected edges leave it short of
+         * the same image at twice the size (docs/DESIGN.md, section 6). */
+        .bench = {.sweep = &grid_sweep, .json = bench_json, .truth_grid = 8},
         .eye = {2.45f, 1.4f, 2.45f},
         .look = {0.2f, 0.75f, 0.2f},
         .has_light = true,

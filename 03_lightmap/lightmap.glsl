@@ -32,8 +32,8 @@ flat in float v_layer;
 out vec4 frag_color;
 void main()
 {
-    vec3 base = texture(u_texture, v_texcoord).rgb;
-    float light = texture(u_lightmap, vec3(v_lightmap, v_layer)).r;
+    vec3 base = texture(u_texture, v_texcoord, bl_lod_bias).rgb;
+    float light = texture(u_lightmap, vec3(v_lightmap, v_layer), bl_lod_bias).r;
     vec3 c = MODE == MODE_BASE     ? base
            : MODE == MODE_LIGHT    ? vec3(light)
            : MODE == MODE_SINGLE   ? base * light

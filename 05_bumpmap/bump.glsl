@@ -25,7 +25,9 @@ uniform float u_shift_texels;
 uniform sampler2D u_heights;
 #ifndef SURFACE_TEXTURE
 uniform sampler2D u_texture;
-vec3 surface_texture(vec2 st, vec3 world) { return texture(u_texture, st).rgb; }
+#ifdef FRAGMENT_SHADER
+vec3 surface_texture(vec2 st, vec3 world) { return texture(u_texture, st, bl_lod_bias).rgb; }
+#endif
 #endif
 uniform sampler2D u_normals;
 
@@ -123,28 +125,30 @@ void main()
     if (MODE == MODE_LZ) {
         c = vec3(v_lz);
     } else if (MODE == MODE_HEIGHT || MODE == MODE_HEIGHT_SHIFTED) {
-        c = vec3(u_bump_scale * texture(u_heights, v_texcoord).r);
+        c = vec3(u_bump_scale * texture(u_heights, v_texcoord, bl_lod_bias).r);
     } else if (MODE == MODE_TEXTURE) {
         c = texel;
     } else if (MODE == MODE_LZ_PLUS_HEIGHT) {
-        c = vec3(min(1.0, v_lz + u_bump_scale * texture(u_heights, v_texcoord).r));
+        c = vec3(min(1.0, v_lz + u_bump_scale * texture(u_heights, v_texcoord, bl_lod_bias).r));
     } else if (MODE == MODE_COMBINE) {
-        float stage0 = min(1.0, v_lz + u_bump_scale * texture(u_heights, v_texcoord).r);
-        c = vec3(max(0.0, stage0 - u_bump_scale * texture(u_heights, v_shifted).r));
+        float stage0 = min(1.0, v_lz + u_bump_scale * texture(u_heights, v_texcoord, bl_lod_bias).r);
+        c = vec3(max(0.0, stage0 - u_bump_scale * texture(u_heights, v_shifted, bl_lod_bias).r));
     } else if (MODE == MODE_HALF_HEIGHT) {
-        c = vec3(0.5 * (1.0 - u_bump_scale + u_bump_scale * texture(u_heights, v_texcoord).r));
+        c = vec3(0.5 * (1.0 - u_bump_scale + u_bump_scale * texture(u_heights, v_texcoord, bl_lod_bias).r));
     } else if (MODE == MODE_HALF_INVERTED_SHIFTED) {
-        c = vec3(0.5 * u_bump_scale * (1.0 - texture(u_heights, v_shifted).r));
+        c = vec3(0.5 * u_bump_scale * (1.0 - texture(u_heights, v_shifted, bl_lod_bias).r));
     } else if (MODE == MODE_LIT_TEXTURE) {
         c = min(vec3(1.0), 2.0 * texel * v_lz);
     } else if (MODE == MODE_NORMALMAP) {
-        vec3 tn = texture(u_normals, v_texcoord).xyz * 2.0 - 1.0; // filtered: renormalised below
+        vec3 tn = texture(u_normals, v_texcoord, bl_lod_bias).xyz * 2.0 - 1.0; // filtered: renormalised below
         c = 2.0 * texel * diffuse(to_world(tn));
     } else {
         // Central differences of the float heights, one texel apart, then Blinn's normal.
         vec2 du = vec2(u_texel, 0.0), dv = vec2(0.0, u_texel);
-        float ds = 0.5 * (texture(u_heights, v_texcoord + du).r - texture(u_heights, v_texcoord - du).r);
-        float dt = 0.5 * (texture(u_heights, v_texcoord + dv).r - texture(u_heights, v_texcoord - dv).r);
+        float ds = 0.5 * (texture(u_heights, v_texcoord + du, bl_lod_bias).r -
+                          texture(u_heights, v_texcoord - du, bl_lod_bias).r);
+        float dt = 0.5 * (texture(u_heights, v_texcoord + dv, bl_lod_bias).r -
+                          texture(u_heights, v_texcoord - dv, bl_lod_bias).r);
         vec3 tn = normalize(vec3(-u_bump_scale * ds, -u_bump_scale * dt, 1.0));
         c = min(vec3(1.0), 2.0 * texel * diffuse(to_world(tn)));
     }

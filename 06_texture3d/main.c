@@ -164,6 +164,9 @@ int main(int argc, char **argv)
         .update = update,
         .draw_pass = draw_pass,
         .pixel_parts = pixel_parts,
+        /* 8 x 8 samples a pixel in the truth: the slices, a 3D texture without a mip chain, converge
+         * slowly at 4 x 4 (docs/DESIGN.md, section 6). */
+        .bench = {.truth_grid = 8},
         .cleanup = cleanup,
     };
     return bl_run(&sample, argc, argv);

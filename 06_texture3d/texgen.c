@@ -235,10 +235,13 @@ bool texgen_programs_init(texgen_programs *p)
 const char texgen_surface_glsl[] = "#define SURFACE_TEXTURE\n"
                                    "uniform sampler3D u_texture;\n"
                                    "uniform vec4 u_plane; // r = dot(u_plane.xyz, world) + u_plane.w\n"
+                                   "#ifdef FRAGMENT_SHADER\n"
                                    "vec3 surface_texture(vec2 st, vec3 world)\n"
                                    "{\n"
-                                   "    return texture(u_texture, vec3(st, dot(u_plane.xyz, world) + u_plane.w)).rgb;\n"
-                                   "}\n";
+                                   "    vec3 str = vec3(st, dot(u_plane.xyz, world) + u_plane.w);\n"
+                                   "    return texture(u_texture, str, bl_lod_bias).rgb;\n"
+                                   "}\n"
+                                   "#endif\n";
 
 void texgen_bind_surface(GLuint program, const float plane[4], GLuint volume)
 {

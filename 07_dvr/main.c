@@ -102,7 +102,12 @@ static bool parse_dvr(const char *text, void *value, char *err, size_t errlen)
         snprintf(err, errlen, "'%s' %s", text, bl_decimal_trouble(text, true));
         return false;
     } else {
-        snprintf(err, errlen, "expected off, auto or a factor F in (0, 1], got '%s'", text);
+        static const char *const words[] = {"off", "auto"};
+        char hint[64];
+        if (*bl_did_you_mean(text, words, 2, hint, sizeof hint))
+            snprintf(err, errlen, "expected off, auto or a factor F in (0, 1], got '%s' (%s)", text, hint);
+        else
+            snprintf(err, errlen, "expected off, auto or a factor F in (0, 1], got '%s'", text);
         return false;
     }
     return true;
@@ -181,7 +186,7 @@ static void cursor_position(const bl_frame *f, float at[2])
     if (f->has_cursor)
         memcpy(at, f->cursor, sizeof f->cursor);
     else if (state.cursor[0] >= 0)
-        memcpy(at, state.cursor, sizeof state.cursor);
+        at[0] = state.cursor[0] * (float)f->output_scale, at[1] = state.cursor[1] * (float)f->output_scale;
     else
         at[0] = 0.5f * (float)f->width, at[1] = 0.5f * (float)f->height;
 }
@@ -220,10 +225,10 @@ static void draw_pass(int pass, const bl_frame *f)
         if (state.cursor_method == CURSOR_HARDWARE && f->method != METHOD_REFERENCE) {
             /* A cursor plane in the full-size space, scanned out before the resize: its place and
              * size in output pixels, which the upscale then multiplies by 1 / F. */
-            dvr_draw_cursor(&state.dvr_gl, state.vw, state.vh, at[0], at[1], 1);
+            dvr_draw_cursor(&state.dvr_gl, state.vw, state.vh, at[0], at[1], (float)f->output_scale);
         } else {
             float sx = (float)state.vw / (float)f->width, sy = (float)state.vh / (float)f->height;
-            dvr_draw_cursor(&state.dvr_gl, state.vw, state.vh, at[0] * sx, at[1] * sy, sx);
+            dvr_draw_cursor(&state.dvr_gl, state.vw, state.vh, at[0] * sx, at[1] * sy, sx * (float)f->output_scale);
         }
         break;
     case PASS_UPSCALE:
@@ -234,7 +239,7 @@ static void draw_pass(int pass, const bl_frame *f)
         if (state.cursor_method != CURSOR_NATIVE)
             break;
         cursor_position(f, at);
-        dvr_draw_cursor(&state.dvr_gl, f->width, f->height, at[0], at[1], 1);
+        dvr_draw_cursor(&state.dvr_gl, f->width, f->height, at[0], at[1], (float)f->output_scale);
         break;
     }
 }
@@ -304,7 +309,8 @@ int main(int argc, char **argv)
         .method_count = BL_COUNT(methods),
         .options = options,
         .option_count = BL_COUNT(options),
-        .bench = {.sweep = &sweep, .output_space = (1u << PASS_UPSCALE) | (1u << PASS_CURSOR_NATIVE)},
+        /* 8 x 8 samples a pixel in the truth, as 02's water (docs/DESIGN.md, section 6). */
+        .bench = {.sweep = &sweep, .output_space = (1u << PASS_UPSCALE) | (1u << PASS_CURSOR_NATIVE), .truth_grid = 8},
         .key = key,
         .hud_text = hud_text,
         .pixel_source = pixel_source,

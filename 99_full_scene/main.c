@@ -159,6 +159,7 @@ static struct {
     logo logo;
     int logo_level[LOGO_VIEWS]; /* this frame's, by view (-1: not drawn there): for the HUD and the bench */
     float lod_error;            /* --lod-error: pixels (0: the room's knot everywhere) */
+    int samples_across;         /* the frame's: a level is chosen for a sample's pixel, 1/N of one */
     dvr dvr_gl;
     bl_camera camera;
     float lamp[3], key[3], plane[4]; /* 04's lamp for the room; a key light over the eye for the logo */
@@ -226,10 +227,11 @@ static int logo_level(int view, const float *view_projection, const float *mirro
 {
     if (view == LOGO_MAIN && (state.exact & FINE_MAIN))
         return state.logo_level[view] = LOGO_FINE_LEVEL;
-    return state.logo_level[view] = state.exact & EXACT_GEOMETRY ? LOGO_REFERENCE_LEVEL
-                                                                 : logo_lod_pick(&state.logo.lod, view_projection,
-                                                                                 mirror, state.room.hull[BL_ROOM_LOGO],
-                                                                                 state.main.viewport, state.lod_error);
+    return state.logo_level[view] =
+               state.exact & EXACT_GEOMETRY
+                   ? LOGO_REFERENCE_LEVEL
+                   : logo_lod_pick(&state.logo.lod, view_projection, mirror, state.room.hull[BL_ROOM_LOGO],
+                                   state.main.viewport, state.lod_error / (float)state.samples_across);
 }
 
 /* The tour: one loop round the room in TOUR_SECONDS, rising and falling twice, facing logo and bowl. */
@@ -245,6 +247,7 @@ static void update(const bl_frame *f)
 {
     state.exact = exact_modules[f->method];
     state.time = f->time;
+    state.samples_across = f->samples_across > 1 ? f->samples_across : 1;
     /* The camera: the tour (asked for, or headless with no view and no device given), or the Flybox /
      * gamepad orbiting, or the run loop's (--eye and --look, the mouse). */
     if (state.tour || (!f->in_window && !f->view_given && !f->input_given)) {
@@ -542,7 +545,10 @@ int main(int argc, char **argv)
                   .budget_baseline = "full",
                   .output_space = 1u << PASS_UPSCALE,
                   .json = bench_json,
-                  .pass_detail = pass_detail},
+                  .pass_detail = pass_detail,
+                  /* 8 x 8 samples a pixel in the truth: the knot's stripes, 06's 3D texture without a
+                   * mip chain, converge slowly (docs/DESIGN.md, section 6). */
+                  .truth_grid = 8},
         .pixel_source = pixel_source,
         .eye = {2.6f, 1.7f, 3.0f},
         .look = {0, 0.9f, 0},

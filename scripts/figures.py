@@ -16,8 +16,10 @@ and a figure in prose or in a cell,
 FILE names report/FILE.json ("05_bumpmap", "cases/05_bumpmap-k1.0-e80"). METHOD is a method's
 name, or "name@label" for a sweep's row ("vertex_fresnel@8", "dvr@0.5_bilinear": _ for a space),
 or "name+samples4" / "name+supersample2" for a row that samples a pixel more than once, or "truth"
-for the run's truth (fields grid, frames, ms, and convergence: its PSNR against twice the grid). The columns and fields are FIELDS'
-keys (psnr, rmse, max_abs, pct against the truth; triangles:PASS a pass's triangles; own_psnr, own_rmse, own_max_abs, own_pct against the
+for the run's truth (fields grid, frames, ms; convergence: its PSNR against twice the grid; scale: against
+itself at twice the size reduced 2x2; pixel_footprint: its samples read at the pixel's footprint, against it). The columns and fields are FIELDS'
+keys (psnr, rmse, max_abs, pct against the truth; edges_psnr against the truth's samples read at the
+pixel's footprint; triangles:PASS a pass's triangles; own_psnr, own_rmse, own_max_abs, own_pct against the
 reference rendered alike: the technique's own error), and for a figure also fragments:PASS (the fragments a pass draws, in thousands),
 slower:METHOD ("12 % slower" or "3 % faster" than METHOD), times:METHOD (the ratio of the medians),
 gain:METHOD (how many dB nearer the truth than METHOD, signed)
@@ -120,6 +122,9 @@ FIELDS = {
     "own_psnr": ("PSNR dB against the reference", lambda m: "—" if not own(m) else
                  "inf (identical)" if own(m).get("psnr") is None else f"{own(m)['psnr']:.1f}"),
     "own_rmse": ("RMSE against the reference", own_field("rmse", rmse)),
+    # Against the truth's samples reading textures at the pixel's footprint: the texture filter left out.
+    "edges_psnr": ("PSNR dB, the filter left out", lambda m: "—" if not m.get("edges_error") else
+                   "inf (identical)" if m["edges_error"].get("psnr") is None else f"{m['edges_error']['psnr']:.1f}"),
     "own_max_abs": ("max abs against the reference", own_field("max_abs", lambda v: "0" if v == 0 else f"{v:#.2g}"
                                                                 if v < 0.1 else f"{v:.3f}")),
     "own_pct": ("pixels > 1/255 against the reference", own_field("pct_over_1lsb", lambda v: "0 %" if v == 0 else
@@ -157,8 +162,8 @@ def method(name, wanted):
 
 def truth_figure(name, field):
     t = run(name)["truth"]
-    if field == "convergence":
-        return f"{t['convergence']['psnr']:.1f}"
+    if field in ("convergence", "scale", "pixel_footprint"):
+        return f"{t[field]['psnr']:.1f}"
     return f"{t[field]:.0f}" if field == "ms" else str(t[field])
 
 

@@ -39,6 +39,9 @@ endfunction()
 foreach(name flybox cli image)
   bl_fuzz_replay_test(${name})
 endforeach()
+# Every scene texture read passes bl_lod_bias: each supersampled sample reads at its own footprint.
+add_test(NAME shaders.texture_reads COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/texture_reads.py
+         ${PROJECT_SOURCE_DIR})
 add_executable(test_image unit/test_image.c)
 target_link_libraries(test_image PRIVATE blharness)
 add_test(NAME unit.image COMMAND test_image ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/image_seeds)
@@ -99,8 +102,9 @@ if(CLANG_FOR_FUZZING)
     add_custom_target(fuzz_image ALL DEPENDS ${image_fuzzer})
     bl_fuzz_test(image ${image_fuzzer} -rss_limit_mb=4096)
     # The asan preset's suppressions (OpenImageIO's own leaks), and its DTLS workaround (see the preset).
+    # The path quoted: the sanitizers' option parser ends a value at a space (a checkout in "My Projects").
     set_tests_properties(fuzz.image PROPERTIES ENVIRONMENT
-      "BL_OIIO_MODULE=${image_fuzzer_module};LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp;ASAN_OPTIONS=intercept_tls_get_addr=0")
+      "BL_OIIO_MODULE=${image_fuzzer_module};LSAN_OPTIONS=suppressions='${PROJECT_SOURCE_DIR}/tests/lsan.supp';ASAN_OPTIONS=intercept_tls_get_addr=0")
   endif()
   bl_fuzz_test(cli ${cli_fuzzer})
   bl_fuzz_test(flybox ${fuzzer})
@@ -181,9 +185,21 @@ function(bl_step_test name sample)
   set_tests_properties(step.${name} PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
 
-# Samples a pixel: the truth's convergence, multisampling deterministic and bounded by the GL.
+# Samples a pixel: supersampling converges, multisampling deterministic and bounded by the GL.
 add_test(NAME image.samples COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/suite/samples.py
          ${CMAKE_BINARY_DIR}/bin)
+# The truth is the scene's box-filtered image: it converges, it is the same image at twice the size,
+# and another way of supersampling (8x the size, reduced) agrees with it. 99 at 640x360: its knot's
+# stripes, a 3D texture without a mip chain, hold it near 50 dB at 320x180.
+foreach(sample 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr
+               99_full_scene)
+  set(size 320x180)
+  if(sample STREQUAL "99_full_scene")
+    set(size 640x360)
+  endif()
+  add_test(NAME image.truth.${sample} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/suite/truth.py
+           ${CMAKE_BINARY_DIR}/bin ${sample} ${size})
+endforeach()
 include(01_reflection/tests.cmake)
 include(02_fresnel_water/tests.cmake)
 include(03_lightmap/tests.cmake)
@@ -204,6 +220,7 @@ function(bl_bad_usage_test sample)
   add_test(NAME cli.bad_usage.${sample} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_usage.py $<TARGET_FILE:${sample}> ${cases})
 endfunction()
 bl_bad_usage_test(01_reflection "2 --hard-case sideways" "2 --method depth --pass mask" "2 --mirror-texture quarter"
+                  "2 --blend mask=add:one:one" "2 --method depth --blend texture_floor=add:one:one"
                   "2 --method render_to_texture --pass reflect_floor")
 bl_bad_usage_test(02_fresnel_water "2 --grid 0" "2 --grid 1025" "2 --grid 1.5" "2 --grid x" "2 --grid")
 bl_bad_usage_test(03_lightmap "2 --depth-fix polygon" "2 --lightmap-set grid" "2 --method multipass --pass single")
@@ -217,7 +234,7 @@ bl_bad_usage_test(06_texture3d "2 --wrap mirror" "2 --plane 1,2,3" "2 --plane 1,
 bl_bad_usage_test(07_dvr "2 --dvr 0" "2 --dvr 1.5" "2 --dvr -0.5" "2 --dvr fast" "2 --dvr" "2 --target-ms 0" "2 --target-ms -3"
                   "2 --min-factor 0" "2 --min-factor 2" "2 --filter nearest" "2 --cursor 10" "2 --cursor -5,5"
                   "2 --cursor-method software" "2 --resize-channels two" "2 --load 65" "2 --method reference --pass upscale" "2 --dvr 0x.8" "2 --dvr 0X1"
-                  "2 --dvr +0x1p-1")
+                  "2 --dvr +0x1p-1" "2 --dvr aut")
 bl_bad_usage_test(08_flybox "1 --flybox /dev/no-such-flybox" "1 --flybox /dev/null" "2 --flybox-rate 300" "2 --deadzone 1"
                   "2 --deadzone nan" "2 --print-state=yes" "2 --flybox")
 bl_bad_usage_test(99_full_scene "2 --dvr 0" "2 --dvr 2" "2 --dvr auto" "2 --tour=1" "1 --flybox /dev/null"

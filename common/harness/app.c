@@ -249,6 +249,7 @@ static void frame_update(bl_app *app)
             bl_camera_orbit(&app->camera, -0.03f * d->x, 0.02f * d->y,
                             1.0f - 0.02f * (bl_lever_throttle(d->lever1) - bl_lever_throttle(d->lever2)));
     }
+    app->frame.samples_across = bl_footprint(&app->cli); /* what the frame's level of detail is chosen for */
     app->sample->update(&app->frame);
 }
 
@@ -518,7 +519,8 @@ static void first_frame(bl_app *app)
     app->frame.view_given = c->has_eye || c->has_look;
     app->frame.input_given = c->flybox || c->gamepad;
     app->frame.in_window = app->backend->has_window && !c->headless;
-    app->frame.width = c->width, app->frame.height = c->height;
+    app->frame.width = c->width, app->frame.height = c->height, app->frame.samples_across = 1,
+    app->frame.output_scale = 1;
     set_frame_time(app, 0, c->time, 1.0 / 60.0);
 }
 

@@ -198,8 +198,11 @@ typedef struct bench_row {
     double gpu_ms[BL_MAX_PASSES], wall_ms[BL_MAX_PASSES];
     unsigned long long fragments_drawn[BL_MAX_PASSES]; /* fragments that passed, by occlusion query */
     int pass_count;
-    bool has_error, has_own_error;
-    bl_metrics error;     /* against the truth */
+    bool has_error, has_own_error, has_edges_error;
+    bl_metrics error; /* against the truth */
+    /* against the truth's samples reading textures at the pixel's footprint: its error with the
+     * texture filter's part left out (its edges, and its own approximation) */
+    bl_metrics edges_error;
     bl_metrics own_error; /* against its reference rendered alike (the same samples a pixel): the
                            * technique's approximation alone, the aliasing both share left out */
     double fill_bound_ms, geometry_bound_ms;
@@ -216,6 +219,13 @@ typedef struct bench_truth {
     double ms;            /* the time it took to render */
     bool has_convergence; /* against 2 grid x 2 grid, for the sample's own reference */
     bl_metrics convergence;
+    bool has_scale; /* against the truth at twice the size reduced 2 x 2: the same image at any size */
+    bl_metrics scale;
+    /* The same samples reading textures at the output pixel's footprint, and how far that is from
+     * the truth: the part of an error that is the texture filter's. */
+    bool has_pixel_footprint;
+    bl_image pixel_image;
+    bl_metrics pixel_footprint;
 } bench_truth;
 
 typedef struct bench {
@@ -314,35 +324,76 @@ static void set_quality(bl_app *app, int samples, int supersample)
         app->cli.samples = samples;
     }
     app->cli.supersample = supersample;
+    app->frame.samples_across = bl_footprint(&app->cli);
 }
 
 /* ---- the truths ---- */
 
+/* The progress of the truth's frames, counted over all the renders it takes. */
 typedef struct truth_progress {
-    bl_progress *progress;
-    int grid;
-    bl_image *at_grid; /* the average after grid x grid frames, when more were asked for */
+    bl_progress progress;
+    int before; /* frames of the renders already done */
 } truth_progress;
 
-static bool truth_step(void *ctx, int done, int total, const bl_image *partial)
+static bool truth_step(void *ctx, int done, int total)
 {
     truth_progress *t = ctx;
-    (void)total;
-    if (partial && done == t->grid * t->grid) {
-        *t->at_grid = *partial;
-        /* the caller's image now: a copy, as partial is freed after this call */
-        t->at_grid->pixels = malloc(sizeof(float) * 4 * (size_t)partial->width * (size_t)partial->height);
-        if (!t->at_grid->pixels)
-            return false;
-        memcpy(t->at_grid->pixels, partial->pixels, sizeof(float) * 4 * (size_t)partial->width * partial->height);
-    }
-    bl_progress_step(t->progress, done);
+    bl_progress_step(&t->progress, t->before + done);
+    t->before += done == total ? total : 0;
     return true;
 }
 
-/* The truth of method in setting sweep: grid x grid samples a pixel; for the sample's reference
- * in its own setting, 2 grid x 2 grid too, and how far apart the two are (its convergence). NULL
- * when it cannot be rendered. */
+/* The frame at grid x grid samples a pixel, each at 1 / footprint of a pixel (grid: the truth; 1: at
+ * the pixel's), at the run's size times scale (1, or 2 for the truth's scale check: every target
+ * made anew at that size, and the sample's update() told of it), into out. */
+static bool truth_image(bl_app *app, int grid, int footprint, int scale, truth_progress *progress, bl_image *out)
+{
+    bl_cli *c = &app->cli;
+    int width = c->width, height = c->height;
+    if (scale != 1) {
+        for (int i = 0; i < 3; i++)
+            bl_target_destroy(&app->targets[i]);
+        c->width *= scale, c->height *= scale;
+        app->frame.width = c->width, app->frame.height = c->height, app->frame.output_scale = scale;
+    }
+    app->frame.samples_across = footprint; /* its level of detail chosen for a sample's pixel */
+    app->sample->update(&app->frame);
+    app->blend_as_drawn = true; /* the truth is the technique's own, whatever --blend changed */
+    bool ok = bl_render_truth(app, grid, footprint, progress ? truth_step : NULL, progress) &&
+              bl_target_read(bl_render_result(app), out);
+    app->blend_as_drawn = false;
+    if (scale != 1) {
+        for (int i = 0; i < 3; i++)
+            bl_target_destroy(&app->targets[i]);
+        c->width = width, c->height = height;
+        app->frame.width = width, app->frame.height = height, app->frame.output_scale = 1;
+        app->sample->update(&app->frame); /* what depends on the size, as it was */
+    }
+    return ok;
+}
+
+/* The image of scale x scale pixels averaged into one (a box). */
+static bool box_reduce(const bl_image *big, int scale, bl_image *out)
+{
+    int w = big->width / scale, h = big->height / scale, ch = big->channels;
+    if (!bl_image_alloc(out, w, h, ch))
+        return false;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            for (int k = 0; k < ch; k++) {
+                double sum = 0;
+                for (int dy = 0; dy < scale; dy++)
+                    for (int dx = 0; dx < scale; dx++)
+                        sum += bl_image_at(big, scale * x + dx, scale * y + dy)[k];
+                bl_image_at(out, x, y)[k] = (float)(sum / (scale * scale));
+            }
+    return true;
+}
+
+/* The truth of method in setting sweep: grid x grid samples a pixel. For the sample's reference in
+ * its own setting, two checks that it is the scene's box-filtered image and not the pixel grid's:
+ * its convergence (against 2 grid x 2 grid, each read at its own footprint) and its scale (against
+ * the truth at twice the size, 2 x 2 averaged into one). NULL when it cannot be rendered. */
 static const bench_truth *truth_of(bench *b, int method, int sweep)
 {
     bl_app *app = b->app;
@@ -353,40 +404,44 @@ static const bench_truth *truth_of(bench *b, int method, int sweep)
         return NULL;
     bench_truth *t = &b->truths[b->truth_count];
     *t = (bench_truth){.method = method, .sweep = sweep};
-    bool converge = sweep < 0 && method == reference_method(app->sample);
-    int grid = converge ? 2 * b->grid : b->grid;
+    bool checks = sweep < 0 && method == reference_method(app->sample);
     int saved_samples = app->cli.samples, saved_supersample = app->cli.supersample;
     set_quality(app, 1, 1);
     app->stop = app->cli.stop_pass;
     stop_for(app, method);
     app->frame.method = method;
-    bl_progress progress;
-    char what[160];
-    snprintf(what, sizeof what, "the truth (%s at %dx%d samples a pixel): frame", app->sample->methods[method].name,
-             grid, grid);
-    bl_progress_begin(&progress, app->sample->name, what, grid * grid);
-    bl_image at_grid = {0}, at_double = {0};
-    truth_progress tp = {&progress, b->grid, &at_grid};
+    truth_progress progress = {0};
+    char what[200];
+    /* The checks: 2N x 2N, N x N at 4 x the pixels, N x N at the pixel's footprint. */
+    int frames = b->grid * b->grid * (checks ? 1 + 4 + 4 + 1 : 1);
+    snprintf(what, sizeof what, "the truth (%s at %dx%d samples a pixel%s): frame", app->sample->methods[method].name,
+             b->grid, b->grid, checks ? ", and its checks" : "");
+    bl_progress_begin(&progress.progress, app->sample->name, what, frames);
     double t0 = bl_now();
-    app->sample->update(&app->frame);
-    app->blend_as_drawn = true; /* the truth is the technique's own, whatever --blend changed */
-    bool ok = bl_render_truth(app, grid, truth_step, &tp) && bl_target_read(bl_render_result(app), &at_double);
-    app->blend_as_drawn = false;
-    bl_progress_end(&progress);
-    set_quality(app, saved_samples, saved_supersample);
+    bl_image finer = {0}, larger = {0}, reduced = {0};
+    bool ok = truth_image(app, b->grid, b->grid, 1, &progress, &t->image);
+    t->ms = 1000.0 * (bl_now() - t0);
     char err[256];
-    if (ok && converge) {
-        t->image = at_grid, at_grid.pixels = NULL;
-        t->has_convergence = bl_image_compare(&t->image, &at_double, &t->convergence, err, sizeof err);
-        t->ms = 1000.0 * (bl_now() - t0) / 4; /* grid x grid of the 4 grid x grid frames */
-    } else if (ok) {
-        t->image = at_double, at_double.pixels = NULL;
-        t->ms = 1000.0 * (bl_now() - t0);
+    if (ok && checks) {
+        t->has_convergence = truth_image(app, 2 * b->grid, 2 * b->grid, 1, &progress, &finer) &&
+                             bl_image_compare(&t->image, &finer, &t->convergence, err, sizeof err);
+        t->has_scale = truth_image(app, b->grid, b->grid, 2, &progress, &larger) && box_reduce(&larger, 2, &reduced) &&
+                       bl_image_compare(&t->image, &reduced, &t->scale, err, sizeof err);
+        /* The texture filter's part: the same samples, each reading textures at the pixel's footprint
+         * (the pixel grid's filter, averaged). Each row is measured against it too (edges_error). */
+        t->has_pixel_footprint = truth_image(app, b->grid, 1, 1, &progress, &t->pixel_image) &&
+                                 bl_image_compare(&t->pixel_image, &t->image, &t->pixel_footprint, err, sizeof err);
     }
-    bl_image_free(&at_grid);
-    bl_image_free(&at_double);
-    if (!ok || !t->image.pixels)
+    bl_progress_end(&progress.progress);
+    set_quality(app, saved_samples, saved_supersample);
+    bl_image_free(&finer);
+    bl_image_free(&larger);
+    bl_image_free(&reduced);
+    if (!ok || !t->image.pixels) {
+        bl_image_free(&t->image);
+        bl_image_free(&t->pixel_image);
         return NULL;
+    }
     b->truth_count++;
     return t;
 }
@@ -496,6 +551,8 @@ static bool time_row(bench *b, bench_row *r, const bench_truth *truth)
         app->sample->update(&app->frame); /* the timed frame once more, whole, to be read */
         ok = bl_render_frame(app, NULL) && bl_target_read(bl_render_result(app), &img);
         r->has_error = ok && bl_image_compare(&img, &truth->image, &r->error, err, sizeof err);
+        r->has_edges_error = r->has_error && truth->has_pixel_footprint &&
+                             bl_image_compare(&img, &truth->pixel_image, &r->edges_error, err, sizeof err);
         /* The same frame of its reference, sampled alike: the method's own error. */
         bl_image alike = {0};
         app->frame.method = r->against;
@@ -615,9 +672,12 @@ static void print_truth(const bench *b)
         const bench_truth *t = &b->truths[i];
         if (!t->has_convergence)
             continue;
-        printf("truth: %s at %dx%d samples a pixel (%d jittered frames, %.0f ms): %.2f dB from %dx%d\n",
+        printf("truth: %s at %dx%d samples a pixel, each at its own footprint (%d jittered frames, %.0f ms): "
+               "%.2f dB from %dx%d, %.2f dB from itself at %dx%d reduced 2x2; its samples read at the pixel's "
+               "footprint: %.2f dB from it\n",
                s->methods[t->method].name, b->grid, b->grid, b->grid * b->grid, t->ms, t->convergence.psnr, 2 * b->grid,
-               2 * b->grid);
+               2 * b->grid, t->has_scale ? t->scale.psnr : NAN, 2 * b->app->cli.width, 2 * b->app->cli.height,
+               t->has_pixel_footprint ? t->pixel_footprint.psnr : NAN);
     }
 }
 
@@ -722,6 +782,20 @@ static void json_truth(bl_json *j, const bench *b)
         bl_json_int(j, "grid", 2 * b->grid);
         json_metrics(j, &t->convergence);
         bl_json_end(j);
+        if (t->has_pixel_footprint) { /* its samples reading textures at the pixel's footprint */
+            bl_json_object(j, "pixel_footprint", true);
+            json_metrics(j, &t->pixel_footprint);
+            bl_json_end(j);
+        }
+        if (t->has_scale) { /* the truth at twice the size, each 2 x 2 of its pixels averaged into one */
+            bl_json_object(j, "scale", true);
+            bl_json_array(j, "size", true);
+            bl_json_int(j, NULL, 2 * b->app->cli.width);
+            bl_json_int(j, NULL, 2 * b->app->cli.height);
+            bl_json_end(j);
+            json_metrics(j, &t->scale);
+            bl_json_end(j);
+        }
         bl_json_end(j);
     }
 }
@@ -792,6 +866,11 @@ static void json_row(bl_json *j, const bench *b, const bench_row *r)
         bl_json_int(j, "truth_grid", b->grid);
         json_metrics(j, &r->error);
         bl_json_end(j);
+        if (r->has_edges_error) {
+            bl_json_object(j, "edges_error", true);
+            json_metrics(j, &r->edges_error);
+            bl_json_end(j);
+        }
     } else {
         bl_json_null(j, "error");
     }
@@ -922,6 +1001,6 @@ int bl_bench_run(bl_app *app)
         ok = json && csv;
     }
     for (int i = 0; i < b.truth_count; i++)
-        bl_image_free(&b.truths[i].image);
+        bl_image_free(&b.truths[i].image), bl_image_free(&b.truths[i].pixel_image);
     return ok ? 0 : 1;
 }

@@ -213,26 +213,44 @@ static int edit_distance(const char *a, const char *b, int limit)
     return d[n][m];
 }
 
-const char *bl_closest_name(const char *given, const char *const *names, int count)
+const char *bl_did_you_mean(const char *given, const char *const *names, int count, char *buf, size_t size)
 {
-    /* Near enough to be a slip: a third of the word's letters at most, and at least one. */
+    /* Near enough to be a slip: a third of the word's letters at most, and at least one; a word of
+     * less than two letters of its own (a bare "--", "-") is too short to guess from. */
+    size_t own = strlen(given) - strspn(given, "-");
     int limit = (int)strlen(given) / 3 > 1 ? (int)strlen(given) / 3 : 1, best = limit + 1;
-    const char *closest = NULL;
-    for (int i = 0; i < count; i++) {
+    for (int i = 0; i < count && own >= 2; i++) {
         int d = edit_distance(given, names[i], limit);
-        if (d < best)
-            best = d, closest = names[i];
+        best = d < best ? d : best;
     }
-    return closest;
+    /* Every name as near as the nearest: "of" is as near "on" as "off", and a guess picks neither. */
+    size_t at = 0;
+    buf[0] = '\0';
+    for (int i = 0, said = 0; i < count && best <= limit; i++)
+        if (edit_distance(given, names[i], limit) == best && at < size)
+            at += (size_t)snprintf(buf + at, size - at, "%s%s", said++ ? " or " : "did you mean ", names[i]);
+    if (buf[0] && at < size)
+        snprintf(buf + at, size - at, "?");
+    return buf;
 }
 
-/* " (did you mean X?)", or "" where nothing is near. */
+/* "did you mean X? ", or "" where nothing is near: to stand before more words. */
 static const char *did_you_mean(const char *given, const char *const *names, int count, char *buf, size_t size)
 {
-    const char *closest = bl_closest_name(given, names, count);
-    if (!closest)
-        return "";
-    snprintf(buf, size, "did you mean %s? ", closest);
+    size_t n = strlen(bl_did_you_mean(given, names, count, buf, size - 1));
+    if (n)
+        buf[n] = ' ', buf[n + 1] = '\0';
+    return buf;
+}
+
+/* " (did you mean X?)", or "": to end a message. */
+static const char *hint_after(const char *given, const char *const *names, int count, char *buf, size_t size)
+{
+    char words[160];
+    if (*bl_did_you_mean(given, names, count, words, sizeof words))
+        snprintf(buf, size, " (%.*s)", size > 3 ? (int)size - 4 : 0, words);
+    else
+        buf[0] = '\0';
     return buf;
 }
 
@@ -241,34 +259,47 @@ bl_cli_status bl_blend_parse(const bl_sample *s, const char *value, bl_blend_ove
 {
     for (int k = 0; k < BL_MAX_PASSES; k++)
         blend[k] = (bl_blend_override){0};
+    if (!*value)
+        return fail(err, errlen, "--blend: expected PASS=EQUATION:SRC:DST (as bump_shifted=add:one:one), got ''");
     const char *at = value;
-    while (*at) {
+    for (bool more = true; more;) {
         char item[160], *fields[4];
         size_t n = strcspn(at, ",");
         if (n >= sizeof item)
             return fail(err, errlen, "--blend: '%.40s...' is too long for PASS=EQUATION:SRC:DST", at);
         memcpy(item, at, n);
         item[n] = '\0';
-        at += n + (at[n] == ',');
+        more = at[n] == ','; /* a comma promises another item: "a=..., " with nothing after is refused */
+        at += n + more;
+        if (!n)
+            return fail(err, errlen, "--blend: an empty item in '%s' (a comma with no PASS=EQUATION:SRC:DST after it)",
+                        value);
+        /* Exactly PASS=EQUATION:SRC:DST: one '=', then two ':' (a fourth field is no blend's). */
         char *eq = strchr(item, '=');
         int count = 0;
         if (eq) {
             *eq = '\0';
             fields[count++] = item;
-            for (char *part = eq + 1; count < 4; count++) {
-                fields[count] = part;
+            for (char *part = eq + 1; part && count < 5; count++) {
                 char *colon = strchr(part, ':');
-                if (!colon) {
-                    count++;
-                    break;
-                }
-                *colon = '\0';
-                part = colon + 1;
+                if (count < 4)
+                    fields[count] = part;
+                if (colon)
+                    *colon = '\0';
+                part = colon ? colon + 1 : NULL;
             }
         }
-        if (count != 4)
-            return fail(err, errlen, "--blend: expected PASS=EQUATION:SRC:DST (as bump_shifted=add:one:one), got '%s'",
+        if (count != 4) {
+            if (eq)
+                *eq = '=';
+            for (char *p = eq ? eq + 1 : item; eq && p < item + n; p++)
+                if (!*p)
+                    *p = ':';
+            return fail(err, errlen,
+                        "--blend: expected PASS=EQUATION:SRC:DST, three fields after the pass (as "
+                        "bump_shifted=add:one:one), got '%s'",
                         item);
+        }
         const char *names[BL_MAX_PASSES];
         int pass = -1;
         for (int k = 0; k < s->pass_count; k++) {
@@ -299,7 +330,47 @@ bl_cli_status bl_blend_parse(const bl_sample *s, const char *value, bl_blend_ove
                 return fail(err, errlen, "--blend: unknown factor '%s' (%sone of: %s)", fields[f],
                             did_you_mean(fields[f], factor_names, 15, hint, sizeof hint), list);
             }
+        if (blend[pass].on)
+            return fail(err, errlen, "--blend: pass '%s' is given twice in '%s': give each pass once", fields[0],
+                        value);
         blend[pass] = o;
+    }
+    return BL_CLI_RUN;
+}
+
+/* A --blend for a pass the frame does not draw would change nothing, silently: the method's passes
+ * (every method's, with --method all), up to --pass, are the ones a blend can be given. */
+static bl_cli_status check_blend_passes(const bl_sample *s, const bl_cli *cli, char *err, size_t errlen)
+{
+    for (int pass = 0; pass < s->pass_count; pass++) {
+        if (!cli->blend[pass].on)
+            continue;
+        const char *name = s->passes[pass].name;
+        if (cli->method < 0) { /* --method all */
+            bool drawn = false;
+            for (int m = 0; m < s->method_count; m++)
+                drawn |= !s->methods[m].passes || (s->methods[m].passes & (1u << pass));
+            if (!drawn)
+                return fail(err, errlen, "--blend: no method draws the pass '%s'", name);
+            continue;
+        }
+        int passes[BL_MAX_PASSES], n = bl_method_passes(s, cli->method, passes), at = -1;
+        const char *names[BL_MAX_PASSES];
+        for (int k = 0; k < n; k++) {
+            names[k] = s->passes[passes[k]].name;
+            at = passes[k] == pass ? k : at;
+        }
+        char list[512];
+        if (at < 0) {
+            list_names(list, sizeof list, names, n, NULL);
+            return fail(err, errlen, "--blend: the method %s draws no pass '%s' (its passes: %s)",
+                        s->methods[cli->method].name, name, list);
+        }
+        if (cli->stop_pass >= 0 && at > cli->stop_pass) {
+            list_names(list, sizeof list, names, cli->stop_pass + 1, NULL);
+            return fail(err, errlen, "--blend: the pass '%s' comes after --pass %d, where the frame stops (drawn: %s)",
+                        name, cli->stop_pass + 1, list);
+        }
     }
     return BL_CLI_RUN;
 }
@@ -326,7 +397,7 @@ static const struct {
     {"--flybox", true},        {"--flybox-rate", true},
     {"--deadzone", true},      {"--gamepad", false},
     {"--samples", true},       {"--supersample", true},
-    {"--blend", true},
+    {"--blend", true},         {"--texture-footprint", true},
 };
 enum { COMMON_COUNT = sizeof common_options / sizeof common_options[0] };
 
@@ -398,10 +469,8 @@ bl_cli_status bl_option_parse(const bl_option *o, const char *v, char *err, size
             while (o->choices[n])
                 n++;
             list_names(names, sizeof names, o->choices, n, NULL);
-            const char *slip = bl_closest_name(v, o->choices, n);
-            if (slip)
-                snprintf(hint, sizeof hint, " (did you mean %s?)", slip);
-            return fail(err, errlen, "%s: expected one of %s, got '%s'%s", o->name, names, v, slip ? hint : "");
+            return fail(err, errlen, "%s: expected one of %s, got '%s'%s", o->name, names, v,
+                        hint_after(v, o->choices, n, hint, sizeof hint));
         }
     }
     return BL_CLI_RUN;
@@ -428,8 +497,10 @@ static bl_cli_status set_common(const bl_sample *s, const char *name, const char
         for (int k = 0; k < 4; k++)
             if (!strcmp(value, names[k]))
                 found = k;
+        char hint[96];
         if (found < 0)
-            return fail(err, errlen, "--backend: expected one of auto, glfw, osmesa, egl, got '%s'", value);
+            return fail(err, errlen, "--backend: expected one of auto, glfw, osmesa, egl, got '%s'%s", value,
+                        hint_after(value, names, 4, hint, sizeof hint));
         cli->backend = (bl_backend_choice)found;
     } else if (!strcmp(name, "--size")) {
         int size[2];
@@ -464,6 +535,13 @@ static bl_cli_status set_common(const bl_sample *s, const char *name, const char
             return fail(err, errlen, "--supersample: expected N in 1..%d (N x N jittered frames averaged), got '%s'",
                         BL_SUPERSAMPLE_MAX, value);
         cli->supersample = (int)iv;
+    } else if (!strcmp(name, "--texture-footprint")) {
+        if (strcmp(value, "sample") && strcmp(value, "pixel"))
+            return fail(err, errlen,
+                        "--texture-footprint: expected sample (each sample reads textures at its own footprint) or "
+                        "pixel (at the output pixel's), got '%s'",
+                        value);
+        cli->pixel_footprint = !strcmp(value, "pixel");
     } else if (!strcmp(name, "--frames")) {
         if (!parse_long(value, &iv) || iv < 1 || iv > BL_FRAMES_MAX)
             return fail(err, errlen, "--frames: expected an integer in 1..%d, got '%s'", BL_FRAMES_MAX, value);
@@ -640,6 +718,10 @@ static bl_cli_status check_combinations(const bl_cli *cli, const parse_state *ps
         return fail(err, errlen, "--bench times its own frames: --bench-frames N (or --bench-seconds S), not --frames");
     if (ps->bench_frames_given && ps->bench_seconds_given)
         return fail(err, errlen, "--bench-frames and --bench-seconds both say how long to time: give one of them");
+    if (cli->pixel_footprint && cli->supersample == 1)
+        return fail(err, errlen,
+                    "--texture-footprint says how a supersampled frame's samples read textures: give "
+                    "--supersample N (N of 2 or more) too");
     if (cli->supersample > 1 && (cli->step_dir || cli->has_pixel))
         return fail(err, errlen,
                     "--step and --pixel show the passes of one frame: not with --supersample, which averages many");
@@ -739,6 +821,8 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
         st = resolve_pass(s, ps.pass_arg, cli, err, errlen);
     if (st == BL_CLI_RUN)
         st = check_combinations(cli, &ps, err, errlen);
+    if (st == BL_CLI_RUN)
+        st = check_blend_passes(s, cli, err, errlen);
     return st == BL_CLI_RUN ? check_view(s, cli, err, errlen) : st;
 }
 
@@ -773,6 +857,10 @@ void bl_cli_print_help(const bl_sample *s, const char *program)
            "                           the GL allows (GL_MAX_SAMPLES), resolved before the frame is read\n"
            "  --supersample N          render N x N frames, each moved inside its pixels, and average them\n"
            "                           (1..16): the reference this way is the truth the bench measures by\n"
+           "  --texture-footprint sample|pixel\n"
+           "                           how those frames read textures: each at its own footprint, 1/N of\n"
+           "                           a pixel (sample, the default: the scene's box-filtered image), or\n"
+           "                           at the output pixel's (pixel: the pixel grid's filter, averaged)\n"
            "  --blend PASS=EQ:SRC:DST  draw that pass with another colour blend (GL's names: add:one:one),\n"
            "                           comma-separated for more passes; the technique's own is the default\n"
            "  --list-methods, --list-passes, --help, --version\n");

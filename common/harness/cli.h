@@ -32,12 +32,13 @@ typedef struct bl_cli {
     int bench_frames; /* 0: by time */
     double bench_seconds, bench_warmup;
     bool list_methods, list_passes, help, version;
-    const char *flybox; /* --flybox DEV|sim, or NULL */
-    int flybox_rate;    /* --flybox-rate, default 19200 */
-    float deadzone;     /* --deadzone, default 0.1 */
-    bool gamepad;       /* --gamepad */
-    int samples;        /* --samples N: multisampling, 1 (none), 2, 4 or 8 a pixel */
-    int supersample;    /* --supersample N: N x N jittered frames averaged (1: one) */
+    const char *flybox;   /* --flybox DEV|sim, or NULL */
+    int flybox_rate;      /* --flybox-rate, default 19200 */
+    float deadzone;       /* --deadzone, default 0.1 */
+    bool gamepad;         /* --gamepad */
+    int samples;          /* --samples N: multisampling, 1 (none), 2, 4 or 8 a pixel */
+    int supersample;      /* --supersample N: N x N jittered frames averaged (1: one) */
+    bool pixel_footprint; /* --texture-footprint pixel: each of them reads textures at the pixel's */
     /* --blend PASS=EQUATION:SRC:DST[,...]: a pass's colour blend replaced, by the sample's pass index. */
     bl_blend_override blend[BL_MAX_PASSES];
 } bl_cli;
@@ -57,7 +58,7 @@ bool bl_option_adjustable(const bl_option *o);
 int bl_option_next_adjustable(const bl_sample *s, int option);
 /* The name of names nearest given, where given is a slip of it (an edit or two: a third of its
  * letters at most); NULL where none is near. "Did you mean" in the command line's messages. */
-const char *bl_closest_name(const char *given, const char *const *names, int count);
+
 /* --blend's value into blend (by the sample's pass index): "PASS=EQUATION:SRC:DST", comma-separated,
  * each PASS a pass name of the sample, EQUATION and the factors GL's own names without GL_ and in
  * lower case ("bump_shifted=add:one:one"); "" clears them all. A usage error with the reason and

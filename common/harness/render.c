@@ -74,8 +74,8 @@ void bl_render_clear(const bl_app *app, GLuint fbo)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
 }
 
-static bool render_supersampled(bl_app *app, bl_pass_timing *timing, double *pass_ms, int grid,
-                                bool (*progress)(void *ctx, int done, int total, const bl_image *partial), void *ctx);
+static bool render_supersampled(bl_app *app, bl_pass_timing *timing, double *pass_ms, int grid, int footprint,
+                                bool (*progress)(void *ctx, int done, int total), void *ctx);
 
 /* The frame's own loop: timing and the window's capture of the last pass's blend. */
 typedef struct frame_hooks {
@@ -108,20 +108,21 @@ static bool render(bl_app *app, bl_pass_timing *timing, double *pass_ms)
 
 bool bl_render_frame(bl_app *app, bl_pass_timing *timing)
 {
-    return app->cli.supersample > 1 ? render_supersampled(app, timing, NULL, app->cli.supersample, NULL, NULL)
-                                    : render(app, timing, NULL);
+    return app->cli.supersample > 1
+               ? render_supersampled(app, timing, NULL, app->cli.supersample, bl_footprint(&app->cli), NULL, NULL)
+               : render(app, timing, NULL);
 }
 
 bool bl_render_frame_timed(bl_app *app, double pass_ms[BL_MAX_PASSES])
 {
-    return app->cli.supersample > 1 ? render_supersampled(app, NULL, pass_ms, app->cli.supersample, NULL, NULL)
-                                    : render(app, NULL, pass_ms);
+    return app->cli.supersample > 1
+               ? render_supersampled(app, NULL, pass_ms, app->cli.supersample, bl_footprint(&app->cli), NULL, NULL)
+               : render(app, NULL, pass_ms);
 }
 
-bool bl_render_truth(bl_app *app, int grid, bool (*progress)(void *ctx, int done, int total, const bl_image *),
-                     void *ctx)
+bool bl_render_truth(bl_app *app, int grid, int footprint, bool (*progress)(void *ctx, int done, int total), void *ctx)
 {
-    return render_supersampled(app, NULL, NULL, grid, progress, ctx);
+    return render_supersampled(app, NULL, NULL, grid, footprint, progress, ctx);
 }
 
 bl_target *bl_render_result(bl_app *app)
@@ -218,6 +219,8 @@ void bl_sample_position(int index, float out[2])
     out[1] = fmodf((float)(y / 4294967296.0) + 1.0f / 256, 1.0f);
 }
 
+int bl_footprint(const bl_cli *c) { return c->pixel_footprint ? 1 : c->supersample; }
+
 /* The program that adds a frame into a sum and divides a sum into an average. */
 static bool accumulate_program(bl_app *app)
 {
@@ -272,10 +275,20 @@ bool bl_accumulate_begin(bl_app *app, bl_accumulator *a, int grid)
             return false;
         }
     }
+    /* The bias is clamped to GL_MAX_TEXTURE_LOD_BIAS (at least 2 by the specs: 4 x 4 samples): a GL
+     * that cannot read a texture at a sample's footprint cannot make this frame. */
+    GLfloat most = 0;
+    glGetFloatv(GL_MAX_TEXTURE_LOD_BIAS, &most);
+    if (log2f((float)grid) > most) {
+        bl_error("%dx%d samples a pixel read textures at a level of detail %g finer, and this GL allows at most %g "
+                 "(GL_MAX_TEXTURE_LOD_BIAS)",
+                 grid, grid, (double)log2f((float)grid), (double)most);
+        return false;
+    }
     bl_render_reset_state(a->sum.fbo, a->sum.width, a->sum.height);
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
-    a->done = 0, a->total = grid * grid;
+    a->done = 0, a->total = grid * grid, a->footprint = grid;
     return accumulate_program(app);
 }
 
@@ -284,10 +297,17 @@ bool bl_accumulate_add(bl_app *app, bl_accumulator *a, bl_pass_timing *timing, d
     const bl_cli *c = &app->cli;
     float at[2];
     bl_sample_position(a->done, at);
-    /* A clip-space offset of 2 / size is one pixel. */
-    bl_shader_set_jitter((2 * at[0] - 1) / (float)c->width, (2 * at[1] - 1) / (float)c->height);
+    /* Each of the grid x grid samples is a grid-th of a pixel across: moved to its point (a clip-space
+     * offset of 2 / size is one pixel), its textures read at its own footprint (an LOD bias of
+     * -log2 grid), its level of detail chosen for it (frame.samples_across, which the caller set before update()
+     * chose it). */
+    bl_shader_set_footprint((2 * at[0] - 1) / (float)c->width, (2 * at[1] - 1) / (float)c->height,
+                            -log2f((float)a->footprint));
+    int samples_across = app->frame.samples_across;
+    app->frame.samples_across = a->footprint; /* as update() was told (the caller's) */
     bool ok = render(app, timing, pass_ms);
-    bl_shader_set_jitter(0, 0);
+    app->frame.samples_across = samples_across;
+    bl_shader_set_footprint(0, 0, 0);
     if (ok)
         weigh_into(app, &a->sum, bl_render_target(app, app->frame.method)->color, 1.0f / (float)a->total, true);
     a->done += ok;
@@ -307,15 +327,16 @@ void bl_accumulator_free(bl_accumulator *a)
 }
 
 /* grid x grid frames of the method, each moved inside the pixel to one of bl_sample_position's
- * points (the jitter of every vertex shader), averaged in float: the frame at grid x grid samples a
- * pixel, everything that depends on a pixel's size (mipmaps, levels of detail, a resize) decided
- * for the output's pixels. progress, if given, hears each frame added, with the average so far at
- * every count of frames a square (N x N of the (2N) x (2N) asked for: convergence) and may stop it. */
-static bool render_supersampled(bl_app *app, bl_pass_timing *timing, double *pass_ms, int grid,
-                                bool (*progress)(void *ctx, int done, int total, const bl_image *partial), void *ctx)
+ * points (the jitter of every vertex shader) and sampled at its own footprint (the LOD bias of every
+ * texture read, the level of detail for a pixel grid times finer), averaged in float: the scene's
+ * box-filtered image. Only what is drawn in output pixels by design (07's cursor) keeps their size.
+ * progress, if given, hears each frame added and may stop it. */
+static bool render_supersampled(bl_app *app, bl_pass_timing *timing, double *pass_ms, int grid, int footprint,
+                                bool (*progress)(void *ctx, int done, int total), void *ctx)
 {
     bl_accumulator *a = &app->supersampled;
     bool ok = bl_accumulate_begin(app, a, grid);
+    a->footprint = footprint;
     bl_progress said; /* on a terminal, when it takes a while (headless --supersample 8 of 99: seconds) */
     char what[96];
     snprintf(what, sizeof what, "%s at %dx%d samples a pixel: frame", app->sample->methods[app->frame.method].name,
@@ -326,18 +347,8 @@ static bool render_supersampled(bl_app *app, bl_pass_timing *timing, double *pas
         ok = bl_accumulate_add(app, a, last ? timing : NULL, last ? pass_ms : NULL);
         if (!progress && !app->frame.in_window)
             bl_progress_step(&said, a->done);
-        if (ok && progress) {
-            int root = 1;
-            while (root * root < a->done)
-                root++;
-            bl_image partial = {0};
-            if (root * root == a->done && a->done < a->total) { /* a square count: the average so far */
-                bl_accumulate_average(app, a);
-                ok = bl_target_read(&a->average, &partial);
-            }
-            ok = ok && progress(ctx, a->done, a->total, partial.pixels ? &partial : NULL);
-            bl_image_free(&partial);
-        }
+        if (ok && progress)
+            ok = progress(ctx, a->done, a->total);
     }
     bl_progress_end(&said);
     if (ok)

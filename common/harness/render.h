@@ -37,9 +37,12 @@ bool bl_render_frame(bl_app *app, bl_pass_timing *timing);
  * both render N x N jittered frames into app->average (timing and pass_ms: the last one's). */
 bool bl_render_frame_timed(bl_app *app, double pass_ms[BL_MAX_PASSES]);
 /* The frame at grid x grid samples a pixel (the truth, for the reference method), into
- * app->average; progress as render.c says, or NULL. */
-bool bl_render_truth(bl_app *app, int grid, bool (*progress)(void *ctx, int done, int total, const bl_image *),
-                     void *ctx);
+ * app->average, each sample reading textures at 1 / footprint of a pixel (grid: its own; 1: the
+ * pixel's); progress as render.c says, or NULL. */
+bool bl_render_truth(bl_app *app, int grid, int footprint, bool (*progress)(void *ctx, int done, int total), void *ctx);
+/* What a --supersample N frame's samples read textures and choose levels of detail for: N, or 1
+ * with --texture-footprint pixel (bl_accumulator's footprint). */
+int bl_footprint(const bl_cli *c);
 /* Jittered frames of the frame's method added up, one a call (the point a's count of them so far):
  * begun for grid x grid frames; the average of those added so far. */
 bool bl_accumulate_begin(bl_app *app, bl_accumulator *a, int grid);

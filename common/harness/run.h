@@ -21,6 +21,7 @@
 typedef struct bl_accumulator {
     bl_target sum, average;
     int done, total; /* frames added so far, of how many */
+    int footprint;   /* each sample reads textures at 1 / footprint of a pixel (grid, as begun; 1: the pixel's) */
 } bl_accumulator;
 
 /* The difference view (truth_view.c): the truth at the view, time and options the frame has,

@@ -148,9 +148,11 @@ typedef struct bl_sample_bench {
     /* What pass drew in the last frame, in a few words for its row of the pass table and the JSON's
      * "detail" (99: the level of detail its logo was drawn at), or NULL; an empty string says nothing. */
     void (*pass_detail)(int pass, char *text, size_t size);
-    /* The truth's N: the reference is rendered at N x N samples a pixel (jittered frames averaged) for
-     * every error the bench reports, N chosen so that N x N and 2N x 2N agree to 45 dB at 1280x720;
-     * 0: 4. */
+    /* The truth's N: the reference is rendered at N x N samples a pixel (jittered frames averaged,
+     * each sample reading its textures at its own footprint) for every error the bench reports, N
+     * chosen so that, at the tests' size, N x N and 2N x 2N agree to 45 dB and the truth at twice
+     * the size, reduced 2 x 2, to 50 dB; 0: 4. A power of 2: the first N x N of the positions are
+     * then stratified. */
     int truth_grid;
 } bl_sample_bench;
 
@@ -158,7 +160,16 @@ typedef struct bl_frame {
     int index;         /* frame number, from 0 */
     double time, dt;   /* animation time in seconds */
     int width, height; /* the render target */
-    int method;        /* index into the sample's methods */
+    /* 1, or N while a frame is sampled N x N times a pixel (the truth, --supersample N): each sample
+     * is then 1/N of a pixel across, and whatever a sample chooses by a pixel's size (a level of
+     * detail in pixels) chooses it for a pixel N times finer. The LOD bias of its texture reads and
+     * its jitter are the shaders' (bl_lod_bias, bl_jitter: shader.h). */
+    int samples_across;
+    /* The frame's pixels per output pixel: 1, but 2 while the truth's scale check renders the frame at
+     * twice its size. What is drawn in output pixels by design (07's cursor) is drawn this many times
+     * larger, so that it keeps its size in the output's pixels. */
+    int output_scale;
+    int method; /* index into the sample's methods */
     const bl_camera *camera;
     float light[3];
     bool light_given;     /* --light was on the command line (a sample may animate it otherwise) */
@@ -245,6 +256,9 @@ void bl_note(const char *format, ...) __attribute__((format(printf, 1, 2)));
  * well-formed one still is no value an option can take (too large or too small to represent, or
  * subnormal, as a double or as_float as the float an option holds), or NULL. */
 bool bl_parse_decimal(const char *s, double *out);
+/* For a sample's own option parser too: "did you mean X?" (or "X or Y", every name as near as the
+ * nearest) where given is a slip of one of names, else ""; into buf, which it returns. */
+const char *bl_did_you_mean(const char *given, const char *const *names, int count, char *buf, size_t size);
 const char *bl_decimal_trouble(const char *s, bool as_float);
 
 #endif

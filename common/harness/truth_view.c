@@ -102,11 +102,14 @@ bool bl_truth_view_step(bl_app *app)
     bool capture = app->capture_blend;
     app->frame.method = reference_method(app->sample), app->stop = -1, app->capture_blend = false;
     app->blend_as_drawn = true; /* the truth is the technique's own, whatever blend a learner tries */
+    int samples_across = app->frame.samples_across;
+    app->frame.samples_across = grid; /* its level of detail chosen for a sample's pixel */
     app->sample->update(&app->frame);
     bool ok = true;
     for (double t0 = bl_now(); ok && v->truth.done < v->truth.total && bl_now() - t0 < BUDGET_SECONDS;)
         ok = bl_accumulate_add(app, &v->truth, NULL, NULL);
     app->frame.method = method, app->stop = stop, app->capture_blend = capture;
+    app->frame.samples_across = samples_across;
     app->blend_as_drawn = false;
     app->sample->update(&app->frame);
     return ok;

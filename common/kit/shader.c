@@ -18,6 +18,8 @@ static int source_count;
 #endif
 
 static void remember_uniforms(GLuint program);
+static float footprint[3]; /* bl_shader_set_footprint's */
+static void give_footprint(GLuint program);
 
 static void remember(GLuint program, const char *file, const char *source, const char *defines)
 {
@@ -88,14 +90,19 @@ static const char dialect[] =
 #endif
 
 /* Every vertex shader ends by moving its position by bl_jitter (a clip-space offset per unit of w,
- * zero but while a supersampled frame accumulates its jittered samples: bl_shader_set_jitter), so a
- * frame can be sampled anywhere inside its pixels with no change to any shader: the sample's main
+ * zero but while a supersampled frame accumulates its jittered samples: bl_shader_set_footprint), so
+ * a frame can be sampled anywhere inside its pixels with no change to any shader: the sample's main
  * runs as bl_sample_main. A varying that is itself a screen position (01's projective lookup of its
  * reflection) moves with it through BL_JITTERED. */
 static const char jitter_head[] = "uniform vec2 bl_jitter;\n#define BL_JITTERED(clip) ((clip) + vec4(bl_jitter * "
                                   "(clip).w, 0.0, 0.0))\n#define main bl_sample_main\n";
 static const char jitter_tail[] =
     "\n#undef main\nvoid main()\n{\n    bl_sample_main();\n    gl_Position.xy += bl_jitter * gl_Position.w;\n}\n";
+/* Every fragment shader's texture reads of the scene pass bl_lod_bias, written in each call
+ * (texture(u_texture, st, bl_lod_bias)): 0, but -log2 N while a frame is sampled N x N times a pixel,
+ * so that each sample reads its textures at its own footprint, 1/N of a pixel across, and not at the
+ * pixel's (which would blur every minified texture once more than the box filter does). */
+static const char fragment_head[] = "#define BL_JITTERED(clip) (clip)\nuniform float bl_lod_bias;\n";
 
 static GLuint compile(const char *file, GLenum type, const char *source, const char *defines)
 {
@@ -104,7 +111,7 @@ static GLuint compile(const char *file, GLenum type, const char *source, const c
     const char *parts[] = {version_line,
                            vertex ? "#define VERTEX_SHADER\n" : "#define FRAGMENT_SHADER\n",
                            dialect,
-                           vertex ? jitter_head : "#define BL_JITTERED(clip) (clip)\n",
+                           vertex ? jitter_head : fragment_head,
                            defines ? defines : "",
                            "\n#line 1\n",
                            source,
@@ -164,6 +171,12 @@ GLuint bl_program(const char *file, const char *source, const char *defines)
     }
     remember(program, file, source, defines);
     remember_uniforms(program);
+    if (footprint[0] != 0 || footprint[1] != 0 || footprint[2] != 0) { /* made while a frame is sampled */
+        GLint current = 0;
+        glGetIntegerv(GL_CURRENT_PROGRAM, &current);
+        give_footprint(program);
+        glUseProgram((GLuint)current);
+    }
     return program;
 }
 
@@ -349,23 +362,29 @@ void bl_uniform_mat4(GLuint p, const char *name, const float *m)
     glUniformMatrix4fv(location(p, name), 1, GL_FALSE, m);
 }
 
-void bl_shader_set_jitter(float x, float y)
+/* The footprint every program has now (bl_shader_set_footprint), and a program made meanwhile too. */
+static void give_footprint(GLuint p)
 {
-    static float set[2];
-    if (set[0] == x && set[1] == y)
+    GLint jitter = glGetUniformLocation(p, "bl_jitter"), bias = glGetUniformLocation(p, "bl_lod_bias");
+    if (jitter >= 0 || bias >= 0)
+        glUseProgram(p);
+    if (jitter >= 0)
+        glUniform2f(jitter, footprint[0], footprint[1]);
+    if (bias >= 0)
+        glUniform1f(bias, footprint[2]);
+}
+
+void bl_shader_set_footprint(float x, float y, float lod_bias)
+{
+    if (footprint[0] == x && footprint[1] == y && footprint[2] == lod_bias)
         return;
-    set[0] = x, set[1] = y;
+    footprint[0] = x, footprint[1] = y, footprint[2] = lod_bias;
     GLint current = 0;
     glGetIntegerv(GL_CURRENT_PROGRAM, &current);
     for (int i = 0; i < table_count; i++) {
         GLuint p = tables[i].program;
-        if (!glIsProgram(p))
-            continue;                                    /* deleted since */
-        GLint at = glGetUniformLocation(p, "bl_jitter"); /* asked anew: an id may have been given again */
-        if (at >= 0) {
-            glUseProgram(p);
-            glUniform2f(at, x, y);
-        }
+        if (glIsProgram(p)) /* not deleted since; its locations asked anew: an id may have been given again */
+            give_footprint(p);
     }
     /* The program that was current again, unless it was deleted while current: binding another
      * one let GL delete it at last (and every pass binds its own anyway). */

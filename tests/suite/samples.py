@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Samples a pixel: the truth converges, multisampling is deterministic and bounded by the GL.
+"""Samples a pixel: supersampling converges, multisampling is deterministic and bounded by the GL.
 
   samples.py BIN_DIR
 
-- the truth (each sample's reference at its 4x4 samples a pixel) converges: 4x4 and 8x8 agree at
-  160x90 at least to the figure measured here, less 3 dB (the bench's own convergence line);
+(The truth itself, its convergence and its scale: truth.py.)
+
 - supersampling is no one-sample frame: the reference at 2x2 is closer to the truth than at 1x1;
 - --samples 4 is deterministic: two runs and a run on one llvmpipe thread give the same bytes;
 - --samples beyond what the GL allows is refused in one line naming GL_MAX_SAMPLES (exit 2), and
@@ -24,9 +24,6 @@ from caselib import finish, our_lines, report  # noqa: E402
 
 bin_dir = os.path.abspath(sys.argv[1])
 tmp = tempfile.mkdtemp(prefix="bl-samples-")
-# Measured at 160x90 on llvmpipe (Debian 12): the truth's convergence, 4x4 against 8x8, in dB.
-MEASURED = {"01_reflection": 52.6, "02_fresnel_water": 48.3, "03_lightmap": 54.7, "04_lightmap_add": 57.5,
-            "05_bumpmap": 46.2, "06_texture3d": 39.1, "07_dvr": 47.0, "99_full_scene": 41.3}
 
 
 def run(sample, *args, env=None):
@@ -38,16 +35,6 @@ def reference_of(sample):
     out = run(sample, "--list-methods").stdout.splitlines()
     return next(line.split()[0] for line in out if line.endswith("[reference]"))
 
-
-for sample, measured in MEASURED.items():
-    out = os.path.join(tmp, sample + ".json")
-    r = run(sample, "--size", "160x90", "--bench", "--method", reference_of(sample), "--bench-warmup", "0",
-            "--bench-frames", "1", "--bench-json", out)
-    truth = json.load(open(out))["truth"] if r.returncode == 0 else None
-    psnr = truth["convergence"]["psnr"] if truth else None
-    report(psnr is not None and psnr >= measured - 3,
-           f"{sample}: the truth at {truth and truth['grid']}x{truth and truth['grid']} converged to {psnr} dB "
-           f"(at least {measured - 3:.1f})")
 
 # Supersampling converges toward the truth.
 sample, ref = "05_bumpmap", reference_of("05_bumpmap")
