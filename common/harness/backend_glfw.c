@@ -142,13 +142,28 @@ static void on_scroll(GLFWwindow *w, double dx, double dy)
         g.pending.scroll += dy;
 }
 
+/* A whole number in 0..most at p, digits only (sscanf's %d past int is undefined); its end in *end. */
+static bool whole_number(const char *p, long most, int *out, const char **end)
+{
+    long v = 0;
+    const char *q = p;
+    for (; *q >= '0' && *q <= '9'; q++)
+        if ((v = 10 * v + (*q - '0')) > most)
+            return false;
+    *out = (int)v, *end = q;
+    return q > p;
+}
+
 static bool parse_faults(const char *text, char *err, size_t errlen)
 {
     for (const char *p = text; *p;) {
         window_fault f;
         int used = 0;
-        if (g.fault_count == FAULTS_MAX || sscanf(p, "%d:%dx%d%n", &f.frame, &f.width, &f.height, &used) != 3 ||
-            f.frame < 0 || f.width < 0 || f.height < 0 || f.width > 16384 || f.height > 16384 ||
+        const char *q = p;
+        bool ok = g.fault_count < FAULTS_MAX && whole_number(q, BL_FRAMES_MAX, &f.frame, &q) && *q++ == ':' &&
+                  whole_number(q, 16384, &f.width, &q) && *q++ == 'x' && whole_number(q, 16384, &f.height, &q);
+        used = (int)(q - p);
+        if (!ok || f.width < 0 || f.height < 0 || f.width > 16384 || f.height > 16384 ||
             (f.width == 0) != (f.height == 0) || (p[used] && p[used] != ',')) {
             snprintf(err, errlen, "BL_FAULT_WINDOW: expected N:WxH[,N:WxH...] (at most %d), got '%s'", FAULTS_MAX,
                      text);
@@ -165,8 +180,11 @@ static bool parse_typed_keys(const char *text, char *err, size_t errlen)
     for (const char *p = text; *p;) {
         typed_keys t = {0};
         int used = 0;
-        if (g.typed_count == FAULTS_MAX || sscanf(p, "%d:%15[^,]%n", &t.frame, t.keys, &used) != 2 || t.frame < 0 ||
-            (p[used] && p[used] != ',')) {
+        const char *q = p;
+        bool ok = g.typed_count < FAULTS_MAX && whole_number(q, BL_FRAMES_MAX, &t.frame, &q) && *q++ == ':' &&
+                  sscanf(q, "%15[^,]%n", t.keys, &used) == 1;
+        used += (int)(q - p);
+        if (!ok || (p[used] && p[used] != ',')) {
             snprintf(err, errlen, "BL_KEYS: expected N:KEYS[,N:KEYS...] (at most %d), got '%s'", FAULTS_MAX, text);
             return false;
         }

@@ -40,6 +40,18 @@ def main():
         f.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 8192, 8192, 8, 2, 0, 0, 0)) +
                 chunk(b"IDAT", b"never decoded") + chunk(b"IEND", b""))
     report = os.path.join(tmp, "report.json")
+    # The default method's passes, for the --blend cases: its first, and its last after --pass 1.
+    listed = subprocess.run([exe, "--list-passes"], capture_output=True, text=True).stdout.split("\n\n")[0]
+    passes = [line.split()[1] for line in listed.splitlines()[1:] if line.strip()]
+    first, last = passes[0], passes[-1]
+    blend_cases = [  # a --blend that would change less than it says, or nothing
+        (2, ["--blend", ""]),
+        (2, ["--blend", f"{first}=add:one:one:one"]),
+        (2, ["--blend", f"{first}=add:one:one:"]),
+        (2, ["--blend", f"{first}=add:one:one,"]),
+        (2, ["--blend", f"{first}=add:one:one,{first}=add:one:zero"]),
+        *([(2, ["--pass", "1", "--blend", f"{last}=add:one:one"])] if len(passes) > 1 else []),
+    ]
     cases = [
         (2, ["--no-such-option"]),
         (2, ["--size", "0x0"]),
@@ -130,12 +142,21 @@ def main():
         (2, ["--methd", "x"]),
         (2, ["--blend", "nosuch=add:one:one"]),
         (2, ["--blend", "x"]),
+        *blend_cases,
+        (2, ["--backend", "osmsa"]),
+        (2, ["--"]),
+        (2, ["--texture-footprint", "pixel"]),
+        (2, ["--supersample", "2", "--texture-footprint", "texel"]),
         *extra,
     ]
     said = {  # what a line must say, where the case is about the words
         (): "nothing to write", ("--hud", "--frames", "3"): "nothing to write",
         ("--methd", "x"): "did you mean --method?", ("--no-such-option",): "unknown option",
-        ("--blend", "x"): "PASS=EQUATION:SRC:DST"}
+        ("--blend", "x"): "PASS=EQUATION:SRC:DST", ("--backend", "osmsa"): "did you mean osmesa?",
+        ("--blend", f"{first}=add:one:one:one"): "three fields", ("--blend", f"{first}=add:one:one,"): "empty item",
+        ("--blend", f"{first}=add:one:one,{first}=add:one:zero"): "twice",
+        ("--pass", "1", "--blend", f"{last}=add:one:one"): "after --pass 1",
+        ("--texture-footprint", "pixel"): "--supersample"}
     failures = 0
     for want, args in cases:
         before = set(os.listdir(tmp))
@@ -154,6 +175,8 @@ def main():
             problems.append("damaged an existing file")
         if tuple(args) in said and (not lines or said[tuple(args)] not in lines[0]):
             problems.append(f"the line does not say {said[tuple(args)]!r}")
+        if args == ["--"] and lines and "did you mean" in lines[0]:
+            problems.append("a bare -- guessed at")
         status = "FAIL" if problems else "ok"
         failures += bool(problems)
         print(f"{status}: {' '.join(args) or '(none)'} -> {r.returncode}: {lines[0] if lines else ''}"

@@ -232,13 +232,47 @@ for sig in (signal.SIGQUIT, signal.SIGUSR1, signal.SIGALRM):
 # --- 7. the display lost ---
 Xvfb = shutil.which("Xvfb")
 x11 = ctypes.util.find_library("X11")
+
+
+def start_xvfb():
+    """An X server on a display no one has (-displayfd: the server picks a free one and says which,
+    as xvfb-run -a does), or (None, None)."""
+    read, write = os.pipe()
+    server = subprocess.Popen([Xvfb, "-displayfd", str(write), "-screen", "0", "640x480x24", "-nolisten", "tcp"],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, pass_fds=(write,))
+    os.close(write)
+    number = b""
+    with os.fdopen(read, "rb") as said:
+        while not number.endswith(b"\n"):
+            byte = said.read(1)
+            if not byte:
+                break
+            number += byte
+    if not number.strip().isdigit():
+        server.kill()
+        server.wait()
+        return None, None
+    return server, ":" + number.decode().strip()
+
+
+def stop_xvfb(server, display, killed):
+    """A server this test made, gone with what it leaves: one it killed leaves its lock and socket."""
+    if not killed:
+        server.terminate()  # the server's own exit removes its lock
+    server.wait()
+    n = display[1:]
+    for left in (f"/tmp/.X{n}-lock", f"/tmp/.X11-unix/X{n}"):
+        if killed and os.path.exists(left):
+            os.unlink(left)
+
+
 if Xvfb:
     work = fresh("display")
     for how in ("killed", "client killed"):
-        display = f":{90 + (how != 'killed')}"
-        server = subprocess.Popen([Xvfb, display, "-screen", "0", "640x480x24", "-nolisten", "tcp"],
-                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        time.sleep(1)
+        server, display = start_xvfb()
+        if not server:
+            report(False, f"7: no X server could start for the display {how}")
+            continue
         env = window_env(DISPLAY=display)
         p = subprocess.Popen([exe("01_reflection"), "--backend", "glfw", "--size", "160x90", "--out", "a.gif"],
                              cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
@@ -257,19 +291,23 @@ if Xvfb:
             dpy = X.XOpenDisplay(display.encode())
             root, parent, children, count = ctypes.c_ulong(), ctypes.c_ulong(), ctypes.POINTER(ctypes.c_ulong)(), \
                 ctypes.c_uint()
-            X.XQueryTree(ctypes.c_void_p(dpy), ctypes.c_ulong(X.XDefaultRootWindow(ctypes.c_void_p(dpy))),
-                         ctypes.byref(root), ctypes.byref(parent), ctypes.byref(children), ctypes.byref(count))
-            for k in range(count.value):
-                X.XKillClient(ctypes.c_void_p(dpy), ctypes.c_ulong(children[k]))
-            X.XSync(ctypes.c_void_p(dpy), 0)
-            X.XCloseDisplay(ctypes.c_void_p(dpy))
+            if not dpy:  # each foreign call's answer checked: a NULL display would crash the next call
+                report(False, f"7: XOpenDisplay({display}) answered NULL")
+            elif X.XQueryTree(ctypes.c_void_p(dpy), ctypes.c_ulong(X.XDefaultRootWindow(ctypes.c_void_p(dpy))),
+                              ctypes.byref(root), ctypes.byref(parent), ctypes.byref(children), ctypes.byref(count)):
+                for k in range(count.value):
+                    X.XKillClient(ctypes.c_void_p(dpy), ctypes.c_ulong(children[k]))
+                if children:
+                    X.XFree(children)
+            if dpy:
+                X.XSync(ctypes.c_void_p(dpy), 0)
+                X.XCloseDisplay(ctypes.c_void_p(dpy))
         out, err = p.communicate(timeout=60)
         lines = our_lines(err)
         report(p.returncode == 1 and len(lines) == 1 and "display was lost" in lines[0] and not os.listdir(work),
                f"7: the display {how} under a window recording a GIF: exit {p.returncode} {lines[:1]}, "
                f"left {os.listdir(work)}")
-        server.kill()
-        server.wait()
+        stop_xvfb(server, display, how == "killed")
 else:
     print("skipped: 7 (no Xvfb)")
 
