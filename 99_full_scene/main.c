@@ -205,12 +205,18 @@ static bool init_logo(void)
     return ok;
 }
 
-static bool init(const bl_frame *f)
+/* Before anything starts (a device, the GL): options that make no sense together. */
+static bool check(const bl_frame *f)
 {
     if (state.tour && (f->view_given || f->input_given)) {
         bl_usage_error("--tour flies its own camera: give --tour, or --eye/--look, --flybox or --gamepad to steer");
         return false;
     }
+    return true;
+}
+
+static bool init(const bl_frame *f)
+{
     bl_room_config rc = bl_room_default_config();
     water_config wc = water_default_config();
     if (!bl_room_init(&state.room, &rc) || !bl_lit_init(&state.lit) || !water_init(&state.water, &wc) ||
@@ -553,6 +559,7 @@ int main(int argc, char **argv)
         .eye = {2.6f, 1.7f, 3.0f},
         .look = {0, 0.9f, 0},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
+        .check = check,
         .init = init,
         .update = update,
         .draw_pass = draw_pass,

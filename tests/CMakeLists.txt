@@ -301,6 +301,10 @@ set_tests_properties(cli.file_faults PROPERTIES SKIP_RETURN_CODE 77)
 # none, user files in a step directory kept, every ordinary signal, truncated inputs, the display lost.
 add_test(NAME cli.nothing_lost COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/nothing_lost.py
          ${CMAKE_BINARY_DIR}/bin)
+# Nothing lost, round 5: memory and file-size limits named, a driver's crash in one line of ours, a
+# usage error exit 2 whatever backend, every frame of a recording kept under resize and load.
+add_test(NAME cli.machine_limits COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/machine_limits.py
+         ${CMAKE_BINARY_DIR}/bin)
 # A step directory replaced whole or not at all; a failed run keeps every old output.
 add_test(NAME cli.step_replace COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/step_replace.py
          ${CMAKE_BINARY_DIR}/bin)

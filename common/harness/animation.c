@@ -254,15 +254,42 @@ static bool webp_add(bl_anim *a, char *err, size_t errlen)
     return ok;
 }
 
+/* The frames an animation shows over time, at its fps: libwebp's encoder merges a frame identical
+ * to the one before into it, its duration added (which loses nothing), so frames are counted by
+ * their time, not as images. -1 where the data does not parse. */
+static int webp_frames_shown(const bl_anim *a, const WebPData *data)
+{
+    WebPMux *mux = WebPMuxCreate(data, 0);
+    int images = 0, total_ms = 0;
+    if (!mux || WebPMuxNumChunks(mux, WEBP_CHUNK_ANMF, &images) != WEBP_MUX_OK) {
+        WebPMuxDelete(mux);
+        return -1;
+    }
+    for (int k = 1; k <= images; k++) {
+        WebPMuxFrameInfo frame;
+        if (WebPMuxGetFrame(mux, (uint32_t)k, &frame) == WEBP_MUX_OK) {
+            total_ms += frame.duration;
+            WebPDataClear(&frame.bitstream);
+        }
+    }
+    WebPMuxDelete(mux);
+    return (int)lround(total_ms * a->fps / 1000.0);
+}
+
 static bool webp_end(bl_anim *a, char *err, size_t errlen)
 {
     WebPData data;
     WebPDataInit(&data);
     bool ok = WebPAnimEncoderAdd(a->webp, NULL, webp_timestamp_ms(a, a->frames), NULL) &&
               WebPAnimEncoderAssemble(a->webp, &data);
+    int shown = ok ? webp_frames_shown(a, &data) : 0;
     if (!ok)
         say(err, errlen, a, WebPAnimEncoderGetError(a->webp));
-    else if (!write_all(a, data.bytes, data.size))
+    else if (shown != a->frames) { /* a frame lost: said, and the run fails */
+        char why[128];
+        snprintf(why, sizeof why, "%d frames were rendered, the animation shows %d", a->frames, shown);
+        say(err, errlen, a, why), ok = false;
+    } else if (!write_all(a, data.bytes, data.size))
         say(err, errlen, a, strerror(a->error)), ok = false;
     WebPDataClear(&data);
     return ok;
@@ -340,6 +367,35 @@ bool bl_anim_add(bl_anim *a, const bl_image *frame, char *err, size_t errlen)
     return ok;
 }
 
+/* giflib's reader over the written file, from its start (pread: the writer's offset is left alone). */
+typedef struct gif_source {
+    int fd;
+    off_t at;
+} gif_source;
+
+static int read_written(GifFileType *gif, GifByteType *into, int n)
+{
+    gif_source *s = gif->UserData;
+    ssize_t k = pread(s->fd, into, (size_t)n, s->at);
+    if (k <= 0)
+        return 0;
+    s->at += k;
+    return (int)k;
+}
+
+/* The frames the written GIF holds, each one image with its own delay; -1 where it does not read. */
+static int gif_frames_held(const bl_anim *a)
+{
+    gif_source source = {a->fd, 0};
+    int code = 0;
+    GifFileType *gif = DGifOpen(&source, read_written, &code);
+    if (!gif)
+        return -1;
+    int held = DGifSlurp(gif) == GIF_OK ? gif->ImageCount : -1;
+    DGifCloseFile(gif, &code);
+    return held;
+}
+
 /* keep false: abandoned (image.c removes the file); the encoder is freed either way. */
 bool bl_anim_end(bl_anim *a, bool keep, char *err, size_t errlen)
 {
@@ -357,6 +413,13 @@ bool bl_anim_end(bl_anim *a, bool keep, char *err, size_t errlen)
             a->error = a->error ? a->error : ECANCELED; /* nothing more goes out: the trailer is not wanted */
         if (EGifCloseFile(a->gif, &code) == GIF_ERROR && keep) {
             say(err, errlen, a, gif_why(a, code));
+            ok = false;
+        }
+        int held = ok && keep ? gif_frames_held(a) : a->frames;
+        if (held != a->frames) { /* read back: every frame rendered is in the file, or the run fails */
+            char why[128];
+            snprintf(why, sizeof why, "%d frames were rendered, the file holds %d", a->frames, held);
+            say(err, errlen, a, why);
             ok = false;
         }
     }

@@ -20,6 +20,7 @@
 
 #include "controls.h"
 #include "files.h"
+#include "run_limits.h"
 #include "hud.h"
 #include "image.h"
 #include "input.h"
@@ -173,6 +174,9 @@ static const bl_backend *open_backend(bl_app *app, int *status)
                 bl_note("backend %s", order[i]->describe());
             return order[i];
         }
+        char memory[128]; /* a GL that cannot start for want of memory says so, not only the driver's words */
+        if (i + 1 == n && bl_limit_memory(memory, sizeof memory))
+            snprintf(err + strlen(err), sizeof err - strlen(err), " (%s: too little to start the GL?)", memory);
         if (c->verbose || i + 1 == n)
             (i + 1 < n ? bl_note : bl_error)("%s%s", err, i + 1 < n ? " (trying the next backend)" : "");
     }
@@ -502,6 +506,15 @@ static void frame_loop_done(void *ctx)
         run.backend->finished(status);
 }
 
+/* What the command line gave the frame: the sample's check and its init both see it. */
+static void what_was_given(bl_app *app)
+{
+    const bl_cli *c = &app->cli;
+    app->frame.light_given = c->has_light;
+    app->frame.view_given = c->has_eye || c->has_look;
+    app->frame.input_given = c->flybox || c->gamepad;
+}
+
 /* The frame the first draw sees: camera, light, size, method and time from the command line or
  * the sample's defaults. */
 static void first_frame(bl_app *app)
@@ -515,9 +528,7 @@ static void first_frame(bl_app *app)
                    (float)c->width / (float)c->height);
     app->frame.camera = &app->camera;
     memcpy(app->frame.light, c->has_light ? c->light : s->light, sizeof app->frame.light);
-    app->frame.light_given = c->has_light;
-    app->frame.view_given = c->has_eye || c->has_look;
-    app->frame.input_given = c->flybox || c->gamepad;
+    what_was_given(app);
     app->frame.in_window = app->backend->has_window && !c->headless;
     app->frame.width = c->width, app->frame.height = c->height, app->frame.samples_across = 1,
     app->frame.output_scale = 1;
@@ -546,10 +557,18 @@ static int start_run(bl_app *app)
     const bl_cli *c = &app->cli;
     char err[512];
     bl_file_cleanup_on_signals(); /* from here on, files may be made: a signal takes them back */
+    bl_limits_on_faults(s->name); /* and a fault (the GL driver's, short of memory) says so, in one line */
     static bool registered;
     if (!registered)
         registered = atexit(on_exit_during_run) == 0;
     errors.running = true, errors.step_dir = c->step_dir;
+    what_was_given(app); /* a usage error is exit 2 whatever backend or device would run */
+    if (s->check && !s->check(&app->frame))
+        return fail(2);
+    if (!bl_limits_check(c->width, c->height, c->samples, c->supersample > 1 || c->bench, err, sizeof err)) {
+        bl_error("%s", err);
+        return fail(1);
+    }
     int status = check_paths(app);
     if (status)
         return fail(status);
@@ -578,10 +597,19 @@ static int start_run(bl_app *app)
             bl_error("--samples %d: this GL has no multisampling (GL_MAX_SAMPLES is 1)", c->samples);
         return end_run(2, false);
     }
-    GLenum format = s->methods[app->frame.method].target_format;
-    if (c->samples > 1 && bl_target_samples_given(format, c->samples) != c->samples && c->verbose)
-        bl_note("--samples %d: this GL gives %d samples a pixel", c->samples,
-                bl_target_samples_given(format, c->samples));
+    /* A count the GL rounds (llvmpipe gives 4 for 2) would be labelled with the number asked and
+     * drawn with another: refused, naming the count it gives. */
+    for (int m = 0; m < s->method_count && c->samples > 1; m++) {
+        if (c->method >= 0 && m != c->method)
+            continue;
+        int given = bl_target_samples_given(s->methods[m].target_format, c->samples);
+        if (given != c->samples) {
+            bl_error("--samples %d: this GL multisamples %d samples a pixel, not %d (GL_RENDERBUFFER_SAMPLES): "
+                     "ask for %d",
+                     c->samples, given, c->samples, given);
+            return end_run(2, false);
+        }
+    }
     if (!bl_render_target(app, app->frame.method) || !bl_hud_init()) {
         bl_error("cannot set up rendering");
         return end_run(1, false);

@@ -58,6 +58,31 @@ static int on_display_lost(void *display)
     _exit(1);
 }
 
+/* Xlib's XErrorEvent, as Xlib.h lays it out (not included: Xlib is GLFW's, not linked here). */
+typedef struct x_error_event {
+    int type;
+    void *display;
+    unsigned long resourceid, serial;
+    unsigned char error_code, request_code, minor_code;
+} x_error_event;
+
+/* A protocol error no GLFW call expected (GLFW catches the ones it expects around its own calls):
+ * the window destroyed from outside (xdotool windowclose, a window manager's kill) makes BadWindow
+ * errors, which Xlib's default handler prints, six lines of its own, before it exits. Ours says it
+ * in one line, after taking back what the run made. */
+static int on_x_error(void *display, x_error_event *e)
+{
+    (void)display;
+    static const char *const names[] = {[3] = "BadWindow", [9] = "BadDrawable", [4] = "BadPixmap", [13] = "BadGC"};
+    const char *name = e->error_code < sizeof names / sizeof names[0] && names[e->error_code] ? names[e->error_code]
+                                                                                              : "an X protocol error";
+    bl_file_cleanup_run();
+    fprintf(stderr, "%s: the window was closed from outside (%s from the X server): the run ends, nothing written\n",
+            g.title ? g.title : "bumplogo", name);
+    fflush(stderr);
+    _exit(1);
+}
+
 /* Xlib's, where GLFW talks to an X server: linked by GLFW 3.3, loaded by GLFW 3.4 (so looked up in
  * the library already loaded, not linked here). */
 static void watch_the_display(void)
@@ -66,10 +91,15 @@ static void watch_the_display(void)
     if (!x11)
         return; /* Wayland, or no Xlib in this process */
     typedef int (*io_handler)(void *);
-    io_handler (*set_handler)(io_handler) = NULL;
-    *(void **)&set_handler = dlsym(x11, "XSetIOErrorHandler");
-    if (set_handler)
-        set_handler(on_display_lost);
+    typedef int (*error_handler)(void *, x_error_event *);
+    io_handler (*set_io_handler)(io_handler) = NULL;
+    error_handler (*set_error_handler)(error_handler) = NULL;
+    *(void **)&set_io_handler = dlsym(x11, "XSetIOErrorHandler");
+    *(void **)&set_error_handler = dlsym(x11, "XSetErrorHandler");
+    if (set_io_handler)
+        set_io_handler(on_display_lost);
+    if (set_error_handler)
+        set_error_handler(on_x_error);
     dlclose(x11); /* GLFW keeps it loaded */
 }
 

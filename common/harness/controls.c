@@ -106,6 +106,8 @@ bool bl_controls_set_option(bl_app *app, const char *text)
 /* The frame multisampled at n samples a pixel from the next frame on: its targets made again. */
 static void set_samples(bl_app *app, int n)
 {
+    /* The count the GL really gives (llvmpipe: 4 for 2), so that every label says what is drawn. */
+    n = n > 1 ? bl_target_samples_given(app->sample->methods[app->frame.method].target_format, n) : n;
     if (n < 1 || n > bl_target_max_samples() || n == app->cli.samples)
         return;
     for (int i = 0; i < 3; i++)
@@ -115,10 +117,13 @@ static void set_samples(bl_app *app, int n)
 }
 
 /* A: the next count of samples a pixel the GL has, after the most of them 1 again. */
-static int next_samples(int samples)
+static int next_samples(const bl_app *app, int samples)
 {
-    int next = samples * 2 > 8 || samples * 2 > bl_target_max_samples() ? 1 : samples * 2;
-    return next;
+    GLenum format = app->sample->methods[app->frame.method].target_format;
+    for (int n = samples * 2; n <= 8 && n <= bl_target_max_samples(); n *= 2)
+        if (bl_target_samples_given(format, n) > samples) /* a count the GL rounds up to one seen is skipped */
+            return bl_target_samples_given(format, n);
+    return 1;
 }
 
 /* Handles the window's keys; returns false to quit. */
@@ -150,7 +155,7 @@ static bool handle_keys(bl_app *app, const bl_input *in)
         } else if (k == 'D') {
             bl_truth_view_toggle(app);
         } else if (k == 'A') {
-            set_samples(app, next_samples(app->cli.samples));
+            set_samples(app, next_samples(app, app->cli.samples));
         } else if (k == 'O') {
             app->option = bl_option_next_adjustable(s, app->option);
         } else if ((k == '+' || k == '-') && app->option >= 0) {

@@ -1,6 +1,7 @@
 #define _XOPEN_SOURCE 700 /* realpath */
 #define _GNU_SOURCE       /* syscall: renameat2's exchange; statx */
 #include "files.h"
+#include "run_limits.h"
 
 #include <dirent.h>
 #include <sys/ioctl.h>
@@ -95,6 +96,8 @@ static void remove_made(void)
         made.directory[i] ? rmdir(made.path[i]) : unlink(made.path[i]);
 }
 
+void bl_file_cleanup_signal_safe(void) { remove_made(); }
+
 void bl_file_cleanup_run(void)
 {
     sigset_t saved;
@@ -138,6 +141,20 @@ void bl_file_cleanup_on_signals(void)
     /* A file-size limit (ulimit -f) is a failed write like a full disk: EFBIG, reported by the
      * writer with the file's name, rather than a silent end. */
     signal(SIGXFSZ, SIG_IGN);
+}
+
+/* Why a write failed, in words: strerror's, and the limit where it is the machine's (ulimit -f). The
+ * text lives until the next call (one error at a time is said). */
+static const char *write_failure(int error)
+{
+    static char text[200];
+    size_t size = sizeof text;
+    char limit[96];
+    if (error == EFBIG && bl_limit_file_size(limit, sizeof limit))
+        snprintf(text, size, "%s (%s)", strerror(error), limit);
+    else
+        snprintf(text, size, "%s", strerror(error));
+    return text;
 }
 
 /* ---- paths ---- */
@@ -805,7 +822,7 @@ bool bl_file_place_all(char *err, size_t errlen)
     if (reason)
         snprintf(err, errlen, "%s %s: nothing was replaced", shown, reason);
     else
-        snprintf(err, errlen, "%s: cannot write: %s (nothing was replaced)", shown, strerror(why));
+        snprintf(err, errlen, "%s: cannot write: %s (nothing was replaced)", shown, write_failure(why));
     bl_file_take_back_all();
     return false;
 }
@@ -844,7 +861,7 @@ bool bl_file_open(bl_file *o, const char *path, char *err, size_t errlen)
         bl_file_cleanup_add(o->tmp, false);
     sigprocmask(SIG_SETMASK, &saved, NULL);
     if (fd < 0) {
-        snprintf(err, errlen, "%s: cannot write: %s", path, strerror(made_errno));
+        snprintf(err, errlen, "%s: cannot write: %s", path, write_failure(made_errno));
         return false;
     }
     /* mkstemp makes 0600; an output gets what any new file of the user's gets. */
@@ -852,7 +869,7 @@ bool bl_file_open(bl_file *o, const char *path, char *err, size_t errlen)
     umask(mask);
     fchmod(fd, 0666 & ~mask);
     if (!(o->file = fdopen(fd, "wb"))) {
-        snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
+        snprintf(err, errlen, "%s: cannot write: %s", path, write_failure(errno));
         close(fd);
         bl_file_abandon(o);
         return false;
@@ -895,7 +912,7 @@ bool bl_file_commit(bl_file *o, char *err, size_t errlen)
     if (!why && rename(o->tmp, o->path) != 0)
         why = errno;
     if (why) {
-        snprintf(err, errlen, "%s: cannot write: %s", o->path, strerror(why));
+        snprintf(err, errlen, "%s: cannot write: %s", o->path, write_failure(why));
         bl_file_abandon(o);
         return false;
     }
@@ -911,7 +928,7 @@ bool bl_file_write(const char *path, const char *data, size_t size, char *err, s
         return false;
     errno = 0;
     if (size && fwrite(data, 1, size, o.file) != size) {
-        snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno ? errno : EIO));
+        snprintf(err, errlen, "%s: cannot write: %s", path, write_failure(errno ? errno : EIO));
         bl_file_abandon(&o);
         return false;
     }

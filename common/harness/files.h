@@ -79,5 +79,7 @@ void bl_file_cleanup_forget(const char *path);
 void bl_file_cleanup_run(void);
 void bl_file_cleanup_keep_all(void);
 void bl_file_cleanup_on_signals(void);
+/* What the run made removed, from a signal handler (unlink and rmdir alone: no memory freed). */
+void bl_file_cleanup_signal_safe(void);
 
 #endif

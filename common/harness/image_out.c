@@ -18,6 +18,7 @@
 #include "animation.h"
 #include "files.h"
 #include "module.h"
+#include "run_limits.h"
 
 BL_MODULE(anim, BL_ANIM_FUNCTIONS, "lib/libbl_anim.so", NULL, "animation");
 static bool load_anim(char *err, size_t errlen) { return bl_module_load(&anim_module, err, errlen); }
@@ -194,8 +195,14 @@ int bl_image_check_output(const char *path, int width, int height, int frames, c
         return 1; /* the install's fault: a run-time failure */
 #endif
     }
-    if (!bl_image_output_format(path, width, height, &format, err, errlen))
-        return 2;
+    if (!bl_image_output_format(path, width, height, &format, err, errlen)) {
+        /* The machine's limit (exit 1, the limit named) or the request's fault (exit 2). */
+        char limit[128];
+        if (format.machine_limit && (bl_limit_file_size(limit, sizeof limit) || bl_limit_memory(limit, sizeof limit) ||
+                                     snprintf(limit, sizeof limit, "the disk is full or memory short") > 0))
+            snprintf(err + strlen(err), errlen - strlen(err), " (%s)", limit);
+        return format.machine_limit ? 1 : 2;
+    }
     /* Formats whose writers open their own file may fail silently (a full disk leaves holes that
      * even read back): refused before anything is rendered. */
     if (!format.through_fd) {

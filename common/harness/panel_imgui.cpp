@@ -19,6 +19,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
+#include <new>
 #include <algorithm>
 #include <string>
 #include <utility>
@@ -42,6 +44,7 @@ struct panel_state {
     int frame_ms_next = 0;
     char option_text[16][96] = {}; // a field's text, per option, kept while it is edited
     bool editing[16] = {};
+    bool failed = false; // an exception in a frame: the HUD's text from then on
 } panel;
 
 void item(const char *name)
@@ -470,9 +473,54 @@ void build(const bl_run_view &v)
     picked_pixel(v, ww, wh);
 }
 
+// No C++ exception may cross into C: each entry point catches, says what went wrong in words that
+// allocate nothing (the exception may be std::bad_alloc), and the panel gives way to the HUD's text.
+void describe(const char *what, char *err, size_t errlen) noexcept
+{
+    try {
+        throw;
+    } catch (const std::bad_alloc &) {
+        std::snprintf(err, errlen, "%s: out of memory", what);
+    } catch (const std::exception &e) {
+        std::snprintf(err, errlen, "%s: %s", what, e.what());
+    } catch (...) {
+        std::snprintf(err, errlen, "%s failed", what);
+    }
+}
+
 } // namespace
 
+static bool open_panel(void *glfw_window, const bl_panel_calls *calls, char *err, size_t errlen);
+static bool draw_panel();
+
 extern "C" bool bl_panel_open(void *glfw_window, const bl_panel_calls *calls, char *err, size_t errlen)
+{
+    try {
+        return open_panel(glfw_window, calls, err, errlen);
+    } catch (...) {
+        describe("Dear ImGui", err, errlen);
+        if (ImGui::GetCurrentContext())
+            ImGui::DestroyContext();
+        return false;
+    }
+}
+
+extern "C" bool bl_panel_draw(void)
+{
+    if (panel.failed)
+        return false;
+    try {
+        return draw_panel();
+    } catch (...) {
+        char why[160];
+        describe("the panel (Dear ImGui)", why, sizeof why);
+        std::fprintf(stderr, "glfw: %s; the HUD's text instead\n", why);
+        panel.failed = true; // mid-frame: nothing more of Dear ImGui's is called but its context's end
+        return false;
+    }
+}
+
+static bool open_panel(void *glfw_window, const bl_panel_calls *calls, char *err, size_t errlen)
 {
     panel = panel_state();
     panel.window = static_cast<GLFWwindow *>(glfw_window);
@@ -503,7 +551,7 @@ extern "C" bool bl_panel_open(void *glfw_window, const bl_panel_calls *calls, ch
     return true;
 }
 
-extern "C" bool bl_panel_draw(void)
+static bool draw_panel()
 {
     bl_run_view v;
     if (!panel.calls.view(&v) || !v.shown)
@@ -519,15 +567,25 @@ extern "C" bool bl_panel_draw(void)
     return true;
 }
 
-extern "C" bool bl_panel_wants_mouse(void) { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse; }
+extern "C" bool bl_panel_wants_mouse(void)
+{
+    return !panel.failed && ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse;
+}
 
-extern "C" bool bl_panel_wants_keys(void) { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard; }
+extern "C" bool bl_panel_wants_keys(void)
+{
+    return !panel.failed && ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard;
+}
 
 extern "C" void bl_panel_close(void)
 {
     if (!ImGui::GetCurrentContext())
         return;
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
+    try {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+    } catch (...) {
+        // Nothing to say at the end of the run: the context goes anyway.
+    }
     ImGui::DestroyContext();
 }

@@ -218,6 +218,9 @@ typedef struct bl_sample {
     bool has_light;
     float light[3]; /* default light position, if has_light */
     float clear_color[4];
+    /* Before anything starts (input devices, the GL), with the frame's *_given known: options of the
+     * sample's that make no sense together. False after bl_usage_error (exit 2); NULL: none. */
+    bool (*check)(const bl_frame *f);
     /* After GL is up, for every method at once. False: run-time failure (it said why). */
     bool (*init)(const bl_frame *f);
     /* Once per frame before the passes: animation and per-frame CPU work. */

@@ -420,6 +420,24 @@ static void free_run(step_run *r)
     bl_target_destroy(&r->term);
 }
 
+/* A message that names a file in the staging directory names it in the user's directory instead:
+ * the staging directory is the run's own business, and is gone once the run ends. */
+static void name_the_users_directory(char *text, size_t size, const char *staging, const char *users)
+{
+    char out[sizeof((step_run *)0)->err];
+    size_t at = 0, n = strlen(staging);
+    for (const char *p = text; *p && at + 1 < sizeof out;) {
+        if (!strncmp(p, staging, n)) {
+            at += (size_t)snprintf(out + at, sizeof out - at, "%s", users);
+            p += n;
+        } else {
+            out[at++] = *p++;
+        }
+    }
+    out[at < sizeof out ? at : sizeof out - 1] = '\0';
+    snprintf(text, size, "%s", out);
+}
+
 int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full, bl_text *cells)
 {
     static step_run r; /* large: every pass's images */
@@ -445,6 +463,8 @@ int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full, bl_
     bl_pass_loop loop = {.capture = BL_CAPTURE_ALL, .before = before_pass, .after = after_pass, .ctx = &r};
     ok = ok && bl_render_passes(app, &loop) && write_summaries(&r, hud, full, cells);
     app->frame.target_fbo = app->frame.source_fbo = r.frame->fbo; /* the frame's own, for --out after --step */
+    if (!ok && dir && app->cli.step_dir)
+        name_the_users_directory(r.err, sizeof r.err, dir, app->cli.step_dir);
     if (!ok)
         bl_error("%s: %s", r.pixel && !dir ? "--pixel" : "--step", r.err[0] ? r.err : "GL error");
     if (ok && dir) { /* where it will be once the run's outputs are in place */

@@ -588,9 +588,14 @@ bool bl_image_formats_available(char *err, size_t errlen) { return load_oiio(err
 
 bool bl_image_output_format(const char *path, int width, int height, bl_image_format *out, char *err, size_t errlen)
 {
-    bl_oiio_format f;
-    if (!load_oiio(err, errlen) || !oiio.bl_oiio_output_format(path, width, height, &f, err, errlen))
+    bl_oiio_format f = {0};
+    *out = (bl_image_format){0};
+    if (!load_oiio(err, errlen))
         return false;
+    if (!oiio.bl_oiio_output_format(path, width, height, &f, err, errlen)) {
+        out->machine_limit = f.machine_limit;
+        return false;
+    }
     *out = (bl_image_format){.through_fd = f.through_fd, .alpha = f.alpha, .floats = f.floats};
     return true;
 }

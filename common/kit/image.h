@@ -36,9 +36,10 @@ bool bl_image_read_sized(const char *path, int width, int height, bl_image *img,
 
 /* What a format can take, for checking an output before anything is rendered. */
 typedef struct bl_image_format {
-    bool through_fd; /* written through a file descriptor of ours (OpenImageIO's I/O proxy) */
-    bool alpha;      /* holds an alpha channel (else the frame's RGB is written) */
-    bool floats;     /* holds float values (else 8 bits) */
+    bool through_fd;    /* written through a file descriptor of ours (OpenImageIO's I/O proxy) */
+    bool alpha;         /* holds an alpha channel (else the frame's RGB is written) */
+    bool floats;        /* holds float values (else 8 bits) */
+    bool machine_limit; /* on failure: the machine's limit (memory, file size, disk), not the request */
 } bl_image_format;
 /* Whether the OpenImageIO module loads (it loads once, on first use): false with the reason. A
  * module that will not load is a fault of the install, not of the command line. */

@@ -10,6 +10,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cerrno>
+#include <new>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +37,36 @@ static void set_error(char *err, size_t errlen, const std::string &msg)
             line.pop_back();
         std::snprintf(err, errlen, "%s", line.c_str());
     }
+}
+
+// No C++ exception may cross into C (its caller has no unwinding, and std::terminate aborts with no
+// word): every entry point runs its body through guarded(), which turns one into the entry's
+// one-line error. The words are written with snprintf, which allocates nothing: the exception may
+// be std::bad_alloc.
+// Set when an entry failed for a limit of the machine's (no memory, a file-size limit, a full disk),
+// not for what was asked: the caller's exit status tells the two apart.
+static bool limit_hit;
+
+static bool limit_errno(int e) { return e == ENOMEM || e == EFBIG || e == ENOSPC || e == EDQUOT; }
+
+template <typename Body>
+static bool guarded(const char *what, char *err, size_t errlen, Body body) noexcept
+{
+    limit_hit = false;
+    try {
+        return body();
+    } catch (const std::bad_alloc &) {
+        limit_hit = true;
+        if (err && errlen)
+            std::snprintf(err, errlen, "%s: out of memory (OpenImageIO could not allocate)", what);
+    } catch (const std::exception &e) {
+        if (err && errlen)
+            std::snprintf(err, errlen, "%s: OpenImageIO failed: %s", what, e.what());
+    } catch (...) {
+        if (err && errlen)
+            std::snprintf(err, errlen, "%s: OpenImageIO failed", what);
+    }
+    return false;
 }
 
 // Points stderr at /dev/null for its lifetime (or until restore): the one-line error rule.
@@ -201,8 +232,8 @@ class BoundedMemReader final : public Filesystem::IOProxy
 
 // format: the decoder image.c chose from the bytes' signature, after checking their header there;
 // the bytes are the ones checked (read once into memory), so nothing can swap the file between.
-extern "C" bool bl_oiio_read(const char *name, const char *format, const void *data, size_t size, bl_image *img,
-                             char *err, size_t errlen)
+static bool bl_oiio_read_unguarded(const char *name, const char *format, const void *data, size_t size, bl_image *img,
+                                   char *err, size_t errlen)
 {
     *img = bl_image{};
     // OpenImageIO's JPEG reader takes only its own memory reader (and reads the buffer directly
@@ -265,6 +296,16 @@ extern "C" bool bl_oiio_read(const char *name, const char *format, const void *d
     return true;
 }
 
+extern "C" bool bl_oiio_read(const char *name, const char *format, const void *data, size_t size, bl_image *img,
+                             char *err, size_t errlen)
+{
+    bool ok =
+        guarded(name, err, errlen, [&] { return bl_oiio_read_unguarded(name, format, data, size, img, err, errlen); });
+    if (!ok)
+        free_image(img); // what an exception left half made
+    return ok;
+}
+
 static std::string extension_of(const std::string &path)
 {
     size_t dot = path.find_last_of('.'), slash = path.find_last_of('/');
@@ -310,8 +351,8 @@ static bool probe_write(const std::string &path, int width, int height, char *er
     return ok;
 }
 
-extern "C" bool bl_oiio_output_format(const char *path, int width, int height, bl_oiio_format *out, char *err,
-                                      size_t errlen)
+static bool bl_oiio_output_format_unguarded(const char *path, int width, int height, bl_oiio_format *out, char *err,
+                                            size_t errlen)
 {
     std::string p(path);
     auto o = ImageOutput::create(p);
@@ -332,6 +373,16 @@ extern "C" bool bl_oiio_output_format(const char *path, int width, int height, b
     out->alpha = o->supports("alpha");
     out->floats = is_float_format(p);
     return !out->through_fd || probe_write(p, width, height, err, errlen);
+}
+
+extern "C" bool bl_oiio_output_format(const char *path, int width, int height, bl_oiio_format *out, char *err,
+                                      size_t errlen)
+{
+    *out = bl_oiio_format{};
+    bool ok = guarded(path, err, errlen,
+                      [&] { return bl_oiio_output_format_unguarded(path, width, height, out, err, errlen); });
+    out->machine_limit = !ok && limit_hit;
+    return ok;
 }
 
 static ImageSpec output_spec(const std::string &name, ImageOutput &out, int width, int height, int channels)
@@ -385,9 +436,14 @@ static bool read_back(const std::string &name, const char *format, int fd, const
     return ok;
 }
 
-extern "C" bool bl_oiio_write(const char *name, int fd, const bl_image *img, char *err, size_t errlen)
+static bool bl_oiio_write_unguarded(const char *name, int fd, const bl_image *img, char *err, size_t errlen)
 {
     return write_and_read_back(name, fd, img, err, errlen);
+}
+
+extern "C" bool bl_oiio_write(const char *name, int fd, const bl_image *img, char *err, size_t errlen)
+{
+    return guarded(name, err, errlen, [&] { return bl_oiio_write_unguarded(name, fd, img, err, errlen); });
 }
 
 static bool write_and_read_back(const char *name, int fd, const bl_image *img, char *err, size_t errlen)
@@ -407,7 +463,7 @@ static bool write_and_read_back(const char *name, int fd, const bl_image *img, c
               out->write_image(TypeDesc::FLOAT, img->pixels, (stride_t)(img->channels * sizeof(float))) && out->close();
     std::string why = ok ? "" : out->geterror();
     if (ok && proxy.failed())
-        ok = false, why = std::strerror(proxy.failed());
+        ok = false, why = std::strerror(proxy.failed()), limit_hit = limit_errno(proxy.failed());
     quiet.restore();
     if (!ok) {
         set_error(err, errlen, n + ": cannot write: " + why);
@@ -430,7 +486,7 @@ static ImageBuf rgb_of(const bl_image *img)
     return out;
 }
 
-extern "C" bool bl_oiio_compare(const bl_image *a, const bl_image *b, bl_metrics *m, char *err, size_t errlen)
+static bool bl_oiio_compare_unguarded(const bl_image *a, const bl_image *b, bl_metrics *m, char *err, size_t errlen)
 {
     if (a->width != b->width || a->height != b->height) {
         set_error(err, errlen,
@@ -457,4 +513,9 @@ extern "C" bool bl_oiio_compare(const bl_image *a, const bl_image *b, bl_metrics
     m->max_abs = equal ? 0 : r.maxerror;
     m->pct_over_1lsb = 100.0 * (double)r.nfail / ((double)a->width * a->height);
     return true;
+}
+
+extern "C" bool bl_oiio_compare(const bl_image *a, const bl_image *b, bl_metrics *m, char *err, size_t errlen)
+{
+    return guarded("image comparison", err, errlen, [&] { return bl_oiio_compare_unguarded(a, b, m, err, errlen); });
 }

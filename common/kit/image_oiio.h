@@ -12,9 +12,10 @@ extern "C" {
 
 /* What a format can take, for checking an output before anything is rendered. */
 typedef struct bl_oiio_format {
-    bool through_fd; /* written through a file descriptor of ours (OpenImageIO's I/O proxy) */
-    bool alpha;      /* holds an alpha channel (else the frame's RGB is written) */
-    bool floats;     /* holds float values (else 8 bits) */
+    bool through_fd;    /* written through a file descriptor of ours (OpenImageIO's I/O proxy) */
+    bool alpha;         /* holds an alpha channel (else the frame's RGB is written) */
+    bool floats;        /* holds float values (else 8 bits) */
+    bool machine_limit; /* on failure: the machine's limit (memory, file size, disk), not the request */
 } bl_oiio_format;
 
 #define BL_OIIO_FUNCTIONS(X)                                                                                           \

@@ -15,8 +15,9 @@
 5. standard output names the final paths, never the staging directory's;
 6. a closed pipe (SIGPIPE), SIGQUIT, SIGUSR1 and SIGALRM clean up as SIGINT does; a file-size limit
    (SIGXFSZ) is one line naming the file (exit 1); nothing .bl-* is left;
-7. the display lost under a window that records an animation (its X server killed, or the window's
-   client killed from outside): one line of ours, exit 1, no temporary file;
+7. the display lost under a window that records an animation (its X server killed, the window's
+   client killed from outside, or the window destroyed from outside): one line of ours and no
+   Xlib's, exit 1, no temporary file;
 8. PNG, JPEG and EXR references cut at 50, 90 and 99 % are refused in one line (exit 1), TIFF as
    not a format read, and so is a cut slice in 06;
 9. a JPEG 2000 the writer cannot make (under 32 pixels a side) is refused before rendering, and no
@@ -268,7 +269,7 @@ def stop_xvfb(server, display, killed):
 
 if Xvfb:
     work = fresh("display")
-    for how in ("killed", "client killed"):
+    for how in ("killed", "client killed", "window destroyed"):
         server, display = start_xvfb()
         if not server:
             report(False, f"7: no X server could start for the display {how}")
@@ -282,7 +283,7 @@ if Xvfb:
         time.sleep(0.5)
         if how == "killed":
             server.kill()
-        elif x11:  # xkill's way: the server closes the window's client
+        elif x11:  # xkill's way: the server closes the window's client; or xdotool windowclose's
             X = ctypes.cdll.LoadLibrary(x11)
             ignore = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p)(lambda d, e: 0)
             X.XSetErrorHandler(ignore)  # windows of no client's (the server's own) are refused: no matter
@@ -296,17 +297,20 @@ if Xvfb:
             elif X.XQueryTree(ctypes.c_void_p(dpy), ctypes.c_ulong(X.XDefaultRootWindow(ctypes.c_void_p(dpy))),
                               ctypes.byref(root), ctypes.byref(parent), ctypes.byref(children), ctypes.byref(count)):
                 for k in range(count.value):
-                    X.XKillClient(ctypes.c_void_p(dpy), ctypes.c_ulong(children[k]))
+                    (X.XKillClient if how == "client killed" else X.XDestroyWindow)(ctypes.c_void_p(dpy),
+                                                                                   ctypes.c_ulong(children[k]))
                 if children:
                     X.XFree(children)
             if dpy:
                 X.XSync(ctypes.c_void_p(dpy), 0)
                 X.XCloseDisplay(ctypes.c_void_p(dpy))
         out, err = p.communicate(timeout=60)
-        lines = our_lines(err)
-        report(p.returncode == 1 and len(lines) == 1 and "display was lost" in lines[0] and not os.listdir(work),
+        lines, said = our_lines(err), [line for line in err.splitlines() if line.strip()]
+        words = "closed from outside" if how == "window destroyed" else "display was lost"
+        report(p.returncode == 1 and len(lines) == 1 and words in lines[0] and not os.listdir(work) and
+               (how != "window destroyed" or len(said) == 1),
                f"7: the display {how} under a window recording a GIF: exit {p.returncode} {lines[:1]}, "
-               f"left {os.listdir(work)}")
+               f"{len(said)} lines in all, left {os.listdir(work)}")
         stop_xvfb(server, display, how == "killed")
 else:
     print("skipped: 7 (no Xvfb)")

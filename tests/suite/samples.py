@@ -7,7 +7,8 @@
 
 - supersampling is no one-sample frame: the reference at 2x2 is closer to the truth than at 1x1;
 - --samples 4 is deterministic: two runs and a run on one llvmpipe thread give the same bytes;
-- --samples beyond what the GL allows is refused in one line naming GL_MAX_SAMPLES (exit 2), and
+- --samples beyond what the GL allows is refused in one line naming GL_MAX_SAMPLES (exit 2), a count
+  it rounds (llvmpipe gives 4 for 2) in one line naming the count it gives, and
   where it allows the count, the frame differs from one sample's only at edges (a few percent)."""
 import json
 import os
@@ -81,4 +82,12 @@ else:
     report(r.returncode == 2 and len(our_lines(r.stderr)) == 1 and "GL_MAX_SAMPLES" in r.stderr and
            not os.path.exists(os.path.join(tmp, "eight.png")),
            f"--samples 8 where the GL allows {most}: refused, {our_lines(r.stderr)}")
+# A count the GL rounds is refused, naming the count it gives; one it gives is drawn as asked.
+r = run("01_reflection", "--size", "32x18", "--samples", "2", "--out", os.path.join(tmp, "two.png"))
+given = re.search(r"multisamples (\d+) samples a pixel, not 2", r.stderr)
+if r.returncode == 0:
+    report(True, "--samples 2: this GL gives 2")
+else:
+    report(r.returncode == 2 and len(our_lines(r.stderr)) == 1 and (given or "GL_MAX_SAMPLES" in r.stderr) and
+           not os.path.exists(os.path.join(tmp, "two.png")), f"--samples 2 where the GL rounds it: {our_lines(r.stderr)}")
 finish()
