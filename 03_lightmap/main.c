@@ -12,6 +12,7 @@
  * vertices, they cover exactly its pixels (lightmap_outline_mesh). The singlepass methods
  * (pass 3) multiply in one shader on the base geometry: the reference. */
 #include <cglm/cglm.h>
+#include <math.h>
 #include <stdlib.h>
 
 #include "sample.h"
@@ -47,22 +48,53 @@ static const char *const depth_fixes[] = {"offset", "lequal", "less", NULL};
 static const char *const sets[] = {"outline", "quads", NULL};
 
 static struct {
-    int depth_fix; /* --depth-fix: lightmap_depth_fix */
-    int set;       /* --lightmap-set: 0 outline, 1 quads */
+    int depth_fix;      /* --depth-fix: lightmap_depth_fix */
+    int set;            /* --lightmap-set: 0 outline, 1 quads */
+    float texture_bias; /* --texture-bias: levels added to the base texture's level of detail */
+    int anisotropy;     /* --anisotropy: 1, trilinear; up to 16 texels along a footprint's long axis */
+    GLuint anisotropic; /* its sampler object, or 0 where the GL has no anisotropic filter */
+    float anisotropy_given;
     bl_room room;
     bl_lit lit;
     GLuint program[LIGHTMAP_MODES], lightmaps;
     bl_mesh surfaces;
     lightmap_spot spots[SPOTS];
     mat4 logo_model;
-} state;
+} state = {.anisotropy = 1};
 
 static const bl_option options[] = {
     BL_CHOICE("--depth-fix", "offset|lequal|less", "how the light-map pass passes the depth test (offset: the fix)",
               &state.depth_fix, depth_fixes),
     BL_CHOICE("--lightmap-set", "outline|quads",
               "the light-map geometry: the base's outline (the fix) or one quad per surface", &state.set, sets),
+    BL_FLOAT("--texture-bias", "B",
+             "levels added to the base texture's level of detail (default 0; -1 reads one level finer: sharper, "
+             "more aliased); not in the reference, which samples the scene as it is",
+             &state.texture_bias, -4, 4),
+    BL_INT("--anisotropy", "N",
+           "the base texture filtered anisotropically, up to N texels along a footprint's long axis (default 1: "
+           "trilinear, as the article's hardware); not in the reference",
+           &state.anisotropy, 1, 16),
 };
+
+/* The bench's sweep of the base texture's filter (with --method all): the article's multipass at
+ * each bias, trilinear and 16x anisotropic; the reference in each setting is the truth, unchanged. */
+static float given_bias = NAN;
+static int given_anisotropy;
+static void filter_apply(double bias, int variant)
+{
+    if (isnan(given_bias))
+        given_bias = state.texture_bias, given_anisotropy = state.anisotropy;
+    state.texture_bias = (float)bias, state.anisotropy = variant ? 16 : 1;
+}
+static void filter_restore(void) { state.texture_bias = given_bias, state.anisotropy = given_anisotropy; }
+static const bl_sweep filter_sweep = {.name = "--texture-bias",
+                                      .method = METHOD_MULTIPASS,
+                                      .count = 3,
+                                      .values = {0, -0.5, -1},
+                                      .variants = {"trilinear", "anisotropic"},
+                                      .apply = filter_apply,
+                                      .restore = filter_restore};
 
 static bool init(const bl_frame *f)
 {
@@ -75,6 +107,7 @@ static bool init(const bl_frame *f)
     /* The baked light: a little ambient and three spots from the ceiling (picture, left wall, floor). */
     lightmap_room_spots(state.spots);
     state.lightmaps = lightmap_room_texture(LIGHTMAP_SIZE);
+    state.anisotropic = bl_texture_anisotropic_sampler(16, &state.anisotropy_given);
     bl_mesh_data surfaces = state.set ? lightmap_quads_mesh() : lightmap_room_outline(&state.room, LIGHTMAP_ROOM_ALL);
     bool ok = state.lightmaps && surfaces.vertex_count;
     if (ok)
@@ -98,7 +131,19 @@ static void draw_pass(int pass, const bl_frame *f)
 {
     bool doubled = f->method == METHOD_MULTIPASS_2X || f->method == METHOD_SINGLEPASS_2X;
     switch (pass) {
-    case PASS_BASE: lightmap_draw_room_surfaces(&state.room, use_program(LIGHTMAP_BASE, f), LIGHTMAP_ROOM_ALL); break;
+    case PASS_BASE: {
+        /* The base texture's filter, the lesson's variable: the reference keeps the trilinear one. */
+        GLuint program = use_program(LIGHTMAP_BASE, f);
+        bool filtered = f->method != METHOD_SINGLEPASS && (state.texture_bias != 0 || state.anisotropy > 1);
+        if (filtered)
+            lightmap_texture_filter(program, state.texture_bias, state.anisotropy > 1 ? state.anisotropic : 0);
+        if (filtered && state.anisotropic)
+            glSamplerParameterf(state.anisotropic, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY */,
+                                fminf((float)state.anisotropy, state.anisotropy_given));
+        lightmap_draw_room_surfaces(&state.room, program, LIGHTMAP_ROOM_ALL);
+        lightmap_texture_filter(program, 0, 0);
+        break;
+    }
     case PASS_LIGHTMAP:
         use_program(LIGHTMAP_LIGHT, f);
         lightmap_draw_multiply(&state.surfaces, doubled, (lightmap_depth_fix)state.depth_fix);
@@ -122,6 +167,8 @@ static void cleanup(void)
 {
     bl_mesh_destroy(&state.surfaces);
     glDeleteTextures(1, &state.lightmaps);
+    if (state.anisotropic)
+        glDeleteSamplers(1, &state.anisotropic);
     lightmap_programs_cleanup(state.program);
     bl_lit_cleanup(&state.lit);
     bl_room_cleanup(&state.room);
@@ -141,6 +188,7 @@ int main(int argc, char **argv)
         .eye = {2.8f, 1.7f, 3.2f},
         .look = {-0.8f, 1.1f, -2.2f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
+        .bench = {.sweep = &filter_sweep},
         .init = init,
         .update = update,
         .draw_pass = draw_pass,

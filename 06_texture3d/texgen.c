@@ -213,20 +213,7 @@ void texgen_volume_cleanup(texgen_volume *v)
 
 bool texgen_programs_init(texgen_programs *p)
 {
-    p->anisotropic = 0, p->max_anisotropy = 1;
-    float most = 1;
-    while (glGetError() != GL_NO_ERROR)
-        ;
-    glGetFloatv(0x84FF /* GL_MAX_TEXTURE_MAX_ANISOTROPY */, &most);
-    if (glGetError() == GL_NO_ERROR && most > 1) { /* asked: a GL without the extension says INVALID_ENUM */
-        p->max_anisotropy = most < 16 ? most : 16;
-        glGenSamplers(1, &p->anisotropic);
-        glSamplerParameteri(p->anisotropic, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-        glSamplerParameteri(p->anisotropic, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glSamplerParameteri(p->anisotropic, GL_TEXTURE_WRAP_S, GL_REPEAT);
-        glSamplerParameteri(p->anisotropic, GL_TEXTURE_WRAP_T, GL_REPEAT);
-        glSamplerParameterf(p->anisotropic, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY */, p->max_anisotropy);
-    }
+    p->anisotropic = bl_texture_anisotropic_sampler(16, &p->max_anisotropy);
     static const char *const names[] = {TEXGEN_DRAW_LIST(BL_MODE_NAME)};
     return bl_programs_by_mode(p->program, TEXGEN_DRAW_MODES, names, "06_texture3d/texture3d.glsl", shader_texture3d,
                                NULL);

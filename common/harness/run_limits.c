@@ -33,8 +33,7 @@ bool bl_limit_memory(char *text, size_t size)
     rlim_t v;
     if (!limited(RLIMIT_AS, &v))
         return false;
-    snprintf(text, size, "memory is limited to %llu MiB of address space (ulimit -v)",
-             (unsigned long long)(v >> 20));
+    snprintf(text, size, "memory is limited to %llu MiB of address space (ulimit -v)", (unsigned long long)(v >> 20));
     return true;
 }
 
@@ -47,10 +46,7 @@ bool bl_limit_file_size(char *text, size_t size)
     return true;
 }
 
-bool bl_limit_errno(int error)
-{
-    return error == ENOSPC || error == EFBIG || error == ENOMEM || error == EDQUOT;
-}
+bool bl_limit_errno(int error) { return error == ENOSPC || error == EFBIG || error == ENOMEM || error == EDQUOT; }
 
 bool bl_limits_check(int width, int height, int samples, bool accumulates, char *err, size_t errlen)
 {

@@ -216,6 +216,26 @@ GLuint bl_texture_procedural(void (*fill)(bl_pixels *))
     return t;
 }
 
+GLuint bl_texture_anisotropic_sampler(float most, float *got)
+{
+    float gl_most = 1;
+    *got = 1;
+    while (glGetError() != GL_NO_ERROR)
+        ;
+    glGetFloatv(0x84FF /* GL_MAX_TEXTURE_MAX_ANISOTROPY */, &gl_most);
+    if (glGetError() != GL_NO_ERROR || gl_most <= 1) /* asked: a GL without the extension says INVALID_ENUM */
+        return 0;
+    GLuint sampler;
+    glGenSamplers(1, &sampler);
+    glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    *got = most < gl_most ? most : gl_most;
+    glSamplerParameterf(sampler, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY */, *got);
+    return sampler;
+}
+
 GLuint bl_texture_solid(const float rgba[4])
 {
     bl_pixels p = bl_pixels_new(1, 1);

@@ -17,6 +17,10 @@ void bl_pixels_free(bl_pixels *p);
 /* Mipmapped, trilinear, wrap = GL_REPEAT or GL_CLAMP_TO_EDGE. */
 GLuint bl_texture_from_pixels(const bl_pixels *p, GLenum wrap);
 GLuint bl_texture_solid(const float rgba[4]);
+/* A sampler object for repeating, mipmapped textures that filters anisotropically (EXT or ARB
+ * texture_filter_anisotropic), up to most texels along a footprint's long axis, or the GL's own most
+ * where that is less; *got says how many. 0 (and *got 1) where the GL has no such filter. */
+GLuint bl_texture_anisotropic_sampler(float most, float *got);
 /* A 128 x 128 repeating texture that fill paints (one of the bl_fill_ functions, or a sample's). */
 GLuint bl_texture_procedural(void (*fill)(bl_pixels *));
 

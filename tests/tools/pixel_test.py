@@ -66,7 +66,9 @@ def check_pixel(pixel):
     fixed = steps["format"] == "rgba8"
     tolerance = 1.5 / 255 if fixed else 2e-3  # the 8-bit target's rounding; half floats' in a float one
     lines = [l for l in r.stdout.splitlines() if re.match(r" *\d+  \S", l)]  # a pass's first row
-    wide = [l for l in r.stdout.splitlines() if len(l) > 100]  # characters, not bytes: × and → are one
+    # Characters, not bytes: × and → are one. The paths the run announces are the learner's (a deep
+    # "~/My Projects/..." folder), not the transcript's: left out.
+    wide = [l for l in r.stdout.splitlines() if len(l) > 100 and not l.startswith(step_dir)]
     report(not wide, f"pixel {pixel}: every printed line at most 100 columns"
            + (f": {len(wide)} wider, as {wide[0]!r} ({len(wide[0])})" if wide else ""))
     report(hist["pixel"] == list(pixel) and len(hist["passes"]) == len(steps["passes"]) == len(lines),

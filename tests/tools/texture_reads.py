@@ -61,7 +61,8 @@ for folder, dirs, files in os.walk(root):
         text = re.sub(r"//[^\n]*", "", text)
         for sampler, args in calls(text):
             checked += 1
-            ok = sampler in FRAME_READS or (len(args) == 3 and args[2] == "bl_lod_bias")
+            # bl_lod_bias, or it plus a bias of the method's own (03's --texture-bias)
+            ok = sampler in FRAME_READS or (len(args) == 3 and re.match(r"bl_lod_bias(\s*\+|$)", args[2]))
             report(ok, f"{os.path.relpath(path, root)}: texture({', '.join(args)})" +
                    ("" if ok else ": a scene texture read without bl_lod_bias"))
 report(checked >= 20, f"{checked} texture reads checked")
