@@ -265,6 +265,14 @@ static int webp_frames_shown(const bl_anim *a, const WebPData *data)
         WebPMuxDelete(mux);
         return -1;
     }
+    if (images == 0) { /* one frame is assembled as a still image: it shows that frame */
+        WebPMuxFrameInfo still;
+        bool one = WebPMuxGetFrame(mux, 1, &still) == WEBP_MUX_OK;
+        if (one)
+            WebPDataClear(&still.bitstream);
+        WebPMuxDelete(mux);
+        return one ? 1 : -1;
+    }
     for (int k = 1; k <= images; k++) {
         WebPMuxFrameInfo frame;
         if (WebPMuxGetFrame(mux, (uint32_t)k, &frame) == WEBP_MUX_OK) {
