@@ -22,6 +22,9 @@ keys (psnr, rmse, max_abs, pct against the truth; edges_psnr against the truth's
 pixel's footprint; triangles:PASS a pass's triangles; own_psnr, own_rmse, own_max_abs, own_pct against the
 reference rendered alike: the technique's own error), and for a figure also fragments:PASS (the fragments a pass draws, in thousands),
 slower:METHOD ("12 % slower" or "3 % faster" than METHOD), times:METHOD (the ratio of the medians),
+ideal:METHOD (07's model of times:METHOD: the resized passes' time at METHOD times F squared, plus the
+passes drawn at the output's size), pass:NAME:METHOD (that pass's wall time as a share of its time at METHOD), fastest:METHOD (slower:METHOD of the fastest frames), spread (half the row's
+frames' p5 to p95 range over its median: the noise a time difference must pass to be read),
 gain:METHOD (how many dB nearer the truth than METHOD, signed)
 and removed (the error budget's share of the baseline's RMSE that the method's swap removes).
 A line that quotes a time that is not a measurement (a wire's byte time, an option's value) says so
@@ -184,6 +187,24 @@ def figure(name, wanted, field):
         return f"{100 * row['rmse_removed']:.0f} %"
     if kind == "times":
         return f"{m['frame_ms']['median'] / method(name, arg)['frame_ms']['median']:.2f}x"
+    if kind == "ideal":  # 07's model: the resized passes' wall time at METHOD (F = 1) times F^2, plus
+        # the output-space passes as measured here, over METHOD's frame (plot.py's dvr curve too)
+        one = method(name, arg)
+        f = m["sweep"]["value"]
+        scaled = sum(p["wall_ms"] for p in one["passes"] if not p.get("output_space"))
+        fixed = sum(p["wall_ms"] for p in m["passes"] if p.get("output_space"))
+        return f"{(scaled * f * f + fixed) / sum(p['wall_ms'] for p in one['passes']):.2f}x"
+    if kind == "pass":  # pass:NAME:METHOD, that pass's wall time here as a share of its time at METHOD
+        pass_name, _, other = arg.partition(":")
+        here = next(p for p in m["passes"] if p["name"] == pass_name)["wall_ms"]
+        there = next(p for p in method(name, other)["passes"] if p["name"] == pass_name)["wall_ms"]
+        return f"{100 * here / there:.0f} %"
+    if kind == "fastest":  # slower:METHOD of the fastest frames (min): a check of the medians' reading
+        change = 100 * (m['frame_ms']['min'] / method(name, arg)['frame_ms']['min'] - 1)
+        return f"{abs(change):.0f} % {'slower' if change >= 0 else 'faster'}"
+    if kind == "spread":  # the row's own noise: half its frames' p5 to p95 range, against its median
+        t = m["frame_ms"]
+        return f"{100 * (t['p95'] - t['p5']) / (2 * t['median']):.0f} %"
     if kind == "gain":  # decibels closer to the truth than METHOD
         return f"{error(m)['psnr'] - error(method(name, arg))['psnr']:+.1f}"
     return FIELDS[field][1](m)

@@ -52,10 +52,14 @@ def calibration_line():
 
 lines = ["# bumplogo suite report", "",
          f"Machine: {runs[0]['device']}, {runs[0]['size'][0]}x{runs[0]['size'][1]}. Written by `scripts/report.sh` "
-         "(every sample's `--bench --method all`). Each error is against the sample's truth: its reference "
-         "method rendered at N x N jittered samples a pixel and averaged, which converges where a one-sample "
-         "reference aliases as much as what it judges (the truth line of each sample gives N and how far N x N is "
-         "from 2N x 2N). Errors are over RGB clamped to [0, 1]. The rows after a sample's own methods are its "
+         "(every sample's `--bench --method all`). Each error is against the sample's "
+         "[truth](docs/glossary.md#the-truth): the scene's box-filtered image. It is the reference method at N x N "
+         "jittered samples a pixel, averaged, each sample reading every texture at its own "
+         "[footprint](docs/glossary.md#footprint), 1/N of a pixel. So it is the same image at any size, where a "
+         "one-sample reference aliases as much as what it judges. Each sample's truth line gives N and two checks: "
+         "how far N x N is from 2N x 2N (its convergence), and how far it is from itself at twice the size, reduced "
+         "2x2 (its scale). It also says how far the same samples are when they read textures at the pixel's "
+         "footprint: the texture filter's part of an error. Errors are over RGB clamped to [0, 1]. The rows after a sample's own methods are its "
          "frontier: the default method multisampled (`--samples N`, as the GL allows) and the reference "
          "supersampled (`--supersample 2`). Timings on a shared 2-core machine move by 10-20 % between runs: "
          "compare methods within one sample's table.", ""]
@@ -67,11 +71,15 @@ def truth_line(r):
     t = r.get("truth")
     if not t:
         return []
-    c = t.get("convergence") or {}
+    c, s, p = t.get("convergence") or {}, t.get("scale") or {}, t.get("pixel_footprint") or {}
     conv = (f"; against {c['grid']}x{c['grid']} it is {c['psnr']:.1f} dB away (RMSE {c['rmse']:.5f}), the error "
             "any figure below carries from the truth itself") if c else ""
+    scale = (f"; against itself at {s['size'][0]}x{s['size'][1]} reduced 2x2, {s['psnr']:.1f} dB") if s else ""
+    pixel = "" if not p else ("; its samples reading textures at the pixel's footprint are the same image (no "
+                              "texture it reads has a mip chain)" if p.get("psnr") is None else
+                              f"; its samples reading textures at the pixel's footprint are {p['psnr']:.1f} dB from it")
     return [f"The truth: `{t['method']}` at {t['grid']}x{t['grid']} samples a pixel ({t['frames']} frames, "
-            f"{t['ms'] / 1000:.1f} s){conv}.", ""]
+            f"{t['ms'] / 1000:.1f} s){conv}{scale}{pixel}.", ""]
 
 
 def method_table(r):
@@ -115,14 +123,16 @@ def dvr_section(r):
 def full_scene_passes(r):
     m, c = r["methods"][0], r.get("calibration", {})
     out = [f"The full scene's frame, pass by pass (`{m['method']}`): {m['frame_ms']['median']:.1f} ms, "
-           f"{m.get('fullscreen_passes', 0):.2f} full-screen passes of {r.get('fullscreen_pass_ms', 0):.2f} ms (goal 4.0), "
-           f"{m['frame_ms']['median'] / m['fill_bound_ms']:.2f}x its fill bound of {m['fill_bound_ms']:.1f} ms "
-           f"(goal 1.3); its geometry bound {m.get('geometry_bound_ms', 0):.1f} ms "
+           f"{m.get('fullscreen_passes', 0):.2f} [full-screen passes](docs/glossary.md#full-screen-pass) of "
+           f"{r.get('fullscreen_pass_ms', 0):.2f} ms, "
+           f"{m['frame_ms']['median'] / m['fill_bound_ms']:.2f}x its [fill bound](docs/glossary.md#fill-bound-geometry-bound-the-rest) of "
+           f"{m['fill_bound_ms']:.1f} ms; its [geometry bound](docs/glossary.md#fill-bound-geometry-bound-the-rest) "
+           f"{m.get('geometry_bound_ms', 0):.1f} ms "
            f"({c.get('ns_per_vertex', 0):.1f} ns a vertex, {c.get('ns_per_triangle', 0):.1f} ns a triangle). "
            f"Its fragments through the room's lit program ({c.get('ns_per_lit_fragment', 0):.2f} ns a fragment against "
            f"{c.get('ns_per_fragment', 0):.2f} for a textured pass) take {m.get('lit_bound_ms', 0):.1f} ms, already "
-           f"{m.get('lit_bound_ms', 0) / m['fill_bound_ms']:.2f}x the fill bound: on llvmpipe the 1.3x goal is out of "
-           f"reach for shading like the room's, whatever else is cut (99's README).", "",
+           f"{m.get('lit_bound_ms', 0) / m['fill_bound_ms']:.2f}x the fill bound: on llvmpipe, shading like the "
+           f"room's costs more than a textured pass, whatever else is cut (99's README).", "",
            "| pass | wall ms | = fill | + geometry | + the rest | fragments | vertices | triangles |",
            "|---|---|---|---|---|---|---|---|"]
     out += [f"| {p['name']} | {p['wall_ms']:.2f} | {p.get('fill_ms', 0):.2f} | {p.get('geometry_ms', 0):.2f} | "
