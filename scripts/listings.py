@@ -8,13 +8,14 @@ A README names a function of a file beside it (or of another sample's, by its pa
 repository root) and the listing follows, between
     <!-- listing FILE FUNCTION -->  and  <!-- /listing -->
 as a C code block: the function from its signature to its closing brace, as it stands, or a table
-(`static const pass_state passes[] = {` to its `};`: 05's passes, a row each)."""
+(`static const pass_state passes[] = {` to its `};`: 05's passes, a row each). A table's listing
+may stop after one row, `<!-- listing FILE TABLE until=ROW -->`, with a marker for the rest."""
 import os
 import re
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-LISTING = re.compile(r"(<!-- listing (\S+) (\w+) -->\n)(.*?)(<!-- /listing -->)", re.S)
+LISTING = re.compile(r"(<!-- listing (\S+) (\w+)(?: until=(\w+))? -->\n)(.*?)(<!-- /listing -->)", re.S)
 
 
 def function(path, name):
@@ -33,11 +34,29 @@ def function(path, name):
     raise KeyError(f"{os.path.relpath(path, ROOT)} has no function {name}")
 
 
+def rows_until(table, last):
+    """A table's first rows, through the row of [last] (and its continuation lines), then a marker
+    where the rest stands in the source: `until=EMBOSS_PASS_TEXTURE`, the article's four passes."""
+    lines, out, at = table.split("\n"), [], None
+    for i, line in enumerate(lines[:-1]):
+        if at is not None and (line.lstrip().startswith(("[", "/*")) or line == "};"):
+            break
+        out.append(line)
+        if line.lstrip().startswith(f"[{last}]"):
+            at = i
+    if at is None:
+        raise KeyError(f"the table has no row [{last}]")
+    return "\n".join(out + ["    /* ... the rows after these: the code tour, below */", "};"])
+
+
 def render(readme_dir, text):
     def block(m):
         file = m.group(2)
         path = os.path.join(ROOT, file) if "/" in file else os.path.join(readme_dir, file)
-        return f"{m.group(1)}```c\n{function(path, m.group(3))}\n```\n{m.group(5)}"
+        text = function(path, m.group(3))
+        if m.group(4):
+            text = rows_until(text, m.group(4))
+        return f"{m.group(1)}```c\n{text}\n```\n{m.group(6)}"
     return LISTING.sub(block, text)
 
 

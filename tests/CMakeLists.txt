@@ -291,6 +291,8 @@ add_test(NAME docs.listings.fails COMMAND Python3::Interpreter ${TOOLS}/listings
 # The tutorials read as a learner reads them: no sentence over 40 words, a page's mean at most 24,
 # and no measured number typed into the prose (tests/tools/prose.py); and the check can fail.
 add_test(NAME docs.prose COMMAND Python3::Interpreter ${TOOLS}/prose.py ${PROJECT_SOURCE_DIR})
+# Facts once wrong in the tutorials and the report: none may come back.
+add_test(NAME docs.retired_facts COMMAND Python3::Interpreter ${TOOLS}/retired_facts.py ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.prose.fails COMMAND Python3::Interpreter ${TOOLS}/prose_test.py ${PROJECT_SOURCE_DIR})
 # The plots (scripts/plot.py, matplotlib) from the committed bench JSON.
 add_test(NAME plots.scripts COMMAND Python3::Interpreter ${TOOLS}/plot_test.py ${PROJECT_SOURCE_DIR})

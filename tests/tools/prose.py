@@ -4,8 +4,9 @@
   prose.py [REPOSITORY] [--show]
 
 Two checks over the pages a learner reads: README.md, every NN_name/README.md, and docs/'s
-glossary.md, usage.md and web.md (docs/DESIGN.md, testing.md, faults.md and licences.md are a
-contributor's reference, of contracts and lists, and are left out):
+glossary.md, usage.md and web.md; and the first over docs/DESIGN.md, faults.md and testing.md,
+which whoever carries the project on reads (their numbers are the contracts' own: sizes, limits,
+thresholds):
 
 - **Sentences**: no sentence of a paragraph or a list item longer than 40 words, and a page's mean
   at most 24. A quotation ("...": the article's own sentences are long) counts as one word, and so
@@ -107,12 +108,18 @@ def numbers(text):
     return found
 
 
+# Read by whoever carries the project on: held to the same sentences, but their numbers are the
+# contracts' own (sizes, limits, thresholds), not measurements.
+REFERENCE = [os.path.join("docs", f) for f in ("DESIGN.md", "faults.md", "testing.md")]
+
+
 def main():
     failures = 0
     allow = allowed()
     used = set()
-    for path in pages():
+    for path in pages() + [os.path.join(ROOT, f) for f in REFERENCE]:
         rel = os.path.relpath(path, ROOT)
+        reference = rel in REFERENCE
         text = open(path).read()
         lengths = []
         for block in blocks(text):
@@ -126,7 +133,7 @@ def main():
         if mean > MEAN:
             failures += 1
             print(f"FAIL: {rel}: its sentences average {mean:.1f} words (at most {MEAN})")
-        for number in numbers(text):
+        for number in [] if reference else numbers(text):
             if (rel, number) in allow:
                 used.add((rel, number))
                 continue
