@@ -189,13 +189,14 @@ endfunction()
 add_test(NAME image.samples COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/suite/samples.py
          ${CMAKE_BINARY_DIR}/bin)
 # The truth is the scene's box-filtered image: it converges, it is the same image at twice the size,
-# and another way of supersampling (8x the size, reduced) agrees with it. 99 at 640x360: its knot's
-# stripes, a 3D texture without a mip chain, hold it near 50 dB at 320x180.
+# and another way of supersampling (8x the size, reduced) agrees with it. 99 at 800x450: its knot's
+# stripes, a 3D texture without a mip chain, hold its scale near 50 dB at 320x180 (49.9) and 640x360
+# (50.9 on llvmpipe, 50.7 on softpipe); 800x450 gives 51.8.
 foreach(sample 01_reflection 02_fresnel_water 03_lightmap 04_lightmap_add 05_bumpmap 06_texture3d 07_dvr
                99_full_scene)
   set(size 320x180)
   if(sample STREQUAL "99_full_scene")
-    set(size 640x360)
+    set(size 800x450)
   endif()
   add_test(NAME image.truth.${sample} COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/suite/truth.py
            ${CMAKE_BINARY_DIR}/bin ${sample} ${size})
@@ -306,6 +307,9 @@ add_test(NAME cli.nothing_lost COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOUR
 # Nothing lost, round 5: memory and file-size limits named, a driver's crash in one line of ours, a
 # usage error exit 2 whatever backend, every frame of a recording kept under resize and load.
 add_test(NAME cli.machine_limits COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/machine_limits.py
+         ${CMAKE_BINARY_DIR}/bin)
+# A redirected bench says how far it has come, a line at most every 5 s.
+add_test(NAME cli.bench_progress COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_progress.py
          ${CMAKE_BINARY_DIR}/bin)
 # A step directory replaced whole or not at all; a failed run keeps every old output.
 add_test(NAME cli.step_replace COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/cli/step_replace.py

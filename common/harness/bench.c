@@ -574,7 +574,7 @@ static bool time_rows(bench *b)
     bl_app *app = b->app;
     const bl_sample *s = app->sample;
     bl_progress progress;
-    bl_progress_begin(&progress, s->name, "the bench: row", b->count);
+    bl_progress_begin(&progress, s->name, "the bench's rows", b->count);
     bool ok = true;
     for (int i = 0; i < b->count && ok; i++) {
         bench_row *r = &b->rows[i];

@@ -870,7 +870,18 @@ void bl_cli_print_help(const bl_sample *s, const char *program)
         const bl_option *o = &s->options[i];
         char left[64];
         snprintf(left, sizeof left, "%s%s%s", o->name, o->arg ? " " : "", o->arg ? o->arg : "");
-        printf("  %-24s %s\n", left, o->help);
+        /* Every number's and choice's default, from the value the option holds before any parse
+         * (--help answers before anything else is read), unless its help says it already. */
+        char given[64] = "";
+        if (!strstr(o->help, "default")) {
+            if (o->type == BL_OPTION_INT)
+                snprintf(given, sizeof given, " (default %d)", *(const int *)o->value);
+            else if (o->type == BL_OPTION_FLOAT)
+                snprintf(given, sizeof given, " (default %g)", (double)*(const float *)o->value);
+            else if (o->type == BL_OPTION_CHOICE)
+                snprintf(given, sizeof given, " (default %s)", o->choices[*(const int *)o->value]);
+        }
+        printf("  %-24s %s%s\n", left, o->help, given);
     }
     printf("\nwindow keys (the panel does the same with the mouse):\n"
            "  1-9 stop after that pass, ] next pass, [ previous, 0 (zero) all passes, T the pass's term alone\n"

@@ -52,8 +52,8 @@ int bl_frame_compare(bl_app *app)
         bl_error("--compare %s: %s", app->cli.compare, err);
         return 1;
     }
-    printf("compare %s: rmse=%.6f psnr=%.2f max_abs=%.6f pct_over_1lsb=%.4f\n", app->cli.compare, m.rmse, m.psnr,
-           m.max_abs, m.pct_over_1lsb);
+    printf("compare %s: rmse=%.6f psnr=%.2f max_abs=%.6f pct_over_1lsb=%.4f%% (of the pixels)\n", app->cli.compare,
+           m.rmse, m.psnr, m.max_abs, m.pct_over_1lsb);
     return 0;
 }
 

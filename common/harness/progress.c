@@ -35,15 +35,32 @@ void bl_progress_text(const bl_progress *p, char *out, size_t size)
         snprintf(out + n, size - (size_t)n, ", about %.0f s left", spent / p->done * (p->total - p->done) + 0.5);
 }
 
+/* Off a terminal (stderr redirected to a file or a pipe) a line of its own, at most every
+ * LOG_SECONDS and once more at the end of work that took that long: a log a reader can follow,
+ * where the terminal's line redrawn in place would be one long line of carriage returns. */
+enum { LOG_SECONDS = 5 };
+
 void bl_progress_step(bl_progress *p, int done)
 {
     p->done = done;
     double t = now();
-    if (!on_terminal() || (t - p->last_drawn < 0.1 && done < p->total) || t - p->start < 0.5)
-        return; /* quick work says nothing */
+    const char *who = p->sample ? p->sample : "bumplogo";
     char line[300];
+    if (!on_terminal()) {
+#ifndef __EMSCRIPTEN__
+        double since = t - (p->last_drawn > 0 ? p->last_drawn : p->start);
+        if (since < LOG_SECONDS && !(done == p->total && p->last_drawn > 0))
+            return;
+        bl_progress_text(p, line, sizeof line);
+        fprintf(stderr, "%s: %s\n", who, line);
+        p->last_drawn = t;
+#endif
+        return;
+    }
+    if ((t - p->last_drawn < 0.1 && done < p->total) || t - p->start < 0.5)
+        return; /* quick work says nothing */
     bl_progress_text(p, line, sizeof line);
-    fprintf(stderr, "\r\033[K%s: %s", p->sample ? p->sample : "bumplogo", line);
+    fprintf(stderr, "\r\033[K%s: %s", who, line);
     fflush(stderr);
     p->last_drawn = t, p->drawn = true;
 }

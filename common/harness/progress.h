@@ -1,6 +1,7 @@
 /* Long work says how far it has come: what is being done, i of n, the time so far and the time
- * left, as one line redrawn on stderr while stderr is a terminal, and nothing anywhere else (a
- * test's pipe, a file, an output). The panel and the page read the same words (bl_progress_text). */
+ * left. While stderr is a terminal it is one line redrawn in place. Elsewhere (a file, a pipe) it
+ * is a line of its own at most every 5 s, so work under 5 s says nothing there. The panel and the
+ * page read the same words (bl_progress_text). */
 #ifndef BL_PROGRESS_H
 #define BL_PROGRESS_H
 
@@ -17,7 +18,8 @@ typedef struct bl_progress {
 
 /* Begins a piece of work of total steps; quiet unless stderr is a terminal. */
 void bl_progress_begin(bl_progress *p, const char *sample, const char *what, int total);
-/* done of total steps so far: the line redrawn at most ten times a second. */
+/* done of total steps so far: the line redrawn at most ten times a second (a log line at most every
+ * 5 s off a terminal). */
 void bl_progress_step(bl_progress *p, int done);
 /* The line taken away again. */
 void bl_progress_end(bl_progress *p);

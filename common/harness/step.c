@@ -469,7 +469,10 @@ int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full, bl_
         bl_error("%s: %s", r.pixel && !dir ? "--pixel" : "--step", r.err[0] ? r.err : "GL error");
     if (ok && dir) { /* where it will be once the run's outputs are in place */
         char final[4200];
-        snprintf(final, sizeof final, "%s/steps.json", app->cli.step_dir ? app->cli.step_dir : dir);
+        const char *users = app->cli.step_dir ? app->cli.step_dir : dir;
+        snprintf(final, sizeof final, "%s/steps.json", users); /* the record, then the sheet to look at */
+        bl_file_announce(final);
+        snprintf(final, sizeof final, "%s/contact.png", users);
         bl_file_announce(final);
     }
     free_run(&r);

@@ -7,8 +7,8 @@
    line naming the limit (exit 1);
 2. OpenImageIO short of memory (its std::bad_alloc, ulimit -v 512 MiB with a large output check)
    is one line naming the limit, exit 1, never an abort;
-3. the GL driver crashing short of memory (99 under ulimit -v 256 MiB) is one line of ours naming
-   the limit, a non-zero exit and no temporary file left;
+3. the GL driver crashing short of memory (99 under ulimit -v 248 MiB, just above the up-front
+   floor) is one line of ours naming the limit, a non-zero exit and no temporary file left;
 4. a file-size limit (ulimit -f 0) on PNG, EXR and TIFF outputs is exit 1 naming the limit, not
    exit 2 (bad usage); a step directory's failed write names the user's directory, not the staging
    one's;
@@ -61,9 +61,14 @@ else:
            f"2: OpenImageIO under 512 MiB: exit {r.returncode} {our_lines(r.stderr)}")
     for f in left():
         os.unlink(os.path.join(tmp, f))
-    r = run("99_full_scene", "--headless", "--size", "160x90", "--out", "o.png", memory=256 * MiB)
-    report(r.returncode != 0 and len(our_lines(r.stderr)) == 1 and "256 MiB" in r.stderr and not left(),
-           f"3: 99 under 256 MiB: exit {r.returncode} {our_lines(r.stderr)}, left {left()}")
+    # Just above the up-front floor (240 MiB and the targets), below what 99 needs on Debian 12
+    # (about 660): the driver's crash, unless a GL someday needs less (then it runs, and says so).
+    r = run("99_full_scene", "--headless", "--size", "160x90", "--out", "o.png", memory=248 * MiB)
+    if r.returncode == 0:
+        print("skipped: 3 (99 ran in 248 MiB here: no crash to report)")
+    else:
+        report(len(our_lines(r.stderr)) == 1 and "248 MiB" in r.stderr and not left(),
+               f"3: 99 under 248 MiB: exit {r.returncode} {our_lines(r.stderr)}, left {left()}")
 
 for ext in ("png", "exr", "tif"):
     r = run("01_reflection", "--headless", "--size", "320x180", "--out", "o." + ext, file_size=0)

@@ -200,7 +200,7 @@ else:
 # --- 5. standard output: the final paths ---
 work = fresh("stdout")
 r = run("01_reflection", "--size", "32x18", "--step", "S", "--out", "o.png", cwd=work)
-report(r.returncode == 0 and r.stdout.splitlines() == ["S/steps.json", "o.png"],
+report(r.returncode == 0 and r.stdout.splitlines() == ["S/steps.json", "S/contact.png", "o.png"],
        f"5: standard output names the final paths: {r.stdout.splitlines()}")
 
 # --- 6. signals and limits ---
@@ -380,7 +380,7 @@ for sample, args in (("99_full_scene", ["--lod-error", "1e-320"]), ("01_reflecti
 # --- 14. a newline in an output's name ---
 work = fresh("newline")
 r = run("01_reflection", "--size", "32x18", "--out", "a\nb.png", "--step", "s\nt", cwd=work)
-report(r.returncode == 0 and r.stdout.splitlines() == ["s\\nt/steps.json", "a\\nb.png"] and
+report(r.returncode == 0 and r.stdout.splitlines() == ["s\\nt/steps.json", "s\\nt/contact.png", "a\\nb.png"] and
        os.path.exists(os.path.join(work, "a\nb.png")), f"14: names with a newline print escaped: {r.stdout!r}")
 r = run("01_reflection", "--size", "32x18", "--out", "no\nsuch/dir.png", cwd=work)
 report(r.returncode == 2 and one_line(r) and "no\\nsuch" in r.stderr, f"14: and so do messages: {r.stderr!r}")
