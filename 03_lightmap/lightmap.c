@@ -452,17 +452,12 @@ GLuint lightmap_room_texture(int size)
     return texture;
 }
 
-void lightmap_texture_filter(GLuint program, float texture_bias, GLuint sampler)
-{
-    bl_uniform_float(program, "u_texture_bias", texture_bias);
-    glBindSampler(0, sampler);
-}
+void lightmap_texture_filter(GLuint sampler) { glBindSampler(0, sampler); }
 
 GLuint lightmap_use(GLuint program, const float view_projection[16], GLuint lightmaps)
 {
     glUseProgram(program);
     bl_uniform_mat4(program, "u_view_projection", view_projection);
-    bl_uniform_float(program, "u_texture_bias", 0);
     glBindSampler(0, 0);
     bl_uniform_int(program, "u_texture", 0);
     bl_uniform_int(program, "u_lightmap", 1);

@@ -7,9 +7,6 @@
 uniform mat4 u_view_projection;
 uniform sampler2D u_texture;
 uniform sampler2DArray u_lightmap;
-// Levels added to the base texture's level of detail: 0, the trilinear filter's own choice;
-// negative reads a finer level, sharper and more aliased (03's --texture-bias).
-uniform float u_texture_bias;
 
 #ifdef VERTEX_SHADER
 in vec3 a_position;
@@ -35,8 +32,8 @@ flat in float v_layer;
 out vec4 frag_color;
 void main()
 {
-    vec3 base = texture(u_texture, v_texcoord, bl_lod_bias + u_texture_bias).rgb;
-    float light = texture(u_lightmap, vec3(v_lightmap, v_layer), bl_lod_bias).r;
+    vec3 base = BL_TEXTURE(u_texture, v_texcoord).rgb;
+    float light = BL_TEXTURE(u_lightmap, vec3(v_lightmap, v_layer)).r;
     vec3 c = MODE == MODE_BASE     ? base
            : MODE == MODE_LIGHT    ? vec3(light)
            : MODE == MODE_SINGLE   ? base * light

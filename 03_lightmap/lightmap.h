@@ -63,10 +63,9 @@ float *lightmap_bake(int size, lightmap_texel_fn texel, void *user);
 GLuint lightmap_room_texture(int size);
 /* Binds program (lightmap_program's) for a view: the base texture on unit 0, the light maps on 1. */
 GLuint lightmap_use(GLuint program, const float view_projection[16], GLuint lightmaps);
-/* The base texture's filter for the next draws of the program in use: texture_bias levels added to
- * its level of detail (u_texture_bias), and sampler (an anisotropic one) on its unit, or 0 for the
- * texture's own trilinear filter. */
-void lightmap_texture_filter(GLuint program, float texture_bias, GLuint sampler);
+/* The base texture's filter for the next draws: sampler on its unit (its own LOD bias and
+ * anisotropy set), or 0 for the texture's own trilinear filter. */
+void lightmap_texture_filter(GLuint sampler);
 /* The simple set, built from the outline of the detailed one: for each surface, a fan from its
  * centre to the base vertices that lie on its border, at their exact positions, and no others.
  * Far fewer triangles than the base; and because both sets trace the same border through the

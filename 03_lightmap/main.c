@@ -48,11 +48,11 @@ static const char *const depth_fixes[] = {"offset", "lequal", "less", NULL};
 static const char *const sets[] = {"outline", "quads", NULL};
 
 static struct {
-    int depth_fix;      /* --depth-fix: lightmap_depth_fix */
-    int set;            /* --lightmap-set: 0 outline, 1 quads */
-    float texture_bias; /* --texture-bias: levels added to the base texture's level of detail */
-    int anisotropy;     /* --anisotropy: 1, trilinear; up to 16 texels along a footprint's long axis */
-    GLuint anisotropic; /* its sampler object, or 0 where the GL has no anisotropic filter */
+    int depth_fix;                 /* --depth-fix: lightmap_depth_fix */
+    int set;                       /* --lightmap-set: 0 outline, 1 quads */
+    float texture_bias;            /* --texture-bias: levels added to the base texture's level of detail */
+    int anisotropy;                /* --anisotropy: 1, trilinear; up to 16 texels along a footprint's long axis */
+    GLuint trilinear, anisotropic; /* their samplers (anisotropic 0 where the GL has no such filter) */
     float anisotropy_given;
     bl_room room;
     bl_lit lit;
@@ -96,6 +96,18 @@ static const bl_sweep filter_sweep = {.name = "--texture-bias",
                                       .apply = filter_apply,
                                       .restore = filter_restore};
 
+/* Before anything starts: an option a build cannot honour is refused, not dropped. */
+static bool check(const bl_frame *f)
+{
+    (void)f;
+    if (state.texture_bias != 0 && !bl_texture_sampler_bias_supported()) {
+        bl_usage_error("--texture-bias: WebGL 2's samplers have no LOD bias, so the page cannot draw it: "
+                       "run 03_lightmap natively to try it");
+        return false;
+    }
+    return true;
+}
+
 static bool init(const bl_frame *f)
 {
     (void)f;
@@ -107,6 +119,8 @@ static bool init(const bl_frame *f)
     /* The baked light: a little ambient and three spots from the ceiling (picture, left wall, floor). */
     lightmap_room_spots(state.spots);
     state.lightmaps = lightmap_room_texture(LIGHTMAP_SIZE);
+    float one;
+    state.trilinear = bl_texture_sampler(1, &one);
     state.anisotropic = bl_texture_anisotropic_sampler(16, &state.anisotropy_given);
     bl_mesh_data surfaces = state.set ? lightmap_quads_mesh() : lightmap_room_outline(&state.room, LIGHTMAP_ROOM_ALL);
     bool ok = state.lightmaps && surfaces.vertex_count;
@@ -133,15 +147,19 @@ static void draw_pass(int pass, const bl_frame *f)
     switch (pass) {
     case PASS_BASE: {
         /* The base texture's filter, the lesson's variable: the reference keeps the trilinear one. */
+        /* Natively the bias is the sampler's GL_TEXTURE_LOD_BIAS, beside a supersampled frame's own. */
         GLuint program = use_program(LIGHTMAP_BASE, f);
         bool filtered = f->method != METHOD_SINGLEPASS && (state.texture_bias != 0 || state.anisotropy > 1);
-        if (filtered)
-            lightmap_texture_filter(program, state.texture_bias, state.anisotropy > 1 ? state.anisotropic : 0);
-        if (filtered && state.anisotropic)
-            glSamplerParameterf(state.anisotropic, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY */,
-                                fminf((float)state.anisotropy, state.anisotropy_given));
+        GLuint sampler = state.anisotropy > 1 && state.anisotropic ? state.anisotropic : state.trilinear;
+        if (filtered) {
+            bl_texture_sampler_bias(sampler, state.texture_bias);
+            if (sampler == state.anisotropic)
+                glSamplerParameterf(sampler, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY */,
+                                    fminf((float)state.anisotropy, state.anisotropy_given));
+            lightmap_texture_filter(sampler);
+        }
         lightmap_draw_room_surfaces(&state.room, program, LIGHTMAP_ROOM_ALL);
-        lightmap_texture_filter(program, 0, 0);
+        lightmap_texture_filter(0);
         break;
     }
     case PASS_LIGHTMAP:
@@ -167,8 +185,8 @@ static void cleanup(void)
 {
     bl_mesh_destroy(&state.surfaces);
     glDeleteTextures(1, &state.lightmaps);
-    if (state.anisotropic)
-        glDeleteSamplers(1, &state.anisotropic);
+    GLuint samplers[] = {state.trilinear, state.anisotropic};
+    glDeleteSamplers(state.anisotropic ? 2 : 1, samplers);
     lightmap_programs_cleanup(state.program);
     bl_lit_cleanup(&state.lit);
     bl_room_cleanup(&state.room);
@@ -189,6 +207,7 @@ int main(int argc, char **argv)
         .look = {-0.8f, 1.1f, -2.2f},
         .clear_color = {0.05f, 0.06f, 0.08f, 1.0f},
         .bench = {.sweep = &filter_sweep},
+        .check = check,
         .init = init,
         .update = update,
         .draw_pass = draw_pass,

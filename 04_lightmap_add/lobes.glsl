@@ -35,8 +35,8 @@ in vec3 v_light;
 out vec4 frag_color;
 void main()
 {
-    vec3 base = texture(u_texture, v_texcoord, bl_lod_bias).rgb;
-    vec3 lobe = texture(u_lobes, vec3(v_lobe, v_layer), bl_lod_bias).r * u_lobe_colour;
+    vec3 base = BL_TEXTURE(u_texture, v_texcoord).rgb;
+    vec3 lobe = BL_TEXTURE(u_lobes, vec3(v_lobe, v_layer)).r * u_lobe_colour;
     vec3 c;
     if (MODE == MODE_ADD)
         c = v_light + lobe; // GL_ADD: the 8-bit target clamps it to 1 before the multiply blend, as GL_ADD's stage did
@@ -45,7 +45,7 @@ void main()
     else if (MODE == MODE_VERTEX_ONLY)
         c = min(vec3(1.0), v_light);
     else if (MODE == MODE_BLEND_ENV) // GL_BLEND: Cv = Cf (1 - Ct) + Cc Ct, the environment colour Cc the fade
-        c = min(vec3(1.0), v_light * (1.0 - texture(u_lobes, vec3(v_lobe, v_layer), bl_lod_bias).r) + lobe);
+        c = min(vec3(1.0), v_light * (1.0 - BL_TEXTURE(u_lobes, vec3(v_lobe, v_layer)).r) + lobe);
     else if (MODE == MODE_SINGLE)
         c = base * min(vec3(1.0), v_light + lobe);
     else

@@ -26,7 +26,7 @@ uniform sampler2D u_heights;
 #ifndef SURFACE_TEXTURE
 uniform sampler2D u_texture;
 #ifdef FRAGMENT_SHADER
-vec3 surface_texture(vec2 st, vec3 world) { return texture(u_texture, st, bl_lod_bias).rgb; }
+vec3 surface_texture(vec2 st, vec3 world) { return BL_TEXTURE(u_texture, st).rgb; }
 #endif
 #endif
 uniform sampler2D u_normals;
@@ -125,30 +125,30 @@ void main()
     if (MODE == MODE_LZ) {
         c = vec3(v_lz);
     } else if (MODE == MODE_HEIGHT || MODE == MODE_HEIGHT_SHIFTED) {
-        c = vec3(u_bump_scale * texture(u_heights, v_texcoord, bl_lod_bias).r);
+        c = vec3(u_bump_scale * BL_TEXTURE(u_heights, v_texcoord).r);
     } else if (MODE == MODE_TEXTURE) {
         c = texel;
     } else if (MODE == MODE_LZ_PLUS_HEIGHT) {
-        c = vec3(min(1.0, v_lz + u_bump_scale * texture(u_heights, v_texcoord, bl_lod_bias).r));
+        c = vec3(min(1.0, v_lz + u_bump_scale * BL_TEXTURE(u_heights, v_texcoord).r));
     } else if (MODE == MODE_COMBINE) {
-        float stage0 = min(1.0, v_lz + u_bump_scale * texture(u_heights, v_texcoord, bl_lod_bias).r);
-        c = vec3(max(0.0, stage0 - u_bump_scale * texture(u_heights, v_shifted, bl_lod_bias).r));
+        float stage0 = min(1.0, v_lz + u_bump_scale * BL_TEXTURE(u_heights, v_texcoord).r);
+        c = vec3(max(0.0, stage0 - u_bump_scale * BL_TEXTURE(u_heights, v_shifted).r));
     } else if (MODE == MODE_HALF_HEIGHT) {
-        c = vec3(0.5 * (1.0 - u_bump_scale + u_bump_scale * texture(u_heights, v_texcoord, bl_lod_bias).r));
+        c = vec3(0.5 * (1.0 - u_bump_scale + u_bump_scale * BL_TEXTURE(u_heights, v_texcoord).r));
     } else if (MODE == MODE_HALF_INVERTED_SHIFTED) {
-        c = vec3(0.5 * u_bump_scale * (1.0 - texture(u_heights, v_shifted, bl_lod_bias).r));
+        c = vec3(0.5 * u_bump_scale * (1.0 - BL_TEXTURE(u_heights, v_shifted).r));
     } else if (MODE == MODE_LIT_TEXTURE) {
         c = min(vec3(1.0), 2.0 * texel * v_lz);
     } else if (MODE == MODE_NORMALMAP) {
-        vec3 tn = texture(u_normals, v_texcoord, bl_lod_bias).xyz * 2.0 - 1.0; // filtered: renormalised below
+        vec3 tn = BL_TEXTURE(u_normals, v_texcoord).xyz * 2.0 - 1.0; // filtered: renormalised below
         c = 2.0 * texel * diffuse(to_world(tn));
     } else {
         // Central differences of the float heights, one texel apart, then Blinn's normal.
         vec2 du = vec2(u_texel, 0.0), dv = vec2(0.0, u_texel);
-        float ds = 0.5 * (texture(u_heights, v_texcoord + du, bl_lod_bias).r -
-                          texture(u_heights, v_texcoord - du, bl_lod_bias).r);
-        float dt = 0.5 * (texture(u_heights, v_texcoord + dv, bl_lod_bias).r -
-                          texture(u_heights, v_texcoord - dv, bl_lod_bias).r);
+        float ds = 0.5 * (BL_TEXTURE(u_heights, v_texcoord + du).r -
+                          BL_TEXTURE(u_heights, v_texcoord - du).r);
+        float dt = 0.5 * (BL_TEXTURE(u_heights, v_texcoord + dv).r -
+                          BL_TEXTURE(u_heights, v_texcoord - dv).r);
         vec3 tn = normalize(vec3(-u_bump_scale * ds, -u_bump_scale * dt, 1.0));
         c = min(vec3(1.0), 2.0 * texel * diffuse(to_world(tn)));
     }

@@ -226,7 +226,7 @@ const char texgen_surface_glsl[] = "#define SURFACE_TEXTURE\n"
                                    "vec3 surface_texture(vec2 st, vec3 world)\n"
                                    "{\n"
                                    "    vec3 str = vec3(st, dot(u_plane.xyz, world) + u_plane.w);\n"
-                                   "    return texture(u_texture, str, bl_lod_bias).rgb;\n"
+                                   "    return BL_TEXTURE(u_texture, str).rgb;\n"
                                    "}\n"
                                    "#endif\n";
 

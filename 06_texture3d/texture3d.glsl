@@ -73,14 +73,14 @@ out vec4 frag_color;
 vec4 slices_at(vec2 st, float r)
 {
     if (MODE != MODE_ARRAY && MODE != MODE_LIT_ARRAY)
-        return texture(u_volume, vec3(st, r), bl_lod_bias);
+        return BL_TEXTURE(u_volume, vec3(st, r));
     float n = float(u_slices), u = r * n - 0.5;
     u = u_repeat ? u : clamp(u, 0.0, n - 1.0);
     float k0 = floor(u), f = u - k0;
     float k1 = k0 + 1.0;
     k0 = u_repeat ? mod(k0, n) : k0;
     k1 = u_repeat ? mod(k1, n) : min(k1, n - 1.0);
-    return mix(texture(u_array, vec3(st, k0), bl_lod_bias), texture(u_array, vec3(st, k1), bl_lod_bias), f);
+    return mix(BL_TEXTURE(u_array, vec3(st, k0)), BL_TEXTURE(u_array, vec3(st, k1)), f);
 }
 
 void main()
@@ -98,9 +98,9 @@ void main()
     if (MODE == MODE_3D || MODE == MODE_ARRAY) {
         c = slices_at(v_texcoord, v_r);
     } else if (MODE == MODE_SLICE) {
-        c = v_weight * texture(u_slice_texture, v_texcoord, bl_lod_bias);
+        c = v_weight * BL_TEXTURE(u_slice_texture, v_texcoord);
     } else {
-        c = texture(u_volume, vec3(v_texcoord, dot(u_plane.xyz, v_object) + u_plane.w), bl_lod_bias);
+        c = BL_TEXTURE(u_volume, vec3(v_texcoord, dot(u_plane.xyz, v_object) + u_plane.w));
     }
     frag_color = vec4(c.rgb * v_shade, c.a);
 }

@@ -12,6 +12,7 @@
 #include "harness_shaders.h"
 #include "progress.h"
 #include "shader.h"
+#include "texture.h"
 
 double bl_now(void)
 {
@@ -303,11 +304,13 @@ bool bl_accumulate_add(bl_app *app, bl_accumulator *a, bl_pass_timing *timing, d
      * chose it). */
     bl_shader_set_footprint((2 * at[0] - 1) / (float)c->width, (2 * at[1] - 1) / (float)c->height,
                             -log2f((float)a->footprint));
+    bl_texture_set_frame_lod_bias(-log2f((float)a->footprint));
     int samples_across = app->frame.samples_across;
     app->frame.samples_across = a->footprint; /* as update() was told (the caller's) */
     bool ok = render(app, timing, pass_ms);
     app->frame.samples_across = samples_across;
     bl_shader_set_footprint(0, 0, 0);
+    bl_texture_set_frame_lod_bias(0);
     if (ok)
         weigh_into(app, &a->sum, bl_render_target(app, app->frame.method)->color, 1.0f / (float)a->total, true);
     a->done += ok;

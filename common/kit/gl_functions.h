@@ -120,6 +120,8 @@
     X(PFNGLBINDSAMPLERPROC, glBindSampler, 1)                                                                          \
     X(PFNGLSAMPLERPARAMETERIPROC, glSamplerParameteri, 1)                                                              \
     X(PFNGLSAMPLERPARAMETERFPROC, glSamplerParameterf, 1)                                                              \
+    X(PFNGLISSAMPLERPROC, glIsSampler, 1)                                                                              \
+    X(PFNGLISTEXTUREPROC, glIsTexture, 1)                                                                              \
     X(PFNGLDEBUGMESSAGECALLBACKPROC, glDebugMessageCallback, 0)
 
 /* Calls go through the loader's pointers (bl_glX), so nothing links libGL. */
@@ -133,6 +135,8 @@
 #define glGetRenderbufferParameteriv bl_glGetRenderbufferParameteriv
 #define glRenderbufferStorageMultisample bl_glRenderbufferStorageMultisample
 #define glIsProgram bl_glIsProgram
+#define glIsSampler bl_glIsSampler
+#define glIsTexture bl_glIsTexture
 #define glClearColor bl_glClearColor
 #define glClearDepth bl_glClearDepth
 #define glClearStencil bl_glClearStencil

@@ -98,11 +98,19 @@ static const char jitter_head[] = "uniform vec2 bl_jitter;\n#define BL_JITTERED(
                                   "(clip).w, 0.0, 0.0))\n#define main bl_sample_main\n";
 static const char jitter_tail[] =
     "\n#undef main\nvoid main()\n{\n    bl_sample_main();\n    gl_Position.xy += bl_jitter * gl_Position.w;\n}\n";
-/* Every fragment shader's texture reads of the scene pass bl_lod_bias, written in each call
- * (texture(u_texture, st, bl_lod_bias)): 0, but -log2 N while a frame is sampled N x N times a pixel,
- * so that each sample reads its textures at its own footprint, 1/N of a pixel across, and not at the
- * pixel's (which would blur every minified texture once more than the box filter does). */
-static const char fragment_head[] = "#define BL_JITTERED(clip) (clip)\nuniform float bl_lod_bias;\n";
+/* Every texture read of the scene is written BL_TEXTURE(sampler, coordinates), so that while a
+ * frame is sampled N x N times a pixel each sample reads its textures at its own footprint, 1/N of
+ * a pixel across: an LOD bias of -log2 N (and not the pixel's mip level, which would blur every
+ * minified texture once more than the box filter does). Natively the bias is each texture's and
+ * sampler's GL_TEXTURE_LOD_BIAS (texture.c), and BL_TEXTURE is texture() as written: an explicit
+ * bias argument, even of 0, moves llvmpipe's anisotropic filter off its own path. WebGL 2 has no
+ * such parameter, so there BL_TEXTURE passes the frame's bias, bl_lod_bias, in the call. */
+#ifdef __EMSCRIPTEN__
+static const char fragment_head[] = "#define BL_JITTERED(clip) (clip)\nuniform float bl_lod_bias;\n"
+                                    "#define BL_TEXTURE(s, p) texture(s, p, bl_lod_bias)\n";
+#else
+static const char fragment_head[] = "#define BL_JITTERED(clip) (clip)\n#define BL_TEXTURE(s, p) texture(s, p)\n";
+#endif
 
 static GLuint compile(const char *file, GLenum type, const char *source, const char *defines)
 {

@@ -33,10 +33,11 @@ void bl_uniform_vec4(GLuint program, const char *name, const float *v);
 void bl_uniform_mat4(GLuint program, const char *name, const float *m);
 
 /* One sample's place and footprint in a pixel, for every program: its vertices moved by (x, y) in
- * clip space per unit of w (bl_jitter, which every vertex shader adds to its position last), and its
- * texture reads biased by lod_bias levels (bl_lod_bias, which every scene texture read passes):
- * -log2 N reads a texture at a pixel's 1/N, the footprint of one of N x N samples. (0, 0, 0)
- * leaves every frame as it was. */
+ * clip space per unit of w (bl_jitter, which every vertex shader adds to its position last), and,
+ * on WebGL 2, its texture reads biased by lod_bias levels (bl_lod_bias, which BL_TEXTURE passes
+ * there; natively the textures' own bias does it: bl_texture_set_frame_lod_bias). -log2 N reads a
+ * texture at a pixel's 1/N, the footprint of one of N x N samples. (0, 0, 0) leaves every frame as
+ * it was. */
 void bl_shader_set_footprint(float x, float y, float lod_bias);
 
 #endif

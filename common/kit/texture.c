@@ -134,6 +134,93 @@ static float *floats_of_bytes(const unsigned char *bytes, size_t count)
     return f;
 }
 
+/* Every mipmapped texture and every sampler the kit makes, so that a supersampled frame can read
+ * them all at its samples' footprint: GL_TEXTURE_LOD_BIAS on each (natively; WebGL 2 has no such
+ * parameter, and its shaders pass the bias in the call: BL_TEXTURE). A sampler keeps a bias of its
+ * own too (03's --texture-bias), to which the frame's is added. */
+enum { REGISTERED_MAX = 256 };
+static struct {
+    GLenum target; /* 0: a sampler */
+    GLuint id;
+    float own_bias;
+} registered[REGISTERED_MAX];
+static int registered_count;
+static float frame_bias; /* bl_texture_set_frame_lod_bias's */
+
+static void apply_bias(int i)
+{
+#ifndef __EMSCRIPTEN__
+    float bias = registered[i].own_bias + frame_bias;
+    if (registered[i].target) {
+        glBindTexture(registered[i].target, registered[i].id);
+        glTexParameterf(registered[i].target, GL_TEXTURE_LOD_BIAS, bias);
+    } else {
+        glSamplerParameterf(registered[i].id, GL_TEXTURE_LOD_BIAS, bias);
+    }
+#else
+    (void)i;
+#endif
+}
+
+static void remember(GLenum target, GLuint id)
+{
+    for (int i = 0; i < registered_count; i++)
+        if (registered[i].id == id && registered[i].target == target) { /* an id given again */
+            registered[i].own_bias = 0;
+            apply_bias(i);
+            return;
+        }
+    if (registered_count == REGISTERED_MAX)
+        return; /* beyond the table: read at the pixel's footprint (the suite makes some 40) */
+    registered[registered_count].target = target;
+    registered[registered_count].id = id;
+    registered[registered_count].own_bias = 0;
+    apply_bias(registered_count++);
+}
+
+void bl_texture_set_frame_lod_bias(float bias)
+{
+    if (bias == frame_bias)
+        return;
+    frame_bias = bias;
+    GLint bound2d = 0, bound_array = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound2d);
+    glGetIntegerv(GL_TEXTURE_BINDING_2D_ARRAY, &bound_array);
+    int kept = 0;
+    for (int i = 0; i < registered_count; i++) {
+        /* One deleted since (modules delete their own textures) is forgotten: its id may be another
+         * texture's by now, of another target. */
+        bool alive = registered[i].target ? glIsTexture(registered[i].id) : glIsSampler(registered[i].id);
+        if (!alive)
+            continue;
+        registered[kept++] = registered[i];
+        apply_bias(kept - 1);
+    }
+    registered_count = kept;
+    while (glGetError() != GL_NO_ERROR)
+        ; /* an id of another target, bound to this one: nothing to bias there */
+    glBindTexture(GL_TEXTURE_2D, (GLuint)bound2d);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, (GLuint)bound_array);
+}
+
+bool bl_texture_sampler_bias_supported(void)
+{
+#ifdef __EMSCRIPTEN__
+    return false;
+#else
+    return true;
+#endif
+}
+
+void bl_texture_sampler_bias(GLuint sampler, float own_bias)
+{
+    for (int i = 0; i < registered_count; i++)
+        if (!registered[i].target && registered[i].id == sampler) {
+            registered[i].own_bias = own_bias;
+            apply_bias(i);
+        }
+}
+
 /* A mipmapped, linearly filtered 2D texture of the given texels. */
 static GLuint texture_2d(int width, int height, const void *texels, GLenum format, GLenum source, GLenum type,
                          GLenum wrap)
@@ -156,6 +243,7 @@ static GLuint texture_2d(int width, int height, const void *texels, GLenum forma
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, (GLint)wrap);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, (GLint)wrap);
+    remember(GL_TEXTURE_2D, tex);
     return tex;
 }
 
@@ -192,6 +280,7 @@ static GLuint texture_array(int width, int height, int layers, const float *valu
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, (GLint)wrap);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, (GLint)wrap);
+    remember(GL_TEXTURE_2D_ARRAY, tex);
     return tex;
 }
 
@@ -216,15 +305,19 @@ GLuint bl_texture_procedural(void (*fill)(bl_pixels *))
     return t;
 }
 
-GLuint bl_texture_anisotropic_sampler(float most, float *got)
+/* The most anisotropy the GL filters with (EXT or ARB texture_filter_anisotropic), or 1 without. */
+static float gl_most_anisotropy(void)
 {
-    float gl_most = 1;
-    *got = 1;
+    float most = 1;
     while (glGetError() != GL_NO_ERROR)
         ;
-    glGetFloatv(0x84FF /* GL_MAX_TEXTURE_MAX_ANISOTROPY */, &gl_most);
-    if (glGetError() != GL_NO_ERROR || gl_most <= 1) /* asked: a GL without the extension says INVALID_ENUM */
-        return 0;
+    glGetFloatv(0x84FF /* GL_MAX_TEXTURE_MAX_ANISOTROPY */, &most);
+    return glGetError() == GL_NO_ERROR && most > 1 ? most : 1; /* without the extension: INVALID_ENUM */
+}
+
+GLuint bl_texture_sampler(float most, float *got)
+{
+    float gl_most = most > 1 ? gl_most_anisotropy() : 1;
     GLuint sampler;
     glGenSamplers(1, &sampler);
     glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
@@ -232,8 +325,16 @@ GLuint bl_texture_anisotropic_sampler(float most, float *got)
     glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_REPEAT);
     *got = most < gl_most ? most : gl_most;
-    glSamplerParameterf(sampler, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY */, *got);
+    if (*got > 1)
+        glSamplerParameterf(sampler, 0x84FE /* GL_TEXTURE_MAX_ANISOTROPY */, *got);
+    remember(0, sampler);
     return sampler;
+}
+
+GLuint bl_texture_anisotropic_sampler(float most, float *got)
+{
+    *got = 1;
+    return gl_most_anisotropy() > 1 ? bl_texture_sampler(most, got) : 0;
 }
 
 GLuint bl_texture_solid(const float rgba[4])

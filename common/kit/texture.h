@@ -17,10 +17,21 @@ void bl_pixels_free(bl_pixels *p);
 /* Mipmapped, trilinear, wrap = GL_REPEAT or GL_CLAMP_TO_EDGE. */
 GLuint bl_texture_from_pixels(const bl_pixels *p, GLenum wrap);
 GLuint bl_texture_solid(const float rgba[4]);
+/* A sampler object for repeating, mipmapped textures, trilinear, and anisotropic up to most texels
+ * along a footprint's long axis where the GL can (*got says how many: 1, trilinear alone). */
+GLuint bl_texture_sampler(float most, float *got);
 /* A sampler object for repeating, mipmapped textures that filters anisotropically (EXT or ARB
  * texture_filter_anisotropic), up to most texels along a footprint's long axis, or the GL's own most
  * where that is less; *got says how many. 0 (and *got 1) where the GL has no such filter. */
 GLuint bl_texture_anisotropic_sampler(float most, float *got);
+/* A sampler's own LOD bias (GL_TEXTURE_LOD_BIAS, natively), to which a supersampled frame's is added. */
+void bl_texture_sampler_bias(GLuint sampler, float own_bias);
+/* False where a sampler has no LOD bias parameter (WebGL 2). */
+bool bl_texture_sampler_bias_supported(void);
+/* Every mipmapped texture and sampler the kit made reads at bias levels finer (-log2 N while a frame
+ * is sampled N x N times a pixel: each sample at its own footprint; 0 otherwise). Natively this is
+ * each one's GL_TEXTURE_LOD_BIAS; WebGL 2 has none, and the shaders' BL_TEXTURE passes it instead. */
+void bl_texture_set_frame_lod_bias(float bias);
 /* A 128 x 128 repeating texture that fill paints (one of the bl_fill_ functions, or a sample's). */
 GLuint bl_texture_procedural(void (*fill)(bl_pixels *));
 

@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
-"""Every texture read of the scene passes bl_lod_bias (docs/DESIGN.md, section 6), so that each of a
-supersampled frame's samples reads it at its own footprint.
+"""Every texture read of the scene is BL_TEXTURE(sampler, coordinates) (docs/DESIGN.md, section 6),
+so that each of a supersampled frame's samples reads it at its own footprint: natively through the
+textures' own LOD bias, on WebGL 2 through the bias BL_TEXTURE passes.
 
   texture_reads.py REPOSITORY
 
-Scans every GLSL source (the *.glsl files and the GLSL held in C strings) for texture() calls: each
-one of the scene passes bl_lod_bias as its third argument. The exceptions read the frame itself, a
-pixel of the output for a pixel (no mip chain, and no footprint of the scene's to honour), and are
-named here with their reason."""
+Scans every GLSL source (the *.glsl files and the GLSL held in C strings): a bare texture() call is
+allowed only for the samplers named here, which read the frame itself, a pixel of the output for a
+pixel (no mip chain, and no footprint of the scene's to honour), each with its reason."""
 import os
 import re
 import sys
@@ -42,7 +42,7 @@ def calls(text):
         yield args[0].strip(), [a.strip() for a in args]
 
 
-checked = 0
+checked = scene_reads = 0
 for folder, dirs, files in os.walk(root):
     dirs[:] = [d for d in dirs if not d.startswith((".", "build"))]
     rel = os.path.relpath(folder, root)
@@ -52,6 +52,8 @@ for folder, dirs, files in os.walk(root):
         path = os.path.join(folder, name)
         if name.endswith(".glsl"):
             text = open(path).read()
+        elif name == "shader.c" and rel == os.path.join("common", "kit"):
+            continue  # the loader, where BL_TEXTURE itself is defined
         elif name.endswith(".c"):  # GLSL in C strings: the literals' contents
             text = "".join(re.findall(r'"((?:[^"\\]|\\.)*)"', open(path).read()))
             if "texture(" not in text:
@@ -61,9 +63,9 @@ for folder, dirs, files in os.walk(root):
         text = re.sub(r"//[^\n]*", "", text)
         for sampler, args in calls(text):
             checked += 1
-            # bl_lod_bias, or it plus a bias of the method's own (03's --texture-bias)
-            ok = sampler in FRAME_READS or (len(args) == 3 and re.match(r"bl_lod_bias(\s*\+|$)", args[2]))
+            ok = sampler in FRAME_READS
             report(ok, f"{os.path.relpath(path, root)}: texture({', '.join(args)})" +
-                   ("" if ok else ": a scene texture read without bl_lod_bias"))
-report(checked >= 20, f"{checked} texture reads checked")
+                   ("" if ok else ": a scene texture read not through BL_TEXTURE"))
+        scene_reads += len(re.findall(r"\bBL_TEXTURE\(", text))
+report(scene_reads >= 20, f"{scene_reads} scene reads through BL_TEXTURE, {checked} bare reads checked")
 finish()

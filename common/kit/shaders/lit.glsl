@@ -46,7 +46,7 @@ void main()
     float d = length(to_light);
     float lambert = d > 0.0 ? max(dot(normalize(v_normal), to_light / d), 0.0) : 1.0;
     float light = u_ambient + (1.0 - u_ambient) * lambert * 1.8 / (1.0 + 0.08 * d * d);
-    vec4 texel = texture(u_texture, v_texcoord, bl_lod_bias) * v_color * u_tint;
+    vec4 texel = BL_TEXTURE(u_texture, v_texcoord) * v_color * u_tint;
     frag_color = vec4(min(texel.rgb * light, vec3(1.0)), texel.a * u_alpha);
 }
 #endif
