@@ -66,8 +66,8 @@ else:
     r = run("99_full_scene", "--headless", "--size", "160x90", "--out", "o.png", memory=248 * MiB)
     if r.returncode == 0:
         print("skipped: 3 (99 ran in 248 MiB here: no crash to report)")
-    else:
-        report(len(our_lines(r.stderr)) == 1 and "248 MiB" in r.stderr and not left(),
+    else:  # a crash names the limit; a GL that fails politely instead says its own one line
+        report(len(our_lines(r.stderr)) == 1 and (r.returncode > 0 or "248 MiB" in r.stderr) and not left(),
                f"3: 99 under 248 MiB: exit {r.returncode} {our_lines(r.stderr)}, left {left()}")
 
 for ext in ("png", "exr", "tif"):
