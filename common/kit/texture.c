@@ -158,7 +158,7 @@ static void apply_bias(int i)
         glSamplerParameterf(registered[i].id, GL_TEXTURE_LOD_BIAS, bias);
     }
 #else
-    (void)i;
+    (void)i, (void)frame_bias; /* no such parameter on the page: BL_TEXTURE passes the bias */
 #endif
 }
 
@@ -178,6 +178,12 @@ static void remember(GLenum target, GLuint id)
     apply_bias(registered_count++);
 }
 
+#ifdef __EMSCRIPTEN__
+void bl_texture_set_frame_lod_bias(float bias)
+{
+    (void)bias; /* the page's BL_TEXTURE passes it in the call (shader.c) */
+}
+#else
 void bl_texture_set_frame_lod_bias(float bias)
 {
     if (bias == frame_bias)
@@ -202,6 +208,7 @@ void bl_texture_set_frame_lod_bias(float bias)
     glBindTexture(GL_TEXTURE_2D, (GLuint)bound2d);
     glBindTexture(GL_TEXTURE_2D_ARRAY, (GLuint)bound_array);
 }
+#endif
 
 bool bl_texture_sampler_bias_supported(void)
 {
