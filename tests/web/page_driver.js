@@ -177,6 +177,20 @@ async function main() {
           shown.truth = truth;
           shown.samples_offered = samplesOffered;
           shown.samples_taken = samplesTaken;
+          // The page at a phone's width and a desktop's: how wide it is, and what runs past its edge.
+          shown.widths = {};
+          for (const width of [390, 1440]) {
+            await page.setViewportSize({ width, height: 844 });
+            await page.waitForTimeout(300);
+            shown.widths[width] = await page.evaluate(() => {
+              const w = document.documentElement.clientWidth;
+              const past = Array.from(document.querySelectorAll('body *'))
+                .filter((e) => e.children.length === 0 && e.getBoundingClientRect().right > w + 1 &&
+                        !e.closest('pre, table, #pixel'))
+                .slice(0, 3).map((e) => `${e.tagName.toLowerCase()} ${e.textContent.slice(0, 40)}`);
+              return { client: w, scroll: document.documentElement.scrollWidth, past };
+            });
+          }
           fs.writeFileSync(path.join(outDir, name + '.json'), JSON.stringify(shown, null, 1));
         } else {
           await page.waitForFunction(() => document.getElementById('error').textContent !== '' ||

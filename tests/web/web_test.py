@@ -250,6 +250,11 @@ def main():
                f"{sample}: the history is shown once (not again in the log): log {shown['log'][:120]!r}")
         report(shown["error"] == "", f"{sample}: the interactive page shows no error")
         report(shown["click_errors"] == [], f"{sample}: a click logs no error in the console: {shown['click_errors']}")
+        for width, seen in sorted(shown.get("widths", {}).items()):
+            report(seen["scroll"] <= seen["client"],
+                   f"{sample}: at {width} px wide the page is {seen['scroll']} px wide (no wider: tables and listings "
+                   f"scroll in their own blocks); past its edge: {seen['past']}")
+        report(sorted(shown.get("widths", {})) == ["1440", "390"], f"{sample}: measured at a phone's and a desktop's width")
         b = shown.get("blend_tried")
         report(b is not None and b["other"] in b["tried"] and "(tried in its place)" in b["tried"] and
                b["own_button"] and b["back"] == b["own"],
