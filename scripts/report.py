@@ -72,14 +72,14 @@ def truth_line(r):
     if not t:
         return []
     c, s, p = t.get("convergence") or {}, t.get("scale") or {}, t.get("pixel_footprint") or {}
-    conv = (f"; against {c['grid']}x{c['grid']} it is {c['psnr']:.1f} dB away (RMSE {c['rmse']:.5f}), the error "
-            "any figure below carries from the truth itself") if c else ""
-    scale = (f"; against itself at {s['size'][0]}x{s['size'][1]} reduced 2x2, {s['psnr']:.1f} dB") if s else ""
-    pixel = "" if not p else ("; its samples reading textures at the pixel's footprint are the same image (no "
-                              "texture it reads has a mip chain)" if p.get("psnr") is None else
-                              f"; its samples reading textures at the pixel's footprint are {p['psnr']:.1f} dB from it")
+    conv = (f" Against {c['grid']}x{c['grid']} it is {c['psnr']:.1f} dB away (RMSE {c['rmse']:.5f}): the error any "
+            "figure below carries from the truth itself.") if c else ""
+    scale = (f" Against itself at {s['size'][0]}x{s['size'][1]}, reduced 2x2, it is {s['psnr']:.1f} dB away.") if s else ""
+    pixel = "" if not p else (" Its samples reading textures at the pixel's footprint make the same image: no texture "
+                              "it reads has a mip chain." if p.get("psnr") is None else
+                              f" Its samples reading textures at the pixel's footprint are {p['psnr']:.1f} dB from it.")
     return [f"The truth: `{t['method']}` at {t['grid']}x{t['grid']} samples a pixel ({t['frames']} frames, "
-            f"{t['ms'] / 1000:.1f} s){conv}{scale}{pixel}.", ""]
+            f"{t['ms'] / 1000:.1f} s).{conv}{scale}{pixel}", ""]
 
 
 def method_table(r):
@@ -122,16 +122,16 @@ def dvr_section(r):
 
 def full_scene_passes(r):
     m, c = r["methods"][0], r.get("calibration", {})
-    out = [f"The full scene's frame, pass by pass (`{m['method']}`): {m['frame_ms']['median']:.1f} ms, "
+    out = [f"The full scene's frame, pass by pass (`{m['method']}`): {m['frame_ms']['median']:.1f} ms. That is "
            f"{m.get('fullscreen_passes', 0):.2f} [full-screen passes](docs/glossary.md#full-screen-pass) of "
-           f"{r.get('fullscreen_pass_ms', 0):.2f} ms, "
+           f"{r.get('fullscreen_pass_ms', 0):.2f} ms, and "
            f"{m['frame_ms']['median'] / m['fill_bound_ms']:.2f}x its [fill bound](docs/glossary.md#fill-bound-geometry-bound-the-rest) of "
-           f"{m['fill_bound_ms']:.1f} ms; its [geometry bound](docs/glossary.md#fill-bound-geometry-bound-the-rest) "
+           f"{m['fill_bound_ms']:.1f} ms. Its [geometry bound](docs/glossary.md#fill-bound-geometry-bound-the-rest) is "
            f"{m.get('geometry_bound_ms', 0):.1f} ms "
            f"({c.get('ns_per_vertex', 0):.1f} ns a vertex, {c.get('ns_per_triangle', 0):.1f} ns a triangle). "
            f"Its fragments through the room's lit program ({c.get('ns_per_lit_fragment', 0):.2f} ns a fragment against "
            f"{c.get('ns_per_fragment', 0):.2f} for a textured pass) take {m.get('lit_bound_ms', 0):.1f} ms, already "
-           f"{m.get('lit_bound_ms', 0) / m['fill_bound_ms']:.2f}x the fill bound: on llvmpipe, shading like the "
+           f"{m.get('lit_bound_ms', 0) / m['fill_bound_ms']:.2f}x the fill bound. On llvmpipe, shading like the "
            f"room's costs more than a textured pass, whatever else is cut (99's README).", "",
            "| pass | wall ms | = fill | + geometry | + the rest | fragments | vertices | triangles |",
            "|---|---|---|---|---|---|---|---|"]

@@ -486,8 +486,7 @@ static int end_run(int status, bool outputs)
     bl_step_term_free(app);
     bl_truth_view_free(app);
     bl_hud_cleanup();
-    for (int i = 0; i < 3; i++)
-        bl_target_destroy(&app->targets[i]);
+    bl_render_drop_targets(app);
     bl_accumulator_free(&app->supersampled);
     if (app->accumulate_program)
         glDeleteProgram(app->accumulate_program), glDeleteVertexArrays(1, &app->accumulate_vao);

@@ -319,8 +319,7 @@ static void stop_for(bl_app *app, int method)
 static void set_quality(bl_app *app, int samples, int supersample)
 {
     if (app->cli.samples != samples) {
-        for (int i = 0; i < 3; i++)
-            bl_target_destroy(&app->targets[i]);
+        bl_render_drop_targets(app);
         app->cli.samples = samples;
     }
     app->cli.supersample = supersample;
@@ -351,8 +350,7 @@ static bool truth_image(bl_app *app, int grid, int footprint, int scale, truth_p
     bl_cli *c = &app->cli;
     int width = c->width, height = c->height;
     if (scale != 1) {
-        for (int i = 0; i < 3; i++)
-            bl_target_destroy(&app->targets[i]);
+        bl_render_drop_targets(app);
         c->width *= scale, c->height *= scale;
         app->frame.width = c->width, app->frame.height = c->height, app->frame.output_scale = scale;
     }
@@ -363,8 +361,7 @@ static bool truth_image(bl_app *app, int grid, int footprint, int scale, truth_p
               bl_target_read(bl_render_result(app), out);
     app->blend_as_drawn = false;
     if (scale != 1) {
-        for (int i = 0; i < 3; i++)
-            bl_target_destroy(&app->targets[i]);
+        bl_render_drop_targets(app);
         c->width = width, c->height = height;
         app->frame.width = width, app->frame.height = height, app->frame.output_scale = 1;
         app->sample->update(&app->frame); /* what depends on the size, as it was */

@@ -110,8 +110,7 @@ static void set_samples(bl_app *app, int n)
     n = n > 1 ? bl_target_samples_given(app->sample->methods[app->frame.method].target_format, n) : n;
     if (n < 1 || n > bl_target_max_samples() || n == app->cli.samples)
         return;
-    for (int i = 0; i < 3; i++)
-        bl_target_destroy(&app->targets[i]);
+    bl_render_drop_targets(app);
     bl_step_term_free(app);
     app->cli.samples = n;
 }

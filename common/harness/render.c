@@ -38,6 +38,12 @@ bl_target *bl_render_target(bl_app *app, int method)
     return t;
 }
 
+void bl_render_drop_targets(bl_app *app)
+{
+    for (int i = 0; i < BL_COUNT(app->targets); i++)
+        bl_target_destroy(&app->targets[i]);
+}
+
 void bl_render_reset_state(GLuint fbo, int width, int height)
 {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
@@ -263,7 +269,7 @@ static void weigh_into(bl_app *app, const bl_target *into, GLuint source, float 
 #define ACCUMULATOR_FORMAT GL_RGBA32F
 #endif
 
-bool bl_accumulate_begin(bl_app *app, bl_accumulator *a, int grid)
+bool bl_accumulate_begin(bl_app *app, bl_accumulator *a, int grid, int footprint)
 {
     const bl_cli *c = &app->cli;
     char err[256];
@@ -280,16 +286,16 @@ bool bl_accumulate_begin(bl_app *app, bl_accumulator *a, int grid)
      * that cannot read a texture at a sample's footprint cannot make this frame. */
     GLfloat most = 0;
     glGetFloatv(GL_MAX_TEXTURE_LOD_BIAS, &most);
-    if (log2f((float)grid) > most) {
+    if (log2f((float)footprint) > most) {
         bl_error("%dx%d samples a pixel read textures at a level of detail %g finer, and this GL allows at most %g "
                  "(GL_MAX_TEXTURE_LOD_BIAS)",
-                 grid, grid, (double)log2f((float)grid), (double)most);
+                 footprint, footprint, (double)log2f((float)footprint), (double)most);
         return false;
     }
     bl_render_reset_state(a->sum.fbo, a->sum.width, a->sum.height);
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
-    a->done = 0, a->total = grid * grid, a->footprint = grid;
+    a->done = 0, a->total = grid * grid, a->footprint = footprint;
     return accumulate_program(app);
 }
 
@@ -298,10 +304,9 @@ bool bl_accumulate_add(bl_app *app, bl_accumulator *a, bl_pass_timing *timing, d
     const bl_cli *c = &app->cli;
     float at[2];
     bl_sample_position(a->done, at);
-    /* Each of the grid x grid samples is a grid-th of a pixel across: moved to its point (a clip-space
-     * offset of 2 / size is one pixel), its textures read at its own footprint (an LOD bias of
-     * -log2 grid), its level of detail chosen for it (frame.samples_across, which the caller set before update()
-     * chose it). */
+    /* Each sample moved to its point (a clip-space offset of 2 / size is one pixel), its textures
+     * read at its footprint (an LOD bias of -log2 footprint: a grid-th of a pixel, or the pixel's),
+     * its level of detail chosen for it (frame.samples_across, as the caller set it for update()). */
     bl_shader_set_footprint((2 * at[0] - 1) / (float)c->width, (2 * at[1] - 1) / (float)c->height,
                             -log2f((float)a->footprint));
     bl_texture_set_frame_lod_bias(-log2f((float)a->footprint));
@@ -338,8 +343,7 @@ static bool render_supersampled(bl_app *app, bl_pass_timing *timing, double *pas
                                 bool (*progress)(void *ctx, int done, int total), void *ctx)
 {
     bl_accumulator *a = &app->supersampled;
-    bool ok = bl_accumulate_begin(app, a, grid);
-    a->footprint = footprint;
+    bool ok = bl_accumulate_begin(app, a, grid, footprint);
     bl_progress said; /* on a terminal, when it takes a while (headless --supersample 8 of 99: seconds) */
     char what[96];
     snprintf(what, sizeof what, "%s at %dx%d samples a pixel: frame", app->sample->methods[app->frame.method].name,

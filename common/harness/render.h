@@ -8,6 +8,8 @@
 double bl_now(void); /* seconds, monotonic */
 /* The target the frame's method renders into (created on first use); NULL on failure. */
 bl_target *bl_render_target(bl_app *app, int method);
+/* Every method's target freed, to be made again at the next frame (a new size or sample count). */
+void bl_render_drop_targets(bl_app *app);
 /* Sets the state every pass starts from, with fbo bound. */
 void bl_render_reset_state(GLuint fbo, int width, int height);
 void bl_render_clear(const bl_app *app, GLuint fbo);
@@ -44,8 +46,9 @@ bool bl_render_truth(bl_app *app, int grid, int footprint, bool (*progress)(void
  * with --texture-footprint pixel (bl_accumulator's footprint). */
 int bl_footprint(const bl_cli *c);
 /* Jittered frames of the frame's method added up, one a call (the point a's count of them so far):
- * begun for grid x grid frames; the average of those added so far. */
-bool bl_accumulate_begin(bl_app *app, bl_accumulator *a, int grid);
+ * begun for grid x grid frames, each reading textures at 1 / footprint of a pixel (bl_footprint);
+ * the average of those added so far. */
+bool bl_accumulate_begin(bl_app *app, bl_accumulator *a, int grid, int footprint);
 bool bl_accumulate_add(bl_app *app, bl_accumulator *a, bl_pass_timing *timing, double *pass_ms);
 void bl_accumulate_average(bl_app *app, bl_accumulator *a);
 void bl_accumulator_free(bl_accumulator *a);

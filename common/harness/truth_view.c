@@ -92,7 +92,7 @@ bool bl_truth_view_step(bl_app *app)
     unsigned key = truth_key(app);
     int grid = app->sample->bench.truth_grid > 0 ? app->sample->bench.truth_grid : 4;
     if (key != v->key) {
-        if (!bl_accumulate_begin(app, &v->truth, grid))
+        if (!bl_accumulate_begin(app, &v->truth, grid, grid))
             return false;
         v->key = key, v->psnr = NAN, v->started = bl_now();
     }
