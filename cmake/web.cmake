@@ -21,8 +21,10 @@ set(BL_WEB_SAMPLES "" CACHE INTERNAL "")
 set(BL_SITE ${CMAKE_BINARY_DIR}/site)
 
 # A shipped data file, at its path under the page's virtual file system (bl_install_path: /share/...).
+# SHELL: keeps each --preload-file (CMake would fold repeated options into one); the quotes keep
+# a path with a space (a learner's "~/My Projects") one argument.
 function(bl_web_data target source virtual)
-  target_link_options(${target} PRIVATE "SHELL:--preload-file ${source}@${virtual}")
+  target_link_options(${target} PRIVATE "SHELL:--preload-file \"${source}@${virtual}\"")
   set_property(TARGET ${target} APPEND PROPERTY LINK_DEPENDS ${source})
 endfunction()
 
