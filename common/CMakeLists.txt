@@ -11,7 +11,8 @@ set(harness_sources harness/app.c harness/controls.c harness/outputs.c harness/o
   harness/cli.c harness/step.c harness/pixel_history.c harness/contact_sheet.c harness/bench.c harness/files.c harness/run_limits.c
   harness/image_out.c harness/input.c harness/progress.c harness/truth_view.c)
 set(harness_shaders harness/shaders/fullscreen.glsl harness/shaders/fill.glsl harness/shaders/accumulate.glsl
-  harness/shaders/samples_differ.glsl harness/shaders/difference.glsl harness/shaders/term_shown.glsl)
+  harness/shaders/samples_differ.glsl harness/shaders/difference.glsl harness/shaders/term_shown.glsl
+  harness/shaders/fragment_count.glsl)
 
 if(BL_WEB)
   add_library(blkit STATIC ${kit_sources})

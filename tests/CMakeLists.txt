@@ -185,6 +185,10 @@ function(bl_step_test name sample)
   set_tests_properties(step.${name} PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
 
+# The step-through's arithmetic under any blend: every pass given add:one:one, then
+# reverse_subtract:one:one, where one pass's fragments overlap; stepcheck on every pixel.
+add_test(NAME step.any_blend COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/suite/any_blend.py
+         ${CMAKE_BINARY_DIR}/bin)
 # Samples a pixel: supersampling converges, multisampling deterministic and bounded by the GL.
 add_test(NAME image.samples COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/suite/samples.py
          ${CMAKE_BINARY_DIR}/bin)

@@ -146,41 +146,118 @@ static void table_row(const char *number, const char *pass, const char *channel,
         bl_text_printf(table, "%s\t%s\t%s\t%s\t%s\t%s\t%s\n", number, pass, channel, blend, values, stored, clamped);
 }
 
-/* One touched pass's rows of the table: its equation, a row a channel (channels with the same
- * arithmetic merged: a grey pixel's R, G, B), its term's parts, what the shader wrote if the target
- * clamped it. arithmetic: each channel's, from blend_channel. */
-static void say_pass(bl_text *full, int index, const char *pass_cell, const char *name, const bl_step_record *r,
-                     const float after[4], char arithmetic[4][160], bool clamped, bool fixed_point, bool raw_outside)
+/* What the blend made of a pass at the pixel, a fragment at a time where several drew there: each
+ * one's arithmetic, its dst (what the one before left, stored as the target stores it) and what it
+ * left; and whether the 8-bit target clamped a fragment or a blend's result. */
+typedef struct pass_sums {
+    float computed[4]; /* the last fragment's blend, unclamped */
+    int shown;         /* the fragments whose arithmetic is written out */
+    bool more;         /* more drew than the step-through tells apart: the first, then the total */
+    char arithmetic[BL_MAX_FRAGMENTS][4][160];
+    float dst[BL_MAX_FRAGMENTS][4], left[BL_MAX_FRAGMENTS][4];
+    bool clamped, raw_outside;
+} pass_sums;
+
+/* What the target stores of a blend's result v: an 8-bit one, clamped to n/255. */
+static float stored_value(float v, bool fixed_point)
 {
-    char equation[160];
-    blend_equation(&r->blend, equation, sizeof equation);
-    say(full, "%3d  %s%-5s%s%s%s\n", index, pass_cell, "", equation, clamped ? "   CLAMPED" : "",
-        r->blend_states > 1 ? "   (more than one blend state: the first shown)" : "");
-    char number[16], several[64];
-    snprintf(number, sizeof number, "%d", index);
-    snprintf(several, sizeof several, "%s", r->blend_states > 1 ? " (more than one blend state: the first shown)" : "");
-    strncat(equation, several, sizeof equation - strlen(equation) - 1);
-    table_row(number, name, "", equation, "", "", clamped ? "CLAMPED" : "");
+    return fixed_point ? lroundf(fminf(fmaxf(v, 0), 1) * 255) / 255.0f : v;
+}
+
+static pass_sums sums_of(const bl_step_record *r, const float after[4], bool fixed_point)
+{
+    pass_sums p = {.computed = {after[0], after[1], after[2], after[3]}, .shown = 1};
+    if (r->touched && r->blend.enabled && r->fragments > 1) {
+        p.more = r->fragments > BL_MAX_FRAGMENTS;
+        p.shown = p.more ? 1 : r->fragments;
+    }
+    for (int k = 0; k < p.shown; k++) {
+        const float *src = p.shown > 1 || p.more ? r->fragment_src[k] : r->at;
+        memcpy(p.dst[k], k ? p.left[k - 1] : r->before, sizeof p.dst[k]);
+        for (int c = 0; c < 4; c++) {
+            float v = src[c];
+            if (r->touched && r->blend.enabled)
+                v = blend_channel(&r->blend, c, src, p.dst[k], fixed_point, PRINTED, p.arithmetic[k][c],
+                                  sizeof p.arithmetic[k][c]);
+            else
+                snprintf(p.arithmetic[k][c], sizeof p.arithmetic[k][c], "src %.3f", src[c]);
+            p.left[k][c] = k + 1 == p.shown && !p.more ? after[c] : stored_value(v, fixed_point);
+            if (r->touched && r->blend.enabled && !p.more)
+                p.computed[c] = v;
+            if (r->touched && fixed_point && r->blend.enabled && (v < -1e-6f || v > 1 + 1e-6f))
+                p.clamped = true; /* the blend's result */
+        }
+    }
+    if (p.more)
+        memcpy(p.computed, after, sizeof p.computed);
+    for (int c = 0; c < 4; c++) {
+        bool outside = r->raw[c] < -1e-6f || r->raw[c] > 1 + 1e-6f;
+        p.raw_outside = p.raw_outside || outside;
+        p.clamped = p.clamped || (r->touched && fixed_point && outside); /* the fragment */
+    }
+    return p;
+}
+
+/* One touched pass's rows of the table: its equation, a row a channel (channels with the same
+ * arithmetic merged: a grey pixel's R, G, B), a fragment at a time where several drew, its term's
+ * parts, what the shader wrote if the target clamped it. */
+static void say_fragment(bl_text *full, const pass_sums *p, int k, bool fixed_point)
+{
     char rows[4][1400], channels[4][5], values[4][48], stores[4][24];
     int row_count = 0, first[4];
     for (int c = 0; c < 4; c++) {
         char stored[24] = "", text[704];
         if (fixed_point)
-            snprintf(stored, sizeof stored, " = %d/255", (int)lroundf(after[c] * 255));
-        cell(text, sizeof text, arithmetic[c], 47);
-        snprintf(rows[row_count], sizeof rows[row_count], "%s%.3f \u2192 %.3f%s", text, r->before[c], after[c], stored);
+            snprintf(stored, sizeof stored, " = %d/255", (int)lroundf(p->left[k][c] * 255));
+        cell(text, sizeof text, p->arithmetic[k][c], 47);
+        snprintf(rows[row_count], sizeof rows[row_count], "%s%.3f \u2192 %.3f%s", text, p->dst[k][c], p->left[k][c],
+                 stored);
         if (row_count && c < 3 && strcmp(rows[row_count], rows[row_count - 1]) == 0) {
             strncat(channels[row_count - 1], &"RGBA"[c], 1);
             continue;
         }
-        snprintf(values[row_count], sizeof values[0], "%.3f \u2192 %.3f", r->before[c], after[c]);
+        snprintf(values[row_count], sizeof values[0], "%.3f \u2192 %.3f", p->dst[k][c], p->left[k][c]);
         snprintf(stores[row_count], sizeof stores[0], "%s", stored[0] ? stored + 3 : "");
         first[row_count] = c;
         snprintf(channels[row_count++], sizeof channels[0], "%.1s", &"RGBA"[c]);
     }
     for (int row = 0; row < row_count; row++) {
         say(full, "%25s%-5s%s\n", "", channels[row], rows[row]);
-        table_row("", "", channels[row], arithmetic[first[row]], values[row], stores[row], "");
+        table_row("", "", channels[row], p->arithmetic[k][first[row]], values[row], stores[row], "");
+    }
+}
+
+static void say_pass(bl_text *full, int index, const char *pass_cell, const char *name, const bl_step_record *r,
+                     const float after[4], const pass_sums *p, bool fixed_point)
+{
+    char equation[160];
+    blend_equation(&r->blend, equation, sizeof equation);
+    say(full, "%3d  %s%-5s%s%s%s\n", index, pass_cell, "", equation, p->clamped ? "   CLAMPED" : "",
+        r->blend_states > 1 ? "   (more than one blend state: the first shown)" : "");
+    char number[16], several[64];
+    snprintf(number, sizeof number, "%d", index);
+    snprintf(several, sizeof several, "%s", r->blend_states > 1 ? " (more than one blend state: the first shown)" : "");
+    strncat(equation, several, sizeof equation - strlen(equation) - 1);
+    table_row(number, name, "", equation, "", "", p->clamped ? "CLAMPED" : "");
+    for (int k = 0; k < p->shown; k++) {
+        char caption[160] = "";
+        if (p->more)
+            snprintf(caption, sizeof caption, "more than %d fragments drew here, each blending; the first:",
+                     BL_MAX_FRAGMENTS);
+        else if (p->shown > 1)
+            snprintf(caption, sizeof caption, "fragment %d of the %d that drew here, in the order drawn:", k + 1,
+                     p->shown);
+        if (caption[0]) {
+            say(full, "%25s%s\n", "", caption);
+            table_row("", "", "", caption, "", "", "");
+        }
+        say_fragment(full, p, k, fixed_point);
+    }
+    if (p->more) {
+        char total[160];
+        snprintf(total, sizeof total, "after them all: %.3f %.3f %.3f %.3f", after[0], after[1], after[2], after[3]);
+        say(full, "%25s%s\n", "", total);
+        table_row("", "", "", total, "", "", "");
     }
     if (r->part_count) {                                /* the term's parts, as the pass's shader computes them there */
         char line[256] = "parts:", all[512] = "parts:"; /* wrapped for the text; whole in the table's cell */
@@ -198,41 +275,13 @@ static void say_pass(bl_text *full, int index, const char *pass_cell, const char
         say(full, "%25s%s\n", "", line);
         table_row("", "", "", all, "", "", "");
     }
-    if (fixed_point && raw_outside) {
+    if (fixed_point && p->raw_outside) {
         char wrote[160];
         snprintf(wrote, sizeof wrote, "the shader wrote %.3f %.3f %.3f %.3f: the 8-bit target clamps it", r->raw[0],
                  r->raw[1], r->raw[2], r->raw[3]);
         say(full, "%25s%s\n", "", wrote);
         table_row("", "", "", wrote, "", "", "");
     }
-}
-
-/* What the blend made of a pass at the pixel: each channel's arithmetic and result, and whether the
- * 8-bit target clamped the fragment or the blend's result. */
-typedef struct pass_sums {
-    float computed[4];
-    char arithmetic[4][160];
-    bool clamped, raw_outside;
-} pass_sums;
-
-static pass_sums sums_of(const bl_step_record *r, const float after[4], bool fixed_point)
-{
-    pass_sums p = {.computed = {after[0], after[1], after[2], after[3]}};
-    for (int c = 0; c < 4; c++) {
-        if (r->touched && r->blend.enabled)
-            p.computed[c] = blend_channel(&r->blend, c, r->at, r->before, fixed_point, PRINTED, p.arithmetic[c],
-                                          sizeof p.arithmetic[c]);
-        else
-            snprintf(p.arithmetic[c], sizeof p.arithmetic[c], "src %.3f", r->at[c]);
-    }
-    for (int c = 0; c < 4; c++) {
-        bool outside = r->raw[c] < -1e-6f || r->raw[c] > 1 + 1e-6f;
-        p.raw_outside = p.raw_outside || outside;
-        if (r->touched && fixed_point) /* the fragment, or the blend's result */
-            p.clamped =
-                p.clamped || outside || (r->blend.enabled && (p.computed[c] < -1e-6f || p.computed[c] > 1 + 1e-6f));
-    }
-    return p;
 }
 
 /* The history's title and its table's heading. */
@@ -268,19 +317,23 @@ static void say_one_pass(const bl_app *app, const bl_step_record *r, int i, cons
     if (r->xy[0] != px[0] || r->xy[1] != px[1])
         snprintf(where, sizeof where, " at %d,%d", r->xy[0], r->xy[1]);
     if (hud_history && r->touched) { /* the red channel's arithmetic, in ASCII: the HUD is narrow */
-        char red[160] = "replace";
-        if (r->blend.enabled)
-            blend_channel(&r->blend, 0, r->at, r->before, fixed_point, HUD_ASCII, red, sizeof red);
-        bl_text_printf(hud_history, "%2d %s%s: R %s -> %.3f %.3f %.3f%s\n", i + 1, r->name, where, red, after[0],
-                       after[1], after[2], p->clamped ? " CLAMPED" : "");
+        char red[160] = "replace", many[48] = ""; /* several fragments: the last one's */
+        int last = p->shown - 1;
+        if (r->blend.enabled && !p->more)
+            blend_channel(&r->blend, 0, last ? r->fragment_src[last] : r->at, p->dst[last], fixed_point, HUD_ASCII,
+                          red, sizeof red);
+        else if (r->blend.enabled)
+            snprintf(red, sizeof red, "(more than %d fragments)", BL_MAX_FRAGMENTS);
+        if (p->shown > 1)
+            snprintf(many, sizeof many, " (the last of %d fragments)", p->shown);
+        bl_text_printf(hud_history, "%2d %s%s: R %s -> %.3f %.3f %.3f%s%s\n", i + 1, r->name, where, red, after[0],
+                       after[1], after[2], many, p->clamped ? " CLAMPED" : "");
     }
     char label[64], pass_cell[128];
     snprintf(label, sizeof label, "%s%s", r->name, where); /* the table's cell; the text says where below */
     cell(pass_cell, sizeof pass_cell, r->name, 20);
-    char arithmetic[4][160];
-    memcpy(arithmetic, p->arithmetic, sizeof arithmetic);
     if (r->touched) {
-        say_pass(full, i + 1, pass_cell, label, r, after, arithmetic, p->clamped, fixed_point, p->raw_outside);
+        say_pass(full, i + 1, pass_cell, label, r, after, p, fixed_point);
     } else {
         say(full, "%3d  %s%-5s%-47s%.3f %.3f %.3f %.3f\n", i + 1, pass_cell, "", "left the pixel alone", after[0],
             after[1], after[2], after[3]);
@@ -331,6 +384,15 @@ static void json_pass(bl_json *j, const bl_step_record *r, const pass_sums *p, i
     json_four(j, "computed", p->computed);
     json_four(j, "term_unclamped", r->raw);
     bl_json_bool(j, "clamped", p->clamped);
+    if (r->blend.enabled && r->touched) { /* 0: not counted (the pass tests the stencil itself) */
+        bl_json_int(j, "fragments", r->counted ? r->fragments : 0);
+        if (p->shown > 1) { /* each one's src, in the order drawn */
+            bl_json_array(j, "fragment_terms", false);
+            for (int k = 0; k < p->shown; k++)
+                json_four(j, NULL, k + 1 < p->shown ? r->fragment_src[k] : r->at);
+            bl_json_end(j);
+        }
+    }
     bl_json_int(j, "blend_states", r->blend_states);
     if (samples > 1)
         bl_json_bool(j, "samples_agree", r->agree_at);

@@ -97,11 +97,69 @@ static void copy_buffers(const bl_target *from, const bl_target *to, GLbitfield 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+/* The fragment count the stencil holds, as colour: 0 where none drew, n/COUNT_SCALE where n did,
+ * up to BL_MAX_FRAGMENTS + 1 (more than the step-through tells apart). */
+enum { COUNT_SCALE = 16 };
+
+static void draw_counts(step_run *r, GLuint fbo, const bl_target *into)
+{
+    (void)r;
+    static GLuint program, vao;
+    if (!program) {
+        program = bl_program("common/harness/shaders/fragment_count.glsl", shader_fragment_count, shader_fullscreen);
+        glGenVertexArrays(1, &vao);
+    }
+    if (!program)
+        return;
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, into->width, into->height);
+    glDisable(GL_SCISSOR_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    glEnable(GL_STENCIL_TEST); /* a pass may have turned it off after its draws */
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glUseProgram(program);
+    glBindVertexArray(vao);
+    for (int n = 1; n <= BL_MAX_FRAGMENTS + 1; n++) {
+        glStencilFunc(GL_LEQUAL, n, 0xFF); /* where n <= the count */
+        bl_uniform_float(program, "u_value", (float)n / COUNT_SCALE);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    glBindVertexArray(0);
+}
+
+/* How draw_term treats the stencil: as the passes before it left it (STENCIL_FRAME); cleared, then
+ * counting each fragment that passes the depth test (STENCIL_COUNT); or, for k > 0, cleared and
+ * counting, with only the first k such fragments drawn, so the colour left is the k-th's. */
+enum { STENCIL_FRAME = 0, STENCIL_COUNT = -1 };
+
+/* The stencil cleared for counting (see STENCIL_FRAME): each draw then tests it with the capture's
+ * function (bl_gl_capture_count_fragments). */
+static void stencil_begin(int stencil)
+{
+    if (stencil == STENCIL_FRAME)
+        return;
+    glStencilMask(0xFF);
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+}
+
 /* The pass alone over a cleared colour, on the depth and stencil the passes before it left: drawn
  * into into, read back into out (NULL: not read). One sample (or a pass drawn at the output's
  * size): the depth and stencil copied from saved. Multisampled: the passes before it drawn again
- * into into first, whose colours the clear then replaces. */
+ * into into first, whose colours the clear then replaces. stencil: see STENCIL_FRAME. */
+static bool draw_term_stencil(step_run *r, int i, bl_target *into, float clear, int stencil, bl_image *out);
+
 static bool draw_term(step_run *r, int i, bl_target *into, float clear, bl_image *out)
+{
+    return draw_term_stencil(r, i, into, clear, STENCIL_FRAME, out);
+}
+
+static bool draw_term_stencil(step_run *r, int i, bl_target *into, float clear, int stencil, bl_image *out)
 {
     bl_app *app = r->app;
     int pass = r->passes[i];
@@ -120,9 +178,16 @@ static bool draw_term(step_run *r, int i, bl_target *into, float clear, bl_image
     bl_frame f = app->frame;
     f.target_fbo = draw;
     f.source_fbo = r->saved.fbo;
+    stencil_begin(stencil);
     bl_gl_capture_begin_with(true, &app->cli.blend[pass]); /* the term as the frame's pass drew it */
+    bl_gl_capture_count_fragments(stencil != STENCIL_FRAME, stencil == STENCIL_COUNT ? GL_ALWAYS : GL_GREATER,
+                                  stencil == STENCIL_COUNT ? 0 : stencil);
     app->sample->draw_pass(pass, &f);
+    bl_gl_capture_count_fragments(false, GL_ALWAYS, 0);
     bl_gl_capture_end(NULL);
+    if (stencil == STENCIL_COUNT)
+        draw_counts(r, draw, into);
+    glDisable(GL_STENCIL_TEST);
     if (multisampled)
         bl_target_resolve(into);
     return !out || bl_target_read(into, out);
@@ -292,6 +357,51 @@ static bool write_pass_files(step_run *r, int i, const bl_image *mask)
     return ok;
 }
 
+/* Pass i's fragments, where it blends: counted, and where more than one drew at a pixel, the first
+ * ones apart, each alone (the last is the term); rec's files, and at --pixel its fragments there. */
+static bool count_fragments(step_run *r, int i, const bl_image *mask)
+{
+    bl_step_record *rec = &r->rec[i];
+    const char *ext = bl_target_is_float(r->frame) ? "exr" : "png";
+    bl_image counts = {0};
+    bool ok = draw_term_stencil(r, i, &r->term, 0.0f, STENCIL_COUNT, &counts);
+    rec->counted = ok;
+    int most = 0, width = r->frame->width;
+    for (size_t p = 0; rec->counted && p < (size_t)width * r->frame->height; p++) {
+        int n = (int)lroundf(counts.pixels[4 * p] * COUNT_SCALE);
+        most = mask->pixels[p] > 0 && n > most ? n : most;
+        if (mask->pixels[p] > 0 && n == 0 && (!r->agree || r->agree[p] > 0))
+            rec->counted = false; /* a fragment drew uncounted (a pass that writes the stencil too) */
+    }
+    most = rec->counted ? most : 0;
+    if (rec->counted && r->pixel) {
+        rec->fragments = (int)lroundf(bl_image_at(&counts, rec->xy[0], rec->xy[1])[0] * COUNT_SCALE);
+        int last = rec->fragments < BL_MAX_FRAGMENTS ? rec->fragments : BL_MAX_FRAGMENTS;
+        if (last > 0)
+            memcpy(rec->fragment_src[last - 1], rec->at, sizeof rec->at);
+    }
+    if (rec->counted) {
+        snprintf(rec->counts_file, sizeof rec->counts_file, "%02d_%s_fragments.png", i + 1, rec->name);
+        ok = write_step_file(r, rec->counts_file, &counts, NULL, r->err, sizeof r->err);
+        /* Every pixel's apart for the step's directory; --pixel alone, its own. */
+        int apart = r->dir ? most : rec->fragments;
+        rec->layers = (apart < BL_MAX_FRAGMENTS ? apart : BL_MAX_FRAGMENTS) - 1;
+        rec->layers = rec->layers > 0 ? rec->layers : 0;
+    }
+    for (int k = 1; ok && k <= rec->layers; k++) {
+        bl_image layer = {0};
+        snprintf(rec->layer_files[k - 1], sizeof rec->layer_files[0], "%02d_%s_fragment_%d.%s", i + 1, rec->name, k,
+                 ext);
+        ok = draw_term_stencil(r, i, &r->term, 0.0f, k, &layer) &&
+             write_step_file(r, rec->layer_files[k - 1], &layer, NULL, r->err, sizeof r->err);
+        if (ok && r->pixel && k < rec->fragments)
+            memcpy(rec->fragment_src[k - 1], bl_image_at(&layer, rec->xy[0], rec->xy[1]), sizeof rec->at);
+        bl_image_free(&layer);
+    }
+    bl_image_free(&counts);
+    return ok;
+}
+
 /* After pass i: its total read, its term drawn twice, its mask, the pixel, its files. */
 static bool after_pass(void *ctx, int i, int pass, const bl_blend_state *blend, int states)
 {
@@ -316,7 +426,8 @@ static bool after_pass(void *ctx, int i, int pass, const bl_blend_state *blend, 
               draw_term(r, i, &r->term, 1.0f, &on_white) && bl_image_alloc(&mask, r->frame->width, r->frame->height, 1);
     if (ok) {
         mask_of(r, &rec->term_img, &on_white, &mask);
-        ok = (!r->pixel || sample_pixel(r, i, &mask)) && write_pass_files(r, i, &mask);
+        ok = (!r->pixel || sample_pixel(r, i, &mask)) && write_pass_files(r, i, &mask) &&
+             (!blend->enabled || count_fragments(r, i, &mask));
     } else if (!r->err[0]) {
         snprintf(r->err, sizeof r->err, "cannot read pass %s back", rec->name);
     }
@@ -380,6 +491,19 @@ static void steps_json(const step_run *r, bl_text *text)
         if (r->samples > 1)
             bl_json_str(&j, "samples_agree", rec->agree);
         json_blend(&j, &rec->blend, rec->blend_states);
+        if (rec->blend.enabled) { /* how many fragments blended at each pixel, and each apart */
+            bl_json_bool(&j, "fragments_counted", rec->counted);
+            if (rec->counted) {
+                bl_json_object(&j, "fragments", true);
+                bl_json_str(&j, "counts", rec->counts_file);
+                bl_json_int(&j, "scale", COUNT_SCALE);
+                bl_json_array(&j, "first", true);
+                for (int k = 0; k < rec->layers; k++)
+                    bl_json_str(&j, NULL, rec->layer_files[k]);
+                bl_json_end(&j);
+                bl_json_end(&j);
+            }
+        }
         bl_json_end(&j);
     }
     bl_json_finish(&j);

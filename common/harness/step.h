@@ -5,6 +5,10 @@
 
 #include "run.h"
 
+/* The fragments of one pass at one pixel the step-through tells apart: each one's src, in the order
+ * drawn; a pixel where more drew says only how many. */
+enum { BL_MAX_FRAGMENTS = 8 };
+
 typedef struct bl_step_record {
     const char *name; /* the pass's */
     char total[96], term[96], mask[96], agree[96];
@@ -18,6 +22,15 @@ typedef struct bl_step_record {
     int xy[2];              /* at --pixel: where the pass wrote what the pixel shows (pixel_source) */
     bl_pixel_part parts[BL_MAX_PARTS]; /* at --pixel: the term's parts there (the sample's pixel_parts) */
     int part_count;
+    /* A pass that blends, drawn again with the stencil counting the fragments that pass the depth
+     * test: each of them blends, in the order drawn (a pass that tests the stencil itself is not
+     * counted). */
+    bool counted;                                /* its fragments were counted */
+    char counts_file[96];                        /* NN_name_fragments.png: the count, over 16 */
+    int layers;                                  /* NN_name_fragment_K files, K = 1 .. layers */
+    char layer_files[BL_MAX_FRAGMENTS - 1][96];  /* the K-th fragment's src where more drew */
+    int fragments;                               /* at --pixel: how many drew there (0: not counted) */
+    float fragment_src[BL_MAX_FRAGMENTS][4];     /* at --pixel: each one's src; the last is at */
 } bl_step_record;
 
 /* The history at --pixel of the n passes recorded: printed, into hud_history (short, ASCII), full

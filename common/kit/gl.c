@@ -44,6 +44,9 @@ bool bl_gl_load(bl_gl_getproc getproc, char *err, size_t errlen)
 
 static struct {
     bool active, suppress;
+    bool counting;      /* the step-through's stencil counts the pass's fragments */
+    GLenum count_func;  /* ... testing each with this function, against count_ref */
+    GLint count_ref;
     bool blend_enabled; /* as the pass asked for it, whatever was suppressed */
     bl_blend_override override;
     int states;
@@ -144,11 +147,65 @@ static void override_end(const bl_blend_state *own)
     bl_glBlendFuncSeparate(own->src, own->dst, own->src_alpha, own->dst_alpha);
 }
 
+/* The stencil state a draw leaves to the one after it. */
+typedef struct stencil_state {
+    GLboolean enabled;
+    GLint func, ref, value_mask, fail, depth_fail, depth_pass, write_mask;
+} stencil_state;
+
+static stencil_state stencil_now(void)
+{
+    stencil_state s = {.enabled = capture.is_enabled(GL_STENCIL_TEST)};
+    glGetIntegerv(GL_STENCIL_FUNC, &s.func);
+    glGetIntegerv(GL_STENCIL_REF, &s.ref);
+    glGetIntegerv(GL_STENCIL_VALUE_MASK, &s.value_mask);
+    glGetIntegerv(GL_STENCIL_FAIL, &s.fail);
+    glGetIntegerv(GL_STENCIL_PASS_DEPTH_FAIL, &s.depth_fail);
+    glGetIntegerv(GL_STENCIL_PASS_DEPTH_PASS, &s.depth_pass);
+    glGetIntegerv(GL_STENCIL_WRITEMASK, &s.write_mask);
+    return s;
+}
+
+static void stencil_set(const stencil_state *s)
+{
+    (s->enabled ? capture.enable : capture.disable)(GL_STENCIL_TEST);
+    glStencilFunc((GLenum)s->func, s->ref, (GLuint)s->value_mask);
+    glStencilOp((GLenum)s->fail, (GLenum)s->depth_fail, (GLenum)s->depth_pass);
+    glStencilMask((GLuint)s->write_mask);
+}
+
+/* While counting, each draw tests and counts with the step-through's stencil, whatever the pass set
+ * (at a pixel the pass drew, a stencil test of its own passed every fragment, since a pass that
+ * tests the stencil writes none); a draw with every colour channel masked (a depth-only aperture)
+ * blends nothing, so its fragments are not counted. Returns the pass's own, to put back. */
+static stencil_state counting_begin(void)
+{
+    stencil_state own = stencil_now();
+    GLboolean colour[4] = {GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE};
+    glGetBooleanv(GL_COLOR_WRITEMASK, colour);
+    bool blends = colour[0] || colour[1] || colour[2] || colour[3];
+    stencil_state count = {.enabled = GL_TRUE,
+                           .func = (GLint)capture.count_func,
+                           .ref = capture.count_ref,
+                           .value_mask = 0xFF,
+                           .fail = GL_KEEP,
+                           .depth_fail = GL_KEEP,
+                           .depth_pass = GL_INCR,
+                           .write_mask = blends ? 0xFF : 0};
+    stencil_set(&count);
+    return own;
+}
+
 static void APIENTRY capture_draw_arrays(GLenum mode, GLint first, GLsizei count)
 {
     bl_blend_state own = capture.override.on ? override_begin() : (bl_blend_state){0};
+    stencil_state own_stencil = {0};
+    if (capture.counting)
+        own_stencil = counting_begin();
     record_draw();
     capture.draw_arrays(mode, first, count);
+    if (capture.counting)
+        stencil_set(&own_stencil);
     if (capture.override.on)
         override_end(&own);
 }
@@ -156,10 +213,22 @@ static void APIENTRY capture_draw_arrays(GLenum mode, GLint first, GLsizei count
 static void APIENTRY capture_draw_elements(GLenum mode, GLsizei count, GLenum type, const void *idx)
 {
     bl_blend_state own = capture.override.on ? override_begin() : (bl_blend_state){0};
+    stencil_state own_stencil = {0};
+    if (capture.counting)
+        own_stencil = counting_begin();
     record_draw();
     capture.draw_elements(mode, count, type, idx);
+    if (capture.counting)
+        stencil_set(&own_stencil);
     if (capture.override.on)
         override_end(&own);
+}
+
+void bl_gl_capture_count_fragments(bool counting, GLenum func, GLint ref)
+{
+    capture.counting = counting;
+    capture.count_func = func;
+    capture.count_ref = ref;
 }
 
 void bl_gl_capture_begin(bool suppress_blend) { bl_gl_capture_begin_with(suppress_blend, NULL); }

@@ -39,6 +39,11 @@ void bl_gl_capture_begin(bool suppress_blend);
 /* The same, with the pass's colour blend replaced by override (NULL or off: the pass's own); each
  * draw records, and draws with, the replaced state. */
 void bl_gl_capture_begin_with(bool suppress_blend, const bl_blend_override *override);
+/* While capturing, until turned off: the step-through's stencil counts the pass's fragments. Each
+ * draw tests the stencil with func against ref and adds one where a fragment passes the depth test,
+ * in place of the pass's own stencil state (put back after the draw); a draw that writes no colour
+ * counts nothing, since it blends nothing. */
+void bl_gl_capture_count_fragments(bool counting, GLenum func, GLint ref);
 /* Returns the number of distinct blend states the pass's draws used (0: it drew nothing). */
 int bl_gl_capture_end(bl_blend_state *state);
 

@@ -13,6 +13,7 @@ output (issue 31, items 1 to 4).
 - --out inside the step directory is refused in one line, however the path is spelt;
 - four runs at once into one directory: all succeed, and the directory is exactly one run's."""
 import glob
+import json
 import os
 import shutil
 import signal
@@ -51,7 +52,23 @@ def leftovers():
 keep = os.path.join(tmp, "keep")
 r = run("01_reflection", "--size", "64x36", "--step", keep)
 before = snapshot(keep)
-report(r.returncode == 0 and before and len(before) == 14, f"a first step run: {len(before or {})} files")
+
+
+def named_files(d):
+    """The files steps.json names, with itself and contact.png: all a step run writes."""
+    with open(os.path.join(d, "steps.json")) as f:
+        steps = json.load(f)
+    names = {"steps.json", "contact.png"}
+    for p in steps["passes"]:
+        names |= {p[k] for k in ("term", "total", "mask", "samples_agree") if k in p}
+        if p.get("fragments"):
+            names |= {p["fragments"]["counts"], *p["fragments"]["first"]}
+    return names
+
+
+named = named_files(keep) if r.returncode == 0 else set()
+report(r.returncode == 0 and before and set(before) == named and len(named) >= 14,
+       f"a first step run: {len(before or {})} files, those steps.json names ({len(named)})")
 
 # A run that fails at its end: standard output full.
 oldout = os.path.join(tmp, "oldout.png")

@@ -7,7 +7,12 @@ equation and factors steps.json lists, clamped as the framebuffer clamps, within
 colour. With --final IMAGE, the last total must also equal the frame the sample writes with --out.
 Multisampled (steps.json's "samples" over 1), the check holds where a pixel's samples agree after
 the pass (NN_name_samples.png): elsewhere (an edge) the resolved total averages each sample's blend,
-which no blend of the resolved images gives."""
+which no blend of the resolved images gives.
+
+Where a blending pass drew several fragments at a pixel (steps.json's "fragments": a count image
+and the first fragments apart, the last being the term), each blends in the order drawn: the check
+chains the blends, each result stored as the target stores it, with the tolerance once a
+fragment. A pixel where more drew than the step-through tells apart is counted, not judged."""
 import argparse
 import json
 import os
@@ -49,6 +54,11 @@ def blend(b, src, dst, clamp):
             out.append({"add": s + d, "subtract": s - d, "reverse_subtract": d - s,
                         "min": min(src[c], dst[c]), "max": max(src[c], dst[c])}[eq])
     return [min(1.0, max(0.0, v)) for v in out] if clamp else out
+
+
+def stored(values, clamp):
+    """What the target keeps of a blend's result: an 8-bit one, n/255."""
+    return [round(min(1.0, max(0.0, v)) * 255) / 255 for v in values] if clamp else values
 
 
 def pixels(img):
@@ -108,17 +118,32 @@ def main():
                 break
             img = read_image(os.path.join(a.dir, p["samples_agree"]))
             agree = img[3][::img[2]]
-        written = bad_blend = bad_keep = edges = 0
+        counts, first, scale = [1] * (w * h), [], 1
+        frags = p.get("fragments")
+        if p["blend"]["enabled"] and frags:
+            img = read_image(os.path.join(a.dir, frags["counts"]))
+            scale = frags["scale"]
+            counts = [round(v * scale) for v in img[3][::img[2]]]
+            first = [pixels(read_image(os.path.join(a.dir, f))) for f in frags["first"]]
+        written = bad_blend = bad_keep = edges = several = untold = 0
         worst = 0.0
         for i in range(w * h):
             if agree[i] < 0.5:
                 edges += 1
             elif mask[i] > 0.5:
                 written += 1
-                want = blend(p["blend"], term[i], prev[i], clamp)
+                n = max(1, counts[i])
+                if n > len(first) + 1:
+                    untold += 1
+                    continue
+                several += n > 1
+                want = prev[i]
+                for k in range(n):
+                    src = first[k][i] if k + 1 < n else term[i]
+                    want = blend(p["blend"], src, want if k == 0 else stored(want, clamp), clamp)
                 err = max(abs(x - y) for x, y in zip(want, total[i]))
-                worst = max(worst, err)
-                if err > a.tolerance:
+                worst = max(worst, err / n)
+                if err > a.tolerance * n:
                     bad_blend += 1
             elif max(abs(x - y) for x, y in zip(prev[i], total[i])) > prev_tolerance:
                 bad_keep += 1
@@ -128,9 +153,11 @@ def main():
                             f"(worst {worst * 255:.1f}/255)")
         if bad_keep:
             failures.append(f"{label}: {bad_keep} pixels outside the mask changed")
-        print(f"{label}: {written} pixels written, blend worst {worst * 255:.2f}/255, "
+        print(f"{label}: {written} pixels written, blend worst {worst * 255:.2f}/255 a fragment, "
               f"{bad_keep} changed outside the mask" + (f", {edges} edge pixels (samples differ) not judged"
-                                                          if steps.get("samples", 1) > 1 else ""))
+                                                          if steps.get("samples", 1) > 1 else "")
+              + (f", {several} with several fragments" if several else "")
+              + (f", {untold} with more than {len(first) + 1} (not judged)" if untold else ""))
         prev, prev_tolerance = total, 1e-6
     if a.final and not failures:
         final = pixels(read_image(a.final))
