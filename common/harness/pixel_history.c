@@ -242,8 +242,8 @@ static void say_pass(bl_text *full, int index, const char *pass_cell, const char
     for (int k = 0; k < p->shown; k++) {
         char caption[160] = "";
         if (p->more)
-            snprintf(caption, sizeof caption, "more than %d fragments drew here, each blending; the first:",
-                     BL_MAX_FRAGMENTS);
+            snprintf(caption, sizeof caption,
+                     "more than %d fragments drew here, each blending; the first:", BL_MAX_FRAGMENTS);
         else if (p->shown > 1)
             snprintf(caption, sizeof caption, "fragment %d of the %d that drew here, in the order drawn:", k + 1,
                      p->shown);
@@ -316,12 +316,12 @@ static void say_one_pass(const bl_app *app, const bl_step_record *r, int i, cons
     char where[48] = ""; /* a pass read where it drew what the pixel shows (a resized pass) */
     if (r->xy[0] != px[0] || r->xy[1] != px[1])
         snprintf(where, sizeof where, " at %d,%d", r->xy[0], r->xy[1]);
-    if (hud_history && r->touched) { /* the red channel's arithmetic, in ASCII: the HUD is narrow */
+    if (hud_history && r->touched) {              /* the red channel's arithmetic, in ASCII: the HUD is narrow */
         char red[160] = "replace", many[48] = ""; /* several fragments: the last one's */
         int last = p->shown - 1;
         if (r->blend.enabled && !p->more)
-            blend_channel(&r->blend, 0, last ? r->fragment_src[last] : r->at, p->dst[last], fixed_point, HUD_ASCII,
-                          red, sizeof red);
+            blend_channel(&r->blend, 0, last ? r->fragment_src[last] : r->at, p->dst[last], fixed_point, HUD_ASCII, red,
+                          sizeof red);
         else if (r->blend.enabled)
             snprintf(red, sizeof red, "(more than %d fragments)", BL_MAX_FRAGMENTS);
         if (p->shown > 1)

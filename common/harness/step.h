@@ -25,12 +25,12 @@ typedef struct bl_step_record {
     /* A pass that blends, drawn again with the stencil counting the fragments that pass the depth
      * test: each of them blends, in the order drawn (a pass that tests the stencil itself is not
      * counted). */
-    bool counted;                                /* its fragments were counted */
-    char counts_file[96];                        /* NN_name_fragments.png: the count, over 16 */
-    int layers;                                  /* NN_name_fragment_K files, K = 1 .. layers */
-    char layer_files[BL_MAX_FRAGMENTS - 1][96];  /* the K-th fragment's src where more drew */
-    int fragments;                               /* at --pixel: how many drew there (0: not counted) */
-    float fragment_src[BL_MAX_FRAGMENTS][4];     /* at --pixel: each one's src; the last is at */
+    bool counted;                               /* its fragments were counted */
+    char counts_file[96];                       /* NN_name_fragments.png: the count, over 16 */
+    int layers;                                 /* NN_name_fragment_K files, K = 1 .. layers */
+    char layer_files[BL_MAX_FRAGMENTS - 1][96]; /* the K-th fragment's src where more drew */
+    int fragments;                              /* at --pixel: how many drew there (0: not counted) */
+    float fragment_src[BL_MAX_FRAGMENTS][4];    /* at --pixel: each one's src; the last is at */
 } bl_step_record;
 
 /* The history at --pixel of the n passes recorded: printed, into hud_history (short, ASCII), full

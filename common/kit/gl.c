@@ -44,8 +44,8 @@ bool bl_gl_load(bl_gl_getproc getproc, char *err, size_t errlen)
 
 static struct {
     bool active, suppress;
-    bool counting;      /* the step-through's stencil counts the pass's fragments */
-    GLenum count_func;  /* ... testing each with this function, against count_ref */
+    bool counting;     /* the step-through's stencil counts the pass's fragments */
+    GLenum count_func; /* ... testing each with this function, against count_ref */
     GLint count_ref;
     bool blend_enabled; /* as the pass asked for it, whatever was suppressed */
     bl_blend_override override;
