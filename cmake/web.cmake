@@ -75,12 +75,20 @@ function(bl_web_index)
     if(n GREATER 2)
       list(GET parts 2 thumb)
       if(thumb)
-        set(img "<img src=\"${thumb}\" alt=\"${name}\" width=\"240\">")
+        set(img "<img src=\"${thumb}\" alt=\"\" width=\"240\">")
       endif()
     endif()
     string(APPEND ITEMS "  <li><a href=\"${name}.html\">${img}<b>${name}</b></a><p>${summary}</p></li>\n")
   endforeach()
   configure_file(${PROJECT_SOURCE_DIR}/web/index.html.in ${BL_SITE}/index.html @ONLY)
+  # The glossary, served with the site: every page's terms link to their entries there.
+  add_custom_command(OUTPUT ${BL_SITE}/glossary.html
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/readme_html.py ${PROJECT_SOURCE_DIR}/docs/glossary.md
+            ${PROJECT_SOURCE_DIR}/web/doc.html.in ${BL_SITE}/glossary.html "the words the tutorials use"
+    DEPENDS ${PROJECT_SOURCE_DIR}/docs/glossary.md ${PROJECT_SOURCE_DIR}/web/doc.html.in
+            ${PROJECT_SOURCE_DIR}/scripts/readme_html.py
+    COMMENT "The glossary's page" VERBATIM)
+  add_custom_target(glossary_page ALL DEPENDS ${BL_SITE}/glossary.html)
   foreach(f bumplogo.js bumplogo.css favicon.svg)
     configure_file(${PROJECT_SOURCE_DIR}/web/${f} ${BL_SITE}/${f} COPYONLY)
   endforeach()

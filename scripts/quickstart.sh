@@ -86,10 +86,11 @@ cmake --build --preset default -j "$(nproc)"
 if [ "$what" = web ]; then
   cmake --preset web >/dev/null
   cmake --build --preset web -j "$(nproc)"
-  # playwright-core for the web tests (ctest --preset web), at the version web/package-lock.json pins.
-  if [ ! -d web/node_modules/playwright-core ]; then
+  # playwright-core and axe-core for the web tests (ctest --preset web), at the versions
+  # web/package-lock.json pins.
+  if [ ! -d web/node_modules/playwright-core ] || [ ! -d web/node_modules/axe-core ]; then
     PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --prefix web --no-audit --no-fund --loglevel=error >/dev/null ||
-      echo "quickstart: npm could not install playwright-core: the pages work, their tests (ctest --preset web) cannot run" >&2
+      echo "quickstart: npm could not install playwright-core and axe-core: the pages work, their tests (ctest --preset web) cannot run" >&2
   fi
   echo "build-web/site/index.html lists every sample's page. Serve them (a page cannot load from file://),"
   echo "on this machine alone, with"

@@ -62,7 +62,15 @@ lines = ["# bumplogo suite report", "",
          "footprint: the texture filter's part of an error. Errors are over RGB clamped to [0, 1]. The rows after a sample's own methods are its "
          "frontier: the default method multisampled (`--samples N`, as the GL allows) and the reference "
          "supersampled (`--supersample 2`). Timings on a shared 2-core machine move by 10-20 % between runs: "
-         "compare methods within one sample's table.", ""]
+         "compare methods within one sample's table.", "",
+         "The columns: a frame's median and 95th-percentile time. Then the same time in "
+         "[full-screen passes](docs/glossary.md#full-screen-pass): the time of one textured pass over every "
+         "pixel, which the bench measures first. Then its [fill bound and geometry "
+         "bound](docs/glossary.md#fill-bound-geometry-bound-the-rest): what its fragments, and its vertices and "
+         "triangles, cost at the bench's measured prices. Last, its error against the truth: "
+         "[PSNR](docs/glossary.md#psnr), [RMSE](docs/glossary.md#rmse) and the largest difference in a channel "
+         "(max abs). "
+         "Every word is in the [glossary](docs/glossary.md).", ""]
 lines += calibration_line()
 lines += ["![speed against error](report/speed_error.svg)", ""]
 

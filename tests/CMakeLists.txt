@@ -290,6 +290,8 @@ add_test(NAME layers.house.fails COMMAND Python3::Interpreter ${TOOLS}/layers_te
 # REPORT.md what scripts/report.py makes of it.
 add_test(NAME docs.figures COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/figures.py check)
 # Each tutorial's listing of its passes' GL is the source's today (scripts/listings.py).
+# The pages' live links: a sample's command is one; a form to fill in (--light-elevation E) is not.
+add_test(NAME docs.live_links COMMAND Python3::Interpreter ${TOOLS}/readme_html_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.listings COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/listings.py check)
 add_test(NAME docs.figures.fails COMMAND Python3::Interpreter ${TOOLS}/figures_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.listings.fails COMMAND Python3::Interpreter ${TOOLS}/listings_test.py ${PROJECT_SOURCE_DIR})
@@ -375,6 +377,10 @@ bl_web_test(08_flybox --interactive-only --flybox -- --size 160x90)
 # The same pages in a second browser, Debian's Firefox ESR (WebGL 2 on llvmpipe in a real window
 # under Xvfb, through playwright-core's BiDi launcher): every sample's frame against the native one,
 # and 05's interactive page (the stepper, a click, the blend fields, a live link, the console).
+# Every page of the site under Deque's axe-core (web/node_modules/axe-core): no violation.
+add_test(NAME web.axe COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/web/axe_test.py ${BL_WEB_DIR}
+         ${BL_PLAYWRIGHT})
+set_tests_properties(web.axe PROPERTIES LABELS web TIMEOUT 600 SKIP_RETURN_CODE 77)
 add_test(NAME web.firefox COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/web/firefox_test.py
          ${CMAKE_BINARY_DIR}/bin ${BL_WEB_DIR} ${BL_PLAYWRIGHT})
 set_tests_properties(web.firefox PROPERTIES LABELS web TIMEOUT 600 SKIP_RETURN_CODE 77)
