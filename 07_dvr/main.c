@@ -113,9 +113,19 @@ static bool parse_dvr(const char *text, void *value, char *err, size_t errlen)
     return true;
 }
 
+/* --dvr as the command line writes it, for the page's and the panel's field. */
+static void show_dvr(const void *value, char *text, size_t size)
+{
+    const dvr_setting *s = value;
+    if (s->mode == DVR_FIXED)
+        snprintf(text, size, "%g", (double)s->factor);
+    else
+        snprintf(text, size, "%s", s->mode == DVR_OFF ? "off" : "auto");
+}
+
 static const bl_option options[] = {
     BL_CUSTOM("--dvr", "off|F|auto", "the resize factor: off (1), F in (0, 1], or auto (default 0.5)", &state.dvr,
-              parse_dvr),
+              parse_dvr, show_dvr),
     BL_FLOAT("--target-ms", "T", "the frame time auto holds (default 16.7)", &state.target_ms, 0.01, 10000),
     BL_FLOAT("--min-factor", "F", "the smallest factor auto goes to (default 0.25)", &state.minimum, 0.01, 1),
     BL_CHOICE("--filter", "bilinear|bicubic", "the upscale's filter", &state.filter, filters),
@@ -157,7 +167,7 @@ static void update(const bl_frame *f)
     else
         state.factor = state.control.factor;
     dvr_viewport(state.factor, f->width, f->height, &state.vw, &state.vh);
-    snprintf(state.hud, sizeof state.hud, "DVR F %.3f  %s  %dx%d (+/- F, A auto)", state.factor,
+    snprintf(state.hud, sizeof state.hud, "DVR F %.3f  %s  %dx%d (+/- F, R auto)", state.factor,
              state.dvr.mode == DVR_AUTO  ? "auto"
              : state.dvr.mode == DVR_OFF ? "off"
                                          : "fixed",
@@ -252,7 +262,7 @@ static bool key(int k)
         state.dvr = (dvr_setting){DVR_FIXED, f};
         return true;
     }
-    if (k == 'A') {
+    if (k == 'R') { /* A is the harness's: the next count of samples a pixel */
         state.dvr.mode = state.dvr.mode == DVR_AUTO ? DVR_FIXED : DVR_AUTO;
         state.dvr.factor = state.factor;
         state.control.factor = state.factor;
@@ -312,6 +322,7 @@ int main(int argc, char **argv)
         /* 8 x 8 samples a pixel in the truth, as 02's water (docs/DESIGN.md, section 6). */
         .bench = {.sweep = &sweep, .output_space = (1u << PASS_UPSCALE) | (1u << PASS_CURSOR_NATIVE), .truth_grid = 8},
         .key = key,
+        .keys_help = "+ and - the factor by 1/16 (while no option is picked with O), R auto on or off",
         .hud_text = hud_text,
         .pixel_source = pixel_source,
         .eye = {2.45f, 1.4f, 2.45f},

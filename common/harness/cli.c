@@ -826,9 +826,49 @@ bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cl
     return st == BL_CLI_RUN ? check_view(s, cli, err, errlen) : st;
 }
 
+/* The sample's own options, each with its default unless its help says it already; the query's form
+ * on a page (name=VALUE), the command line's in a terminal. */
+static void print_own_options(const bl_sample *s, bool query)
+{
+    for (int i = 0; i < s->option_count; i++) {
+        const bl_option *o = &s->options[i];
+        char left[64];
+        snprintf(left, sizeof left, "%s%s%s", query ? o->name + 2 : o->name, o->arg ? (query ? "=" : " ") : "",
+                 o->arg ? o->arg : "");
+        char given[64] = "";
+        if (!strstr(o->help, "default")) {
+            if (o->type == BL_OPTION_INT)
+                snprintf(given, sizeof given, " (default %d)", *(const int *)o->value);
+            else if (o->type == BL_OPTION_FLOAT)
+                snprintf(given, sizeof given, " (default %g)", (double)*(const float *)o->value);
+            else if (o->type == BL_OPTION_CHOICE)
+                snprintf(given, sizeof given, " (default %s)", o->choices[*(const int *)o->value]);
+        }
+        /* Within 100 columns: a long name on a line of its own, a long help wrapped at a space. */
+        char text[512];
+        snprintf(text, sizeof text, "%s%s", o->help, given);
+        if (strlen(left) > 24)
+            printf("  %s\n%27s", left, "");
+        else
+            printf("  %-24s ", left);
+        const char *t = text;
+        while (strlen(t) > 73) {
+            const char *cut = t + 73;
+            while (cut > t && *cut != ' ')
+                cut--;
+            if (cut == t)
+                break;
+            printf("%.*s\n%27s", (int)(cut - t), t, "");
+            t = cut + 1;
+        }
+        printf("%s\n", t);
+    }
+}
+
 void bl_cli_print_help(const bl_sample *s, const char *program)
 {
-    printf("%s: %s\n\nusage: %s [options]\n\n", s->name, s->summary, program);
+    bool long_title = strlen(s->name) + 2 + strlen(s->summary) > 100; /* within 100 columns */
+    printf("%s:%s%s\n\nusage: %s [options]\n\n", s->name, long_title ? "\n  " : " ", s->summary, program);
     printf("  --headless               render offscreen (automatic when there is no display)\n"
            "  --backend auto|glfw|osmesa|egl\n"
            "  --size WxH               output size, W and H in 1..%d (default 1280x720)\n"
@@ -866,31 +906,42 @@ void bl_cli_print_help(const bl_sample *s, const char *program)
            "  --list-methods, --list-passes, --help, --version\n");
     if (s->option_count)
         printf("\n%s options:\n", s->name);
-    for (int i = 0; i < s->option_count; i++) {
-        const bl_option *o = &s->options[i];
-        char left[64];
-        snprintf(left, sizeof left, "%s%s%s", o->name, o->arg ? " " : "", o->arg ? o->arg : "");
-        /* Every number's and choice's default, from the value the option holds before any parse
-         * (--help answers before anything else is read), unless its help says it already. */
-        char given[64] = "";
-        if (!strstr(o->help, "default")) {
-            if (o->type == BL_OPTION_INT)
-                snprintf(given, sizeof given, " (default %d)", *(const int *)o->value);
-            else if (o->type == BL_OPTION_FLOAT)
-                snprintf(given, sizeof given, " (default %g)", (double)*(const float *)o->value);
-            else if (o->type == BL_OPTION_CHOICE)
-                snprintf(given, sizeof given, " (default %s)", o->choices[*(const int *)o->value]);
-        }
-        printf("  %-24s %s%s\n", left, o->help, given);
-    }
+    print_own_options(s, false);
     printf("\nwindow keys (the panel does the same with the mouse):\n"
-           "  1-9 stop after that pass, ] next pass, [ previous, 0 (zero) all passes, T the pass's term alone\n"
-           "  or the total so far, M next method, O (letter) next option, + and - step it, Space pause,\n"
+           "  1-9 stop after that pass, ] or Page Down next pass, [ or Page Up previous, 0 (zero) all\n"
+           "  passes, T the pass's term alone or the total so far, M next method, O (letter) next option,\n"
+           "  + and - step it, Space pause,\n"
            "  A the next count of samples a pixel (--samples), D the difference from the truth (|frame -\n"
            "  truth| x 32, its PSNR; pauses the clock while the truth is computed),\n"
            "  H the panel (or HUD), F12 screenshot, Ctrl+click a pixel's history (Esc clears it), Esc quit;\n"
-           "  drag to orbit, scroll to zoom.\n"
-           "exit status: 0 ok, 1 run-time failure, 2 bad usage.\n");
+           "  drag to orbit, scroll to zoom.\n");
+    if (s->keys_help)
+        printf("%s's own keys:\n  %s.\n", s->name, s->keys_help);
+    printf("exit status: 0 ok, 1 run-time failure, 2 bad usage.\n");
+}
+
+void bl_cli_print_page_keys(const bl_sample *s)
+{
+    printf("%s's page takes these keys in its query (?time=1.5&method=NAME: each a long option of the\n"
+           "native program, without its dashes):\n"
+           "  size=WxH                 the frame's size, W and H in 1..%d (default 1280x720)\n"
+           "  time=T                   the animation's time of the first frame, seconds (default %g)\n"
+           "  eye=X,Y,Z look=X,Y,Z     the camera's position and target\n",
+           s->name, BL_SIZE_MAX, s->time);
+    if (s->has_light)
+        printf("  light=X,Y,Z              the light's position\n");
+    printf("  method=NAME              the technique's variant (the method selector lists them)\n"
+           "  pass=N|NAME              stop after that pass (the stepper steps them)\n"
+           "  pixel=X,Y                that pixel's history beside the frame (from the top left), as a click\n"
+           "  samples=N                multisample every pass: 1, 2, 4 or 8 samples a pixel, as WebGL allows\n"
+           "  supersample=N            N x N frames a frame, each moved inside its pixels, averaged (1..16)\n"
+           "  blend=PASS=EQ:SRC:DST    draw that pass with another colour blend (GL's names: add:one:one)\n"
+           "  hud                      draw the HUD's text into the frame\n"
+           "  dump                     the frame at time, as a PNG data URL in the page (for scripts)\n");
+    if (s->option_count)
+        printf("\n%s's own:\n", s->name);
+    print_own_options(s, true);
+    printf("\nWhat the native program writes or measures (out, step, bench, compare) a page does not.\n");
 }
 
 bool bl_option_adjustable(const bl_option *o)

@@ -47,6 +47,9 @@ typedef struct bl_cli {
  * (without the program name) is in err. Checks only syntax and ranges, not files. */
 bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cli, char *err, size_t errlen);
 
+/* A page's keys: its query's form of the options a running page takes (web.c's page, after an
+ * unknown key). */
+void bl_cli_print_page_keys(const bl_sample *s);
 void bl_cli_print_help(const bl_sample *s, const char *program);
 
 /* The window's live controls, from the option table alone: which options a key can step (INT,

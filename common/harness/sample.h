@@ -81,6 +81,9 @@ typedef struct bl_option {
     int count;                  /* FLOATS: how many numbers; PATHS: at most how many files */
     /* CUSTOM: stores the value, or writes a one-line reason (with the allowed values) and fails. */
     bool (*parse)(const char *text, void *value, char *err, size_t errlen);
+    /* CUSTOM: the value as the command line writes it ("auto", "0.5"), so the page and the panel
+     * can show it and take another; NULL: the command line's only. (count: the value's size.) */
+    void (*show)(const void *value, char *text, size_t size);
 } bl_option;
 
 /* A bench sweep: with --method all, the bench also times one method at each of count values, each
@@ -102,31 +105,31 @@ typedef struct bl_sweep {
 /* Option table entries, e.g. BL_INT("--grid", "N", "the surface is N x N quads", &state.grid, 1, 1024). */
 #define BL_INT(name, arg, help, ptr, lo, hi)                                                                           \
     {                                                                                                                  \
-        name, arg, help, BL_OPTION_INT, ptr, lo, hi, NULL, 0, NULL                                                     \
+        name, arg, help, BL_OPTION_INT, ptr, lo, hi, NULL, 0, NULL, NULL                                               \
     }
 #define BL_FLOAT(name, arg, help, ptr, lo, hi)                                                                         \
     {                                                                                                                  \
-        name, arg, help, BL_OPTION_FLOAT, ptr, lo, hi, NULL, 0, NULL                                                   \
+        name, arg, help, BL_OPTION_FLOAT, ptr, lo, hi, NULL, 0, NULL, NULL                                             \
     }
 #define BL_CHOICE(name, arg, help, ptr, choices)                                                                       \
     {                                                                                                                  \
-        name, arg, help, BL_OPTION_CHOICE, ptr, 0, 0, choices, 0, NULL                                                 \
+        name, arg, help, BL_OPTION_CHOICE, ptr, 0, 0, choices, 0, NULL, NULL                                           \
     }
 #define BL_FLAG(name, help, ptr)                                                                                       \
     {                                                                                                                  \
-        name, NULL, help, BL_OPTION_FLAG, ptr, 0, 0, NULL, 0, NULL                                                     \
+        name, NULL, help, BL_OPTION_FLAG, ptr, 0, 0, NULL, 0, NULL, NULL                                               \
     }
 #define BL_FLOATS(name, arg, help, ptr, n, lo, hi)                                                                     \
     {                                                                                                                  \
-        name, arg, help, BL_OPTION_FLOATS, ptr, lo, hi, NULL, n, NULL                                                  \
+        name, arg, help, BL_OPTION_FLOATS, ptr, lo, hi, NULL, n, NULL, NULL                                            \
     }
 #define BL_PATHS(name, arg, help, ptr, n)                                                                              \
     {                                                                                                                  \
-        name, arg, help, BL_OPTION_PATHS, ptr, 0, 0, NULL, n, NULL                                                     \
+        name, arg, help, BL_OPTION_PATHS, ptr, 0, 0, NULL, n, NULL, NULL                                               \
     }
-#define BL_CUSTOM(name, arg, help, ptr, parse)                                                                         \
+#define BL_CUSTOM(name, arg, help, ptr, parse, show)                                                                   \
     {                                                                                                                  \
-        name, arg, help, BL_OPTION_CUSTOM, ptr, 0, 0, NULL, 0, parse                                                   \
+        name, arg, help, BL_OPTION_CUSTOM, ptr, 0, 0, NULL, (int)sizeof(*(ptr)), parse, show                           \
     }
 
 struct bl_json; /* json.h */
@@ -196,6 +199,9 @@ typedef struct bl_sample {
     bl_sample_bench bench;
     /* Window keys the run loop does not use ('+', '-', letters); true if the sample used it. */
     bool (*key)(int key);
+    /* What those keys do, one line ("R the automatic factor on or off"): --help, the panel and
+     * the page say it, each in these words. */
+    const char *keys_help;
     /* True: the sample steers with frame.input itself (the run loop's orbit keeps off). */
     bool own_input;
     /* True when the sample's own options ask it to write something each frame (08's

@@ -37,7 +37,7 @@ static const bl_option options[] = {
     BL_FLAG("--flag", "", &flag),
     BL_FLOATS("--plane", "A,B,C,D", "", plane, 4, -10, 10),
     BL_PATHS("--files", "A...", "", &paths, 4),
-    BL_CUSTOM("--dvr", "F", "", &custom, parse_custom),
+    BL_CUSTOM("--dvr", "F", "", &custom, parse_custom, NULL),
 };
 static const bl_pass_info passes[] = {{"one", ""}, {"two", ""}};
 static const bl_method_info methods[] = {{"m1", "", .passes = 1}, {"m2", "", .reference = true}};

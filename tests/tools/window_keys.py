@@ -98,7 +98,7 @@ report(r.returncode == 0 and frames and frames.group(1) == "12",
 # version, not its list of compile options.
 helped = subprocess.run([exe("05_bumpmap"), "--help"], capture_output=True, text=True).stdout
 keys_part = helped[helped.find("window keys"):]
-missing = [k for k in ("1-9", "] next", "[ previous", "0 (zero)", "T the pass", "M next method", "O (letter)",
+missing = [k for k in ("1-9", "] or Page Down next", "[ or Page Up previous", "0 (zero)", "T the pass", "M next method", "O (letter)",
                        "+ and -", "Space", "H the panel", "F12", "Ctrl+click", "Esc") if k not in keys_part]
 report(not missing, f"--help lists every window key: missing {missing}")
 r = subprocess.run(xvfb_command(exe("03_lightmap"), "--backend", "glfw", "--frames", "1", *SIZE, "-v"),
@@ -113,6 +113,17 @@ for sample, keys, args, equivalent, label in cases:
     headless(sample, cli, *args, *equivalent)
     ok, how = same(win, cli) if r.returncode == 0 else (False, r.stderr.strip())
     report(ok, f"{sample} {label}: {how}")
+# 07's own keys: R turns the automatic factor on (its line says auto), A stays the harness's (the
+# next count of samples a pixel), and --help, the HUD and the key agree on which is which.
+for keys, want in (("1:R", "auto"), ("1:A", "fixed")):
+    r = subprocess.run(xvfb_command(exe("07_dvr"), "--backend", "glfw", "--frames", "4", *SIZE, "-v"),
+                       capture_output=True, text=True, env=window_env(BL_KEYS=keys), timeout=120)
+    line = [l for l in r.stderr.splitlines() if "DVR F" in l]
+    report(r.returncode == 0 and line and f" {want} " in line[-1] and "R auto" in line[-1],
+           f"07_dvr: {keys[2:]} leaves the factor {want}, its line names R: {line[-1:]}")
+helped = subprocess.run([exe("07_dvr"), "--help"], capture_output=True, text=True).stdout
+report("R auto on or off" in helped and "A the next count of samples" in helped,
+       "07_dvr --help: R is auto, A the samples a pixel")
 # F12 ('@' in BL_KEYS): a screenshot beside an earlier one, which stays as it was.
 shots = os.path.join(tmp, "shots")
 os.mkdir(shots)
