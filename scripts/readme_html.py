@@ -3,6 +3,7 @@
 tables and fenced code) into the web build's page template, beside the live canvas.
 
   readme_html.py SAMPLE_DIR TEMPLATE OUT_HTML SUMMARY
+  readme_html.py docs/glossary.md web/doc.html.in OUT_HTML SUMMARY   (a page of docs/, no live frame)
 
 Writes OUT_HTML from TEMPLATE (web/sample.html.in: @SAMPLE@, @SUMMARY@ and @README@ replaced) and
 copies the images the README shows or links to into OUT_HTML's folder, at their paths in the
@@ -12,8 +13,10 @@ repository (SAMPLE/images/x.png, report/dvr.svg), where the page's <img> finds t
   `--bump-scale 2`) becomes a live link: clicked, the page's script sets the canvas to what the
   command shows (its method, pass, time, camera, options and blends) without a reload; its href, the
   same command as the page's query, works without the script. What a running page cannot change
-  (--size, --out, --step, --headless) is left out of it. A caption's command ("Made with ...") makes
-  its image live the same way.
+  (--size, --out, --step, --headless) is left out of it; a --pixel keeps its --size, the size its
+  pixel is counted in. A caption's command ("Made with ...") makes
+  its image live the same way. A command with a value to fill in (`--light-elevation E`) is no
+  link: there is nothing it could set.
 - A list right after a paragraph line gets the blank line Markdown needs (on GitHub it renders
   either way), so no page shows a literal "- ".
 - A link to another sample's README goes to that sample's page; one to a file of the repository
@@ -35,7 +38,7 @@ except ImportError:
 
 # What a running page cannot change: the output's size, the files a run writes, how it runs.
 NOT_LIVE_VALUE = {"--size", "--out", "--step", "--frames", "--bench-json", "--bench-csv", "--bench-frames",
-                  "--bench-seconds", "--bench-warmup", "--compare", "--backend", "--pixel", "--supersample",
+                  "--bench-seconds", "--bench-warmup", "--compare", "--backend", "--supersample",
                   "--flybox", "--flybox-rate", "--deadzone"}
 NOT_LIVE_FLAG = {"--headless", "--hud", "-v", "--verbose", "--bench", "--gamepad", "--list-methods", "--list-passes",
                  "--help", "--version"}
@@ -64,8 +67,11 @@ def blank_line_before_lists(text):
     return "\n".join(out)
 
 
+# A value that names what to fill in, as --help writes it: E, K, N, X,Y, PASS=EQ:SRC:DST.
+PLACEHOLDER = re.compile(r"^[A-Z][A-Z_]*(?:[,:=][A-Z][A-Z_]*)*$")
+
 # What a running page can set, of every sample's options: each takes a value.
-LIVE_COMMON = {"--method", "--pass", "--time", "--eye", "--look", "--light", "--samples", "--blend"}
+LIVE_COMMON = {"--method", "--pass", "--time", "--eye", "--look", "--light", "--samples", "--blend", "--pixel"}
 
 
 def own_options(sample_dir):
@@ -93,11 +99,13 @@ def live_arguments(sample, command, own):
     # A bench, a list or the help shows no frame: nothing for the canvas to show.
     if any(w.split("=", 1)[0] in ("--bench", "--list-methods", "--list-passes", "--help", "--version") for w in words):
         return None
-    kept, i = [], 0
+    kept, size, i = [], None, 0
     while i < len(words):
         w = words[i]
         name = w.split("=", 1)[0]
         next_is_value = "=" not in w and i + 1 < len(words) and not words[i + 1].startswith("--")
+        if name == "--size":
+            size = w.split("=", 1)[1] if "=" in w else words[i + 1] if next_is_value else None
         if name in NOT_LIVE_FLAG:
             i += 1
             continue
@@ -107,11 +115,16 @@ def live_arguments(sample, command, own):
         takes = True if name in LIVE_COMMON else own.get(name)
         if takes is None or (takes and "=" not in w and not next_is_value):
             return None  # not an option of the sample's, or its value missing: prose in code, not a command
+        value = w.split("=", 1)[1] if "=" in w else words[i + 1] if takes else ""
+        if PLACEHOLDER.match(value):
+            return None  # a form to fill in (--light-elevation E), no command one can click
         kept.append(w)
         if takes and "=" not in w:
             kept.append(words[i + 1])
             i += 1
         i += 1
+    if size and "--pixel" in [w.split("=", 1)[0] for w in kept]:
+        kept += ["--size", size]  # the size its pixel is counted in: the page scales it to its own
     return kept or None
 
 
@@ -143,9 +156,14 @@ def make_live(sample, html, own):
 
 
 def main(sample_dir, template, out, summary):
-    sample = os.path.basename(os.path.abspath(sample_dir))
+    # A page of docs/ (the glossary): the file itself, no sample, no live frame.
+    doc = sample_dir.endswith(".md")
+    source = sample_dir if doc else os.path.join(sample_dir, "README.md")
+    if doc:
+        sample_dir = os.path.dirname(os.path.abspath(sample_dir))
+    sample = os.path.splitext(os.path.basename(source))[0] if doc else os.path.basename(os.path.abspath(sample_dir))
     try:
-        text = open(os.path.join(sample_dir, "README.md"), encoding="utf-8").read()
+        text = open(source, encoding="utf-8").read()
         page = open(template, encoding="utf-8").read()
     except OSError as e:
         fail(f"{e.filename}: {e.strerror}")
@@ -170,12 +188,20 @@ def main(sample_dir, template, out, summary):
         return f'{attribute}="{where}"'
     html = re.sub(r'\b(src|href)="([^"]+)"', beside, html)
     html = re.sub(r'href="\.\./(\d\d_\w+)/README\.md(#[^"]*)?"', lambda m: f'href="{m.group(1)}.html{m.group(2) or ""}"', html)
+    # The glossary is served with the site: a term's link goes to its entry there.
+    html = re.sub(r'href="(?:\.\./docs/|\.\./)?glossary\.md(#[^"]*)?"', lambda m: f'href="glossary.html{m.group(1) or ""}"', html)
     # A file of the repository (REPORT.md, a source file) is not on the page's server: its name stays,
     # as text that says where it is.
-    html = re.sub(r'<a href="(?!https?:|#|\?|\d\d_\w+\.html|[\w/.-]+\.(?:png|svg|gif|jpg|webp)")([^"]+)">(.*?)</a>',
+    html = re.sub(r'<a href="(?!https?:|#|\?|\d\d_\w+\.html|glossary\.html|[\w/.-]+\.(?:png|svg|gif|jpg|webp)")([^"]+)">(.*?)</a>',
                   lambda m: f'<span class="repo" title="in the repository: {os.path.normpath(os.path.join(sample, m.group(1)))}">'
                   f'{m.group(2)}</span>', html, flags=re.S)
-    html = make_live(sample, html, own_options(sample_dir))
+    if not doc:
+        html = make_live(sample, html, own_options(sample_dir))
+    # A table's image (05's pass table of terms) is small in its cell: a click opens it whole.
+    html = re.sub(r'(<td[^>]*>\s*)(<img [^>]*src="([^"]+)"[^>]*>)', r'\1<a href="\3" title="open it whole">\2</a>', html)
+    # A listing or a table wider than its column scrolls inside its block: it takes the keyboard's
+    # focus too, so one can scroll it without a mouse.
+    html = re.sub(r"<(pre|table)>", r'<\1 tabindex="0">', html)
     page = page.replace("@SAMPLE@", sample).replace("@SUMMARY@", html_lib.escape(summary)).replace("@README@", html)
     tmp = f"{out}.tmp{os.getpid()}"
     try:
@@ -190,5 +216,5 @@ def main(sample_dir, template, out, summary):
 
 if __name__ == "__main__":
     if len(sys.argv) != 5:
-        sys.exit("usage: readme_html.py SAMPLE_DIR TEMPLATE OUT_HTML SUMMARY")
+        sys.exit("usage: readme_html.py SAMPLE_DIR|DOC.md TEMPLATE OUT_HTML SUMMARY")
     main(*sys.argv[1:])

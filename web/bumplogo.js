@@ -22,6 +22,9 @@
     step: "the stepper shows each pass and its term here; the native program's --step DIR writes them",
     'bench-json': 'a page has no bench (no timer queries); the native program writes it',
     'bench-csv': 'a page has no bench (no timer queries); the native program writes it' };
+  // What the native program measures or reads from disk, a page cannot: refused the same way.
+  const nativeOnly = { bench: 'a page has no bench (no timer queries): the native program\'s --bench times it',
+    compare: 'a page reads no files: the native program\'s --compare REF measures against an image' };
   function commandLine(search) {
     const args = [];
     let dump = false, error = null;
@@ -31,6 +34,8 @@
         error = sample + ': --' + key.replace(/\0/g, '\\0') + ': a NUL character in the query';
       else if (writes[key])
         error = `${sample}: ?${key}: a page writes no files: ${writes[key]}`;
+      else if (nativeOnly[key])
+        error = `${sample}: ?${key}: ${nativeOnly[key]}`;
       else if (key === 'dump' && value !== '')
         error = sample + ': dump takes no value';
       else if (key === 'dump')
@@ -137,6 +142,9 @@
     $('prev').onclick = () => key('[');
     $('next').onclick = () => key(']');
     $('all').onclick = () => key('0');
+    // The clock: play or pause (the window's Space), and a moment chosen on the slider, held there.
+    $('play').onclick = () => key(' ');
+    $('time').oninput = () => set('time', $('time').value);
     toggle('term', 'T');
     const samples = $('samples');
     for (let n = 1; n <= 8 && n <= d.max_samples; n *= 2) {
@@ -184,7 +192,7 @@
         } else input.type = 'text';
       }
       input.id = 'option' + o.name.replace(/^--/, '-');
-      const settable = ['int', 'float', 'choice', 'flag', 'floats'].includes(o.type);
+      const settable = o.live;
       input.disabled = !settable;
       input.onchange = () => set('option', o.name + ' ' + (o.type === 'flag' ? (input.checked ? '1' : '0') : input.value));
       const range = o.type === 'int' || o.type === 'float' ? ` in [${o.min}, ${o.max}]` : '';
@@ -292,6 +300,12 @@
       $('blend').textContent = '';
     }
     showChecked('term', s.term);
+    $('play').textContent = s.paused ? '\u25B6 play' : '\u275A\u275A pause';
+    $('play').setAttribute('aria-pressed', s.paused ? 'false' : 'true');
+    const time = $('time');
+    time.max = Math.max(60, Math.ceil(s.time));
+    if (document.activeElement !== time) time.value = s.time;
+    $('time-value').textContent = s.time.toFixed(2) + ' s';
     if (document.activeElement !== $('samples')) $('samples').value = s.samples;
     showChecked('truth', s.truth);
     $('truth-status').textContent = s.truth_status;

@@ -267,6 +267,14 @@ static void frame_inspect(bl_app *app, const bl_input *in)
         app->pick_pixel[0] = x < 0 ? 0 : x >= c->width ? c->width - 1 : x;
         app->pick_pixel[1] = y < 0 ? 0 : y >= c->height ? c->height - 1 : y;
     }
+    bool asked = app->frame.in_window && app->pick_asked; /* --pixel, or a live link's */
+    if (asked) {
+        app->pick_asked = false;
+        for (int k = 0; k < 2; k++) {
+            int size = k ? c->height : c->width;
+            app->pick_pixel[k] = app->pick_pixel[k] >= size ? size - 1 : app->pick_pixel[k];
+        }
+    }
     /* The marked pixel's history follows what the frame shows: made again when the method, the pass
      * it stops at or a pass's blend changes (the table listed passes 1-2 after pass 7 was chosen). */
     unsigned shown = (unsigned)app->frame.method * 131u + (unsigned)(app->stop + 1) * 7u;
@@ -274,7 +282,7 @@ static void frame_inspect(bl_app *app, const bl_input *in)
         if (app->cli.blend[k].on)
             shown = shown * 31u + (unsigned)k + app->cli.blend[k].equation * 3u + app->cli.blend[k].src * 5u +
                     app->cli.blend[k].dst * 7u;
-    if (clicked || (app->picked && shown != app->pick_shown)) {
+    if (clicked || asked || (app->picked && shown != app->pick_shown)) {
         app->picked = bl_step_pixel(app, app->pick_pixel[0], app->pick_pixel[1], &app->pick_text, &app->pick_full,
                                     &app->pick_cells) == 0;
         app->pick_shown = shown;
@@ -647,7 +655,7 @@ int bl_run(const bl_sample *s, int argc, char **argv)
         bl_error("%s", err);
 #ifdef __EMSCRIPTEN__
         if (strstr(err, "unknown option")) /* a page's unknown query key: the list it takes, for the page to show */
-            bl_cli_print_help(s, s->name);
+            bl_cli_print_page_keys(s);
 #endif
         return 2;
     }
@@ -658,6 +666,10 @@ int bl_run(const bl_sample *s, int argc, char **argv)
         return status;
     if (app->cli.bench)
         return end_run(bl_bench_run(app), false);
+    /* --pixel in a window or on a page: the pixel marked from the first frame, its history shown, as
+     * a click would (and printed again at the end, as headless). */
+    app->pick_asked = app->cli.has_pixel;
+    memcpy(app->pick_pixel, app->cli.pixel, sizeof app->pick_pixel);
     begin_frames(app);
     if (app->backend->started)
         app->backend->started();

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <dlfcn.h>
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -40,7 +41,8 @@ static struct {
     double last_x, last_y;
     char description[200];
     char error[200];
-    bool panel; /* the panel module opened over the window */
+    bool panel;                    /* the panel module opened over the window */
+    int shown_width, shown_height; /* the frame last presented, in its own pixels */
     const char *title;
 } g;
 
@@ -349,6 +351,15 @@ static bool glfw_open(int width, int height, const char *title, char *err, size_
 
 static void *glfw_getproc(const char *name) { return (void *)glfwGetProcAddress(name); }
 
+/* Where the frame is shown in the window: beside the panel and a pixel's history (the panel's
+ * module says where), or the whole window. */
+static void frame_area(int ww, int wh, float rect[4])
+{
+    rect[0] = rect[1] = 0, rect[2] = (float)ww, rect[3] = (float)wh;
+    if (g.panel && g.shown_width > 0 && g.shown_height > 0)
+        panel.bl_panel_frame_area(ww, wh, g.shown_width, g.shown_height, rect);
+}
+
 static void glfw_poll(bl_input *in)
 {
     apply_faults();
@@ -357,6 +368,15 @@ static void glfw_poll(bl_input *in)
     in->close_requested = glfwWindowShouldClose(g.window);
     glfwGetCursorPos(g.window, &in->mouse_x, &in->mouse_y);
     framebuffer_size(&in->window_width, &in->window_height);
+    /* The cursor and a click in the frame's own rectangle, as the run maps them to its pixels. */
+    float r[4];
+    frame_area(in->window_width, in->window_height, r);
+    in->mouse_x -= r[0], in->mouse_y -= r[1];
+    if (in->pick) {
+        in->pick_x -= r[0], in->pick_y -= r[1];
+        in->pick = in->pick_x >= 0 && in->pick_y >= 0 && in->pick_x < r[2] && in->pick_y < r[3];
+    }
+    in->window_width = (int)lroundf(r[2]), in->window_height = (int)lroundf(r[3]);
     g.pending = (bl_input){0};
 }
 
@@ -367,10 +387,15 @@ static void glfw_present(GLuint fbo, int width, int height)
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
+    g.shown_width = width, g.shown_height = height;
     if (ww > 0 && wh > 0) { /* minimised: nothing to copy into */
+        float r[4];         /* from the top left; GL's window origin is the bottom left */
+        frame_area(ww, wh, r);
+        int x0 = (int)lroundf(r[0]), x1 = (int)lroundf(r[0] + r[2]);
+        int y1 = wh - (int)lroundf(r[1]), y0 = wh - (int)lroundf(r[1] + r[3]);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
-        glBlitFramebuffer(0, 0, width, height, 0, 0, ww, wh, GL_COLOR_BUFFER_BIT,
-                          ww == width && wh == height ? GL_NEAREST : GL_LINEAR);
+        glBlitFramebuffer(0, 0, width, height, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT,
+                          x1 - x0 == width && y1 - y0 == height ? GL_NEAREST : GL_LINEAR);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, ww, wh);

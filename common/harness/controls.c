@@ -64,7 +64,9 @@ static size_t option_size(const bl_option *o)
     case BL_OPTION_FLOAT: return sizeof(float);
     case BL_OPTION_FLOATS: return sizeof(float) * (size_t)(o->count < 16 ? o->count : 16);
     case BL_OPTION_FLAG: return sizeof(bool);
-    default: return 0; /* files and custom values: the command line's only */
+    case BL_OPTION_CUSTOM: /* one the sample can show: its value's size */
+        return o->show && o->count > 0 && (size_t)o->count <= sizeof(option_value) ? (size_t)o->count : 0;
+    default: return 0; /* files, and custom values it cannot show: the command line's only */
     }
 }
 
@@ -195,10 +197,10 @@ static void take_start(const bl_app *app)
  * device. Skipped, with its value. */
 static bool not_live(const char *name, bool *takes_value)
 {
-    static const char *const with_value[] = {"--size",         "--out",       "--step",         "--frames",
-                                             "--bench-json",   "--bench-csv", "--bench-frames", "--bench-seconds",
-                                             "--bench-warmup", "--compare",   "--backend",      "--pixel",
-                                             "--supersample",  "--flybox",    "--flybox-rate",  "--deadzone"};
+    static const char *const with_value[] = {"--size",         "--out",         "--step",         "--frames",
+                                             "--bench-json",   "--bench-csv",   "--bench-frames", "--bench-seconds",
+                                             "--bench-warmup", "--compare",     "--backend",      "--supersample",
+                                             "--flybox",       "--flybox-rate", "--deadzone"};
     static const char *const flags[] = {"--headless", "--hud", "-v", "--verbose", "--bench", "--gamepad"};
     for (size_t i = 0; i < sizeof with_value / sizeof *with_value; i++)
         if (!strcmp(name, with_value[i]))
@@ -215,7 +217,8 @@ typedef struct live_state {
     int method, samples;
     const char *pass;
     double time;
-    bool has_time, has_eye, has_look, has_light;
+    bool has_time, has_eye, has_look, has_light, has_pixel;
+    int pixel[2], size[2]; /* the command's --pixel, in its --size's pixels (0: the frame's) */
     float eye[3], look[3], light[3];
     bl_blend_override blend[BL_MAX_PASSES];
 } live_state;
@@ -223,7 +226,7 @@ typedef struct live_state {
 static bool parse_live_floats(const char *name, const char *value, float out[3])
 {
     float v[3];
-    bl_option probe = {name, "X,Y,Z", "", BL_OPTION_FLOATS, v, -BL_COORD_LIMIT, BL_COORD_LIMIT, NULL, 3, NULL};
+    bl_option probe = {name, "X,Y,Z", "", BL_OPTION_FLOATS, v, -BL_COORD_LIMIT, BL_COORD_LIMIT, NULL, 3, NULL, NULL};
     char err[300];
     if (bl_option_parse(&probe, value, err, sizeof err) != BL_CLI_RUN) {
         bl_error("%s", err);
@@ -262,6 +265,16 @@ static bool live_argument(const bl_sample *s, const char *name, const char *valu
         return (l->has_light = parse_live_floats(name, value, l->light));
     if (!strcmp(name, "--samples"))
         return (l->samples = atoi(value)), true;
+    if (!strcmp(name, "--pixel")) { /* the pixel marked, its history shown, as a click would */
+        char *end = NULL, *comma = NULL;
+        long x = strtol(value, &comma, 10), y = comma && *comma == ',' ? strtol(comma + 1, &end, 10) : -1;
+        if (!end || *end || comma == value || x < 0 || y < 0 || x > BL_SIZE_MAX || y > BL_SIZE_MAX) {
+            bl_error("--pixel: expected X,Y, whole pixels from the top left, got '%s'", value);
+            return false;
+        }
+        l->pixel[0] = (int)x, l->pixel[1] = (int)y;
+        return (l->has_pixel = true);
+    }
     if (!strcmp(name, "--blend")) {
         if (bl_blend_parse(s, value, l->blend, err, sizeof err) == BL_CLI_RUN)
             return true;
@@ -308,6 +321,16 @@ static int live_pass(const bl_sample *s, int method, const char *pass)
  * from the technique's own start (the method, passes, options, camera and blends the page began
  * with), without a reload. What a running page cannot change (the size, the files) is left out;
  * a bad argument is said in one line and changes nothing. False: the sample could not be made. */
+/* The clock at seconds, held there: the frame of that time, until ' ' plays on from it. */
+static void hold_time(bl_app *app, double seconds)
+{
+    bl_frame_loop *loop = &app->loop;
+    app->cli.time = seconds;
+    loop->start = loop->paused_at = loop->last = bl_now();
+    loop->paused_total = 0;
+    loop->paused = true;
+}
+
 static bool apply_command(bl_app *app, char *text)
 {
     const bl_sample *s = app->sample;
@@ -323,6 +346,13 @@ static bool apply_command(bl_app *app, char *text)
         const char *value = NULL;
         if (eq)
             *eq = '\0', value = eq + 1;
+        if (!strcmp(name, "--size")) { /* the size a --pixel is counted in */
+            const char *size = value ? value : i + 1 < n ? words[i + 1] : "";
+            int w = 0, h = 0;
+            char x = 0, rest = 0;
+            if (sscanf(size, "%d%c%d%c", &w, &x, &h, &rest) == 3 && x == 'x' && w > 0 && h > 0)
+                l.size[0] = w, l.size[1] = h;
+        }
         bool takes_value = true;
         const bl_option *own = NULL;
         for (int k = 0; k < s->option_count; k++)
@@ -373,13 +403,14 @@ static bool apply_command(bl_app *app, char *text)
     /* The light: the command's, or the one the run began with (a sample animates it unless given). */
     memcpy(app->frame.light, l.has_light ? l.light : start.light, sizeof start.light);
     app->frame.light_given = l.has_light || start.light_given;
-    if (l.has_time) { /* the frame of that time, held: as the command's still shows it */
-        bl_frame_loop *loop = &app->loop;
-        app->cli.time = l.time;
-        loop->start = loop->paused_at = loop->last = bl_now();
-        loop->paused_total = 0;
-        loop->paused = true;
+    if (l.has_pixel) { /* marked at the next frame, its history made there: the command's point */
+        int frame[2] = {app->cli.width, app->cli.height};
+        for (int k = 0; k < 2; k++)
+            app->pick_pixel[k] = l.size[k] > 0 ? (int)((l.pixel[k] + 0.5) * frame[k] / l.size[k]) : l.pixel[k];
+        app->pick_asked = true;
     }
+    if (l.has_time) /* the frame of that time, held: as the command's still shows it */
+        hold_time(app, l.time);
     return true;
 }
 
@@ -423,6 +454,8 @@ static bool apply_requests(bl_app *app)
         app->stop = r.stop - 2 < bl_method_passes(s, app->frame.method, passes) ? r.stop - 2 : -1;
     if (r.samples > 0)
         set_samples(app, r.samples);
+    if (r.has_time && isfinite(r.time) && fabs(r.time) <= BL_TIME_LIMIT)
+        hold_time(app, r.time);
     if (r.blend[0])
         apply_blend(app, r.blend);
     if (!start.taken)
@@ -517,6 +550,12 @@ void bl_controls_request_method(int method)
 {
     if (attached)
         attached->requests.method = 1 + method;
+}
+
+void bl_controls_request_time(double seconds)
+{
+    if (attached)
+        attached->requests.has_time = true, attached->requests.time = seconds;
 }
 
 void bl_controls_request_samples(int samples)

@@ -50,6 +50,8 @@ void bl_controls_request_samples(int samples);
 /* A page's live link: the run set as the command line text would start it (its method, pass,
  * time, camera, options and blends), from the state the page began in. */
 void bl_controls_request_command(const char *text);
+/* The clock set to seconds and held there (as --time starts it), until ' ' plays on from there. */
+void bl_controls_request_time(double seconds);
 /* "PASS=EQUATION:SRC:DST": that pass drawn with another colour blend (--blend's form); "PASS=" its own. */
 void bl_controls_request_blend(const char *spec);
 /* A key as the window has them (' ' pause, 'T' term or total, 'H' the HUD, 'D' the difference

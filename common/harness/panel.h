@@ -35,12 +35,16 @@ typedef struct bl_panel_calls {
 /* The module's functions, looked up by name (kit/module.h's BL_MODULE). open: over a GLFW window
  * whose GL 3.3 context is current; draw: the panel over the window's framebuffer, false when the
  * view says it is hidden (H); wants_mouse, wants_keys: the panel has them this frame (the window's
- * own drag, scroll and keys wait); close: before the window goes. */
+ * own drag, scroll and keys wait); frame_area: where in the window the frame goes, at its aspect,
+ * beside what the panel and a pixel's history took last frame (x, y from the top left, width,
+ * height in window pixels); close: before the window goes. */
 #define BL_PANEL_FUNCTIONS(X)                                                                                          \
     X(bool, bl_panel_open, (void *glfw_window, const bl_panel_calls *calls, char *err, size_t errlen))                 \
     X(bool, bl_panel_draw, (void))                                                                                     \
     X(bool, bl_panel_wants_mouse, (void))                                                                              \
     X(bool, bl_panel_wants_keys, (void))                                                                               \
+    X(void, bl_panel_frame_area,                                                                                       \
+      (int window_width, int window_height, int frame_width, int frame_height, float rect[4]))                         \
     X(void, bl_panel_close, (void))
 
 #define X(ret, name, params) ret name params;

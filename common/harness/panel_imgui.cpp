@@ -45,7 +45,22 @@ struct panel_state {
     char option_text[16][96] = {}; // a field's text, per option, kept while it is edited
     bool editing[16] = {};
     bool failed = false; // an exception in a frame: the HUD's text from then on
+    // What the panel and the history took of the window last frame, so the frame goes beside them
+    // (the panel over 05's sphere hid what it explains): the panel's column, the history's band.
+    float column = 0, band = 0;
 } panel;
+
+// The window's part the frame is shown in, at its own aspect: right of the panel's column, above
+// the history's band, centred there (x, y from the top left, width, height).
+void frame_rect(int ww, int wh, int fw, int fh, float rect[4])
+{
+    float x0 = panel.column, aw = ww - x0, ah = wh - panel.band;
+    if (aw < ww / 3.0f || ah < wh / 3.0f || fw <= 0 || fh <= 0) // no room: the whole window, as without a panel
+        x0 = 0, aw = (float)ww, ah = (float)wh;
+    float scale = std::min(aw / fw, ah / fh);
+    rect[2] = fw * scale, rect[3] = fh * scale;
+    rect[0] = x0 + (aw - rect[2]) / 2, rect[1] = (ah - rect[3]) / 2;
+}
 
 void item(const char *name)
 {
@@ -175,7 +190,16 @@ void option_widget(const bl_option &o, int index)
             request_option(o, text);
         break;
     }
-    default: // files and values with their own syntax: the command line's
+    case BL_OPTION_CUSTOM: // a value with its own syntax ("auto", "0.5"), as the sample writes it
+        if (o.show) {
+            o.show(o.value, current, sizeof current);
+            char *text = nullptr;
+            if (text_field(index, current, ImGui::CalcItemWidth(), text))
+                request_option(o, text);
+            break;
+        }
+        [[fallthrough]];
+    default: // files, and values the sample cannot show: the command line's
         ImGui::TextDisabled("%s (on the command line only)", o.name);
         ImGui::PopID();
         return;
@@ -267,6 +291,15 @@ void history_table(const char *cells)
         ImGui::TextWrapped("%s", captions[k].c_str());
 }
 
+// A combo's width that shows the longest of its names whole.
+float widest(const char *const *names, int count)
+{
+    float w = 0;
+    for (int k = 0; k < count; k++)
+        w = std::max(w, ImGui::CalcTextSize(names[k]).x);
+    return w + ImGui::GetFrameHeight() + 2 * ImGui::GetStyle().FramePadding.x;
+}
+
 // The shown pass's colour blend as three combos from GL's own lists (--blend's names), any of
 // them changed at once on the frame, and a button back to the technique's own.
 void blend_fields(const bl_run_view &v, const char *pass)
@@ -279,6 +312,7 @@ void blend_fields(const bl_run_view &v, const char *pass)
     for (int f = 0; f < 3; f++) {
         const char *const *names = f == 0 ? c.blend_equations : c.blend_factors;
         int count = f == 0 ? c.blend_equation_count : c.blend_factor_count;
+        ImGui::SetNextItemWidth(widest(names, count)); // every name whole ("reverse_subtract")
         if (ImGui::BeginCombo(labels[f], chosen[f])) {
             for (int k = 0; k < count; k++) {
                 if (ImGui::Selectable(names[k], !std::strcmp(names[k], chosen[f])) &&
@@ -313,20 +347,23 @@ void blend_fields(const bl_run_view &v, const char *pass)
 // corner away from the pixel, and the pixel marked where the window shows it.
 void picked_pixel(const bl_run_view &v, int ww, int wh)
 {
-    if (v.picked) { // the history in a window of its own, a table wider than the panel, away from the pixel
-        float px = (v.pixel[0] + 0.5f) * ww / v.width, py = (v.pixel[1] + 0.5f) * wh / v.height;
-        bool right = px < ww / 2.0f, below = py < wh / 2.0f; // the corner opposite the clicked pixel
-        ImGui::SetNextWindowPos(ImVec2(right ? (float)ww - 8 : 8, below ? (float)wh - 8 : 8), ImGuiCond_Always,
-                                ImVec2(right ? 1.0f : 0.0f, below ? 1.0f : 0.0f));
-        ImGui::SetNextWindowSize(ImVec2(ww - 16 < 760 ? (float)ww - 16 : 760, 0));
+    panel.band = 0;
+    if (v.picked) { // the history in a band of its own along the bottom, right of the panel's column
+        float height = std::max(200.0f, wh * 0.38f);
+        ImGui::SetNextWindowPos(ImVec2(panel.column, (float)wh - height), ImGuiCond_Always);
+        ImGui::SetNextWindowSize(ImVec2((float)ww - panel.column - 8, height - 8), ImGuiCond_Always);
         ImGui::SetNextWindowBgAlpha(0.85f);
-        ImGui::Begin("pixel history (Esc clears, Ctrl+click another)", nullptr);
+        ImGui::Begin("pixel history (Esc clears, Ctrl+click another)", nullptr,
+                     ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_HorizontalScrollbar);
         history_table(v.history_table);
         ImGui::End();
+        panel.band = height;
     }
 
     if (v.picked) { // the marked pixel, where the window shows it
-        float x = (v.pixel[0] + 0.5f) * ww / v.width, y = (v.pixel[1] + 0.5f) * wh / v.height;
+        float r[4];
+        frame_rect(ww, wh, v.width, v.height, r);
+        float x = r[0] + (v.pixel[0] + 0.5f) * r[2] / v.width, y = r[1] + (v.pixel[1] + 0.5f) * r[3] / v.height;
         ImDrawList *d = ImGui::GetBackgroundDrawList();
         d->AddLine(ImVec2(x - 7, y), ImVec2(x + 7, y), IM_COL32(255, 80, 80, 255), 2);
         d->AddLine(ImVec2(x, y - 7), ImVec2(x, y + 7), IM_COL32(255, 80, 80, 255), 2);
@@ -336,10 +373,7 @@ void picked_pixel(const bl_run_view &v, int ww, int wh)
 void build(const bl_run_view &v)
 {
     const bl_sample *s = v.sample;
-    int passes[BL_MAX_PASSES], n = 0;
-    for (int p = 0; p < s->pass_count; p++)
-        if (s->methods[v.method].passes & (1u << p))
-            passes[n++] = p;
+    int passes[BL_MAX_PASSES], n = bl_method_passes(s, v.method, passes); // as --list-passes lists them
     // Narrow, at the left edge, each part collapsible, and the whole folded to its title bar in a
     // small window: the frame stays in view (the panel over 05's sphere hid what it explains).
     int ww = 0, wh = 0;
@@ -350,6 +384,7 @@ void build(const bl_run_view &v)
     bool expanded = ImGui::Begin(s->name, nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     item("panel");
     if (!expanded) { // folded to its title bar: nothing of it to lay out
+        panel.column = 0;
         ImGui::End();
         picked_pixel(v, ww, wh);
         return;
@@ -359,6 +394,10 @@ void build(const bl_run_view &v)
     ImGui::TextWrapped("%s", s->summary);
 
     // The method: a combo, as --method.
+    const char *method_names[BL_MAX_METHODS];
+    for (int m = 0; m < s->method_count && m < BL_MAX_METHODS; m++)
+        method_names[m] = s->methods[m].name;
+    ImGui::SetNextItemWidth(widest(method_names, std::min(s->method_count, (int)BL_MAX_METHODS)));
     if (ImGui::BeginCombo("##method", s->methods[v.method].name)) {
         for (int m = 0; m < s->method_count; m++) {
             if (ImGui::Selectable(s->methods[m].name, m == v.method) && m != v.method)
@@ -468,6 +507,7 @@ void build(const bl_run_view &v)
     ImGui::TextDisabled("H hides this panel; keys: --help");
     ImGui::PopItemWidth();
     ImGui::PopTextWrapPos();
+    panel.column = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x + 8;
     ImGui::End();
 
     picked_pixel(v, ww, wh);
@@ -554,8 +594,10 @@ static bool open_panel(void *glfw_window, const bl_panel_calls *calls, char *err
 static bool draw_panel()
 {
     bl_run_view v;
-    if (!panel.calls.view(&v) || !v.shown)
+    if (!panel.calls.view(&v) || !v.shown) {
+        panel.column = panel.band = 0; // hidden (H): the frame has the whole window
         return false;
+    }
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     inject_clicks();
@@ -565,6 +607,12 @@ static bool draw_panel()
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     panel.frame++;
     return true;
+}
+
+extern "C" void bl_panel_frame_area(int window_width, int window_height, int frame_width, int frame_height,
+                                    float rect[4])
+{
+    frame_rect(window_width, window_height, frame_width, frame_height, rect);
 }
 
 extern "C" bool bl_panel_wants_mouse(void)

@@ -63,6 +63,8 @@ typedef struct bl_requests {
     int samples;       /* --samples for the next frame (0: as it is) */
     char command[600]; /* a page's live link: the run set as this command line would start it */
     char blend[200];   /* "PASS=EQUATION:SRC:DST" a pass's blend tried, "PASS=" its own again */
+    bool has_time;     /* the clock set to time and held there (the page's time slider) */
+    double time;
 } bl_requests;
 
 typedef struct bl_app {
@@ -86,6 +88,7 @@ typedef struct bl_app {
     bl_text pick_full;             /* the whole history, as printed */
     bl_text pick_cells;            /* the same as a table's cells (step.c: tabs between them), for page and panel */
     int pick_pixel[2];             /* the marked pixel, in output pixels */
+    bool pick_asked;               /* pick_pixel asked for (--pixel, a live link's): marked at the next frame */
     unsigned pick_shown;           /* what the frame showed when its history was made (method, pass, blends) */
     bool show_term;                /* T: the pass shown alone (its term), not the total so far */
     bl_target term_targets[3];     /* for it: the frame before the pass, the pass alone, it over a checkerboard */

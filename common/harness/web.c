@@ -61,6 +61,7 @@ static void describe_option(bl_json *j, const bl_option *o)
     bl_json_num(j, "min", o->min, -9);
     bl_json_num(j, "max", o->max, -9);
     bl_json_int(j, "count", o->count);
+    bl_json_bool(j, "live", o->type != BL_OPTION_PATHS && (o->type != BL_OPTION_CUSTOM || o->show));
     bl_json_array(j, "choices", true);
     for (int k = 0; o->type == BL_OPTION_CHOICE && o->choices[k]; k++)
         bl_json_str(j, NULL, o->choices[k]);
@@ -125,6 +126,14 @@ static void option_value(bl_json *j, const bl_option *o)
         bl_json_str(j, NULL, floats);
         break;
     }
+    case BL_OPTION_CUSTOM:
+        if (o->show) { /* as the command line writes it */
+            o->show(o->value, floats, sizeof floats);
+            bl_json_str(j, NULL, floats);
+            break;
+        }
+        bl_json_null(j, NULL);
+        break;
     default: bl_json_null(j, NULL); break; /* set only through the query */
     }
 }
@@ -159,6 +168,7 @@ EMSCRIPTEN_KEEPALIVE const char *bl_web_state(void)
     bl_json_int(&j, "stop", v.stop);
     bl_json_bool(&j, "term", v.show_term);
     bl_json_num(&j, "time", v.time, 4);
+    bl_json_bool(&j, "paused", v.paused);
     bl_json_num(&j, "frame_ms", v.frame_ms, 3);
     bl_json_str(&j, "blend", v.blend);
     bl_json_bool(&j, "mixed", v.mixed);
@@ -193,7 +203,7 @@ EMSCRIPTEN_KEEPALIVE const char *bl_web_state(void)
 /* A key as the window has them: '[' ']' '0'-'9' passes, 'T' term or total, ' ' pause, 'H' HUD. */
 EMSCRIPTEN_KEEPALIVE void bl_web_key(int key) { bl_web_queue_key(key); }
 
-/* "method" N (its index), "samples" N, "option" "--name value", "pass" N (-1 all), "command" a
+/* "method" N (its index), "samples" N, "time" S, "option" "--name value", "pass" N (-1 all), "command" a
  * README's command line (a live link), or "blend" "PASS=EQ:SRC:DST" ("PASS=": its own). (A click is
  * the canvas's own, backend_web.c.) */
 EMSCRIPTEN_KEEPALIVE void bl_web_set(const char *what, const char *value)
@@ -210,4 +220,6 @@ EMSCRIPTEN_KEEPALIVE void bl_web_set(const char *what, const char *value)
         bl_controls_request_option(value);
     else if (!strcmp(what, "samples"))
         bl_controls_request_samples(atoi(value));
+    else if (!strcmp(what, "time")) /* the time slider: that moment, held */
+        bl_controls_request_time(strtod(value, NULL));
 }

@@ -5,7 +5,8 @@
 // A case is NAME=QUERY for a page's dump (writes NAME.png, or NAME.error with the text of #error),
 // or NAME=!N!QUERY for the interactive page: it steps to pass N with the stepper's next, switches to
 // the term view, clicks the canvas's middle and writes NAME.json with what the page showed then; or
-// NAME=?QUERY for an interactive page whose query is refused: NAME.refused.json, what it shows.
+// NAME=?QUERY for an interactive page whose query is refused: NAME.refused.json, what it shows; or
+// NAME=@QUERY for a page given ?pixel=X,Y: NAME.pixel.json, the history it shows without a click.
 'use strict';
 const fs = require('fs');
 const path = require('path');
@@ -23,6 +24,8 @@ async function main() {
       const interactive = query.startsWith('!');
       const refused = query.startsWith('?'); // an interactive page whose query fails: what it shows
       if (refused) query = query.slice(1);
+      const asked = query.startsWith('@'); // a page given ?pixel=: the history it shows unclicked
+      if (asked) query = query.slice(1);
       let steps = 0;
       if (interactive) {
         steps = parseInt(query.slice(1), 10);
@@ -38,7 +41,16 @@ async function main() {
       });
       try {
         await page.goto(`${base}?${query}`);
-        if (refused) {
+        if (asked) {
+          await page.waitForFunction(() => document.querySelector('#pixel table') !== null, null, { timeout: 60000 })
+            .catch(() => {});
+          const shown = await page.evaluate(() => {
+            const t = document.querySelector('#pixel table');
+            return { caption: t && t.caption ? t.caption.textContent : null, rows: t && t.tBodies[0] ? t.tBodies[0].rows.length : 0,
+                     marker: !document.getElementById('marker').hidden, error: document.getElementById('error').textContent };
+          });
+          fs.writeFileSync(path.join(outDir, name + '.pixel.json'), JSON.stringify(shown, null, 1));
+        } else if (refused) {
           await page.waitForFunction(() => document.getElementById('error').textContent !== '', null, { timeout: 60000 });
           const shown = await page.evaluate(() => {
             const error = document.getElementById('error').textContent;
@@ -46,7 +58,9 @@ async function main() {
             const list = document.getElementById('option-list');
             return { error, times: document.body.innerText.split(error).length - 1, panel: visible('panel'),
                      canvas: visible('canvas'), tutorial: !!document.querySelector('article.readme h1') && document.querySelector('article.readme').offsetParent !== null,
-                     options_listed: !!(list && !list.hidden && list.textContent.includes('--')),
+                     // The page's own keys (its query's form), not the native --help's options.
+                     options_listed: !!(list && !list.hidden && list.textContent.includes("page takes these keys") &&
+                                        list.textContent.includes('  method=NAME') && !list.textContent.includes('--out')),
                      buttons: Array.from(document.querySelectorAll('#live button, #live select, #live input'))
                        .filter((b) => b.offsetParent !== null && !b.disabled).length };
           });
@@ -72,6 +86,34 @@ async function main() {
             await page.waitForFunction((t) => document.getElementById('blend').textContent === t, own,
                                        { timeout: 30000 }).catch(() => {});
             blendTried = { own, other, tried, own_button: ownButton, back: await page.textContent('#blend') };
+          }
+          // The clock: pause and play again, then a moment on the slider, held there.
+          const clock = { first: await page.textContent('#play') };
+          await page.click('#play');
+          await page.waitForFunction((t) => document.getElementById('play').textContent !== t, clock.first,
+                                     { timeout: 20000 }).catch(() => {});
+          clock.clicked = await page.textContent('#play');
+          await page.click('#play');
+          await page.waitForFunction((t) => document.getElementById('play').textContent === t, clock.first,
+                                     { timeout: 20000 }).catch(() => {});
+          clock.again = await page.textContent('#play');
+          await page.locator('#time').fill('2.5');
+          await page.waitForFunction(() => document.getElementById('time-value').textContent === '2.50 s', null,
+                                     { timeout: 20000 }).catch(() => {});
+          await page.waitForTimeout(500);
+          clock.held = await page.textContent('#time-value');
+          clock.held_play = await page.textContent('#play');
+          // Every option a page can take is a live field (07's --dvr too); a path is the query's only.
+          clock.options_disabled = await page.evaluate(() =>
+            Array.from(document.querySelectorAll('#options input, #options select')).filter((i) => i.disabled)
+              .map((i) => i.id));
+          // 07's lesson, the resize factor, changed live: the sample is made again with it.
+          if (await page.$('#option-dvr')) {
+            await page.fill('#option-dvr', '0.25');
+            await page.press('#option-dvr', 'Tab');
+            await page.waitForFunction(() => document.getElementById('status').textContent.includes('F 0.250'), null,
+                                       { timeout: 30000 }).catch(() => {});
+            clock.dvr = { status: await page.textContent('#status'), field: await page.inputValue('#option-dvr') };
           }
           await page.check('#term');
           const box = await page.locator('#canvas').boundingBox();
@@ -170,6 +212,7 @@ async function main() {
           }
           live = link;
           shown.option = changed;
+          shown.clock = clock;
           shown.blend_tried = blendTried;
           shown.click_errors = clickErrors;
           shown.console_errors = consoleErrors;

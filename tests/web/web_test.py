@@ -121,7 +121,8 @@ def main():
     unsized = query_of([o for k, o in enumerate(options) if o != "--size" and (k == 0 or options[k - 1] != "--size")])
     cases.update({"live_size": f"?{unsized}{'&' if unsized else ''}size=0x0", "live_method": f"?{q}{amp}method=nonsense",
                   "live_bogus": f"?{q}{amp}bogus=1", "live_slip": f"?{q}{amp}methd={method}",
-                  "live_out": f"?{q}{amp}out=x.png", "live_step": f"?{q}{amp}step=steps"})
+                  "live_out": f"?{q}{amp}out=x.png", "live_step": f"?{q}{amp}step=steps",
+                  "live_bench": f"?{q}{amp}bench", "pixel_query": f"@{q}{amp}pixel=10,10"})
     if "--flybox" in flags:  # 08: the emulator in the page, and a serial device refused
         cases.update({"sim": f"{q}{amp}flybox=sim&dump", "serial": f"{q}{amp}flybox=/dev/ttyS0&dump",
                       "gauges": f"!0!{q}{amp}flybox=sim"})
@@ -183,12 +184,13 @@ def main():
     unsized_options = [o for k, o in enumerate(options) if o != "--size" and (k == 0 or options[k - 1] != "--size")]
     for name, args in (("live_size", ["--size=0x0"]), ("live_method", ["--method=nonsense"]),
                        ("live_bogus", ["--bogus=1"]), ("live_slip", [f"--methd={method}"]), ("live_out", None),
-                       ("live_step", None)):
+                       ("live_step", None), ("live_bench", None)):
         p = os.path.join(out, name + ".refused.json")
         seen = json.load(open(p)) if os.path.exists(p) else None
         if args is None:  # a page writes no files: refused before the program runs, in one line
             key = name[5:]
-            ok = seen is not None and seen["error"].startswith(f"{sample}: ?{key}: a page writes no files: ")
+            said = "a page has no bench" if key == "bench" else "a page writes no files: "
+            ok = seen is not None and seen["error"].startswith(f"{sample}: ?{key}: {said}")
         else:
             _, line, _ = native(binary, [*(unsized_options if name == "live_size" else options), *args], out, name)
             if name in ("live_bogus", "live_slip"):  # in the page's words, the keys listed below it
@@ -200,6 +202,12 @@ def main():
         report(ok and seen["times"] == 1 and not seen["canvas"] and seen["buttons"] == 0 and seen["tutorial"],
                f"{sample}: ?{(args or [name[5:]])[0].lstrip('-')}: its line once, no canvas, no controls, the "
                f"tutorial beside it: {seen}")
+    # ?pixel=X,Y: the history shown from the first frame, the pixel marked, as a click shows it.
+    p = os.path.join(out, "pixel_query.pixel.json")
+    seen = json.load(open(p)) if os.path.exists(p) else None
+    report(seen is not None and (seen["caption"] or "").startswith(f"{sample}, ") and "pixel 10,10" in seen["caption"]
+           and seen["rows"] >= 1 and seen["marker"] and seen["error"] == "",
+           f"{sample}: ?pixel=10,10 shows that pixel's history unclicked: {seen}")
     index = open(os.path.join(web_dir, "index.html")).read()
     report(f'<img src="thumbs/{sample}.png"' in index and os.path.exists(os.path.join(web_dir, "thumbs", sample + ".png")),
            f"{sample}: index.html shows its picture")
@@ -208,7 +216,9 @@ def main():
         g = json.load(open(gauges_path)) if os.path.exists(gauges_path) else {}
         report(g.get("gauges") is True and g.get("stick") is not None,
                f"{sample}: ?flybox=sim draws the stick's, the levers' and the buttons' gauges: {g.get('gauges')}")
-    summary = subprocess.run([binary, "--help"], capture_output=True, text=True).stdout.splitlines()[0]
+    # --help's title: "NAME: SUMMARY", the summary on a line of its own where the two pass 100 columns.
+    helped = subprocess.run([binary, "--help"], capture_output=True, text=True).stdout
+    summary = " ".join(helped.split("\n\nusage:")[0].split())
     report(f'<a href="{sample}.html">' in index and f"<p>{summary.split(': ', 1)[1]}</p>" in index,
            f"{sample}: index.html links its page with its summary ({summary!r})")
     # The page is the tutorial: the README rendered beside the frame, its images beside it, no
@@ -225,6 +235,16 @@ def main():
            f"{sample}: the page is its tutorial: {article.count('<table')} tables of {tables}, "
            f"{len(shown_images)} images of {images}, each beside it")
     prose = re.sub(r"<(pre|code)\b.*?</\1>", "", article, flags=re.S)
+    # A table's images open whole at a click (05's terms are small in their cells).
+    cell_images = re.findall(r'<td[^>]*>\s*(<a href="[^"]+" title="open it whole">)?<img ', article)
+    report(all(cell_images), f"{sample}: each of its {len(cell_images)} table images opens whole at a click")
+    # The glossary is served with the site: a term links to its entry there, each entry named exists.
+    glossary_path = os.path.join(web_dir, "glossary.html")
+    glossary = open(glossary_path, encoding="utf-8").read() if os.path.exists(glossary_path) else ""
+    terms = set(re.findall(r'href="glossary\.html#([^"]+)"', article))
+    missing = sorted(t for t in terms if f'id="{t}"' not in glossary)
+    report(terms and glossary and not missing and "docs/glossary.md" not in article,
+           f"{sample}: its {len(terms)} terms link to the site's glossary.html, every entry there: missing {missing}")
     literal = [m for m in re.findall(r"<p>(.{0,60})", prose) if re.match(r"(- |\* |#+ |\|)", m)]
     literal += [line for line in re.sub(r"<[^>]+>", "\n", prose).split("\n")
                 if re.match(r"\s*(#{1,6} |\|.*\|\s*$|!\[)", line)]
@@ -272,8 +292,18 @@ def main():
         if sample == "08_flybox":  # its state of several lines shown as lines, not run on
             report(len(shown["status_lines"].splitlines()) >= 3 and shown["status"] == "",
                    f"{sample}: its state as lines: {shown['status_lines']!r}")
-        if sample == "07_dvr":  # its HUD line, beside the frame time
-            report("DVR F" in shown["status"], f"{sample}: the sample's own state shown: {shown['status']!r}")
+        if sample == "07_dvr":  # its HUD line, beside the frame time, naming its own key for auto
+            report("DVR F" in shown["status"] and "R auto" in shown["status"],
+                   f"{sample}: the sample's own state shown: {shown['status']!r}")
+            d = (shown.get("clock") or {}).get("dvr") or {}
+            report("F 0.250" in d.get("status", "") and d.get("field") == "0.25",
+                   f"{sample}: --dvr changed live on the page: 0.25 taken: {d}")
+        c = shown.get("clock") or {}
+        report(c.get("first", "").endswith("pause") and c.get("clicked", "").endswith("play") and
+               c.get("again") == c.get("first") and c.get("held") == "2.50 s" and c.get("held_play", "").endswith("play"),
+               f"{sample}: the clock: pause, play, and a moment on the slider held there: {c}")
+        report(c.get("options_disabled") == [], f"{sample}: every option is a live field: disabled "
+               f"{c.get('options_disabled')}")
         o = shown["option"]
         if o:
             taken = float(o["taken"]) == float(o["max"]) and float(o["refused"]) == float(o["max"])
