@@ -70,6 +70,14 @@ void item(const char *name)
     std::fprintf(stderr, "panel item: %s %.0f %.0f %.0f %.0f\n", name, a.x, a.y, b.x, b.y);
 }
 
+// With BL_PANEL_ITEMS, a rectangle of the window's (the panel's, the history's, the frame's) in the
+// same form as an item's, for the tests to see that none covers another.
+void print_rect(const char *name, float x0, float y0, float x1, float y1)
+{
+    if (panel.print_items)
+        std::fprintf(stderr, "panel item: %s %.0f %.0f %.0f %.0f\n", name, x0, y0, x1, y1);
+}
+
 // The test's clicks, as a hand makes them: the cursor over the widget from frame N - 1 (ImGui finds
 // what is hovered before the button goes down), the button down at N, up at N + 1.
 void inject_clicks()
@@ -356,6 +364,8 @@ void picked_pixel(const bl_run_view &v, int ww, int wh)
         ImGui::Begin("pixel history (Esc clears, Ctrl+click another)", nullptr,
                      ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_HorizontalScrollbar);
         history_table(v.history_table);
+        ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+        print_rect("window history", at.x, at.y, at.x + size.x, at.y + size.y);
         ImGui::End();
         panel.band = height;
     }
@@ -507,10 +517,15 @@ void build(const bl_run_view &v)
     ImGui::TextDisabled("H hides this panel; keys: --help");
     ImGui::PopItemWidth();
     ImGui::PopTextWrapPos();
-    panel.column = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x + 8;
+    ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    print_rect("window panel", at.x, at.y, at.x + size.x, at.y + size.y);
+    panel.column = at.x + size.x + 8;
     ImGui::End();
 
     picked_pixel(v, ww, wh);
+    float r[4];
+    frame_rect(ww, wh, v.width, v.height, r);
+    print_rect("window frame", r[0], r[1], r[0] + r[2], r[1] + r[3]);
 }
 
 // No C++ exception may cross into C: each entry point catches, says what went wrong in words that

@@ -137,6 +137,32 @@ if combo:
 else:
     report(False, f"05_bumpmap --pass 3: no blend equation combo listed: {r.stderr.strip()[-200:]}")
 
+# The frame is shown beside the panel and above a clicked pixel's history: none covers another,
+# at 1280x720 and at 1600x1000.
+def rects(stderr):
+    found = {}
+    for line in stderr.splitlines():
+        m = ITEM.match(line)
+        if m and m.group(1).startswith("window "):
+            found[m.group(1)[7:]] = tuple(int(m.group(k)) for k in range(2, 6))
+    return found
+
+
+def overlap(a, b):
+    return min(a[2], b[2]) - max(a[0], b[0]) > 1 and min(a[3], b[3]) - max(a[1], b[1]) > 1
+
+
+for w, h in ((1280, 720), (1600, 1000)):
+    env = window_env(BL_KEYS="0: ", BL_PANEL_ITEMS="1", BL_CLICK=f"4:{w * 2 // 3},{h // 3}")
+    cmd = xvfb_command(os.path.join(bin_dir, "05_bumpmap"), "--backend", "glfw", "--frames", "8", "--size", f"{w}x{h}",
+                       "--out", os.path.join(tmp, f"aside-{w}.png"))
+    cmd[1:1 + 3] = ["-a", "-s", f"-screen 0 {w}x{h}x24"]  # a screen the window fits
+    r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=120)
+    got = rects(r.stderr)
+    fine = r.returncode == 0 and {"panel", "frame", "history"} <= set(got)
+    covered = [(a, b) for a in ("panel", "history") for b in ("frame",) if fine and overlap(got[a], got[b])]
+    report(fine and not covered and overlap(got["panel"], got["history"]) is False,
+           f"{w}x{h}: the frame beside the panel and above the history, none covering another: {got} {covered}")
 # O marks its option; a small window opens the panel folded.
 env = window_env(BL_KEYS="0: ,1:O", BL_PANEL_ITEMS="1")
 r = subprocess.run(xvfb_command(os.path.join(bin_dir, "05_bumpmap"), "--backend", "glfw", "--frames", "4", *SIZE),
