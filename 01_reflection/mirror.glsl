@@ -13,7 +13,7 @@ out vec4 v_clip;
 void main()
 {
     vec4 clip = u_view_projection * vec4(a_position, 1.0);
-    gl_Position = clip;
+    gl_Position = BL_JITTERED(clip);
     // Where the fragment will be, a supersampled frame's jitter included (the reflection's texture
     // was drawn jittered alike): the texel it reads is the one under it.
     v_clip = BL_JITTERED(clip);

@@ -16,7 +16,7 @@ void main()
 {
     v_world = a_position;
     v_alpha = a_color.a;
-    gl_Position = u_view_projection * vec4(a_position, 1.0);
+    gl_Position = BL_JITTERED(u_view_projection * vec4(a_position, 1.0));
 }
 #endif
 

@@ -21,7 +21,7 @@ void main()
     v_texcoord = a_texcoord;
     v_lightmap = c.xy;
     v_layer = c.z;
-    gl_Position = u_view_projection * vec4(a_position, 1.0);
+    gl_Position = BL_JITTERED(u_view_projection * vec4(a_position, 1.0));
 }
 #endif
 

@@ -23,7 +23,7 @@ void main()
     v_lobe = c.xy;
     v_layer = c.z;
     v_light = a_color.rgb; // the local light, computed per vertex on the CPU each frame
-    gl_Position = u_view_projection * vec4(a_position, 1.0);
+    gl_Position = BL_JITTERED(u_view_projection * vec4(a_position, 1.0));
 }
 #endif
 

@@ -88,7 +88,7 @@ void main()
         if (MODE == MODE_HEIGHT_SHIFTED)
             v_texcoord += shift;
     }
-    gl_Position = u_view_projection * vec4(a_position, 1.0);
+    gl_Position = BL_JITTERED(u_view_projection * vec4(a_position, 1.0));
 }
 #endif
 

@@ -56,7 +56,7 @@ void main()
     v_weight = MODE == MODE_SLICE ? slice_weight(v_r, u_slice, u_slices, u_repeat) : 1.0;
     v_normal = a_normal;
     BL_CLIP_DISTANCE(dot(u_clip_plane, vec4(a_position, 1.0)));
-    gl_Position = u_view_projection * (u_mirror * vec4(a_position, 1.0));
+    gl_Position = BL_JITTERED(u_view_projection * (u_mirror * vec4(a_position, 1.0)));
 }
 #endif
 

@@ -11,7 +11,7 @@ uniform vec4 u_colour;
 layout(location = 0) in vec2 a_xy;
 void main()
 {
-    gl_Position = vec4(a_xy, 0.0, 1.0);
+    gl_Position = BL_JITTERED(vec4(a_xy, 0.0, 1.0));
 }
 #endif
 

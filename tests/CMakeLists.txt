@@ -40,6 +40,17 @@ foreach(name flybox cli image)
   bl_fuzz_replay_test(${name})
 endforeach()
 # Every scene texture read passes bl_lod_bias: each supersampled sample reads at its own footprint.
+# Every shader the samples build, as the loader assembles it, through Khronos' glslangValidator in
+# both dialects (GLSL 3.30, GLSL ES 3.00); and a frame as apitrace records it: a debug group a pass.
+add_test(NAME shaders.reference_compiler COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/glslang_test.py
+         ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(shaders.reference_compiler PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME frames.apitrace COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/apitrace_test.py
+         ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(frames.apitrace PROPERTIES SKIP_RETURN_CODE 77)
+# Every vertex shader's position is BL_JITTERED(...), written where it applies; no renamed main.
+add_test(NAME shaders.jittered COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/jittered.py
+         ${PROJECT_SOURCE_DIR})
 add_test(NAME shaders.texture_reads COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tools/texture_reads.py
          ${PROJECT_SOURCE_DIR})
 add_executable(test_image unit/test_image.c)

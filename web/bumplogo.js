@@ -192,6 +192,7 @@
         } else input.type = 'text';
       }
       input.id = 'option' + o.name.replace(/^--/, '-');
+      input.dataset.type = o.type;
       const settable = o.live;
       input.disabled = !settable;
       input.onchange = () => set('option', o.name + ' ' + (o.type === 'flag' ? (input.checked ? '1' : '0') : input.value));

@@ -164,7 +164,9 @@ static bool draw_one(bl_app *app, const bl_pass_loop *loop, bl_target *t, GLuint
     int states = 0;
     if (capture)
         bl_gl_capture_begin_with(false, override);
+    bl_gl_group_push(app->sample->passes[pass].name); /* the pass, by name, in apitrace and RenderDoc */
     app->sample->draw_pass(pass, &app->frame);
+    bl_gl_group_pop();
     if (capture)
         states = bl_gl_capture_end(&blend);
     if (loop->timing) {

@@ -182,7 +182,11 @@ static bool draw_term_stencil(step_run *r, int i, bl_target *into, float clear, 
     bl_gl_capture_begin_with(true, &app->cli.blend[pass]); /* the term as the frame's pass drew it */
     bl_gl_capture_count_fragments(stencil != STENCIL_FRAME, stencil == STENCIL_COUNT ? GL_ALWAYS : GL_GREATER,
                                   stencil == STENCIL_COUNT ? 0 : stencil);
+    char group[96];
+    snprintf(group, sizeof group, "%s: the step-through's term", app->sample->passes[pass].name);
+    bl_gl_group_push(group);
     app->sample->draw_pass(pass, &f);
+    bl_gl_group_pop();
     bl_gl_capture_count_fragments(false, GL_ALWAYS, 0);
     bl_gl_capture_end(NULL);
     if (stencil == STENCIL_COUNT)

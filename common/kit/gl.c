@@ -18,6 +18,36 @@ static void APIENTRY debug_message(GLenum source, GLenum type, GLuint id, GLenum
 }
 #endif
 
+static bool has_extension(const char *name)
+{
+    GLint count = 0;
+    bl_glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+    for (GLint i = 0; i < count; i++) {
+        const char *e = (const char *)bl_glGetStringi(GL_EXTENSIONS, (GLuint)i);
+        if (e && !strcmp(e, name))
+            return true;
+    }
+    return false;
+}
+
+void bl_gl_group_push(const char *name)
+{
+    if (bl_glPushDebugGroup)
+        bl_glPushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, -1, name);
+}
+
+void bl_gl_group_pop(void)
+{
+    if (bl_glPopDebugGroup)
+        bl_glPopDebugGroup();
+}
+
+void bl_gl_label(GLenum kind, GLuint object, const char *label)
+{
+    if (bl_glObjectLabel && object && label)
+        bl_glObjectLabel(kind, object, -1, label);
+}
+
 bool bl_gl_load(bl_gl_getproc getproc, char *err, size_t errlen)
 {
 #define X(type, name, required)                                                                                        \
@@ -28,6 +58,10 @@ bool bl_gl_load(bl_gl_getproc getproc, char *err, size_t errlen)
     }
     BL_GL_FUNCTIONS(X)
 #undef X
+    /* Debug groups and labels are KHR_debug's (core in GL 4.3): a driver may hand out a pointer
+     * for any name it is asked, so they are kept only where the GL says it has them. */
+    if (!has_extension("GL_KHR_debug"))
+        bl_glPushDebugGroup = NULL, bl_glPopDebugGroup = NULL, bl_glObjectLabel = NULL;
 #ifndef NDEBUG
     /* Debug builds: the driver's own messages (KHR_debug) to stderr, where it has them. Errors are
      * caught anyway: bl_gl_check after every frame fails the run on any GL error. */

@@ -47,6 +47,13 @@ void bl_gl_capture_count_fragments(bool counting, GLenum func, GLint ref);
 /* Returns the number of distinct blend states the pass's draws used (0: it drew nothing). */
 int bl_gl_capture_end(bl_blend_state *state);
 
+/* What apitrace and RenderDoc show of a frame (KHR_debug, where the GL has it; else nothing): a
+ * debug group around each pass, named as the pass; a name for each program, texture and framebuffer
+ * (kind: GL_PROGRAM, GL_TEXTURE, GL_FRAMEBUFFER). A captured frame reads like the step-through. */
+void bl_gl_group_push(const char *name);
+void bl_gl_group_pop(void);
+void bl_gl_label(GLenum kind, GLuint object, const char *label);
+
 const char *bl_gl_enum_name(GLenum e); /* blend factor/equation name, lower case, no GL_ prefix */
 /* GL's own lists (GL 3.3, section 4.1.8): the blend equations and the blend factors. */
 extern const GLenum bl_gl_blend_equations[5];

@@ -122,7 +122,10 @@
     X(PFNGLSAMPLERPARAMETERFPROC, glSamplerParameterf, 1)                                                              \
     X(PFNGLISSAMPLERPROC, glIsSampler, 1)                                                                              \
     X(PFNGLISTEXTUREPROC, glIsTexture, 1)                                                                              \
-    X(PFNGLDEBUGMESSAGECALLBACKPROC, glDebugMessageCallback, 0)
+    X(PFNGLDEBUGMESSAGECALLBACKPROC, glDebugMessageCallback, 0)                                                        \
+    X(PFNGLPUSHDEBUGGROUPPROC, glPushDebugGroup, 0)                                                                    \
+    X(PFNGLPOPDEBUGGROUPPROC, glPopDebugGroup, 0)                                                                      \
+    X(PFNGLOBJECTLABELPROC, glObjectLabel, 0)
 
 /* Calls go through the loader's pointers (bl_glX), so nothing links libGL. */
 #define glClear bl_glClear
@@ -244,5 +247,8 @@
 #define glGetQueryObjectui64v bl_glGetQueryObjectui64v
 #define glQueryCounter bl_glQueryCounter
 #define glDebugMessageCallback bl_glDebugMessageCallback
+#define glPushDebugGroup bl_glPushDebugGroup
+#define glPopDebugGroup bl_glPopDebugGroup
+#define glObjectLabel bl_glObjectLabel
 
 #endif

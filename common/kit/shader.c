@@ -74,30 +74,6 @@ static void print_log(const char *file, const char *stage, const char *log)
  * a varying its fragments are discarded by (BL_CLIP_DISTANCE in the vertex shader,
  * BL_CLIP_FRAGMENT first in the fragment shader's main, BL_CLIP_VARYING where both declare it).
  * A plane of zeros clips nothing, as GL_CLIP_DISTANCE0 disabled (room.c resets it so). */
-#ifdef __EMSCRIPTEN__
-static const char version_line[] = "#version 300 es\n";
-static const char dialect[] =
-    "precision highp float;\nprecision highp int;\nprecision highp sampler2D;\nprecision highp sampler3D;\n"
-    "precision highp sampler2DArray;\n"
-    "#ifdef VERTEX_SHADER\n#define BL_CLIP_VARYING out float bl_clip_distance;\n"
-    "#define BL_CLIP_DISTANCE(d) bl_clip_distance = (d)\n"
-    "#else\n#define BL_CLIP_VARYING in float bl_clip_distance;\n"
-    "#define BL_CLIP_FRAGMENT() if (bl_clip_distance < 0.0) discard\n#endif\n";
-#else
-static const char version_line[] = "#version 330 core\n";
-static const char dialect[] =
-    "#define BL_CLIP_VARYING\n#define BL_CLIP_DISTANCE(d) gl_ClipDistance[0] = (d)\n#define BL_CLIP_FRAGMENT()\n";
-#endif
-
-/* Every vertex shader ends by moving its position by bl_jitter (a clip-space offset per unit of w,
- * zero but while a supersampled frame accumulates its jittered samples: bl_shader_set_footprint), so
- * a frame can be sampled anywhere inside its pixels with no change to any shader: the sample's main
- * runs as bl_sample_main. A varying that is itself a screen position (01's projective lookup of its
- * reflection) moves with it through BL_JITTERED. */
-static const char jitter_head[] = "uniform vec2 bl_jitter;\n#define BL_JITTERED(clip) ((clip) + vec4(bl_jitter * "
-                                  "(clip).w, 0.0, 0.0))\n#define main bl_sample_main\n";
-static const char jitter_tail[] =
-    "\n#undef main\nvoid main()\n{\n    bl_sample_main();\n    gl_Position.xy += bl_jitter * gl_Position.w;\n}\n";
 /* Every texture read of the scene is written BL_TEXTURE(sampler, coordinates), so that while a
  * frame is sampled N x N times a pixel each sample reads its textures at its own footprint, 1/N of
  * a pixel across: an LOD bias of -log2 N (and not the pixel's mip level, which would blur every
@@ -105,27 +81,93 @@ static const char jitter_tail[] =
  * sampler's GL_TEXTURE_LOD_BIAS (texture.c), and BL_TEXTURE is texture() as written: an explicit
  * bias argument, even of 0, moves llvmpipe's anisotropic filter off its own path. WebGL 2 has no
  * such parameter, so there BL_TEXTURE passes the frame's bias, bl_lod_bias, in the call. */
+/* The two dialects, each a version line, its macros and its fragment head; the build's own is
+ * DIALECT (a native build writes the web's too, for the reference compiler: BL_SHADER_DUMP). */
+typedef struct dialect_heads {
+    const char *version, *macros, *fragment_head;
+} dialect_heads;
+static const dialect_heads dialects[2] = {
+    {"#version 330 core\n",
+     "#define BL_CLIP_VARYING\n#define BL_CLIP_DISTANCE(d) gl_ClipDistance[0] = (d)\n#define BL_CLIP_FRAGMENT()\n",
+     "#define BL_JITTERED(clip) (clip)\n#define BL_TEXTURE(s, p) texture(s, p)\n"},
+    {"#version 300 es\n",
+     "precision highp float;\nprecision highp int;\nprecision highp sampler2D;\nprecision highp sampler3D;\n"
+     "precision highp sampler2DArray;\n"
+     "#ifdef VERTEX_SHADER\n#define BL_CLIP_VARYING out float bl_clip_distance;\n"
+     "#define BL_CLIP_DISTANCE(d) bl_clip_distance = (d)\n"
+     "#else\n#define BL_CLIP_VARYING in float bl_clip_distance;\n"
+     "#define BL_CLIP_FRAGMENT() if (bl_clip_distance < 0.0) discard\n#endif\n",
+     "#define BL_JITTERED(clip) (clip)\nuniform float bl_lod_bias;\n"
+     "#define BL_TEXTURE(s, p) texture(s, p, bl_lod_bias)\n"},
+};
 #ifdef __EMSCRIPTEN__
-static const char fragment_head[] = "#define BL_JITTERED(clip) (clip)\nuniform float bl_lod_bias;\n"
-                                    "#define BL_TEXTURE(s, p) texture(s, p, bl_lod_bias)\n";
+#define DIALECT 1
 #else
-static const char fragment_head[] = "#define BL_JITTERED(clip) (clip)\n#define BL_TEXTURE(s, p) texture(s, p)\n";
+#define DIALECT 0
 #endif
+
+/* Every vertex shader writes its position as gl_Position = BL_JITTERED(clip): moved by bl_jitter, a
+ * clip-space offset per unit of w, zero but while a supersampled frame accumulates its jittered
+ * samples (bl_shader_set_footprint). So a frame can be sampled anywhere inside its pixels, and the
+ * shader says so where it writes its position (shaders.jittered holds every one to it). A varying
+ * that is itself a screen position (01's projective lookup of its reflection) moves with it the
+ * same way. */
+static const char jitter_head[] = "uniform vec2 bl_jitter;\n#define BL_JITTERED(clip) ((clip) + vec4(bl_jitter * "
+                                  "(clip).w, 0.0, 0.0))\n";
+/* A shader's source as the loader gives it to GL: the dialect's head, the stage, the jitter (vertex)
+ * or the texture reads (fragment), the caller's defines, then the file from its line 1. */
+static void assemble(int dialect, GLenum type, const char *source, const char *defines, const char *parts[7])
+{
+    bool vertex = type == GL_VERTEX_SHADER;
+    const dialect_heads *d = &dialects[dialect];
+    parts[0] = d->version;
+    parts[1] = vertex ? "#define VERTEX_SHADER\n" : "#define FRAGMENT_SHADER\n";
+    parts[2] = d->macros;
+    parts[3] = vertex ? jitter_head : d->fragment_head;
+    parts[4] = defines ? defines : "";
+    parts[5] = "\n#line 1\n";
+    parts[6] = source;
+}
+
+/* BL_SHADER_DUMP=DIR (natively; tests/tools/glslang_test.py): each shader the run compiles written to
+ * DIR as the loader assembles it, in both dialects, for Khronos' reference compiler:
+ * NNNN_FILE.vert and .frag (GLSL 3.30), NNNN_FILE.es.vert and .es.frag (GLSL ES 3.00, WebGL 2's). */
+static void dump(const char *file, GLenum type, const char *source, const char *defines)
+{
+#ifndef __EMSCRIPTEN__
+    static int count;
+    const char *dir = getenv("BL_SHADER_DUMP");
+    if (!dir || !*dir)
+        return;
+    int number = type == GL_VERTEX_SHADER ? ++count : count; /* a program's two stages share it */
+    for (int dialect = 0; dialect < 2; dialect++) {
+        char path[1024], name[256];
+        snprintf(name, sizeof name, "%s", file);
+        for (char *c = name; *c; c++)
+            *c = *c == '/' || *c == '.' ? '_' : *c;
+        snprintf(path, sizeof path, "%s/%04d_%s%s.%s", dir, number, name, dialect ? ".es" : "",
+                 type == GL_VERTEX_SHADER ? "vert" : "frag");
+        FILE *f = fopen(path, "w");
+        const char *parts[7];
+        assemble(dialect, type, source, defines, parts);
+        for (int k = 0; f && k < 7; k++)
+            fputs(parts[k], f);
+        if (f)
+            fclose(f);
+    }
+#else
+    (void)file, (void)type, (void)source, (void)defines;
+#endif
+}
 
 static GLuint compile(const char *file, GLenum type, const char *source, const char *defines)
 {
     const char *stage = type == GL_VERTEX_SHADER ? "vertex" : "fragment";
-    bool vertex = type == GL_VERTEX_SHADER;
-    const char *parts[] = {version_line,
-                           vertex ? "#define VERTEX_SHADER\n" : "#define FRAGMENT_SHADER\n",
-                           dialect,
-                           vertex ? jitter_head : fragment_head,
-                           defines ? defines : "",
-                           "\n#line 1\n",
-                           source,
-                           vertex ? jitter_tail : ""};
+    const char *parts[7];
+    assemble(DIALECT, type, source, defines, parts);
+    dump(file, type, source, defines);
     GLuint shader = glCreateShader(type);
-    glShaderSource(shader, 8, parts, NULL);
+    glShaderSource(shader, 7, parts, NULL);
     glCompileShader(shader);
     GLint ok = 0, len = 0;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -179,6 +221,7 @@ GLuint bl_program(const char *file, const char *source, const char *defines)
     }
     remember(program, file, source, defines);
     remember_uniforms(program);
+    bl_gl_label(GL_PROGRAM, program, file);                            /* as apitrace and RenderDoc list it */
     if (footprint[0] != 0 || footprint[1] != 0 || footprint[2] != 0) { /* made while a frame is sampled */
         GLint current = 0;
         glGetIntegerv(GL_CURRENT_PROGRAM, &current);
@@ -203,6 +246,11 @@ GLuint bl_program_of_mode(const char *file, const char *source, const char *cons
     snprintf(text + at, size - at, "#define MODE %d\n%s", mode, defines ? defines : "");
     GLuint program = bl_program(file, source, text);
     free(text);
+    if (program && mode >= 0 && mode < count) { /* "05_bumpmap/bump.glsl, mode EMBOSS" */
+        char label[200];
+        snprintf(label, sizeof label, "%s, mode %s", file, names[mode]);
+        bl_gl_label(GL_PROGRAM, program, label);
+    }
     return program;
 }
 

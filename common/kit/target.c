@@ -119,6 +119,17 @@ bool bl_target_create_multisampled(bl_target *t, int width, int height, GLenum f
         bl_target_destroy(t);
         return false;
     }
+    char label[96]; /* as apitrace and RenderDoc list it */
+    snprintf(label, sizeof label, "target %dx%d %s", width, height,
+             t->format == GL_RGBA8     ? "rgba8"
+             : t->format == GL_RGBA16F ? "rgba16f"
+                                       : "rgba32f");
+    bl_gl_label(GL_FRAMEBUFFER, t->fbo, label);
+    bl_gl_label(GL_TEXTURE, t->color, label);
+    if (t->samples > 1) {
+        snprintf(label + strlen(label), sizeof label - strlen(label), ", %d samples", t->samples);
+        bl_gl_label(GL_FRAMEBUFFER, t->ms_fbo, label);
+    }
     return true;
 }
 

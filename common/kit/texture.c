@@ -1,6 +1,7 @@
 #include "texture.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #define STB_PERLIN_IMPLEMENTATION
@@ -235,6 +236,9 @@ static GLuint texture_2d(int width, int height, const void *texels, GLenum forma
     GLuint tex;
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_2D, tex);
+    char label[64];
+    snprintf(label, sizeof label, "texture %dx%d", width, height);
+    bl_gl_label(GL_TEXTURE, tex, label);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     float *bytes_as_floats =
         type == GL_UNSIGNED_BYTE ? floats_of_bytes(texels, (size_t)width * (size_t)height * 4) : NULL;
@@ -278,6 +282,9 @@ static GLuint texture_array(int width, int height, int layers, const float *valu
     GLuint tex;
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_2D_ARRAY, tex);
+    char label[64];
+    snprintf(label, sizeof label, "texture array %dx%dx%d", width, height, layers);
+    bl_gl_label(GL_TEXTURE, tex, label);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     /* Floats go in as they are; GL converts to the internal format (clamping and rounding for R8). */
     bl_tex_image_floats(GL_TEXTURE_2D_ARRAY, 0, format, width, height, layers, source, values);

@@ -16,7 +16,7 @@ static const char source[] =
     "uniform mat4 u_view_projection;\n"
     "#ifdef VERTEX_SHADER\n"
     "in vec3 a_position;\n"
-    "void main() { gl_Position = u_view_projection * vec4(a_position * u_scale, 1.0); }\n"
+    "void main() { gl_Position = BL_JITTERED(u_view_projection * vec4(a_position * u_scale, 1.0)); }\n"
     "#else\n"
     "out vec4 frag_color;\n"
     "void main() { frag_color = vec4(u_colour * (u_weights[0] + u_weights[1] + u_weights[2]), 1.0); }\n"

@@ -103,10 +103,11 @@ async function main() {
           await page.waitForTimeout(500);
           clock.held = await page.textContent('#time-value');
           clock.held_play = await page.textContent('#play');
-          // Every option a page can take is a live field (07's --dvr too); a path is the query's only.
+          // Every option a page can take is a live field (07's --dvr too); a file list (06's
+          // --slices) is the query's only: the page reads only what the build preloaded.
           clock.options_disabled = await page.evaluate(() =>
-            Array.from(document.querySelectorAll('#options input, #options select')).filter((i) => i.disabled)
-              .map((i) => i.id));
+            Array.from(document.querySelectorAll('#options input, #options select'))
+              .filter((i) => i.disabled && i.dataset.type !== 'paths').map((i) => i.id));
           // 07's lesson, the resize factor, changed live: the sample is made again with it.
           if (await page.$('#option-dvr')) {
             await page.fill('#option-dvr', '0.25');

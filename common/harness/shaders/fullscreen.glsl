@@ -4,6 +4,6 @@
 void main()
 {
     vec2 p = vec2((gl_VertexID & 1) * 4 - 1, (gl_VertexID & 2) * 2 - 1);
-    gl_Position = vec4(p, 0.0, 1.0);
+    gl_Position = BL_JITTERED(vec4(p, 0.0, 1.0));
 }
 #endif

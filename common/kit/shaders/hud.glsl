@@ -7,7 +7,7 @@ layout(location = 0) in vec2 a_position;
 void main()
 {
     vec2 ndc = a_position / u_viewport * 2.0 - 1.0;
-    gl_Position = vec4(ndc.x, -ndc.y, 0.0, 1.0);
+    gl_Position = BL_JITTERED(vec4(ndc.x, -ndc.y, 0.0, 1.0));
 }
 #endif
 

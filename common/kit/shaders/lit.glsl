@@ -29,7 +29,7 @@ void main()
     v_texcoord = a_texcoord;
     v_color = a_color;
     BL_CLIP_DISTANCE(dot(u_clip_plane, world));
-    gl_Position = u_view_projection * (u_mirror * world);
+    gl_Position = BL_JITTERED(u_view_projection * (u_mirror * world));
 }
 #endif
 
