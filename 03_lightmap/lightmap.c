@@ -339,26 +339,29 @@ const char *lightmap_surface_source(void) { return shader_surface; }
 GLuint lightmap_program(int mode)
 {
     static const char *const names[] = {LIGHTMAP_MODE_LIST(BL_MODE_NAME)};
-    GLuint program =
-        bl_program_of_mode("03_lightmap/lightmap.glsl", shader_lightmap, names, LIGHTMAP_MODES, mode, shader_surface);
+    GLuint program = bl_program_of_mode("03_lightmap/lightmap.glsl", shader_lightmap, names, LIGHTMAP_MODE_COUNT, mode,
+                                        shader_surface);
     if (program)
         lightmap_set_surfaces(program);
     return program;
 }
 
-bool lightmap_programs_init(GLuint program[LIGHTMAP_MODES])
+bool lightmap_programs_init(GLuint program[LIGHTMAP_MODE_COUNT])
 {
     bool ok = true;
-    for (int mode = 0; mode < LIGHTMAP_MODES; mode++)
+    for (int mode = 0; mode < LIGHTMAP_MODE_COUNT; mode++)
         program[mode] = 0;
-    for (int mode = 0; ok && mode < LIGHTMAP_MODES; mode++)
+    for (int mode = 0; ok && mode < LIGHTMAP_MODE_COUNT; mode++)
         ok = (program[mode] = lightmap_program(mode)) != 0;
     if (!ok)
-        bl_programs_delete(program, LIGHTMAP_MODES);
+        bl_programs_delete(program, LIGHTMAP_MODE_COUNT);
     return ok;
 }
 
-void lightmap_programs_cleanup(GLuint program[LIGHTMAP_MODES]) { bl_programs_delete(program, LIGHTMAP_MODES); }
+void lightmap_programs_cleanup(GLuint program[LIGHTMAP_MODE_COUNT])
+{
+    bl_programs_delete(program, LIGHTMAP_MODE_COUNT);
+}
 
 static const int room_surface_parts[] = {BL_ROOM_FLOOR, BL_ROOM_CEILING, BL_ROOM_SIDE_WALLS, BL_ROOM_BACK_WALL,
                                          BL_ROOM_OPENING};

@@ -86,11 +86,11 @@ bl_mesh_data lightmap_room_outline(const bl_room *room, unsigned parts);
  * is printed). */
 #define LIGHTMAP_MODE_LIST(X) X(BASE) X(LIGHT) X(SINGLE) X(SINGLE_2X)
 #define LIGHTMAP_MODE(name) LIGHTMAP_##name,
-enum { LIGHTMAP_MODE_LIST(LIGHTMAP_MODE) LIGHTMAP_MODES };
+enum { LIGHTMAP_MODE_LIST(LIGHTMAP_MODE) LIGHTMAP_MODE_COUNT };
 GLuint lightmap_program(int mode);
 /* Every mode's program, in program[mode]; false if one fails. */
-bool lightmap_programs_init(GLuint program[LIGHTMAP_MODES]);
-void lightmap_programs_cleanup(GLuint program[LIGHTMAP_MODES]);
+bool lightmap_programs_init(GLuint program[LIGHTMAP_MODE_COUNT]);
+void lightmap_programs_cleanup(GLuint program[LIGHTMAP_MODE_COUNT]);
 /* surface.glsl, to put before a shader of one's own (bl_program's defines) that calls
  * lightmap_coord(); then lightmap_set_surfaces() on the program. */
 const char *lightmap_surface_source(void);

@@ -56,7 +56,7 @@ static struct {
     float anisotropy_given;
     bl_room room;
     bl_lit lit;
-    GLuint program[LIGHTMAP_MODES], lightmaps;
+    GLuint program[LIGHTMAP_MODE_COUNT], lightmaps;
     bl_mesh surfaces;
     lightmap_spot spots[SPOTS];
     mat4 logo_model;

@@ -105,10 +105,10 @@ bool lobes_init(lobes *l, const bl_room *room, int count, int size)
     l->texture_float = bl_texture_array_gray(size, size, LIGHTMAP_SURFACES, values, GL_R32F);
     free(values);
     static const char *const names[] = {LOBES_MODE_LIST(BL_MODE_NAME)};
-    if (!bl_programs_by_mode(l->program, LOBES_MODES, names, "04_lightmap_add/lobes.glsl", shader_lobes,
+    if (!bl_programs_by_mode(l->program, LOBES_MODE_COUNT, names, "04_lightmap_add/lobes.glsl", shader_lobes,
                              lightmap_surface_source()))
         return false;
-    for (int mode = 0; mode < LOBES_MODES; mode++)
+    for (int mode = 0; mode < LOBES_MODE_COUNT; mode++)
         lightmap_set_surfaces(l->program[mode]);
     return true;
 }
@@ -121,7 +121,7 @@ void lobes_cleanup(lobes *l)
     }
     GLuint textures[] = {l->texture8, l->texture_float};
     glDeleteTextures(2, textures);
-    bl_programs_delete(l->program, LOBES_MODES);
+    bl_programs_delete(l->program, LOBES_MODE_COUNT);
     memset(l, 0, sizeof *l);
 }
 

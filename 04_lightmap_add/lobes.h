@@ -40,13 +40,13 @@ float lobes_texel(int surface, int count, const float p[3], const float n[3]);
  * GL_BLEND's environment, the fade its colour. */
 #define LOBES_MODE_LIST(X) X(ADD) X(LOBE_ONLY) X(VERTEX_ONLY) X(SINGLE) X(FLOAT) X(BLEND_ENV)
 #define LOBES_MODE(name) LOBES_##name,
-typedef enum { LOBES_MODE_LIST(LOBES_MODE) LOBES_MODES } lobes_mode;
+typedef enum { LOBES_MODE_LIST(LOBES_MODE) LOBES_MODE_COUNT } lobes_mode;
 
 typedef struct lobes {
     bl_mesh_data data[LOBE_PORTIONS];
     bl_mesh mesh[LOBE_PORTIONS]; /* dynamic: the vertex light lives in the colours */
     const bl_room *room;
-    GLuint program[LOBES_MODES], texture8, texture_float; /* a program per lobes_mode */
+    GLuint program[LOBES_MODE_COUNT], texture8, texture_float; /* a program per lobes_mode */
 } lobes;
 
 /* count lobes per surface; textures of size x size per surface, 8-bit (clamps) and float. */

@@ -10,7 +10,7 @@
 // inverted shifted height, which sum to (1 + k (h - h')) / 2, and MODE_LIT_TEXTURE: the lit texture
 // min(1, 2 T Lz) that multiplies it, doubled.
 // u_gpu: the emboss shift computed here (emboss_gpu) instead of arriving from the CPU.
-// MODE and the modes' names are defined when the program is built (emboss.h's EMBOSS_MODES), one
+// MODE and the modes' names are defined when the program is built (emboss.h's EMBOSS_MODE_LIST), one
 // program per mode: a constant lets the compiler drop the other modes' work, which a uniform would
 // not (llvmpipe runs the whole shader).
 // SURFACE_TEXTURE (defined or not): the surface's texture T comes from another module's

@@ -217,15 +217,15 @@ void emboss_surface_cleanup(emboss_surface *s)
 }
 
 /* The shader's modes (bump.glsl's MODE), by name: what a program draws. */
-static const char *const mode_names[] = {EMBOSS_MODES(BL_MODE_NAME)};
+static const char *const mode_names[] = {EMBOSS_MODE_LIST(BL_MODE_NAME)};
 
 bool emboss_programs_init(emboss_programs *p, const char *surface_glsl)
 {
-    return bl_programs_by_mode(p->program, EMBOSS_PROGRAMS, mode_names, "05_bumpmap/bump.glsl", shader_bump,
+    return bl_programs_by_mode(p->program, EMBOSS_MODE_COUNT, mode_names, "05_bumpmap/bump.glsl", shader_bump,
                                surface_glsl);
 }
 
-void emboss_programs_cleanup(emboss_programs *p) { bl_programs_delete(p->program, EMBOSS_PROGRAMS); }
+void emboss_programs_cleanup(emboss_programs *p) { bl_programs_delete(p->program, EMBOSS_MODE_COUNT); }
 
 /* Binds a mode's program with every uniform set: T on unit 0, the heights on unit 1, the normal
  * map on unit 2. */

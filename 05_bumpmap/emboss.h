@@ -96,7 +96,7 @@ typedef enum {
  * `vec3 surface_texture(vec2 st, vec3 world)` with its uniforms, T on unit 0, and binds it in the
  * view's bind_texture. */
 // clang-format off: a mode a line
-#define EMBOSS_MODES(X)                                                                                                \
+#define EMBOSS_MODE_LIST(X)                                                                                            \
     X(LZ)                                                                                                              \
     X(HEIGHT)                                                                                                          \
     X(HEIGHT_SHIFTED)                                                                                                  \
@@ -110,9 +110,9 @@ typedef enum {
     X(LIT_TEXTURE)
 // clang-format on
 #define EMBOSS_MODE(name) EMBOSS_MODE_##name,
-enum { EMBOSS_MODES(EMBOSS_MODE) EMBOSS_PROGRAMS };
+enum { EMBOSS_MODE_LIST(EMBOSS_MODE) EMBOSS_MODE_COUNT };
 typedef struct emboss_programs {
-    GLuint program[EMBOSS_PROGRAMS];
+    GLuint program[EMBOSS_MODE_COUNT];
 } emboss_programs;
 bool emboss_programs_init(emboss_programs *p, const char *surface_glsl);
 void emboss_programs_cleanup(emboss_programs *p);

@@ -108,12 +108,12 @@ static void update(const bl_frame *f)
 
 static void draw_pass(int pass, const bl_frame *f)
 {
-    texgen_draw_mode mode = pass == PASS_TEXTURE3D   ? TEXGEN_DRAW_3D
-                            : pass == PASS_ARRAY     ? TEXGEN_DRAW_ARRAY
-                            : pass == PASS_REFERENCE ? TEXGEN_DRAW_REFERENCE
-                                                     : TEXGEN_DRAW_SLICE;
+    texgen_draw_mode mode = pass == PASS_TEXTURE3D   ? TEXGEN_DRAW_MODE_3D
+                            : pass == PASS_ARRAY     ? TEXGEN_DRAW_MODE_ARRAY
+                            : pass == PASS_REFERENCE ? TEXGEN_DRAW_MODE_REFERENCE
+                                                     : TEXGEN_DRAW_MODE_SLICE;
     int k = pass - PASS_SLICE_1;
-    if (mode == TEXGEN_DRAW_SLICE && k >= state.n)
+    if (mode == TEXGEN_DRAW_MODE_SLICE && k >= state.n)
         return; /* fewer slices than passes */
     const texgen_view view = {.view_projection = (float *)f->camera->view_projection,
                               .plane = state.shader_plane,
@@ -122,10 +122,10 @@ static void draw_pass(int pass, const bl_frame *f)
                               .repeat = state.wrap == 0,
                               .shaded = true,
                               .anisotropic = f->method == METHOD_ANISOTROPIC};
-    GLuint texture = mode == TEXGEN_DRAW_REFERENCE ? state.volume.texture_float
-                     : mode == TEXGEN_DRAW_ARRAY   ? state.array
-                                                   : state.volume.texture8;
-    texgen_draw_pass(&state.programs, mode, &view, texture, mode == TEXGEN_DRAW_SLICE ? state.slice[k] : 0,
+    GLuint texture = mode == TEXGEN_DRAW_MODE_REFERENCE ? state.volume.texture_float
+                     : mode == TEXGEN_DRAW_MODE_ARRAY   ? state.array
+                                                        : state.volume.texture8;
+    texgen_draw_pass(&state.programs, mode, &view, texture, mode == TEXGEN_DRAW_MODE_SLICE ? state.slice[k] : 0,
                      &state.logo);
 }
 

@@ -214,9 +214,9 @@ void texgen_volume_cleanup(texgen_volume *v)
 bool texgen_programs_init(texgen_programs *p)
 {
     p->anisotropic = bl_texture_anisotropic_sampler(16, &p->max_anisotropy);
-    static const char *const names[] = {TEXGEN_DRAW_LIST(BL_MODE_NAME)};
-    return bl_programs_by_mode(p->program, TEXGEN_DRAW_MODES, names, "06_texture3d/texture3d.glsl", shader_texture3d,
-                               NULL);
+    static const char *const names[] = {TEXGEN_DRAW_MODE_LIST(BL_MODE_NAME)};
+    return bl_programs_by_mode(p->program, TEXGEN_DRAW_MODE_COUNT, names, "06_texture3d/texture3d.glsl",
+                               shader_texture3d, NULL);
 }
 
 const char texgen_surface_glsl[] = "#define SURFACE_TEXTURE\n"
@@ -239,7 +239,7 @@ void texgen_bind_surface(GLuint program, const float plane[4], GLuint volume)
 
 void texgen_programs_cleanup(texgen_programs *p)
 {
-    bl_programs_delete(p->program, TEXGEN_DRAW_MODES);
+    bl_programs_delete(p->program, TEXGEN_DRAW_MODE_COUNT);
     if (p->anisotropic)
         glDeleteSamplers(1, &p->anisotropic);
     p->anisotropic = 0;
@@ -265,7 +265,7 @@ void texgen_use(const texgen_programs *p, texgen_draw_mode mode, const texgen_vi
     bl_uniform_int(program, "u_array", 2);
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, slice);
-    bool array = mode == TEXGEN_DRAW_ARRAY || mode == TEXGEN_DRAW_LIT_ARRAY;
+    bool array = mode == TEXGEN_DRAW_MODE_ARRAY || mode == TEXGEN_DRAW_MODE_LIT_ARRAY;
     glActiveTexture(array ? GL_TEXTURE2 : GL_TEXTURE0);
     glBindTexture(array ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_3D, volume);
     /* The array's own filtering (mipmaps), or the anisotropic sampler over it: a sampler object
@@ -277,7 +277,7 @@ void texgen_use(const texgen_programs *p, texgen_draw_mode mode, const texgen_vi
 void texgen_draw_pass(const texgen_programs *p, texgen_draw_mode mode, const texgen_view *v, GLuint volume,
                       GLuint slice, const bl_mesh *mesh)
 {
-    if (mode == TEXGEN_DRAW_SLICE && v->slice > 0) { /* slice k: + weight_k(r) slice_k, the same pixels */
+    if (mode == TEXGEN_DRAW_MODE_SLICE && v->slice > 0) { /* slice k: + weight_k(r) slice_k, the same pixels */
         glEnable(GL_BLEND);
         glBlendEquation(GL_FUNC_ADD);
         glBlendFunc(GL_ONE, GL_ONE);

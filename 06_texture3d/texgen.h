@@ -70,7 +70,7 @@ bool texgen_check_size(int width, int height, int depth, char *err, size_t errle
 GLuint texgen_texture_3d(const float *volume, int width, int height, int depth, GLenum format, bool repeat);
 /* The slices as a 2D array texture (RGBA8, s and t repeating), each slice mipmapped on its own, which
  * a 3D texture cannot be without mixing the slices (each of its levels halves r as well): the
- * modern way, two fetches blended by r in the shader (TEXGEN_DRAW_ARRAY). mipmaps false: level 0
+ * modern way, two fetches blended by r in the shader (TEXGEN_DRAW_MODE_ARRAY). mipmaps false: level 0
  * alone (GL_LINEAR), filtered as the 3D texture is. */
 GLuint texgen_texture_array(const float *volume, int width, int height, int depth, bool mipmaps);
 /* Slice k of the volume as a 2D texture (RGBA8, linear, repeating), for the multipass method. */
@@ -96,11 +96,11 @@ void texgen_volume_cleanup(texgen_volume *v);
  * LIT: 3D times 2 (ambient + diffuse), clamped, a reflected embossed copy; ARRAY: the 2D array
  * texture, the two slices nearest r blended by the hat of r; LIT_ARRAY: LIT's light on the
  * mipmapped array, a copy seen small. texture3d.glsl reads MODE == MODE_ARRAY. */
-#define TEXGEN_DRAW_LIST(X) X(3D) X(SLICE) X(REFERENCE) X(LIT) X(ARRAY) X(LIT_ARRAY)
-#define TEXGEN_DRAW(name) TEXGEN_DRAW_##name,
-typedef enum { TEXGEN_DRAW_LIST(TEXGEN_DRAW) TEXGEN_DRAW_MODES } texgen_draw_mode;
+#define TEXGEN_DRAW_MODE_LIST(X) X(3D) X(SLICE) X(REFERENCE) X(LIT) X(ARRAY) X(LIT_ARRAY)
+#define TEXGEN_DRAW_MODE(name) TEXGEN_DRAW_MODE_##name,
+typedef enum { TEXGEN_DRAW_MODE_LIST(TEXGEN_DRAW_MODE) TEXGEN_DRAW_MODE_COUNT } texgen_draw_mode;
 typedef struct texgen_programs {
-    GLuint program[TEXGEN_DRAW_MODES];
+    GLuint program[TEXGEN_DRAW_MODE_COUNT];
     /* The 2D array read through anisotropic filtering: each fetch the average of up to 16 trilinear
      * ones along the pixel's footprint, where a slanted surface stretches it (EXT_texture_filter_
      * anisotropic, in every Mesa and WebGL 2 here; 0 where the GL has none: plain mipmaps then). */
@@ -116,10 +116,10 @@ typedef struct texgen_view {
     const float *mirror;          /* 16, applied after texgen and lighting (a reflection) */
     const float *clip_plane;      /* 4: with GL_CLIP_DISTANCE0 enabled, keeps dot(plane, p) >= 0 */
     const float *plane;           /* 4: the texgen plane, as texgen_shader_plane gives it */
-    const float *light;           /* 3: TEXGEN_DRAW_LIT's light */
-    int slice, slices;            /* TEXGEN_DRAW_SLICE: which, of how many */
+    const float *light;           /* 3: TEXGEN_DRAW_MODE_LIT's light */
+    int slice, slices;            /* TEXGEN_DRAW_MODE_SLICE: which, of how many */
     bool repeat, shaded;          /* r repeats (else clamps); 06's fixed shading */
-    bool anisotropic;             /* TEXGEN_DRAW_ARRAY: through the anisotropic sampler */
+    bool anisotropic;             /* TEXGEN_DRAW_MODE_ARRAY: through the anisotropic sampler */
 } texgen_view;
 /* The slices as another module's surface texture T (05's emboss programs, for 99): the GLSL of
  * surface_texture(st, world), the volume at (s, t, r) with r from the plane per fragment, and what
@@ -127,8 +127,8 @@ typedef struct texgen_view {
 extern const char texgen_surface_glsl[];
 void texgen_bind_surface(GLuint program, const float plane[4], GLuint volume);
 
-/* Binds mode's program with every uniform set, the volume on unit 0 (for TEXGEN_DRAW_ARRAY and
- * TEXGEN_DRAW_LIT_ARRAY: the array texture, on unit 2) and a slice on unit 1. */
+/* Binds mode's program with every uniform set, the volume on unit 0 (for TEXGEN_DRAW_MODE_ARRAY and
+ * TEXGEN_DRAW_MODE_LIT_ARRAY: the array texture, on unit 2) and a slice on unit 1. */
 void texgen_use(const texgen_programs *p, texgen_draw_mode mode, const texgen_view *v, GLuint volume, GLuint slice);
 /* 06's passes: the mesh drawn through mode's program (texgen_use) with the state the pass needs,
  * written there: the one-pass methods and the first slice replace (depth LESS with writes); every

@@ -1,5 +1,5 @@
 // 06_texture3d. MODE (defined when the program is built, with the names of texgen.h's
-// TEXGEN_DRAW_LIST) MODE_3D: the technique, one pass through the 3D texture with r from the texgen
+// TEXGEN_DRAW_MODE_LIST) MODE_3D: the technique, one pass through the 3D texture with r from the texgen
 // plane; MODE_SLICE: one slice of the multipass method, as a 2D texture weighted by the hat of r per
 // vertex; MODE_REFERENCE: r per fragment into a float 3D texture; MODE_LIT: MODE_3D lit by a point
 // light, min(1, 2 T (a + (1 - a) max(0, L.N))) with the room's ambient a: the emboss's mean without

@@ -74,8 +74,8 @@ float dvr_controller_update(dvr_controller *c, float frame_ms)
 bool dvr_init(dvr *d)
 {
     memset(d, 0, sizeof *d);
-    static const char *const names[] = {DVR_PROGRAM_LIST(BL_MODE_NAME)};
-    if (!bl_programs_by_mode(d->program, DVR_PROGRAMS, names, "07_dvr/dvr.glsl", shader_dvr, NULL))
+    static const char *const names[] = {DVR_MODE_LIST(BL_MODE_NAME)};
+    if (!bl_programs_by_mode(d->program, DVR_MODE_COUNT, names, "07_dvr/dvr.glsl", shader_dvr, NULL))
         return false;
     glGenVertexArrays(1, &d->vao);
     glGenBuffers(1, &d->vbo);
@@ -91,7 +91,7 @@ bool dvr_init(dvr *d)
 
 void dvr_cleanup(dvr *d)
 {
-    bl_programs_delete(d->program, DVR_PROGRAMS);
+    bl_programs_delete(d->program, DVR_MODE_COUNT);
     glDeleteTextures(1, &d->white);
     glDeleteVertexArrays(1, &d->vao);
     glDeleteBuffers(1, &d->vbo);
@@ -145,7 +145,7 @@ void dvr_upscale(dvr *d, GLuint source_fbo, GLuint target_fbo, int w, int h, int
     glBindFramebuffer(GL_FRAMEBUFFER, target_fbo);
     glViewport(0, 0, out_width, out_height);
     glDisable(GL_DEPTH_TEST);
-    GLuint p = d->program[DVR_PROGRAM_BICUBIC];
+    GLuint p = d->program[DVR_MODE_BICUBIC];
     glUseProgram(p);
     bl_uniform_int(p, "u_source", 0);
     bl_uniform_vec2(p, "u_region", (float[]){(float)w, (float)h});
@@ -161,7 +161,7 @@ void dvr_draw_cursor(dvr *d, int vw, int vh, float x, float y, float scale)
     /* The arrow in pixels, tip at the origin, y down: a head and a tail. */
     static const float arrow[] = {0, 0, 0, 17, 12, 12, 4, 13, 7, 20, 9, 19, 4, 13, 9, 19, 6, 12};
     float xy[18];
-    GLuint p = d->program[DVR_PROGRAM_FLAT];
+    GLuint p = d->program[DVR_MODE_FLAT];
     glUseProgram(p);
     glDisable(GL_DEPTH_TEST);
     for (int pass = 0; pass < 2; pass++) { /* a black outline, then the white arrow */
@@ -189,7 +189,7 @@ void dvr_draw_load(dvr *d, int n)
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     }
-    GLuint p = d->program[DVR_PROGRAM_LOAD];
+    GLuint p = d->program[DVR_MODE_LOAD];
     glUseProgram(p);
     bl_uniform_int(p, "u_source", 0);
     glActiveTexture(GL_TEXTURE0);

@@ -1,4 +1,4 @@
-// 07_dvr. MODE (with the names of dvr.h's DVR_PROGRAM_LIST) MODE_BICUBIC: the bicubic
+// 07_dvr. MODE (with the names of dvr.h's DVR_MODE_LIST) MODE_BICUBIC: the bicubic
 // (Catmull-Rom) upscale; MODE_FLAT: a flat colour (the cursor); MODE_LOAD: a load pass (eight
 // texture reads per pixel, of a white texture: it costs, it changes nothing). (MODE_BILINEAR, a
 // bilinear upscale in a shader, is kept for comparison: the scaling blit is faster.)

@@ -41,12 +41,12 @@ typedef enum { DVR_BILINEAR, DVR_BICUBIC } dvr_filter;
 
 /* dvr.glsl's modes, a program each. */
 /* The programs of dvr.glsl, one a mode (it reads MODE == MODE_BICUBIC). */
-#define DVR_PROGRAM_LIST(X) X(BILINEAR) X(BICUBIC) X(FLAT) X(LOAD)
-#define DVR_PROGRAM(name) DVR_PROGRAM_##name,
-enum { DVR_PROGRAM_LIST(DVR_PROGRAM) DVR_PROGRAMS };
+#define DVR_MODE_LIST(X) X(BILINEAR) X(BICUBIC) X(FLAT) X(LOAD)
+#define DVR_MODE(name) DVR_MODE_##name,
+enum { DVR_MODE_LIST(DVR_MODE) DVR_MODE_COUNT };
 typedef struct dvr {
-    GLuint program[DVR_PROGRAMS]; /* bilinear upscale, bicubic upscale, flat colour, textured load */
-    GLuint white;                 /* the load passes' texture */
+    GLuint program[DVR_MODE_COUNT]; /* bilinear upscale, bicubic upscale, flat colour, textured load */
+    GLuint white;                   /* the load passes' texture */
     GLuint copy_fbo, copy_texture;
     int copy_width, copy_height;
     GLuint vao, vbo; /* scratch vertices for the cursor and the full-screen passes */

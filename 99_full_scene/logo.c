@@ -51,10 +51,10 @@ static void bind_slices(GLuint program, emboss_pass pass, const void *ctx)
                                .repeat = true,
                                .slices = l->volume.slices,
                                .anisotropic = true};
-        texgen_use(&l->slice_programs, TEXGEN_DRAW_ARRAY, &v, l->slice_array, 0);
+        texgen_use(&l->slice_programs, TEXGEN_DRAW_MODE_ARRAY, &v, l->slice_array, 0);
     } else if (pass == EMBOSS_PASS_TEXTURE) {
         const texgen_view v = {.view_projection = lv->view_projection, .plane = lv->plane, .repeat = true};
-        texgen_use(&l->slice_programs, TEXGEN_DRAW_3D, &v, l->volume.texture8, 0);
+        texgen_use(&l->slice_programs, TEXGEN_DRAW_MODE_3D, &v, l->volume.texture8, 0);
     } else {
         texgen_bind_surface(program, lv->plane, pass == EMBOSS_PASS_PER_PIXEL ? l->volume.texture_float : 0);
     }
@@ -85,6 +85,6 @@ void logo_draw_copy(const logo *l, const logo_view *v, const float *mirror, cons
                             .light = v->light,
                             .slices = l->volume.slices,
                             .repeat = true};
-    texgen_use(&l->slice_programs, TEXGEN_DRAW_LIT_ARRAY, &tv, l->slice_array, 0);
+    texgen_use(&l->slice_programs, TEXGEN_DRAW_MODE_LIT_ARRAY, &tv, l->slice_array, 0);
     bl_mesh_draw(&l->lod.surface[level].mesh);
 }

@@ -152,7 +152,7 @@ static struct {
     water water;
     water_channel main, reflected;
     mirror_room mirrors; /* 01's two: the floor and the back wall's opening */
-    GLuint lightmap_program[LIGHTMAP_MODES], lightmaps;
+    GLuint lightmap_program[LIGHTMAP_MODE_COUNT], lightmaps;
     bl_mesh wall_set;
     lobes lobes;
     /* The logo at its levels of detail; the emboss's per-vertex shifts only for the main view's. */

@@ -20,6 +20,7 @@
 
 #include "controls.h"
 #include "files.h"
+#include "report.h"
 #include "run_limits.h"
 #include "hud.h"
 #include "image.h"
@@ -360,46 +361,12 @@ static void keep_frame_memory(void)
 #endif
 }
 
-/* For bl_error: the sample's name, and whether it said why it failed; and whether a run is under
- * way (for a library that ends the process from inside it). */
+/* Whether a run is under way (for a library that ends the process from inside it), and its step
+ * directory as the user named it. (What a run says: report.c.) */
 static struct {
-    const char *sample, *step_dir;
-    bool reported, usage, running;
+    const char *step_dir;
+    bool running;
 } errors;
-
-static void say_line(const char *format, va_list ap)
-{
-    char line[2048], shown[4096];
-    vsnprintf(line, sizeof line, format, ap);
-    bl_file_escape_name(line, shown, sizeof shown); /* a name with a newline in it: still one line */
-    fprintf(stderr, "%s: %s\n", errors.sample ? errors.sample : "bumplogo", shown);
-}
-
-void bl_error(const char *format, ...)
-{
-    va_list ap;
-    va_start(ap, format);
-    say_line(format, ap);
-    va_end(ap);
-    errors.reported = true;
-}
-
-void bl_usage_error(const char *format, ...)
-{
-    va_list ap;
-    va_start(ap, format);
-    say_line(format, ap);
-    va_end(ap);
-    errors.reported = errors.usage = true;
-}
-
-void bl_note(const char *format, ...)
-{
-    va_list ap;
-    va_start(ap, format);
-    say_line(format, ap);
-    va_end(ap);
-}
 
 /* A failed run takes back what it made: a step directory, its files, temporary files. */
 static int fail(int status)
@@ -418,7 +385,7 @@ static void on_exit_during_run(void)
     errors.running = false;
     fflush(stdout);
     fprintf(stderr, "%s: the run was ended from inside a library before it finished: nothing written\n",
-            errors.sample ? errors.sample : "bumplogo");
+            bl_report_name());
     bl_file_cleanup_run();
 }
 
@@ -622,9 +589,9 @@ static int start_run(bl_app *app)
         return end_run(1, false);
     }
     if (!s->init(&app->frame)) {
-        if (!errors.reported)
+        if (!bl_report_said())
             bl_error("initialisation failed");
-        return end_run(errors.usage ? 2 : 1, false);
+        return end_run(bl_report_usage() ? 2 : 1, false);
     }
     app->initialised = true;
     if (!bl_gl_check(s->name)) {
@@ -646,7 +613,7 @@ static int start_run(bl_app *app)
 
 int bl_run(const bl_sample *s, int argc, char **argv)
 {
-    errors.sample = s->name;
+    bl_report_begin(s->name);
     keep_frame_memory();
     run = (bl_app){.sample = s};
     bl_app *app = &run;

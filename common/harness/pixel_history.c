@@ -232,7 +232,7 @@ static void say_pass(bl_text *full, int index, const char *pass_cell, const char
 {
     char equation[160];
     blend_equation(&r->blend, equation, sizeof equation);
-    say(full, "%3d  %s%-5s%s%s%s\n", index, pass_cell, "", equation, p->clamped ? "   CLAMPED" : "",
+    say(full, "%3d  %s%s%s%s\n", index, pass_cell, equation, p->clamped ? "   CLAMPED" : "",
         r->blend_states > 1 ? "   (more than one blend state: the first shown)" : "");
     char number[16], several[64];
     snprintf(number, sizeof number, "%d", index);
@@ -331,12 +331,16 @@ static void say_one_pass(const bl_app *app, const bl_step_record *r, int i, cons
     }
     char label[64], pass_cell[128];
     snprintf(label, sizeof label, "%s%s", r->name, where); /* the table's cell; the text says where below */
-    cell(pass_cell, sizeof pass_cell, r->name, 20);
+    /* The pass's name and the empty channel column, 25 wide: a name past 20 takes from the channel's
+     * 5, so that no line passes 100 columns (05's half_inverted_shifted). */
+    char named[80];
+    snprintf(named, sizeof named, "%s ", r->name);
+    cell(pass_cell, sizeof pass_cell, named, 25);
     if (r->touched) {
         say_pass(full, i + 1, pass_cell, label, r, after, p, fixed_point);
     } else {
-        say(full, "%3d  %s%-5s%-47s%.3f %.3f %.3f %.3f\n", i + 1, pass_cell, "", "left the pixel alone", after[0],
-            after[1], after[2], after[3]);
+        say(full, "%3d  %s%-47s%.3f %.3f %.3f %.3f\n", i + 1, pass_cell, "left the pixel alone", after[0], after[1],
+            after[2], after[3]);
         char number[16], kept[64];
         snprintf(number, sizeof number, "%d", i + 1);
         snprintf(kept, sizeof kept, "%.3f %.3f %.3f %.3f", after[0], after[1], after[2], after[3]);

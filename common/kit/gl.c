@@ -265,8 +265,6 @@ void bl_gl_capture_count_fragments(bool counting, GLenum func, GLint ref)
     capture.count_ref = ref;
 }
 
-void bl_gl_capture_begin(bool suppress_blend) { bl_gl_capture_begin_with(suppress_blend, NULL); }
-
 void bl_gl_capture_begin_with(bool suppress_blend, const bl_blend_override *override)
 {
     capture.active = true;

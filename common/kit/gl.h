@@ -34,10 +34,9 @@ typedef struct bl_blend_override {
 
 /* Step-through capture. While capturing, blend calls are tracked and every draw records the blend
  * state it used; with suppress_blend, GL_BLEND is never really enabled (a pass's "term" image is
- * its fragments alone). Between begin and end the sample uses plain GL as usual. */
-void bl_gl_capture_begin(bool suppress_blend);
-/* The same, with the pass's colour blend replaced by override (NULL or off: the pass's own); each
- * draw records, and draws with, the replaced state. */
+ * its fragments alone). Between begin and end the sample uses plain GL as usual. The pass's colour
+ * blend is replaced by override (NULL or off: the pass's own); each draw records, and draws with,
+ * the replaced state. */
 void bl_gl_capture_begin_with(bool suppress_blend, const bl_blend_override *override);
 /* While capturing, until turned off: the step-through's stencil counts the pass's fragments. Each
  * draw tests the stencil with func against ref and adds one where a fragment passes the depth test,

@@ -109,23 +109,11 @@ void bl_json_null(bl_json *j, const char *key)
     bl_text_printf(j->out, "null");
 }
 
-void bl_json_raw(bl_json *j, const char *key, const char *json)
-{
-    member(j, key);
-    bl_text_printf(j->out, "%s", json);
-}
-
-/* (until step.c and web.c write through bl_json) */
+/* A number as bl_json_num writes it at -6 digits, into t: %.6g, null where it is not finite. */
 void bl_json_number(bl_text *t, double v)
 {
     if (isfinite(v))
         bl_text_printf(t, "%.6g", v);
     else
         bl_text_printf(t, "null");
-}
-
-void bl_json_key_string(bl_text *t, const char *key, const char *s, bool first)
-{
-    bl_text_printf(t, "%s\"%s\": ", first ? "" : ", ", key);
-    bl_json_string(t, s);
 }

@@ -33,10 +33,7 @@ void bl_json_num(bl_json *j, const char *key, double value, int digits);
 void bl_json_int(bl_json *j, const char *key, long long value);
 void bl_json_bool(bl_json *j, const char *key, bool value);
 void bl_json_null(bl_json *j, const char *key);
-/* A value's own JSON text, given whole (the sample's bench keys, written by another bl_json). */
-void bl_json_raw(bl_json *j, const char *key, const char *json);
 void bl_json_number(bl_text *t, double v);
-void bl_json_key_string(bl_text *t, const char *key, const char *s, bool first);
 /* s as a JSON string, quoted and escaped ('"', '\\', control characters); NULL as "". */
 void bl_json_string(bl_text *t, const char *s);
 

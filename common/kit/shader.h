@@ -12,9 +12,10 @@ GLuint bl_program(const char *file, const char *source, const char *defines);
 /* One program per mode of a source: program[k] built with "#define MODE k", every mode's name as
  * "#define MODE_NAME k" (names[k], so the GLSL reads MODE == MODE_COMBINE, never a number), and
  * then defines (or NULL); a constant mode lets the compiler drop the other modes' work. A family
- * lists its modes once, FAMILY_MODES(X) with X(NAME) a mode: its enum and its names come from the
- * one list (BL_MODE_NAME), so their count cannot part. False, the ones built so far deleted, when
- * one fails. */
+ * lists its modes once, FAMILY_MODE_LIST(X) with X(NAME) a mode: its enum (ending FAMILY_MODE_COUNT)
+ * and its names come from the one list (BL_MODE_NAME), so their count cannot part. One naming rule
+ * for every family: FAMILY_MODE_LIST the list, FAMILY_MODE_COUNT the count. False, the ones built
+ * so far deleted, when one fails. */
 #define BL_MODE_NAME(name) #name,
 bool bl_programs_by_mode(GLuint *program, int count, const char *const *names, const char *file, const char *source,
                          const char *defines);

@@ -9,7 +9,8 @@ themselves), every pass is given an additive blend (add:one:one), and then a sub
 take several fragments from one pass. stepcheck.py must pass on every pixel, and somewhere a pass
 must have drawn several fragments (else the case tests nothing). And the issue's own pixel:
 01_reflection's pixel 16,5 at 32x18, with the scene added, shows each fragment's blend in order,
-and its pixel.json's computed total is the total after the pass."""
+and its pixel.json's computed total is the total after the pass. Every method's history keeps
+within 100 columns."""
 import json
 import os
 import shutil
@@ -77,5 +78,12 @@ if run.returncode == 0:
     report("pixel.json: the fragments counted, each one's term, the chain's total is the total",
            scene.get("fragments") == 2 and len(scene.get("fragment_terms", [])) == 2 and worst <= 2 / 255,
            json.dumps(scene))
+# Every history's lines within 100 columns, for every method of every sample.
+for sample, _ in CASES:
+    methods = sample_run(sample, "--list-methods").stdout.split("\n")
+    for method in [m.split()[0] for m in methods if m.strip()]:
+        text = sample_run(sample, "--size", "48x27", "--method", method, "--pixel", "20,12").stdout
+        wide = [line for line in text.splitlines() if len(line) > 100]
+        report(f"{sample} {method}: --pixel's lines within 100 columns", not wide, "\n".join(wide[:2]))
 shutil.rmtree(tmp, ignore_errors=True)
 finish()

@@ -163,6 +163,13 @@ for w, h in ((1280, 720), (1600, 1000)):
     covered = [(a, b) for a in ("panel", "history") for b in ("frame",) if fine and overlap(got[a], got[b])]
     report(fine and not covered and overlap(got["panel"], got["history"]) is False,
            f"{w}x{h}: the frame beside the panel and above the history, none covering another: {got} {covered}")
+# The panel lists a method's passes as --list-passes does (07's dvr: 8, not "its only pass").
+r = window("07_dvr", os.path.join(tmp, "07.png"), 4, "", True)
+listed = subprocess.run([os.path.join(bin_dir, "07_dvr"), "--list-passes"], capture_output=True, text=True).stdout
+count = sum(1 for line in listed.splitlines() if line.split() and line.split()[0].isdigit())
+got = items(r.stderr)
+report(r.returncode == 0 and f"pass {count}" in got and f"pass {count + 1}" not in got,
+       f"07_dvr: the panel lists its {count} passes: {sorted(k for k in got if k.startswith('pass'))}")
 # O marks its option; a small window opens the panel folded.
 env = window_env(BL_KEYS="0: ,1:O", BL_PANEL_ITEMS="1")
 r = subprocess.run(xvfb_command(os.path.join(bin_dir, "05_bumpmap"), "--backend", "glfw", "--frames", "4", *SIZE),
