@@ -89,8 +89,10 @@ if(CLANG_FOR_FUZZING)
             -I${PROJECT_SOURCE_DIR}/common/harness -I${PROJECT_SOURCE_DIR}/common/kit -I${PROJECT_SOURCE_DIR}/08_flybox
             -I${GLCOREARB_INCLUDE_DIR}
             ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_cli.c ${PROJECT_SOURCE_DIR}/common/harness/cli.c
+            ${PROJECT_SOURCE_DIR}/common/harness/cli_words.c ${PROJECT_SOURCE_DIR}/common/harness/cli_help.c
             ${PROJECT_SOURCE_DIR}/common/kit/gl.c ${PROJECT_SOURCE_DIR}/08_flybox/serial.c -lm -o ${cli_fuzzer}
-    DEPENDS fuzz/fuzz_cli.c ${PROJECT_SOURCE_DIR}/common/harness/cli.c ${PROJECT_SOURCE_DIR}/common/kit/gl.c
+    DEPENDS fuzz/fuzz_cli.c ${PROJECT_SOURCE_DIR}/common/harness/cli.c ${PROJECT_SOURCE_DIR}/common/harness/cli_words.c
+            ${PROJECT_SOURCE_DIR}/common/harness/cli_help.c ${PROJECT_SOURCE_DIR}/common/kit/gl.c
     COMMENT "Building the libFuzzer target for the command line parser" VERBATIM)
   add_custom_target(fuzz_cli ALL DEPENDS ${cli_fuzzer})
   # The image path: image.c and the shim built with clang too (a module of its own, instrumented, so

@@ -13,7 +13,6 @@
 #include "texture.h"
 #include "harness_shaders.h"
 
-
 /* Draws mesh (or, without one, the full-screen triangle) repeatedly; milliseconds a draw, the best
  * of three runs (a shared machine's noise only ever adds). */
 static double time_draws_once(const bl_mesh *mesh, GLuint fragments_query, unsigned long long *fragments)
@@ -134,4 +133,3 @@ calibration bench_calibrate(bl_app *app)
     glDeleteTextures(1, &tex);
     return c;
 }
-

@@ -99,7 +99,8 @@ static void print_row(const bench *b, const bench_row *r)
     for (int k = 0; k < r->pass_count; k++) {
         /* What the pass took beyond its fill and its geometry; negative where the two overlapped
          * (a rasteriser shades one triangle while it sets up the next): an overlap, not a time. */
-        double fill = (double)r->fragments_drawn[k] * cal->ms_per_fragment, geometry = bench_pass_geometry_ms(r, k, cal);
+        double fill = (double)r->fragments_drawn[k] * cal->ms_per_fragment,
+               geometry = bench_pass_geometry_ms(r, k, cal);
         double rest = r->wall_ms[k] - fill - geometry;
         printf("    %-18s gpu %7.3f ms  wall %7.3f ms = fill %6.3f + geometry %6.3f %s %6.3f  %8llu fragments "
                "%6llu vertices %6llu triangles%s%s\n",
@@ -381,4 +382,3 @@ bool bench_write_csv(const bench *b)
     bl_text_free(&t);
     return ok;
 }
-

@@ -12,8 +12,7 @@
  * resolved total is the average of each sample's blend, not the blend of the resolved images. The
  * term of a multisampled pass is drawn on the passes before it drawn again (WebGL 2 copies no
  * samples between multisampled framebuffers). */
-#include "step.h"
-#include "sample.h"
+#include "step_parts.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -27,67 +26,7 @@
 #include "render.h"
 #include "shader.h"
 
-/* ---- what a pixel sees ---- */
-
-/* The world point at pixel (x, y) (from the top left, its centre at + 0.5) of target, at window depth
- * depth (0 near, 1 far), through the inverse of the camera's view-projection. */
-static void unproject(const mat4 inverse, const bl_target *target, float x, float y, float depth, float out[3])
-{
-    vec4 clip = {(x + 0.5f) / target->width * 2 - 1, 1 - (y + 0.5f) / target->height * 2, 2 * depth - 1, 1}, world;
-    glm_mat4_mulv((vec4 *)inverse, clip, world);
-    glm_vec3_scale(world, 1 / world[3], out);
-}
-
-/* The unit direction from the camera's eye through pixel (x, y) of target. */
-static void pixel_ray(const bl_camera *c, const mat4 inverse, const bl_target *target, float x, float y, float out[3])
-{
-    unproject(inverse, target, x, y, 1, out);
-    glm_vec3_sub(out, (float *)c->eye, out);
-    glm_vec3_normalize(out);
-}
-
-/* What the pixel x, y (from the top left) of target sees through the frame's camera: the rays, and
- * the nearest surface in the depth buffer. The depth is read back where GL allows it: WebGL 2 reads
- * no depth (GL_DEPTH_COMPONENT is an invalid format there, which the browser's console would show
- * at every click), so a page's pixel has no surface. */
-static bl_pixel_point pixel_point(const bl_frame *f, const bl_target *target, int x, int y)
-{
-    bl_pixel_point at = {0};
-    const bl_camera *c = f->camera;
-    mat4 inverse;
-    glm_mat4_inv((vec4 *)c->view_projection, inverse);
-    glm_vec3_copy((float *)c->eye, at.eye);
-    pixel_ray(c, inverse, target, (float)x, (float)y, at.ray);
-    pixel_ray(c, inverse, target, (float)x + 1, (float)y, at.next_ray[0]);
-    pixel_ray(c, inverse, target, (float)x, (float)y + 1, at.next_ray[1]);
-    float depth = 1;
-#ifndef __EMSCRIPTEN__
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, target->fbo);
-    glReadPixels(x, target->height - 1 - y, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &depth);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-#endif
-    if (glGetError() == GL_NO_ERROR && depth < 1) {
-        unproject(inverse, target, (float)x, (float)y, depth, at.surface);
-        at.has_surface = true;
-    }
-    return at;
-}
-
 /* ---- the run of one step-through ---- */
-
-typedef struct step_run {
-    bl_app *app;
-    const char *dir; /* where the files go (the staging directory), or NULL: --pixel alone */
-    bl_target *frame;
-    bl_target saved, term, raw_term; /* the frame before the pass; the pass alone; unclamped */
-    int passes[BL_MAX_PASSES], n;
-    bl_step_record rec[BL_MAX_PASSES];
-    bl_image cleared; /* the frame before any pass, for --pixel's first "before" */
-    float *agree;     /* multisampled: 1 where the pixel's samples agree after the passes so far */
-    bool pixel, fixed_point;
-    int samples, status;
-    char err[512];
-} step_run;
 
 static void copy_buffers(const bl_target *from, const bl_target *to, GLbitfield buffers)
 {
@@ -154,7 +93,7 @@ static void stencil_begin(int stencil)
  * into into first, whose colours the clear then replaces. stencil: see STENCIL_FRAME. */
 static bool draw_term_stencil(step_run *r, int i, bl_target *into, float clear, int stencil, bl_image *out);
 
-static bool draw_term(step_run *r, int i, bl_target *into, float clear, bl_image *out)
+bool bl_step_draw_term(step_run *r, int i, bl_target *into, float clear, bl_image *out)
 {
     return draw_term_stencil(r, i, into, clear, STENCIL_FRAME, out);
 }
@@ -304,7 +243,7 @@ static bool sample_pixel(step_run *r, int i, const bl_image *mask)
     const bl_sample *s = app->sample;
     const int px = app->cli.pixel[0], py = app->cli.pixel[1];
     bl_image raw = {0};
-    if (r->fixed_point && !draw_term(r, i, &r->raw_term, 0.0f, &raw))
+    if (r->fixed_point && !bl_step_draw_term(r, i, &r->raw_term, 0.0f, &raw))
         return false;
     const bl_image *before = i ? &r->rec[i - 1].total_img : &r->cleared;
     int *xy = rec->xy;
@@ -320,7 +259,7 @@ static bool sample_pixel(step_run *r, int i, const bl_image *mask)
     rec->touched = *bl_image_at(mask, xy[0], xy[1]) > 0;
     rec->agree_at = !r->agree || r->agree[(size_t)xy[1] * r->frame->width + xy[0]] > 0;
     if (s->pixel_parts && rec->touched) {
-        bl_pixel_point at = pixel_point(&app->frame, r->frame, xy[0], xy[1]);
+        bl_pixel_point at = bl_step_pixel_point(&app->frame, r->frame, xy[0], xy[1]);
         int count = s->pixel_parts(r->passes[i], &app->frame, &at, rec->parts);
         rec->part_count = count < 0 ? 0 : count > BL_MAX_PARTS ? BL_MAX_PARTS : count;
     }
@@ -426,8 +365,9 @@ static bool after_pass(void *ctx, int i, int pass, const bl_blend_state *blend, 
     bl_image on_white = {0}, mask = {0};
     bool many = r->samples > 1 && !bl_pass_output_space(app, pass);
     bool ok = bl_target_read(r->frame, &rec->total_img) && (!many || samples_agree(r, r->frame)) &&
-              draw_term(r, i, &r->term, 0.0f, &rec->term_img) && (!many || samples_agree(r, &r->term)) &&
-              draw_term(r, i, &r->term, 1.0f, &on_white) && bl_image_alloc(&mask, r->frame->width, r->frame->height, 1);
+              bl_step_draw_term(r, i, &r->term, 0.0f, &rec->term_img) && (!many || samples_agree(r, &r->term)) &&
+              bl_step_draw_term(r, i, &r->term, 1.0f, &on_white) &&
+              bl_image_alloc(&mask, r->frame->width, r->frame->height, 1);
     if (ok) {
         mask_of(r, &rec->term_img, &on_white, &mask);
         ok = (!r->pixel || sample_pixel(r, i, &mask)) && write_pass_files(r, i, &mask) &&
@@ -605,94 +545,4 @@ int bl_step_write(bl_app *app, const char *dir, bl_text *hud, bl_text *full, bl_
     }
     free_run(&r);
     return ok ? 0 : 1;
-}
-
-/* ---- the window's and the page's term view, and a click's history ---- */
-
-/* The term as the contact sheet shows it, over a checkerboard by its alpha (term_shown.glsl). */
-static const bl_target *over_checkerboard(bl_app *app, const bl_target *term)
-{
-    bl_target *shown = &app->term_targets[2];
-    char err[256];
-    if (!app->term_program) {
-        app->term_program = bl_program("common/harness/shaders/term_shown.glsl", shader_term_shown, shader_fullscreen);
-        glGenVertexArrays(1, &app->term_vao);
-    }
-    if (shown->fbo && (shown->width != term->width || shown->height != term->height))
-        bl_target_destroy(shown);
-    if (!app->term_program ||
-        (!shown->fbo && !bl_target_create(shown, term->width, term->height, GL_RGBA8, err, sizeof err)))
-        return term;
-    bl_render_reset_state(shown->fbo, shown->width, shown->height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glUseProgram(app->term_program);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, term->color);
-    bl_uniform_int(app->term_program, "u_term", 0);
-    glBindVertexArray(app->term_vao);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
-    return shown;
-}
-
-const bl_target *bl_step_term(bl_app *app)
-{
-    static step_run r;
-    bl_target *frame = bl_render_target(app, app->frame.method), *saved = &app->term_targets[0],
-              *term = &app->term_targets[1];
-    int passes[BL_MAX_PASSES], n = bl_method_passes(app->sample, app->frame.method, passes);
-    if (!frame || app->stop < 0 || app->stop >= n)
-        return NULL;
-    char err[256];
-    for (int k = 0; k < 2; k++)
-        if (app->term_targets[k].fbo && (app->term_targets[k].format != frame->format ||
-                                         (k == 1 && app->term_targets[k].samples != frame->samples)))
-            bl_target_destroy(&app->term_targets[k]); /* another method's, or another count of samples */
-    bool ok = (saved->fbo || bl_target_create(saved, frame->width, frame->height, frame->format, err, sizeof err)) &&
-              (term->fbo || bl_target_create_multisampled(term, frame->width, frame->height, frame->format,
-                                                          frame->samples, err, sizeof err));
-    if (!ok) {
-        bl_error("the term view: %s", err);
-        return NULL;
-    }
-    /* The frame as it was before the pass, into saved (its depth and stencil for the term); the pass
-     * alone over it, into term. */
-    r = (step_run){.app = app, .frame = saved, .saved = *saved, .samples = frame->samples};
-    memcpy(r.passes, passes, sizeof passes);
-    bl_pass_loop before = {.target = saved, .count = app->stop, .limited = true};
-    ok = bl_render_passes(app, &before) && draw_term(&r, app->stop, term, 0.0f, NULL);
-    app->frame.target_fbo = app->frame.source_fbo = frame->fbo;
-    return ok ? over_checkerboard(app, term) : NULL;
-}
-
-void bl_step_term_free(bl_app *app)
-{
-    for (int k = 0; k < 3; k++)
-        bl_target_destroy(&app->term_targets[k]);
-    if (app->term_program)
-        glDeleteProgram(app->term_program);
-    if (app->term_vao)
-        glDeleteVertexArrays(1, &app->term_vao);
-    app->term_program = app->term_vao = 0;
-}
-
-static void empty(bl_text *t)
-{
-    if (t && t->data)
-        t->data[0] = '\0';
-    if (t)
-        t->length = 0;
-}
-
-int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud, bl_text *full, bl_text *cells)
-{
-    bl_cli saved = app->cli;
-    app->cli.has_pixel = true, app->cli.pixel[0] = x, app->cli.pixel[1] = y;
-    empty(hud);
-    empty(full);
-    empty(cells);
-    int status = bl_step_write(app, NULL, hud, full, cells);
-    app->cli = saved;
-    return status;
 }
