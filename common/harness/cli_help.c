@@ -189,4 +189,3 @@ void bl_option_text(const bl_option *o, char *out, size_t size)
     default: snprintf(out, size, "%s", o->name); break;
     }
 }
-

@@ -165,7 +165,8 @@ bl_cli_status bl_blend_parse(const bl_sample *s, const char *value, bl_blend_ove
     for (int k = 0; k < BL_MAX_PASSES; k++)
         blend[k] = (bl_blend_override){0};
     if (!*value)
-        return bl_cli_fail(err, errlen, "--blend: expected PASS=EQUATION:SRC:DST (as bump_shifted=add:one:one), got ''");
+        return bl_cli_fail(err, errlen,
+                           "--blend: expected PASS=EQUATION:SRC:DST (as bump_shifted=add:one:one), got ''");
     const char *at = value;
     for (bool more = true; more;) {
         char item[160], *fields[4];
@@ -177,8 +178,8 @@ bl_cli_status bl_blend_parse(const bl_sample *s, const char *value, bl_blend_ove
         more = at[n] == ','; /* a comma promises another item: "a=..., " with nothing after is refused */
         at += n + more;
         if (!n)
-            return bl_cli_fail(err, errlen, "--blend: an empty item in '%s' (a comma with no PASS=EQUATION:SRC:DST after it)",
-                        value);
+            return bl_cli_fail(
+                err, errlen, "--blend: an empty item in '%s' (a comma with no PASS=EQUATION:SRC:DST after it)", value);
         /* Exactly PASS=EQUATION:SRC:DST: one '=', then two ':' (a fourth field is no blend's). */
         char *eq = strchr(item, '=');
         int count = 0;
@@ -201,9 +202,9 @@ bl_cli_status bl_blend_parse(const bl_sample *s, const char *value, bl_blend_ove
                 if (!*p)
                     *p = ':';
             return bl_cli_fail(err, errlen,
-                        "--blend: expected PASS=EQUATION:SRC:DST, three fields after the pass (as "
-                        "bump_shifted=add:one:one), got '%s'",
-                        item);
+                               "--blend: expected PASS=EQUATION:SRC:DST, three fields after the pass (as "
+                               "bump_shifted=add:one:one), got '%s'",
+                               item);
         }
         const char *names[BL_MAX_PASSES];
         int pass = -1;
@@ -216,7 +217,7 @@ bl_cli_status bl_blend_parse(const bl_sample *s, const char *value, bl_blend_ove
         if (pass < 0) {
             bl_cli_list_names(list, sizeof list, names, s->pass_count, NULL);
             return bl_cli_fail(err, errlen, "--blend: unknown pass '%s' (%sone of: %s)", fields[0],
-                        bl_cli_did_you_mean(fields[0], names, s->pass_count, hint, sizeof hint), list);
+                               bl_cli_did_you_mean(fields[0], names, s->pass_count, hint, sizeof hint), list);
         }
         bl_blend_override o = {.on = true};
         const char *equation_names[5], *factor_names[15];
@@ -227,17 +228,17 @@ bl_cli_status bl_blend_parse(const bl_sample *s, const char *value, bl_blend_ove
         if (!bl_gl_blend_equation_named(fields[1], &o.equation)) {
             bl_cli_list_names(list, sizeof list, equation_names, 5, NULL);
             return bl_cli_fail(err, errlen, "--blend: unknown equation '%s' (%sone of: %s)", fields[1],
-                        bl_cli_did_you_mean(fields[1], equation_names, 5, hint, sizeof hint), list);
+                               bl_cli_did_you_mean(fields[1], equation_names, 5, hint, sizeof hint), list);
         }
         for (int f = 2; f < 4; f++)
             if (!bl_gl_blend_factor_named(fields[f], f == 2 ? &o.src : &o.dst)) {
                 bl_cli_list_names(list, sizeof list, factor_names, 15, NULL);
                 return bl_cli_fail(err, errlen, "--blend: unknown factor '%s' (%sone of: %s)", fields[f],
-                            bl_cli_did_you_mean(fields[f], factor_names, 15, hint, sizeof hint), list);
+                                   bl_cli_did_you_mean(fields[f], factor_names, 15, hint, sizeof hint), list);
             }
         if (blend[pass].on)
             return bl_cli_fail(err, errlen, "--blend: pass '%s' is given twice in '%s': give each pass once", fields[0],
-                        value);
+                               value);
         blend[pass] = o;
     }
     return BL_CLI_RUN;
@@ -269,12 +270,13 @@ bl_cli_status bl_cli_check_blend_passes(const bl_sample *s, const bl_cli *cli, c
         if (at < 0) {
             bl_cli_list_names(list, sizeof list, names, n, NULL);
             return bl_cli_fail(err, errlen, "--blend: the method %s draws no pass '%s' (its passes: %s)",
-                        s->methods[cli->method].name, name, list);
+                               s->methods[cli->method].name, name, list);
         }
         if (cli->stop_pass >= 0 && at > cli->stop_pass) {
             bl_cli_list_names(list, sizeof list, names, cli->stop_pass + 1, NULL);
-            return bl_cli_fail(err, errlen, "--blend: the pass '%s' comes after --pass %d, where the frame stops (drawn: %s)",
-                        name, cli->stop_pass + 1, list);
+            return bl_cli_fail(err, errlen,
+                               "--blend: the pass '%s' comes after --pass %d, where the frame stops (drawn: %s)", name,
+                               cli->stop_pass + 1, list);
         }
     }
     return BL_CLI_RUN;

@@ -146,4 +146,3 @@ int bl_step_pixel(bl_app *app, int x, int y, bl_text *hud, bl_text *full, bl_tex
     app->cli = saved;
     return status;
 }
-
