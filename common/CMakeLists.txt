@@ -7,7 +7,7 @@
 set(kit_sources kit/gl.c kit/shader.c kit/mesh.c kit/texture.c kit/camera.c kit/hud.c kit/target.c kit/room.c
   kit/image.c kit/json.c kit/text.c kit/module.c)
 set(kit_shaders kit/shaders/lit.glsl kit/shaders/hud.glsl)
-set(harness_sources harness/app.c harness/report.c harness/controls.c harness/outputs.c harness/overlay.c harness/render.c
+set(harness_sources harness/app.c harness/app_checks.c harness/report.c harness/controls.c harness/outputs.c harness/overlay.c harness/render.c
   harness/cli.c harness/cli_words.c harness/cli_help.c harness/step.c harness/step_view.c harness/pixel_history.c harness/contact_sheet.c harness/bench.c harness/bench_calibrate.c harness/bench_report.c harness/files.c harness/files_place.c harness/run_limits.c
   harness/image_out.c harness/input.c harness/progress.c harness/truth_view.c)
 set(harness_shaders harness/shaders/fullscreen.glsl harness/shaders/fill.glsl harness/shaders/accumulate.glsl

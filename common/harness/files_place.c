@@ -24,7 +24,6 @@
 #include <sys/syscall.h>
 #endif
 
-
 /* The outputs a run writes (files.h), held under temporary names until its end, then put in place
  * together; a step directory staged beside its target. (Cleanup and paths: files.c.) */
 
