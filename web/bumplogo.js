@@ -175,6 +175,9 @@
       };
     });
     toggle('truth', 'D');
+    // The sample's own keys on the canvas, in the words of its --help (07: R auto).
+    $('sample-keys').textContent = d.keys ? 'its keys on the frame: ' + d.keys : '';
+    $('sample-keys').hidden = !d.keys;
     const form = $('options');
     d.options.forEach((o, i) => {
       const label = document.createElement('label');

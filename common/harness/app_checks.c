@@ -114,4 +114,3 @@ int bl_app_check_paths(bl_app *app)
     bl_file_hold_all(true);
     return 0;
 }
-

@@ -514,6 +514,8 @@ void build(const bl_run_view &v)
         ImGui::TextWrapped("%s", v.status);
 
     ImGui::TextDisabled(v.picked ? "the clicked pixel: its history beside" : "Ctrl+click: a pixel's history");
+    if (s->keys_help) // the sample's own keys, in the words of its --help
+        ImGui::TextWrapped("its keys: %s", s->keys_help);
     ImGui::TextDisabled("H hides this panel; keys: --help");
     ImGui::PopItemWidth();
     ImGui::PopTextWrapPos();

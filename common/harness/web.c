@@ -83,6 +83,7 @@ EMSCRIPTEN_KEEPALIVE const char *bl_web_describe(void)
     bl_json_begin(&j, t);
     bl_json_str(&j, "name", s->name);
     bl_json_str(&j, "summary", s->summary);
+    bl_json_str(&j, "keys", s->keys_help ? s->keys_help : ""); /* the sample's own keys, as --help says */
     bl_json_array(&j, "size", true);
     bl_json_int(&j, NULL, v.width);
     bl_json_int(&j, NULL, v.height);

@@ -191,6 +191,7 @@ async function main() {
             frame_ms: document.getElementById('frame-ms').textContent,
             status: document.getElementById('status').textContent,
             status_lines: document.getElementById('status-lines').textContent,
+            sample_keys: document.getElementById('sample-keys').textContent,
             error: document.getElementById('error').textContent,
           }));
           // A live link of the tutorial's: the first that sets another method, clicked.

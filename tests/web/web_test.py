@@ -296,6 +296,8 @@ def main():
             report("DVR F" in shown["status"] and "R auto" in shown["status"],
                    f"{sample}: the sample's own state shown: {shown['status']!r}")
             d = (shown.get("clock") or {}).get("dvr") or {}
+            report("R auto on or off" in (shown.get("sample_keys") or ""),
+                   f"{sample}: the page says its own keys as --help does: {shown.get('sample_keys')!r}")
             report("F 0.250" in d.get("status", "") and d.get("field") == "0.25",
                    f"{sample}: --dvr changed live on the page: 0.25 taken: {d}")
         c = shown.get("clock") or {}
