@@ -2,7 +2,8 @@
 """A frame as apitrace records it (docs/usage.md, "Inspect a frame"): one frame of 05 and of 99
 traced headless through EGL (`apitrace trace --api egl`), then `apitrace dump`: every pass of the
 method is a debug group named as the pass, in the order --list-passes gives, and the programs and
-targets carry their names (glObjectLabel). Skipped (77) without apitrace or an EGL display.
+targets carry their names (glObjectLabel). Skipped (77) without apitrace, without an EGL display,
+or where apitrace itself cannot trace this GL (the run without it works).
 
   apitrace_test.py BIN_DIR"""
 import os
@@ -29,9 +30,15 @@ for sample, method in (("05_bumpmap", "emboss"), ("99_full_scene", "full")):
     r = subprocess.run(["apitrace", "trace", "--api", "egl", "-o", trace, exe, "--headless", "--backend", "egl",
                         "--size", "64x36", "--method", method, "--out", os.path.join(tmp, sample + ".png")],
                        capture_output=True, text=True, env=env, timeout=300)
-    if r.returncode != 0 and "EGL" in r.stderr:
-        print(f"skipped: no EGL display to trace: {r.stderr.strip()[-200:]}")
-        sys.exit(77)
+    if r.returncode != 0 or not os.path.exists(trace):
+        # The same run without apitrace: if it works, what failed is apitrace on this GL (a Mesa it
+        # cannot trace), no fault of the samples'; if it fails too, that is a failure of ours.
+        plain = subprocess.run([exe, "--headless", "--backend", "egl", "--size", "64x36", "--method", method, "--out",
+                                os.path.join(tmp, sample + "-plain.png")], capture_output=True, text=True, env=env,
+                               timeout=300)
+        if plain.returncode == 0 or "EGL" in plain.stderr:
+            print(f"skipped: apitrace cannot trace this GL here: {r.stderr.strip()[-300:]}")
+            sys.exit(77)
     dump = subprocess.run(["apitrace", "dump", trace], capture_output=True, text=True, timeout=300).stdout
     groups = re.findall(r'glPushDebugGroup\(.*message = "([^"]*)"\)', dump)
     report(r.returncode == 0 and groups == passes,
