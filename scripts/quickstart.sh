@@ -15,11 +15,12 @@ case $what in demo|test|web) ;; *) echo "usage: scripts/quickstart.sh demo|test|
 
 # What the build needs, as Debian names it. A word "a|b" is the first of those that this machine's apt
 # sources offer (ImageMagick is 6 on Debian 12 and 7 on Debian 13); a word ending in "?" is installed
-# where the release has it (OSMesa: Mesa 25.1 and later have none, and headless runs use EGL).
+# where the release has it (OSMesa: Mesa 25.1 and later have none, and headless runs use EGL; the
+# tests' apitrace and glslang-tools: where a release lacks one, its test says skipped).
 packages="g++ pkg-config libglfw3-dev libegl-dev libgl-dev libosmesa6? libgl1-mesa-dri libegl-mesa0 \
 libglx-mesa0 libopenimageio-dev openimageio-tools libcglm-dev libstb-dev libimgui-dev \
 libmagickcore-7.q16-dev|libmagickcore-6.q16-dev libgif-dev libwebp-dev python3-matplotlib python3-pil xvfb xauth \
-apitrace glslang-tools"
+apitrace? glslang-tools?"
 # The web build: Debian's Emscripten (with its node and prebuilt system libraries); its tests drive
 # Debian's chromium through playwright-core (npm), which downloads no browser of its own.
 # npm from Debian only where none is there: a Node.js from elsewhere (nodesource's) has its own, and
