@@ -16,17 +16,18 @@ case $what in demo|test|web) ;; *) echo "usage: scripts/quickstart.sh demo|test|
 # What the build needs, as Debian names it. A word "a|b" is the first of those that this machine's apt
 # sources offer (ImageMagick is 6 on Debian 12 and 7 on Debian 13); a word ending in "?" is installed
 # where the release has it (OSMesa: Mesa 25.1 and later have none, and headless runs use EGL; the
-# tests' apitrace and glslang-tools: where a release lacks one, its test says skipped).
+# tests' apitrace and glslang-tools: where a release lacks one, its test says skipped). Python-Markdown
+# renders the pages, and docs.live_links reads the pages' links through it.
 packages="g++ pkg-config libglfw3-dev libegl-dev libgl-dev libosmesa6? libgl1-mesa-dri libegl-mesa0 \
 libglx-mesa0 libopenimageio-dev openimageio-tools libcglm-dev libstb-dev libimgui-dev \
 libmagickcore-7.q16-dev|libmagickcore-6.q16-dev libgif-dev libwebp-dev python3-matplotlib python3-pil xvfb xauth \
-apitrace? glslang-tools?"
+python3-markdown apitrace? glslang-tools?"
 # The web build: Debian's Emscripten (with its node and prebuilt system libraries); its tests drive
 # Debian's chromium through playwright-core (npm), which downloads no browser of its own.
 # npm from Debian only where none is there: a Node.js from elsewhere (nodesource's) has its own, and
 # Debian's npm would want to replace that Node.js with Debian's.
 if [ "$what" = web ]; then
-  packages="$packages emscripten chromium firefox-esr python3-markdown"
+  packages="$packages emscripten chromium firefox-esr"
   command -v npm >/dev/null 2>&1 || packages="$packages npm"
 fi
 left_out() { echo "quickstart: $1 is not in this release (Mesa without OSMesa): headless runs use EGL"; }

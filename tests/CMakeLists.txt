@@ -305,6 +305,7 @@ add_test(NAME docs.figures COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/sc
 # Each tutorial's listing of its passes' GL is the source's today (scripts/listings.py).
 # The pages' live links: a sample's command is one; a form to fill in (--light-elevation E) is not.
 add_test(NAME docs.live_links COMMAND Python3::Interpreter ${TOOLS}/readme_html_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.live_links PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME docs.listings COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/listings.py check)
 add_test(NAME docs.figures.fails COMMAND Python3::Interpreter ${TOOLS}/figures_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.listings.fails COMMAND Python3::Interpreter ${TOOLS}/listings_test.py ${PROJECT_SOURCE_DIR})

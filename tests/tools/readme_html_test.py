@@ -9,6 +9,11 @@ import sys
 repo = os.path.abspath(sys.argv[1])
 sys.path.insert(0, os.path.join(repo, "scripts"))
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+try:
+    import markdown  # noqa: F401  (readme_html.py renders with it)
+except ImportError:
+    print("skipped: no Python-Markdown (the Debian package python3-markdown, which the quick start installs)")
+    sys.exit(77)
 import readme_html  # noqa: E402
 from caselib import finish, report  # noqa: E402
 
