@@ -156,10 +156,10 @@ def full_scene_passes(r):
     flush = (walls - m["frame_ms"]["median"]) / max(1, len(drawn))
     extra_ns = c.get("ns_per_lit_fragment", 0) - c.get("ns_per_fragment", 0)
     out += ["### 99_full_scene: where the rest goes", "",
-            f"The passes' wall times add up to {walls:.1f} ms, the median frame is {m['frame_ms']['median']:.1f} ms: "
-            f"stopping after every pass to time it costs {walls - m['frame_ms']['median']:.1f} ms, about "
-            f"{flush:.2f} ms a pass drawn (llvmpipe bins a pass's triangles on the calling thread and its threads "
-            "rasterise them at the flush; in a frame without the stops the two overlap across passes). And the "
+            f"The passes' wall times add up to {walls:.1f} ms, and the median frame is {m['frame_ms']['median']:.1f} "
+            f"ms. So stopping after every pass to time it costs {walls - m['frame_ms']['median']:.1f} ms, about "
+            f"{flush:.2f} ms a pass drawn. (llvmpipe bins a pass's triangles on the calling thread, and its threads "
+            "rasterise them at the flush; in a frame without the stops the two overlap across passes.) And the "
             f"room's shading costs more than the calibration's textured pass: {c.get('ns_per_lit_fragment', 0):.2f} "
             f"ns a fragment through the lit program against {c.get('ns_per_fragment', 0):.2f}. So of each pass's "
             "rest beyond fill and geometry (the bench's own split):", "",

@@ -57,7 +57,7 @@ static bl_cli_status fail_number(char *err, size_t errlen, const char *name, con
 }
 
 /* "AsepB": two integers in [lo, hi] around the separator, as --size's WxH and --pixel's X,Y. */
-static bool parse_pair(const char *s, char separator, long lo, long hi, int out[2])
+bool bl_parse_pair(const char *s, char separator, long lo, long hi, int out[2])
 {
     const char *at = strchr(s, separator);
     char first[32];
@@ -235,7 +235,7 @@ static bl_cli_status set_common(const bl_sample *s, const char *name, const char
         cli->backend = (bl_backend_choice)found;
     } else if (!strcmp(name, "--size")) {
         int size[2];
-        if (!parse_pair(value, 'x', 1, BL_SIZE_MAX, size))
+        if (!bl_parse_pair(value, 'x', 1, BL_SIZE_MAX, size))
             return bl_cli_fail(err, errlen, "--size: expected WxH with W and H in 1..%d, got '%s'", BL_SIZE_MAX, value);
         cli->width = size[0], cli->height = size[1];
     } else if (!strcmp(name, "--flybox")) {
@@ -296,7 +296,7 @@ static bl_cli_status set_common(const bl_sample *s, const char *name, const char
                                name, BL_COORD_LIMIT, BL_COORD_LIMIT, value);
         *(light ? &cli->has_light : !strcmp(name, "--eye") ? &cli->has_eye : &cli->has_look) = true;
     } else if (!strcmp(name, "--pixel")) {
-        if (!parse_pair(value, ',', 0, BL_SIZE_MAX, cli->pixel))
+        if (!bl_parse_pair(value, ',', 0, BL_SIZE_MAX, cli->pixel))
             return bl_cli_fail(err, errlen, "--pixel: expected X,Y, whole pixels from the top left, got '%s'", value);
         cli->has_pixel = true;
     } else if (!strcmp(name, "--method")) {

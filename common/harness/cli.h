@@ -47,6 +47,9 @@ typedef struct bl_cli {
  * (without the program name) is in err. Checks only syntax and ranges, not files. */
 bl_cli_status bl_cli_parse(const bl_sample *s, int argc, char **argv, bl_cli *cli, char *err, size_t errlen);
 
+/* "AsepB": two whole numbers in [lo, hi] around the separator (--size's WxH, --pixel's X,Y) into
+ * out; false for anything else. */
+bool bl_parse_pair(const char *s, char separator, long lo, long hi, int out[2]);
 /* A page's keys: its query's form of the options a running page takes (web.c's page, after an
  * unknown key). */
 void bl_cli_print_page_keys(const bl_sample *s);

@@ -70,6 +70,8 @@ static size_t option_size(const bl_option *o)
     }
 }
 
+bool bl_option_live(const bl_option *o) { return option_size(o) > 0; }
+
 static void restore(const bl_option *o, const void *saved) { memcpy(o->value, saved, option_size(o)); }
 
 bool bl_controls_set_option(bl_app *app, const char *text)
@@ -266,13 +268,10 @@ static bool live_argument(const bl_sample *s, const char *name, const char *valu
     if (!strcmp(name, "--samples"))
         return (l->samples = atoi(value)), true;
     if (!strcmp(name, "--pixel")) { /* the pixel marked, its history shown, as a click would */
-        char *end = NULL, *comma = NULL;
-        long x = strtol(value, &comma, 10), y = comma && *comma == ',' ? strtol(comma + 1, &end, 10) : -1;
-        if (!end || *end || comma == value || x < 0 || y < 0 || x > BL_SIZE_MAX || y > BL_SIZE_MAX) {
+        if (!bl_parse_pair(value, ',', 0, BL_SIZE_MAX, l->pixel)) { /* as the command line takes it */
             bl_error("--pixel: expected X,Y, whole pixels from the top left, got '%s'", value);
             return false;
         }
-        l->pixel[0] = (int)x, l->pixel[1] = (int)y;
         return (l->has_pixel = true);
     }
     if (!strcmp(name, "--blend")) {
@@ -348,10 +347,8 @@ static bool apply_command(bl_app *app, char *text)
             *eq = '\0', value = eq + 1;
         if (!strcmp(name, "--size")) { /* the size a --pixel is counted in */
             const char *size = value ? value : i + 1 < n ? words[i + 1] : "";
-            int w = 0, h = 0;
-            char x = 0, rest = 0;
-            if (sscanf(size, "%d%c%d%c", &w, &x, &h, &rest) == 3 && x == 'x' && w > 0 && h > 0)
-                l.size[0] = w, l.size[1] = h;
+            if (!bl_parse_pair(size, 'x', 1, BL_SIZE_MAX, l.size))
+                l.size[0] = l.size[1] = 0; /* no size given: the pixel is the frame's */
         }
         bool takes_value = true;
         const bl_option *own = NULL;

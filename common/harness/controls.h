@@ -47,6 +47,9 @@ void bl_controls_request_option(const char *text);
 void bl_controls_request_pass(int stop);
 /* Multisampling at samples a pixel (1, 2, 4, 8 as the GL allows), from the next frame. */
 void bl_controls_request_samples(int samples);
+/* Whether a page's or the panel's field can change the option live (the sample made again with it):
+ * every one but file lists and custom values the sample cannot show. */
+bool bl_option_live(const bl_option *o);
 /* A page's live link: the run set as the command line text would start it (its method, pass,
  * time, camera, options and blends), from the state the page began in. */
 void bl_controls_request_command(const char *text);

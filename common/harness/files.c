@@ -1,15 +1,13 @@
 #define _XOPEN_SOURCE 700 /* realpath */
-#define _GNU_SOURCE       /* syscall: renameat2's exchange; statx */
+#define _GNU_SOURCE       /* statx */
 #include "files.h"
 #include "files_parts.h"
 #include "run_limits.h"
 
-#include <dirent.h>
 #include <sys/ioctl.h>
 #ifdef __linux__
-#include <linux/fs.h>
+#include <linux/fs.h> /* FS_IOC_GETFLAGS: an immutable or append-only target */
 #endif
-#include <dlfcn.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
@@ -20,9 +18,6 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#ifdef __linux__
-#include <sys/syscall.h>
-#endif
 
 void bl_file_directory_of(const char *path, char *dir, size_t size)
 {

@@ -1,18 +1,12 @@
 #define _XOPEN_SOURCE 700 /* realpath */
-#define _GNU_SOURCE       /* syscall: renameat2's exchange; statx */
+#define _GNU_SOURCE       /* syscall: renameat2's exchange */
 #include "files.h"
 #include "files_parts.h"
-#include "run_limits.h"
 
 #include <dirent.h>
-#include <sys/ioctl.h>
-#ifdef __linux__
-#include <linux/fs.h>
-#endif
-#include <dlfcn.h>
 #include <errno.h>
 #include <fcntl.h>
-#include <limits.h>
+#include <limits.h> /* NAME_MAX */
 #include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -21,7 +15,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #ifdef __linux__
-#include <sys/syscall.h>
+#include <sys/syscall.h> /* SYS_renameat2: a rename that never replaces, an exchange */
 #endif
 
 /* The outputs a run writes (files.h), held under temporary names until its end, then put in place

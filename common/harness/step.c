@@ -40,9 +40,8 @@ static void copy_buffers(const bl_target *from, const bl_target *to, GLbitfield 
  * up to BL_MAX_FRAGMENTS + 1 (more than the step-through tells apart). */
 enum { COUNT_SCALE = 16 };
 
-static void draw_counts(step_run *r, GLuint fbo, const bl_target *into)
+static void draw_counts(GLuint fbo, const bl_target *into)
 {
-    (void)r;
     static GLuint program, vao;
     if (!program) {
         program = bl_program("common/harness/shaders/fragment_count.glsl", shader_fragment_count, shader_fullscreen);
@@ -129,7 +128,7 @@ static bool draw_term_stencil(step_run *r, int i, bl_target *into, float clear, 
     bl_gl_capture_count_fragments(false, GL_ALWAYS, 0);
     bl_gl_capture_end(NULL);
     if (stencil == STENCIL_COUNT)
-        draw_counts(r, draw, into);
+        draw_counts(draw, into);
     glDisable(GL_STENCIL_TEST);
     if (multisampled)
         bl_target_resolve(into);

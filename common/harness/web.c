@@ -61,7 +61,7 @@ static void describe_option(bl_json *j, const bl_option *o)
     bl_json_num(j, "min", o->min, -9);
     bl_json_num(j, "max", o->max, -9);
     bl_json_int(j, "count", o->count);
-    bl_json_bool(j, "live", o->type != BL_OPTION_PATHS && (o->type != BL_OPTION_CUSTOM || o->show));
+    bl_json_bool(j, "live", bl_option_live(o));
     bl_json_array(j, "choices", true);
     for (int k = 0; o->type == BL_OPTION_CHOICE && o->choices[k]; k++)
         bl_json_str(j, NULL, o->choices[k]);
